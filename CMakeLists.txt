@@ -1,0 +1,54 @@
+cmake_minimum_required(VERSION 3.25)
+project(vpipe VERSION 0.1.0 DESCRIPTION "Plugin-based vision pipelines" LANGUAGES CXX)
+
+option(VP_BUILD_TESTS "Build the GoogleTest suite and the test plugins" OFF)
+option(VP_BUILD_BENCH "Build the Google Benchmark programs in bench/" OFF)
+option(VP_BUILD_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+option(VP_WERROR "Treat warnings in the project's own code as errors" OFF)
+option(VP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+include(GNUInstallDirs)
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(VpWarnings)
+include(VpipePlugin)
+
+# The build tree mirrors the install tree, so `build/bin/vpipe` finds `build/lib/vpipe/plugins`
+# exactly as an installed `bin/vpipe` finds its plugins.
+set(VP_PLUGIN_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/vpipe/plugins)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_BINDIR})
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR})
+set(VP_PLUGIN_OUTPUT_DIR ${PROJECT_BINARY_DIR}/${VP_PLUGIN_INSTALL_DIR})
+
+if(VP_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(yaml-cpp REQUIRED)
+find_package(TBB REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(Threads REQUIRED)
+
+add_subdirectory(framework)
+add_subdirectory(plugins)
+add_subdirectory(examples)
+
+if(VP_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(VP_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+
+install(DIRECTORY pipelines/ DESTINATION ${CMAKE_INSTALL_DATADIR}/vpipe/pipelines FILES_MATCHING PATTERN "*.yaml")

@@ -1,0 +1,7 @@
+# vp_make_shapes: generates the example image folder the README's first command runs on.
+add_executable(vp_make_shapes make_shapes.cpp)
+target_link_libraries(vp_make_shapes PRIVATE vpipe opencv_imgproc opencv_imgcodecs)
+set_target_properties(vp_make_shapes PROPERTIES INSTALL_RPATH "$ORIGIN/${VP_LIB_RELDIR}")
+vp_set_warnings(vp_make_shapes)
+install(TARGETS vp_make_shapes RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# examples/custom_matcher is built out of tree against an installed vpipe (see its README).

@@ -1,0 +1,49 @@
+#include "host.hpp"
+
+#include <cstdio>
+#include <vp/error.hpp>
+
+#include "pipeline/document.hpp"
+#include "pipeline/validator.hpp"
+#include "registry/loader.hpp"
+#include "run/log.hpp"
+
+namespace vp::cli {
+
+std::unique_ptr<engine::Registry> load_registry(bool report_rejected) {
+  auto registry = std::make_unique<engine::Registry>();
+  engine::load_plugins(*registry, engine::plugin_search_path());
+  engine::set_active_types(registry.get());
+  if (report_rejected) {
+    for (const engine::PluginRecord& p : registry->plugins()) {
+      if (!p.loaded && p.reason.rfind("shadowed", 0) != 0) log_warning("plugin " + p.file + " rejected: " + p.reason);
+    }
+  }
+  return registry;
+}
+
+std::optional<engine::Plan> load_plan(const engine::Registry& registry, const PipelineArgs& args, bool io_placeholders,
+                                      engine::Diagnostics& diagnostics, bool print) {
+  engine::ReadOptions options;
+  options.io_placeholders = io_placeholders;
+  for (const std::string& kv : args.sets) {
+    auto eq = kv.find('=');
+    if (eq == std::string::npos || eq == 0) {
+      diagnostics.error({"<command line>", 0, 0}, "", "--set expects key=value, got '" + kv + "'");
+      continue;
+    }
+    options.set[kv.substr(0, eq)] = kv.substr(eq + 1);
+  }
+  if (args.input) options.set["input"] = *args.input;
+  if (args.output) options.set["output"] = *args.output;
+
+  engine::PipelineDocument doc = engine::read_pipeline_file(args.path, options, diagnostics);
+  std::optional<engine::Plan> plan = engine::validate(doc, registry, diagnostics);
+  if (print) {
+    for (const engine::Diagnostic& d : diagnostics.all()) std::fprintf(stderr, "%s\n", d.format().c_str());
+  }
+  if (diagnostics.has_errors()) return std::nullopt;
+  return plan;
+}
+
+}  // namespace vp::cli

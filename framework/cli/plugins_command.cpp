@@ -1,0 +1,65 @@
+#include <cstdio>
+#include <nlohmann/json.hpp>
+
+#include "commands.hpp"
+
+namespace vp::cli {
+
+namespace {
+std::string abi(const engine::PluginRecord& p) { return std::to_string(p.abi_major) + "." + std::to_string(p.abi_minor); }
+
+std::string joined(const std::vector<std::string>& names) {
+  std::string out;
+  for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out;
+}
+}  // namespace
+
+int plugins_command(bool json) {
+  auto registry = load_registry(false);
+  const auto& plugins = registry->plugins();
+  if (json) {
+    nlohmann::json loaded = nlohmann::json::array(), rejected = nlohmann::json::array();
+    for (const engine::PluginRecord& p : plugins) {
+      nlohmann::json j = {{"file", p.file}, {"name", p.name}, {"version", p.version}, {"abi", abi(p)}, {"build_tag", p.build_tag}};
+      if (p.loaded) {
+        j["description"] = p.description;
+        j["stages"] = p.stage_types;
+        j["types"] = p.payload_types;
+        loaded.push_back(j);
+      } else {
+        j["reason"] = p.reason;
+        rejected.push_back(j);
+      }
+    }
+    std::printf("%s\n", nlohmann::json{{"abi", std::to_string(kAbiMajor) + "." + std::to_string(kAbiMinor)},
+                                       {"build_tag", VP_BUILD_TAG},
+                                       {"loaded", loaded},
+                                       {"rejected", rejected}}
+                            .dump(2)
+                            .c_str());
+    return kOk;
+  }
+  std::printf("vpipe %s, plugin ABI %u.%u, build %s\n\n", VP_VERSION, kAbiMajor, kAbiMinor, VP_BUILD_TAG);
+  std::size_t n_loaded = 0;
+  for (const engine::PluginRecord& p : plugins) {
+    if (!p.loaded) continue;
+    ++n_loaded;
+    std::printf("%s %s  (ABI %s)  %s\n", p.name.c_str(), p.version.c_str(), abi(p).c_str(), p.file.c_str());
+    if (!p.description.empty()) std::printf("    %s\n", p.description.c_str());
+    if (!p.stage_types.empty()) std::printf("    stages: %s\n", joined(p.stage_types).c_str());
+    if (!p.payload_types.empty()) std::printf("    types:  %s\n", joined(p.payload_types).c_str());
+  }
+  if (n_loaded == 0) std::printf("no plugins loaded (search path: $VP_PLUGIN_PATH, then the installation's plugin folder)\n");
+  bool header = false;
+  for (const engine::PluginRecord& p : plugins) {
+    if (p.loaded) continue;
+    if (!header) std::printf("\nnot loaded:\n");
+    header = true;
+    const char* what = p.reason.rfind("shadowed", 0) == 0 ? "SHADOWED" : "REJECTED";
+    std::printf("%s %s: %s\n", what, p.file.c_str(), p.reason.c_str());
+  }
+  return kOk;
+}
+
+}  // namespace vp::cli

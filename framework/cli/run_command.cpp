@@ -1,0 +1,80 @@
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <vp/error.hpp>
+#include <vp/stage.hpp>
+
+#include "commands.hpp"
+#include "run/log.hpp"
+#include "run/runner.hpp"
+
+namespace vp::cli {
+
+namespace {
+
+std::atomic<bool> g_stop{false};
+
+extern "C" void on_stop_signal(int) { g_stop.store(true); }
+
+// The first Ctrl-C finishes the items in flight and keeps partial results; a second one kills.
+void install_stop_handlers() {
+  struct sigaction action {};
+  action.sa_handler = on_stop_signal;
+  action.sa_flags = SA_RESETHAND;
+  sigemptyset(&action.sa_mask);
+  sigaction(SIGINT, &action, nullptr);
+  sigaction(SIGTERM, &action, nullptr);
+}
+
+}  // namespace
+
+int run_command(const RunArgs& args) {
+  engine::set_quiet(args.quiet);
+  auto registry = load_registry(true);
+  engine::Diagnostics diagnostics;
+  std::optional<engine::Plan> plan = load_plan(*registry, args.pipeline, false, diagnostics, true);
+  if (!plan) {
+    engine::log_error(args.pipeline.path + ": " + std::to_string(diagnostics.error_count()) + " error(s); nothing was run");
+    return kInvalid;
+  }
+  if (args.pipeline.output) {
+    std::error_code ec;
+    std::filesystem::create_directories(*args.pipeline.output, ec);
+    if (ec) throw Error("cannot create output folder '" + *args.pipeline.output + "': " + ec.message());
+  }
+
+  engine::RunConfig config;
+  config.jobs = args.jobs;
+  config.fail_fast = args.fail_fast;
+  config.resume = args.resume;
+  config.trace_path = args.trace;
+  config.progress = engine::progress_mode_for_stderr(args.quiet);
+  config.stop = &g_stop;
+  install_stop_handlers();
+
+  engine::RunSummary s;
+  try {
+    s = engine::run_plan(*plan, config);
+  } catch (const Error& e) {
+    engine::log_error(e.what());
+    return kInvalid;
+  }
+
+  std::string already = s.resumed > 0 ? ", " + std::to_string(s.resumed) + " already done" : "";
+  char line[256];
+  std::snprintf(line, sizeof line, "%zu items: %zu ok, %zu failed%s in %.2f s", s.items, s.ok, s.failed, already.c_str(), s.seconds);
+  if (s.interrupted) {
+    log_warning("interrupted after " + std::to_string(s.ok + s.failed + s.resumed) + " of " + std::to_string(s.items) +
+                " items; partial results are kept as *.partial: rerun with --resume to finish");
+    return kInterrupted;
+  }
+  if (s.stopped_early) {
+    log_warning(std::string(line) + "; stopped at the first failure (--fail-fast): rerun with --resume to go on");
+    return kItemsFailed;
+  }
+  log_info(line);
+  if (s.failed > 0) return kItemsFailed;
+  return kOk;
+}
+
+}  // namespace vp::cli

@@ -1,0 +1,40 @@
+#pragma once
+// Writing output files so that an interrupted run never leaves a truncated file that looks
+// complete: everything is written to a temporary file next to the target and renamed over it.
+#include <vp/export.hpp>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <string_view>
+
+namespace vp {
+
+// Writes `bytes` to `path` atomically, creating parent folders. Throws vp::Error naming the file.
+void write_file_atomically(const std::filesystem::path& path, std::string_view bytes);
+
+// A file written line by line (for streams of records) that only takes its final name on commit().
+// Until then it lives at `<path>.partial`, flushed after every write, so a crash leaves whole
+// records in a file whose name says it is incomplete.
+class VP_API PartialFile {
+ public:
+  explicit PartialFile(std::filesystem::path final_path);
+  ~PartialFile();
+  PartialFile(const PartialFile&) = delete;
+  PartialFile& operator=(const PartialFile&) = delete;
+
+  void write_line(std::string_view line);
+  // Renames `<path>.partial` to `<path>`.
+  void commit();
+  // Leaves `<path>.partial` in place.
+  void abandon();
+
+  const std::filesystem::path& final_path() const { return final_; }
+  const std::filesystem::path& partial_path() const { return partial_; }
+
+ private:
+  std::filesystem::path final_;
+  std::filesystem::path partial_;
+  std::FILE* file_ = nullptr;
+};
+
+}  // namespace vp

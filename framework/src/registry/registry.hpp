@@ -1,0 +1,67 @@
+#pragma once
+// The registry of payload types, stage types and the plugins that provided them (or were rejected).
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+#include <vp/plugin.hpp>
+
+namespace vp::engine {
+
+enum class NodeKind { stage, source, sink };
+const char* to_string(NodeKind kind);
+
+struct StageEntry {
+  std::string type;
+  NodeKind kind = NodeKind::stage;
+  Contract contract;
+  StageFactory make_stage = nullptr;    // for stages
+  SourceFactory make_source = nullptr;  // for sources
+  SinkFactory make_sink = nullptr;      // for sinks
+  std::string plugin;                 // the plugin's name
+  std::string file;                   // the .so it came from ("built-in" for the host's own)
+};
+
+struct TypeEntry {
+  TypeInfo info;
+  std::string file;
+};
+
+struct PluginRecord {
+  std::string file;
+  std::string name, version, description, build_tag;
+  std::uint32_t abi_major = 0, abi_minor = 0;
+  bool loaded = false;
+  std::string reason;  // why it was rejected
+  std::vector<std::string> stage_types;
+  std::vector<std::string> payload_types;
+};
+
+class Registry {
+ public:
+  // A registry that knows the SDK's own payload types (vp.Image, vp.Measurements, ...).
+  Registry();
+
+  // Registers what `register_fn` declares, as coming from plugin `name` in `file`; all or nothing.
+  // Throws vp::Error (and registers nothing) if a declaration is invalid or a name is taken.
+  void add_plugin(const std::string& name, const std::string& file, void (*register_fn)(Registrar&));
+  void add_record(PluginRecord record) { plugins_.push_back(std::move(record)); }
+
+  const StageEntry* find_stage(std::string_view type) const;
+  const TypeEntry* find_type(std::string_view name) const;
+  std::vector<std::string> stage_types() const;
+  const std::map<std::string, StageEntry, std::less<>>& stages() const { return stages_; }
+  const std::map<std::string, TypeEntry, std::less<>>& types() const { return types_; }
+  const std::vector<PluginRecord>& plugins() const { return plugins_; }
+  PluginRecord* find_plugin(std::string_view name);
+
+ private:
+  std::map<std::string, StageEntry, std::less<>> stages_;
+  std::map<std::string, TypeEntry, std::less<>> types_;
+  std::vector<PluginRecord> plugins_;
+};
+
+// The registry whose types write_json() uses. Set by the host when it builds its registry.
+void set_active_types(const Registry* registry);
+
+}  // namespace vp::engine

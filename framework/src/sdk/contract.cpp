@@ -1,0 +1,81 @@
+#include <algorithm>
+#include <vp/contract.hpp>
+
+namespace vp {
+
+const char* to_string(Execution execution) {
+  switch (execution) {
+    case Execution::per_worker: return "per worker (items in parallel)";
+    case Execution::serial: return "serial (one instance, items in input order)";
+    case Execution::once_per_run: return "once per run (outputs shared by all items)";
+  }
+  return "?";
+}
+
+namespace {
+template <class Spec>
+const Spec* find_named(const auto& specs, std::string_view name) {
+  auto it = std::find_if(specs.begin(), specs.end(), [&](const Spec& s) { return s.name == name; });
+  return it == specs.end() ? nullptr : &*it;
+}
+}  // namespace
+
+Contract& Contract::doc(std::string text) {
+  doc_ = std::move(text);
+  return *this;
+}
+
+Contract& Contract::any_inputs(std::string doc) {
+  any_inputs_ = true;
+  any_inputs_doc_ = std::move(doc);
+  return *this;
+}
+
+Contract& Contract::add_input(PortSpec port) {
+  if (find_input(port.name) != nullptr) throw Error("input port '" + port.name + "' declared twice");
+  inputs_.push_back(std::move(port));
+  return *this;
+}
+
+Contract& Contract::add_output(PortSpec port) {
+  if (find_output(port.name) != nullptr) throw Error("output port '" + port.name + "' declared twice");
+  outputs_.push_back(std::move(port));
+  return *this;
+}
+
+ParamSpec& Contract::add_param(ParamSpec spec) {
+  if (find_param(spec.name) != nullptr) throw Error("parameter '" + spec.name + "' declared twice");
+  params_.push_back(std::move(spec));
+  return params_.back();
+}
+
+ParamSpec& Contract::param(std::string name, bool default_value, std::string doc) {
+  return add_param({std::move(name), ParamType::boolean, ParamValue(default_value), {}, {}, {}, std::move(doc)});
+}
+ParamSpec& Contract::param(std::string name, int default_value, std::string doc) {
+  return add_param({std::move(name), ParamType::integer, ParamValue(std::int64_t{default_value}), {}, {}, {}, std::move(doc)});
+}
+ParamSpec& Contract::param(std::string name, double default_value, std::string doc) {
+  return add_param({std::move(name), ParamType::real, ParamValue(default_value), {}, {}, {}, std::move(doc)});
+}
+ParamSpec& Contract::param(std::string name, const char* default_value, std::string doc) {
+  return add_param({std::move(name), ParamType::string, ParamValue(std::string(default_value)), {}, {}, {}, std::move(doc)});
+}
+ParamSpec& Contract::required_param(std::string name, ParamType type, std::string doc) {
+  return add_param({std::move(name), type, std::nullopt, {}, {}, {}, std::move(doc)});
+}
+
+Contract& Contract::serial() {
+  execution_ = Execution::serial;
+  return *this;
+}
+Contract& Contract::once_per_run() {
+  execution_ = Execution::once_per_run;
+  return *this;
+}
+
+const PortSpec* Contract::find_input(std::string_view name) const { return find_named<PortSpec>(inputs_, name); }
+const PortSpec* Contract::find_output(std::string_view name) const { return find_named<PortSpec>(outputs_, name); }
+const ParamSpec* Contract::find_param(std::string_view name) const { return find_named<ParamSpec>(params_, name); }
+
+}  // namespace vp

@@ -1,0 +1,75 @@
+#include <cerrno>
+#include <cstring>
+#include <unistd.h>
+#include <vp/error.hpp>
+#include <vp/files.hpp>
+
+namespace vp {
+namespace fs = std::filesystem;
+
+namespace {
+std::string errno_text() { return std::strerror(errno); }
+
+void make_parent(const fs::path& path) {
+  std::error_code ec;
+  if (path.has_parent_path()) fs::create_directories(path.parent_path(), ec);
+  if (ec) throw Error("cannot create folder '" + path.parent_path().string() + "': " + ec.message());
+}
+
+void rename_or_throw(const fs::path& from, const fs::path& to) {
+  if (std::rename(from.c_str(), to.c_str()) != 0) {
+    throw Error("cannot rename '" + from.string() + "' to '" + to.string() + "': " + errno_text());
+  }
+}
+}  // namespace
+
+void write_file_atomically(const fs::path& path, std::string_view bytes) {
+  make_parent(path);
+  fs::path tmp = path;
+  tmp += ".tmp" + std::to_string(::getpid());
+  std::FILE* f = std::fopen(tmp.c_str(), "wb");
+  if (f == nullptr) throw Error("cannot write '" + path.string() + "': " + errno_text());
+  bool ok = std::fwrite(bytes.data(), 1, bytes.size(), f) == bytes.size();
+  ok = (std::fclose(f) == 0) && ok;
+  if (!ok) {
+    std::remove(tmp.c_str());
+    throw Error("cannot write '" + path.string() + "': " + errno_text());
+  }
+  rename_or_throw(tmp, path);
+}
+
+PartialFile::PartialFile(fs::path final_path) : final_(std::move(final_path)) {
+  partial_ = final_;
+  partial_ += ".partial";
+  make_parent(final_);
+  file_ = std::fopen(partial_.c_str(), "wb");
+  if (file_ == nullptr) throw Error("cannot write '" + partial_.string() + "': " + errno_text());
+}
+
+PartialFile::~PartialFile() {
+  if (file_ != nullptr) std::fclose(file_);
+}
+
+void PartialFile::write_line(std::string_view line) {
+  if (file_ == nullptr) throw Error("'" + partial_.string() + "' is already closed");
+  bool ok = std::fwrite(line.data(), 1, line.size(), file_) == line.size() && std::fputc('\n', file_) != EOF;
+  // Flushed per record: a crash loses at most the record being written, never an earlier one.
+  ok = ok && std::fflush(file_) == 0;
+  if (!ok) throw Error("cannot write '" + partial_.string() + "': " + errno_text());
+}
+
+void PartialFile::commit() {
+  if (file_ == nullptr) return;
+  bool ok = ::fsync(fileno(file_)) == 0;
+  ok = std::fclose(file_) == 0 && ok;
+  file_ = nullptr;
+  if (!ok) throw Error("cannot write '" + partial_.string() + "': " + errno_text());
+  rename_or_throw(partial_, final_);
+}
+
+void PartialFile::abandon() {
+  if (file_ != nullptr) std::fclose(file_);
+  file_ = nullptr;
+}
+
+}  // namespace vp

@@ -1,0 +1,3 @@
+vp_plugin(image
+  SOURCES plugin.cpp grayscale.cpp gaussian_blur.cpp resize.cpp threshold.cpp stats.cpp
+  LIBRARIES opencv_imgproc)

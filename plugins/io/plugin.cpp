@@ -1,0 +1,8 @@
+#include "stages.hpp"
+
+VP_PLUGIN("io", "0.1.0", "Image-folder source, single-image resource, JSON-lines results and image sinks", registrar) {
+  vp::io::register_image_folder(registrar);
+  vp::io::register_image_file(registrar);
+  vp::io::register_json_lines(registrar);
+  vp::io::register_image_writer(registrar);
+}

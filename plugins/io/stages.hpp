@@ -1,0 +1,21 @@
+#pragma once
+// The io plugin's node types; each source file registers its own.
+#include <string>
+#include <vp/vp.hpp>
+
+namespace vp::io {
+
+void register_image_folder(Registrar& r);
+void register_image_file(Registrar& r);
+void register_json_lines(Registrar& r);
+void register_image_writer(Registrar& r);
+
+// The imread flags for a `mode` parameter: color, grayscale or unchanged.
+int imread_flags(const std::string& mode);
+inline const std::vector<std::string> kReadModes{"color", "grayscale", "unchanged"};
+
+// Reads an image file; throws vp::Error naming the file when it is missing, unreadable or not a
+// decodable image.
+Image read_image(const std::string& path, const std::string& view, int flags);
+
+}  // namespace vp::io
