@@ -26,6 +26,8 @@ set(VP_PLUGIN_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/vpipe/plugins)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_BINDIR})
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR})
 set(VP_PLUGIN_OUTPUT_DIR ${PROJECT_BINARY_DIR}/${VP_PLUGIN_INSTALL_DIR})
+# Installed executables find libvpipe relative to themselves ($ORIGIN/../lib).
+file(RELATIVE_PATH VP_LIB_RELDIR ${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_BINDIR} ${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR})
 
 if(VP_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)

@@ -49,7 +49,6 @@ add_executable(vpipe_cli
 set_target_properties(vpipe_cli PROPERTIES OUTPUT_NAME vpipe)
 target_link_libraries(vpipe_cli PRIVATE vpipe_engine CLI11::CLI11)
 target_compile_definitions(vpipe_cli PRIVATE VP_VERSION="${PROJECT_VERSION}")
-file(RELATIVE_PATH VP_LIB_RELDIR ${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_BINDIR} ${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR})
 set_target_properties(vpipe_cli PROPERTIES INSTALL_RPATH "$ORIGIN/${VP_LIB_RELDIR}")
 vp_set_warnings(vpipe_cli)
 

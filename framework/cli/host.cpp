@@ -1,6 +1,8 @@
 #include "host.hpp"
 
+#include <algorithm>
 #include <cstdio>
+#include <tuple>
 #include <vp/error.hpp>
 
 #include "pipeline/document.hpp"
@@ -40,7 +42,12 @@ std::optional<engine::Plan> load_plan(const engine::Registry& registry, const Pi
   engine::PipelineDocument doc = engine::read_pipeline_file(args.path, options, diagnostics);
   std::optional<engine::Plan> plan = engine::validate(doc, registry, diagnostics);
   if (print) {
-    for (const engine::Diagnostic& d : diagnostics.all()) std::fprintf(stderr, "%s\n", d.format().c_str());
+    // In file order, so that the list reads top to bottom like the file.
+    std::vector<engine::Diagnostic> sorted = diagnostics.all();
+    std::stable_sort(sorted.begin(), sorted.end(), [](const engine::Diagnostic& a, const engine::Diagnostic& b) {
+      return std::tie(a.where.line, a.where.column) < std::tie(b.where.line, b.where.column);
+    });
+    for (const engine::Diagnostic& d : sorted) std::fprintf(stderr, "%s\n", d.format().c_str());
   }
   if (diagnostics.has_errors()) return std::nullopt;
   return plan;

@@ -1,0 +1,70 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Where the real data lives: VP_DATA_DIR, else ../shared/data beside the checkout.
+set(VP_DATA_DIR "$ENV{VP_DATA_DIR}")
+if(NOT VP_DATA_DIR)
+  get_filename_component(VP_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" ABSOLUTE)
+endif()
+
+# --- test plugins -------------------------------------------------------------------------------
+set(VP_TEST_GOOD_PLUGINS ${CMAKE_CURRENT_BINARY_DIR}/plugins/good)
+set(VP_TEST_BAD_PLUGINS ${CMAKE_CURRENT_BINARY_DIR}/plugins/bad)
+
+add_library(vp_test_support STATIC support/test_stages.cpp)
+set_target_properties(vp_test_support PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_link_libraries(vp_test_support PUBLIC vpipe)
+vp_set_warnings(vp_test_support)
+
+vpipe_add_plugin(test_stages SOURCES plugins/test_plugin.cpp support/test_stages.cpp)
+set_target_properties(test_stages PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${VP_TEST_GOOD_PLUGINS})
+vp_set_warnings(test_stages)
+
+function(vp_bad_plugin name)
+  vpipe_add_plugin(${name} SOURCES plugins/bad_plugin.cpp)
+  target_compile_definitions(${name} PRIVATE VP_BAD_NAME="${name}" ${ARGN})
+  set_target_properties(${name} PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${VP_TEST_BAD_PLUGINS})
+endfunction()
+vp_bad_plugin(bad_abi_major VP_BAD_ABI_MAJOR=999)
+vp_bad_plugin(bad_abi_minor VP_BAD_ABI_MINOR=99)
+vp_bad_plugin(bad_build_tag VP_BAD_TAG="libc++/opencv3")
+vp_bad_plugin(bad_throws VP_BAD_THROWS)
+vp_bad_plugin(bad_duplicate VP_BAD_DUPLICATE)
+vp_bad_plugin(bad_no_descriptor VP_BAD_NO_DESCRIPTOR)
+# A file named like a plugin that is not a shared library at all.
+file(WRITE ${VP_TEST_BAD_PLUGINS}/bad_not_elf.so "this is not a shared library\n")
+
+# --- test programs ------------------------------------------------------------------------------
+function(vp_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LABELS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE vpipe_engine vp_test_support GTest::gmock GTest::gtest GTest::gtest_main opencv_imgcodecs opencv_imgproc)
+  target_compile_definitions(${name} PRIVATE
+    VP_TEST_VPIPE="$<TARGET_FILE:vpipe_cli>"
+    VP_TEST_GOOD_PLUGINS="${VP_TEST_GOOD_PLUGINS}"
+    VP_TEST_BAD_PLUGINS="${VP_TEST_BAD_PLUGINS}"
+    VP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    VP_TEST_DATA_DIR="${VP_DATA_DIR}")
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  vp_set_warnings(${name})
+  gtest_discover_tests(${name} PROPERTIES LABELS "${ARG_LABELS}" DISCOVERY_TIMEOUT 30)
+endfunction()
+
+vp_test(vp_sdk_tests SOURCES engine/params_test.cpp engine/json_test.cpp engine/files_test.cpp engine/suggest_test.cpp
+  engine/graph_test.cpp engine/progress_test.cpp LABELS unit)
+vp_test(vp_validate_tests SOURCES engine/validate_test.cpp LABELS unit)
+vp_test(vp_loader_tests SOURCES engine/loader_test.cpp LABELS unit)
+add_dependencies(vp_loader_tests test_stages bad_abi_major bad_abi_minor bad_build_tag bad_throws bad_duplicate bad_no_descriptor)
+vp_test(vp_scheduler_tests SOURCES engine/scheduler_test.cpp LABELS unit)
+vp_test(vp_cli_tests SOURCES cli/cli_test.cpp cli/run_test.cpp cli/resume_test.cpp LABELS cli)
+add_dependencies(vp_cli_tests vpipe_cli io image test_stages)
+vp_test(vp_realdata_tests SOURCES cli/realdata_test.cpp LABELS realdata)
+add_dependencies(vp_realdata_tests vpipe_cli io image)
+
+# The out-of-tree plugin: install this build into a scratch prefix, build examples/custom_matcher
+# and a `vpipe new-plugin` scaffold against it, and run both from the installed vpipe.
+add_test(NAME out_of_tree_plugin
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/out_of_tree_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/out_of_tree)
+set_tests_properties(out_of_tree_plugin PROPERTIES LABELS cli TIMEOUT 600)
+
+add_subdirectory(fuzz)

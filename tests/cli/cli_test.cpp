@@ -1,0 +1,144 @@
+// The inspection commands: validate, plugins, describe, graph, new-plugin, and the CLI's exit codes.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "support/cli.hpp"
+
+namespace vp::test {
+namespace {
+
+using ::testing::HasSubstr;
+
+TEST(Cli, ValidateAcceptsTheShippedPipelines) {
+  for (const auto& e : fs::directory_iterator(std::string(VP_SOURCE_DIR) + "/pipelines")) {
+    if (e.path().extension() != ".yaml") continue;
+    Result r = vpipe({"validate", e.path().string()});
+    EXPECT_EQ(r.exit_code, 0) << e.path() << "\n" << r.err;
+    EXPECT_THAT(r.out, HasSubstr(": ok (")) << e.path();
+  }
+}
+
+TEST(Cli, ValidateReportsEveryErrorWithFileLineAndColumn) {
+  Scratch dir;
+  std::ofstream(dir / "bad.yaml") << "vpipe: 1\n"
+                                     "source: {type: io.ImageFolder, params: {dir: \"${input}\"}}\n"
+                                     "stages:\n"
+                                     "  - id: gray\n"
+                                     "    type: image.Grayscal\n"
+                                     "    in: {image: source.image}\n"
+                                     "  - id: blur\n"
+                                     "    type: image.GaussianBlur\n"
+                                     "    in: {image: source.image}\n"
+                                     "    params: {sigma: 500}\n";
+  std::string file = (dir / "bad.yaml").string();
+  Result r = vpipe({"validate", file});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr(file + ":5:11: error: stage 'gray': unknown stage type 'image.Grayscal'; did you mean 'image.Grayscale'?"));
+  EXPECT_THAT(r.err, HasSubstr(file + ":10:21: error: stage 'blur (image.GaussianBlur)': parameter 'sigma': value 500 is out of range [0.01, 100]"));
+  EXPECT_THAT(r.err, HasSubstr("2 error(s)"));
+}
+
+TEST(Cli, ValidateJsonIsMachineReadable) {
+  Scratch dir;
+  std::ofstream(dir / "bad.yaml") << "vpipe: 3\n";
+  Result r = vpipe({"validate", "--json", (dir / "bad.yaml").string()});
+  EXPECT_EQ(r.exit_code, 2);
+  nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_FALSE(j["valid"].get<bool>());
+  ASSERT_EQ(j["diagnostics"].size(), 1u);
+  EXPECT_EQ(j["diagnostics"][0]["line"], 1);
+  EXPECT_EQ(j["diagnostics"][0]["column"], 8);
+}
+
+TEST(Cli, ValidateOfAMissingFileNamesIt) {
+  Result r = vpipe({"validate", "/no/such/pipeline.yaml"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr("/no/such/pipeline.yaml: error: cannot read the pipeline file"));
+}
+
+TEST(Cli, PluginsListsLoadedAndRejectedWithVersionsAndFiles) {
+  Result r = vpipe({"plugins"}, "VP_PLUGIN_PATH=" + quote(VP_TEST_BAD_PLUGINS));
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(r.out, HasSubstr("io 0.1.0  (ABI 1.0)"));
+  EXPECT_THAT(r.out, HasSubstr("stages: image.GaussianBlur"));
+  EXPECT_THAT(r.out, HasSubstr("REJECTED " + std::string(VP_TEST_BAD_PLUGINS) + "/vp_bad_abi_major.so: incompatible: plugin ABI 999.0, vpipe ABI 1.0"));
+  EXPECT_THAT(r.out, HasSubstr("vp_bad_throws.so: registration threw: cannot find my model file"));
+}
+
+TEST(Cli, RejectedPluginsAreNotSilentDuringARun) {
+  Result r = vpipe({"validate", pipeline_path("threshold_stats.yaml")}, "VP_PLUGIN_PATH=" + quote(VP_TEST_BAD_PLUGINS));
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_THAT(r.err, HasSubstr("warning: plugin " + std::string(VP_TEST_BAD_PLUGINS) + "/vp_bad_build_tag.so rejected"));
+}
+
+TEST(Cli, PluginsJson) {
+  Result r = vpipe({"plugins", "--json"});
+  nlohmann::json j = nlohmann::json::parse(r.out);
+  bool found = false;
+  for (const auto& p : j["loaded"]) found |= p["name"] == "image";
+  EXPECT_TRUE(found) << r.out;
+}
+
+TEST(Cli, DescribeShowsPortsParametersDefaultsRangesAndDocs) {
+  Result r = vpipe({"describe", "image.GaussianBlur"});
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_THAT(r.out, HasSubstr("Smooths the image with a Gaussian kernel"));
+  EXPECT_THAT(r.out, HasSubstr("image          vp.Image"));
+  EXPECT_THAT(r.out, HasSubstr("sigma          float   default 1            [0.01, 100]"));
+}
+
+TEST(Cli, DescribeJson) {
+  Result r = vpipe({"describe", "--json", "image.Threshold"});
+  nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["kind"], "stage");
+  bool mode = false;
+  for (const auto& p : j["params"]) {
+    if (p["name"] == "mode") {
+      mode = true;
+      EXPECT_EQ(p["default"], "binary");
+      EXPECT_EQ(p["choices"].size(), 4u);
+    }
+  }
+  EXPECT_TRUE(mode);
+}
+
+TEST(Cli, DescribeOfAnUnknownTypeFailsWithASuggestion) {
+  Result r = vpipe({"describe", "image.GausianBlur"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr("unknown type 'image.GausianBlur'; did you mean 'image.GaussianBlur'?"));
+}
+
+TEST(Cli, DescribeAPayloadType) {
+  Result r = vpipe({"describe", "vp.Image"});
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_THAT(r.out, HasSubstr("payload type"));
+}
+
+TEST(Cli, GraphIsDotWithPortTypesOnTheEdges) {
+  Result r = vpipe({"graph", pipeline_path("threshold_stats.yaml")});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(r.out, HasSubstr("digraph \"threshold_stats\""));
+  EXPECT_THAT(r.out, HasSubstr("\"gray\" -> \"blur\" [label=\"image → image\\nvp.Image\"]"));
+  EXPECT_THAT(r.out, HasSubstr("\"stats\" -> \"sink1\" [label=\"values → mask\\nvp.Measurements\"]"));
+}
+
+TEST(Cli, NewPluginRefusesToOverwrite) {
+  Scratch dir;
+  Result r = vpipe({"new-plugin", "widgets", "--dir", dir.path().string()});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(dir / "widgets/CMakeLists.txt"));
+  EXPECT_THAT(slurp(dir / "widgets/src/widgets.cpp"), HasSubstr("registrar.stage<Invert>(\"widgets.Invert\")"));
+  Result again = vpipe({"new-plugin", "widgets", "--dir", dir.path().string()});
+  EXPECT_EQ(again.exit_code, 2);
+  EXPECT_THAT(again.err, HasSubstr("already exists; nothing was written"));
+  EXPECT_EQ(vpipe({"new-plugin", "Bad-Name"}).exit_code, 2);
+}
+
+TEST(Cli, UsageErrorsExitTwo) {
+  EXPECT_EQ(vpipe({}).exit_code, 2);
+  EXPECT_EQ(vpipe({"run"}).exit_code, 2);
+  EXPECT_EQ(vpipe({"run", pipeline_path("threshold_stats.yaml"), "--jobs", "0"}).exit_code, 2);
+}
+
+}  // namespace
+}  // namespace vp::test

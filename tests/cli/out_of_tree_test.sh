@@ -1,0 +1,43 @@
+#!/bin/bash
+# Installs the build into a scratch prefix, then builds examples/custom_matcher and a fresh
+# `vpipe new-plugin` scaffold out of tree against the installed package, and runs both through the
+# installed vpipe. Usage: out_of_tree_test.sh BUILD_DIR SOURCE_DIR WORK_DIR
+set -euo pipefail
+build=$1 src=$2 work=$3
+rm -rf "$work" && mkdir -p "$work"
+fail() { echo "FAIL: $*" >&2; exit 1; }
+step() { echo "-- $*"; }
+
+step "install into $work/prefix"
+cmake --install "$build" --prefix "$work/prefix" >"$work/install.log" || fail "install failed: $(tail -3 "$work/install.log")"
+vpipe=$work/prefix/bin/vpipe
+[ -x "$vpipe" ] || fail "no installed vpipe"
+"$vpipe" plugins | grep -q "^image 0.1.0" || fail "the installed vpipe does not find its own plugins"
+
+"$work/prefix/bin/vp_make_shapes" "$work/shapes" --count 4 >/dev/null
+
+step "examples/custom_matcher against the installed SDK"
+cmake -S "$src/examples/custom_matcher" -B "$work/cm" -DCMAKE_PREFIX_PATH="$work/prefix" -DCMAKE_BUILD_TYPE=Release >"$work/cm.log" 2>&1 \
+  || fail "configure failed: $(grep -m3 -i error "$work/cm.log")"
+cmake --build "$work/cm" -j2 >>"$work/cm.log" 2>&1 || fail "build failed: $(grep -m3 -i error "$work/cm.log")"
+export VP_PLUGIN_PATH=$work/cm
+listing=$("$vpipe" plugins)
+echo "$listing" | grep -q "^custom_matcher 0.1.0" || fail "custom_matcher not listed: $listing"
+echo "$listing" | grep -q REJECTED && fail "a plugin was rejected: $listing"
+template=$(ls "$work"/shapes/*.png | head -1)
+"$vpipe" run "$src/examples/custom_matcher/pipeline.yaml" --input "$work/shapes" --output "$work/cm-out" --set template="$template" --quiet \
+  || fail "the custom matcher pipeline failed"
+[ "$(grep -c '"status":"ok"' "$work/cm-out/results.jsonl")" = 4 ] || fail "expected 4 ok records: $(cat "$work/cm-out/results.jsonl")"
+# The template is the first image itself, so its own match scores 1 at the origin.
+grep -m1 "$(basename "${template%.png}")" "$work/cm-out/results.jsonl" | grep -qE '"match":\{"score":(1|0\.99[0-9]*),"x":0,"y":0' \
+  || fail "the template does not match itself: $(head -1 "$work/cm-out/results.jsonl")"
+
+step "vpipe new-plugin scaffold"
+"$vpipe" new-plugin demo --dir "$work" >/dev/null
+cmake -S "$work/demo" -B "$work/demo/build" -DCMAKE_PREFIX_PATH="$work/prefix" >"$work/demo.log" 2>&1 || fail "scaffold configure failed"
+cmake --build "$work/demo/build" -j2 >>"$work/demo.log" 2>&1 || fail "scaffold build failed: $(grep -m3 -i error "$work/demo.log")"
+export VP_PLUGIN_PATH=$work/demo/build
+"$vpipe" describe demo.Invert | grep -q "max_value" || fail "describe demo.Invert shows no parameter"
+"$vpipe" run "$work/demo/pipeline.yaml" --input "$work/shapes" --output "$work/demo-out" --quiet || fail "the scaffold's pipeline failed"
+[ "$(ls "$work/demo-out/inverted" | wc -l)" = 4 ] || fail "expected 4 inverted images"
+echo "out-of-tree plugins OK"

@@ -1,0 +1,107 @@
+// Interrupted runs keep whole records in a file whose name says it is partial; --resume finishes
+// them without running completed items again.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "support/cli.hpp"
+
+namespace vp::test {
+namespace {
+
+using ::testing::HasSubstr;
+
+std::vector<std::string> lines_of(const fs::path& file) {
+  std::vector<std::string> out;
+  std::ifstream in(file);
+  for (std::string line; std::getline(in, line);) out.push_back(line);
+  return out;
+}
+
+std::string item(int i) {
+  char key[32];
+  std::snprintf(key, sizeof key, "item%03d", i);
+  return key;
+}
+
+void write_pipeline(const Scratch& dir, const std::string& middle) {
+  std::ofstream(dir / "p.yaml") << "vpipe: 1\n"
+                                   "variables: {crash_at: \"\", fail_on: \"\", jitter: 0}\n"
+                                   "source: {type: test.Source, params: {count: 10}}\n"
+                                   "stages:\n"
+                                   "  - {id: record, type: test.Record, in: {value: source.value}, params: {path: \"${output}/processed.txt\"}}\n"
+                                << middle
+                                << "sinks:\n"
+                                   "  - {type: io.JsonLines, in: {value: last.value}, params: {path: \"${output}/results.jsonl\"}}\n";
+}
+
+TEST(Resume, AfterACrashOnlyTheMissingItemsRun) {
+  Scratch dir;
+  write_pipeline(dir, "  - {id: last, type: test.Crash, in: {value: record.value}, params: {at: \"${crash_at}\"}}\n");
+  std::vector<std::string> args{"run", (dir / "p.yaml").string(), "-o", (dir / "out").string(), "--jobs", "1", "--quiet"};
+
+  std::vector<std::string> crash = args;
+  crash.insert(crash.end(), {"--set", "crash_at=item004"});
+  Result first = vpipe(crash, with_test_plugins());
+  ASSERT_EQ(first.exit_code, 99) << "the process died mid-run: " << first.err;
+  EXPECT_FALSE(fs::exists(dir / "out/results.jsonl")) << "nothing that looks complete";
+  std::vector<nlohmann::json> kept = read_jsonl(dir / "out/results.jsonl.partial");
+  ASSERT_GE(kept.size(), 1u);
+  ASSERT_LE(kept.size(), 4u);
+  for (std::size_t i = 0; i < kept.size(); ++i) EXPECT_EQ(kept[i]["item"], item(static_cast<int>(i)));
+  fs::remove(dir / "out/processed.txt");
+
+  std::vector<std::string> resume = args;
+  resume.push_back("--resume");
+  Result second = vpipe(resume, with_test_plugins());
+  ASSERT_EQ(second.exit_code, 0) << second.err;
+  std::vector<nlohmann::json> all = read_jsonl(dir / "out/results.jsonl");
+  ASSERT_EQ(all.size(), 10u);
+  for (int i = 0; i < 10; ++i) {
+    EXPECT_EQ(all[i]["item"], item(i));
+    EXPECT_EQ(all[i]["status"], "ok");
+  }
+  std::vector<std::string> processed = lines_of(dir / "out/processed.txt");
+  ASSERT_EQ(processed.size(), 10u - kept.size()) << "completed items are not run again";
+  EXPECT_EQ(processed.front(), item(static_cast<int>(kept.size())));
+  EXPECT_FALSE(fs::exists(dir / "out/results.jsonl.partial"));
+  EXPECT_FALSE(fs::exists(dir / "out/results.jsonl.resume"));
+}
+
+TEST(Resume, InterruptKeepsPartialResultsAndExits130) {
+  Scratch dir;
+  write_pipeline(dir, "  - {id: last, type: test.Add, in: {value: record.value}, params: {add: 0, jitter_us: \"${jitter}\"}}\n");
+  Result r = vpipe({"run", (dir / "p.yaml").string(), "-o", (dir / "out").string(), "--jobs", "1", "--set", "jitter=400000"},
+                   with_test_plugins() + " timeout --preserve-status -s INT 1");
+  EXPECT_EQ(r.exit_code, 130) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("interrupted after"));
+  EXPECT_THAT(r.err, HasSubstr("rerun with --resume"));
+  EXPECT_FALSE(fs::exists(dir / "out/results.jsonl"));
+  std::size_t kept = read_jsonl(dir / "out/results.jsonl.partial").size();
+  EXPECT_LT(kept, 10u);
+
+  Result resumed = vpipe({"run", (dir / "p.yaml").string(), "-o", (dir / "out").string(), "--resume"}, with_test_plugins());
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+  EXPECT_THAT(resumed.err, HasSubstr("resuming: " + std::to_string(kept) + " of 10 items are already done"));
+  EXPECT_EQ(read_jsonl(dir / "out/results.jsonl").size(), 10u);
+}
+
+TEST(Resume, FailedItemsRunAgain) {
+  Scratch dir;
+  write_pipeline(dir, "  - {id: last, type: test.Fail, in: {value: record.value}, params: {on: \"${fail_on}\"}}\n");
+  std::vector<std::string> args{"run", (dir / "p.yaml").string(), "-o", (dir / "out").string(), "--quiet"};
+  std::vector<std::string> failing = args;
+  failing.insert(failing.end(), {"--set", "fail_on=item006"});
+  ASSERT_EQ(vpipe(failing, with_test_plugins()).exit_code, 1);
+  EXPECT_EQ(read_jsonl(dir / "out/results.jsonl")[6]["status"], "error");
+  fs::remove(dir / "out/processed.txt");
+
+  args.push_back("--resume");
+  ASSERT_EQ(vpipe(args, with_test_plugins()).exit_code, 0);
+  EXPECT_EQ(lines_of(dir / "out/processed.txt"), std::vector<std::string>{item(6)});
+  std::vector<nlohmann::json> all = read_jsonl(dir / "out/results.jsonl");
+  ASSERT_EQ(all.size(), 10u);
+  EXPECT_EQ(all[6]["status"], "ok");
+}
+
+}  // namespace
+}  // namespace vp::test

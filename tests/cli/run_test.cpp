@@ -1,0 +1,173 @@
+// End-to-end runs of the vpipe CLI on generated image folders.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "support/cli.hpp"
+
+namespace vp::test {
+namespace {
+
+using ::testing::HasSubstr;
+
+nlohmann::json without_timings(nlohmann::json j) {
+  j.erase("timings_ms");
+  return j;
+}
+
+TEST(Run, FolderWithACorruptImageRecordsTheErrorAndProcessesTheRest) {
+  Scratch dir;
+  write_images(dir / "in", 6);
+  write_truncated_png(dir / "in" / "img03_corrupt.png");
+  Result r = vpipe({"run", pipeline_path("threshold_stats.yaml"), "--input", (dir / "in").string(), "--output", (dir / "out").string(), "--quiet"});
+  EXPECT_EQ(r.exit_code, 1) << "some items failed: " << r.err;
+  EXPECT_THAT(r.err, HasSubstr("item 'img03_corrupt': stage 'source (io.ImageFolder)': cannot decode image '" + (dir / "in/img03_corrupt.png").string()));
+
+  std::vector<nlohmann::json> records = read_jsonl(dir / "out/results.jsonl");
+  ASSERT_EQ(records.size(), 7u);
+  EXPECT_EQ(records[3]["item"], "img03");
+  EXPECT_EQ(records[4]["item"], "img03_corrupt") << "input order: sorted by file name";
+  EXPECT_EQ(records[4]["status"], "error");
+  EXPECT_EQ(records[4]["error"]["stage"], "source (io.ImageFolder)");
+  EXPECT_THAT(records[4]["error"]["message"].get<std::string>(), HasSubstr("img03_corrupt.png"));
+  for (std::size_t i : {0u, 1u, 2u, 3u, 5u, 6u}) {
+    EXPECT_EQ(records[i]["status"], "ok") << i;
+    double fraction = records[i]["outputs"]["mask"]["nonzero_fraction"];
+    EXPECT_GT(fraction, 0.0) << "the dark disc is found";
+    EXPECT_LT(fraction, 0.5);
+  }
+  EXPECT_EQ(records[2]["outputs"]["image"]["height"], 50) << "img02 is 50 px high";
+  EXPECT_TRUE(fs::exists(dir / "out/masks/img00_mask.png"));
+  EXPECT_FALSE(fs::exists(dir / "out/masks/img03_corrupt_mask.png"));
+  EXPECT_FALSE(fs::exists(dir / "out/results.jsonl.partial"));
+  for (const auto& e : fs::recursive_directory_iterator(dir / "out")) {
+    EXPECT_EQ(e.path().string().find(".tmp"), std::string::npos) << "left behind: " << e.path();
+  }
+}
+
+TEST(Run, OneAndTwoJobsWriteTheSameResultsInTheSameOrder) {
+  Scratch dir;
+  write_images(dir / "in", 16);
+  for (const char* jobs : {"1", "2"}) {
+    Result r = vpipe({"run", pipeline_path("threshold_stats.yaml"), "-i", (dir / "in").string(), "-o", (dir / ("out" + std::string(jobs))).string(),
+                      "--jobs", jobs, "--quiet"});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+  }
+  std::vector<nlohmann::json> one = read_jsonl(dir / "out1/results.jsonl"), two = read_jsonl(dir / "out2/results.jsonl");
+  ASSERT_EQ(one.size(), 16u);
+  ASSERT_EQ(one.size(), two.size());
+  for (std::size_t i = 0; i < one.size(); ++i) EXPECT_EQ(without_timings(one[i]), without_timings(two[i])) << i;
+  EXPECT_EQ(slurp(dir / "out1/masks/img07_mask.png"), slurp(dir / "out2/masks/img07_mask.png"));
+}
+
+TEST(Run, FailFastStopsAndKeepsOnlyPartialResults) {
+  Scratch dir;
+  write_images(dir / "in", 40);
+  write_truncated_png(dir / "in" / "img05b.png");
+  Result r = vpipe({"run", pipeline_path("threshold_stats.yaml"), "-i", (dir / "in").string(), "-o", (dir / "out").string(), "--fail-fast", "--jobs", "1"});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_THAT(r.err, HasSubstr("stopped at the first failure (--fail-fast)"));
+  EXPECT_FALSE(fs::exists(dir / "out/results.jsonl")) << "an incomplete run leaves nothing that looks complete";
+  std::vector<nlohmann::json> records = read_jsonl(dir / "out/results.jsonl.partial");
+  ASSERT_EQ(records.size(), 7u) << "img00..img05, then the failure";
+  EXPECT_EQ(records.back()["item"], "img05b");
+}
+
+TEST(Run, MissingInputFolderIsARunError) {
+  Scratch dir;
+  Result r = vpipe({"run", pipeline_path("threshold_stats.yaml"), "-i", (dir / "nope").string(), "-o", (dir / "out").string()});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr("source 'source (io.ImageFolder)': input folder '" + (dir / "nope").string() + "' does not exist"));
+  EXPECT_FALSE(fs::exists(dir / "out/results.jsonl"));
+}
+
+TEST(Run, EmptyFolderSaysWhatItLookedFor) {
+  Scratch dir;
+  fs::create_directories(dir / "in/sub");
+  write_images(dir / "in/sub", 1);
+  Result r = vpipe({"run", pipeline_path("threshold_stats.yaml"), "-i", (dir / "in").string(), "-o", (dir / "out").string()});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr("no images matching '*.png;"));
+  EXPECT_THAT(r.err, HasSubstr("(set recursive: true to search subfolders)"));
+  Result deep = vpipe({"run", pipeline_path("threshold_stats.yaml"), "-i", (dir / "in").string(), "-o", (dir / "out").string(),
+                       "--set", "source.recursive=true", "--quiet"});
+  EXPECT_EQ(deep.exit_code, 0) << deep.err;
+  std::vector<nlohmann::json> records = read_jsonl(dir / "out/results.jsonl");
+  ASSERT_EQ(records.size(), 1u);
+  EXPECT_EQ(records[0]["item"], "sub/img00");
+  EXPECT_TRUE(fs::exists(dir / "out/masks/sub/img00_mask.png"));
+}
+
+TEST(Run, WithoutInputTheRunSaysWhichFlagIsMissing) {
+  Result r = vpipe({"run", pipeline_path("threshold_stats.yaml")});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr("undefined variable '${input}' (pass --input DIR)"));
+  EXPECT_THAT(r.err, HasSubstr("nothing was run"));
+}
+
+TEST(Run, MultiViewItemsGroupFilesByRegex) {
+  Scratch dir;
+  write_images(dir / "in", 1);
+  for (const char* name : {"chair_cam0.png", "chair_cam1.png", "table_cam0.png", "table_cam1.png", "table_cam2.png", "stray.png"}) {
+    fs::copy_file(dir / "in/img00.png", dir / "in" / name);
+  }
+  fs::remove(dir / "in/img00.png");
+  std::ofstream(dir / "views.yaml") << "vpipe: 1\n"
+                                       "source: {type: io.ImageFolder, params: {dir: \"${input}\", group: \"(.*)_cam[0-9]\"}}\n"
+                                       "sinks:\n"
+                                       "  - {type: io.JsonLines, in: {views: source.views}, params: {path: \"${output}/r.jsonl\"}}\n";
+  Result r = vpipe({"run", (dir / "views.yaml").string(), "-i", (dir / "in").string(), "-o", (dir / "out").string(), "--quiet"});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("1 file(s) in '" + (dir / "in").string() + "' do not match group '(.*)_cam[0-9]' and are skipped (first: 'stray.png')"));
+  std::vector<nlohmann::json> records = read_jsonl(dir / "out/r.jsonl");
+  ASSERT_EQ(records.size(), 2u);
+  EXPECT_EQ(records[0]["item"], "chair");
+  EXPECT_EQ(records[0]["outputs"]["views"].size(), 2u);
+  EXPECT_EQ(records[1]["item"], "table");
+  EXPECT_EQ(records[1]["outputs"]["views"].size(), 3u);
+  EXPECT_EQ(records[1]["outputs"]["views"][2]["view"], "table_cam2");
+}
+
+TEST(Run, TraceIsChromeTraceJsonWithEveryStage) {
+  Scratch dir;
+  write_images(dir / "in", 3);
+  Result r = vpipe({"run", pipeline_path("threshold_stats.yaml"), "-i", (dir / "in").string(), "-o", (dir / "out").string(), "--trace",
+                    (dir / "trace.json").string(), "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  nlohmann::json trace = nlohmann::json::parse(slurp(dir / "trace.json"));
+  ASSERT_EQ(trace["traceEvents"].size(), 3u * 5u) << "3 items x 5 stages";
+  std::set<std::string> names;
+  for (const auto& e : trace["traceEvents"]) {
+    names.insert(e["name"].get<std::string>());
+    EXPECT_EQ(e["ph"], "X");
+    EXPECT_GE(e["dur"].get<double>(), 0.0);
+  }
+  EXPECT_EQ(names, (std::set<std::string>{"source", "gray", "blur", "mask", "stats"}));
+}
+
+TEST(Run, SetOverridesAStageParameter) {
+  Scratch dir;
+  write_images(dir / "in", 2);
+  Result r = vpipe({"run", pipeline_path("threshold_stats.yaml"), "-i", (dir / "in").string(), "-o", (dir / "out").string(), "--set",
+                    "mask.mode=binary", "--set", "mask.threshold=250", "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::vector<nlohmann::json> records = read_jsonl(dir / "out/results.jsonl");
+  EXPECT_EQ(records[0]["outputs"]["threshold"]["threshold"], 250);
+  Result bad = vpipe({"run", pipeline_path("threshold_stats.yaml"), "-i", (dir / "in").string(), "--set", "mask.treshold=2"});
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_THAT(bad.err, HasSubstr("unknown parameter 'treshold'; did you mean 'threshold'?"));
+}
+
+TEST(Run, ExistingResultsAreReplacedOnlyWhenTheNewRunCompletes) {
+  Scratch dir;
+  write_images(dir / "in", 2);
+  std::vector<std::string> args{"run", pipeline_path("threshold_stats.yaml"), "-i", (dir / "in").string(), "-o", (dir / "out").string(), "--quiet"};
+  ASSERT_EQ(vpipe(args).exit_code, 0);
+  std::string before = slurp(dir / "out/results.jsonl");
+  write_images(dir / "in", 3);
+  ASSERT_EQ(vpipe(args).exit_code, 0);
+  EXPECT_EQ(read_jsonl(dir / "out/results.jsonl").size(), 3u);
+  EXPECT_NE(before, slurp(dir / "out/results.jsonl"));
+}
+
+}  // namespace
+}  // namespace vp::test

@@ -1,0 +1,106 @@
+// The loader checks a plugin's descriptor before calling anything in it, and records every file it
+// does not load, with a reason naming the file and both versions.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "registry/loader.hpp"
+
+namespace vp::engine {
+namespace {
+
+using ::testing::HasSubstr;
+namespace fs = std::filesystem;
+
+const fs::path kGood = VP_TEST_GOOD_PLUGINS;
+const fs::path kBad = VP_TEST_BAD_PLUGINS;
+
+const PluginRecord& last_record(const Registry& r) { return r.plugins().back(); }
+
+TEST(Loader, LoadsAGoodPlugin) {
+  Registry r;
+  ASSERT_TRUE(load_plugin(r, kGood / "vp_test_stages.so")) << last_record(r).reason;
+  const PluginRecord& p = last_record(r);
+  EXPECT_EQ(p.name, "test");
+  EXPECT_EQ(p.version, "0.1.0");
+  EXPECT_EQ(p.abi_major, kAbiMajor);
+  ASSERT_NE(r.find_stage("test.Add"), nullptr);
+  EXPECT_EQ(r.find_stage("test.Add")->file, (kGood / "vp_test_stages.so").string());
+}
+
+TEST(Loader, RejectsAnotherAbiMajorNamingBothVersions) {
+  Registry r;
+  EXPECT_FALSE(load_plugin(r, kBad / "vp_bad_abi_major.so"));
+  EXPECT_EQ(last_record(r).file, (kBad / "vp_bad_abi_major.so").string());
+  EXPECT_THAT(last_record(r).reason, HasSubstr("incompatible: plugin ABI 999.0, vpipe ABI 1.0 (major versions differ"));
+  EXPECT_EQ(r.find_stage("bad.Dummy"), nullptr) << "nothing of a rejected plugin is registered";
+}
+
+TEST(Loader, RejectsANewerAbiMinor) {
+  Registry r;
+  EXPECT_FALSE(load_plugin(r, kBad / "vp_bad_abi_minor.so"));
+  EXPECT_THAT(last_record(r).reason, HasSubstr("plugin ABI 1.99 is newer than vpipe ABI 1.0"));
+}
+
+TEST(Loader, RejectsAnotherBuildTag) {
+  Registry r;
+  EXPECT_FALSE(load_plugin(r, kBad / "vp_bad_build_tag.so"));
+  EXPECT_THAT(last_record(r).reason, HasSubstr("plugin built with 'libc++/opencv3', vpipe with '" VP_BUILD_TAG "'"));
+}
+
+TEST(Loader, RejectsAPluginWhoseRegistrationThrows) {
+  Registry r;
+  EXPECT_FALSE(load_plugin(r, kBad / "vp_bad_throws.so"));
+  EXPECT_EQ(last_record(r).reason, "registration threw: cannot find my model file");
+  EXPECT_FALSE(last_record(r).loaded);
+}
+
+TEST(Loader, RejectsALibraryWithoutDescriptor) {
+  Registry r;
+  EXPECT_FALSE(load_plugin(r, kBad / "vp_bad_no_descriptor.so"));
+  EXPECT_THAT(last_record(r).reason, HasSubstr("not a vpipe plugin: no 'vp_plugin' symbol"));
+}
+
+TEST(Loader, RejectsAFileThatIsNotASharedLibrary) {
+  Registry r;
+  EXPECT_FALSE(load_plugin(r, kBad / "bad_not_elf.so"));
+  EXPECT_THAT(last_record(r).reason, HasSubstr("cannot be loaded:"));
+  EXPECT_THAT(last_record(r).reason, HasSubstr("bad_not_elf.so"));
+}
+
+TEST(Loader, DuplicateStageTypeNamesBothFiles) {
+  Registry r;
+  ASSERT_TRUE(load_plugin(r, kGood / "vp_test_stages.so"));
+  EXPECT_FALSE(load_plugin(r, kBad / "vp_bad_duplicate.so"));
+  const PluginRecord& p = last_record(r);
+  EXPECT_EQ(p.file, (kBad / "vp_bad_duplicate.so").string());
+  EXPECT_THAT(p.reason, HasSubstr("stage type 'test.Add' is already registered by " + (kGood / "vp_test_stages.so").string()));
+}
+
+TEST(Loader, ListsEveryFileOfAFolderNoneSilently) {
+  Registry r;
+  load_plugins(r, {kGood, kBad, kGood});
+  std::size_t so_files = 0;
+  for (const fs::path& dir : {kGood, kBad}) {
+    for (const auto& e : fs::directory_iterator(dir)) so_files += e.path().extension() == ".so";
+  }
+  EXPECT_EQ(r.plugins().size(), so_files) << "one record per file, the repeated folder once";
+  std::size_t loaded = 0;
+  for (const PluginRecord& p : r.plugins()) loaded += p.loaded;
+  EXPECT_EQ(loaded, 1u) << "only the good test plugin";
+}
+
+TEST(Loader, SearchPathStartsWithVpPluginPath) {
+  ::setenv("VP_PLUGIN_PATH", "/a:/b::/c", 1);
+  std::vector<fs::path> dirs = plugin_search_path();
+  ::unsetenv("VP_PLUGIN_PATH");
+  ASSERT_GE(dirs.size(), 4u);
+  EXPECT_EQ(dirs[0], "/a");
+  EXPECT_EQ(dirs[1], "/b");
+  EXPECT_EQ(dirs[2], "/c");
+  EXPECT_EQ(dirs[3].filename(), "plugins") << "then the installation's plugin folder";
+}
+
+}  // namespace
+}  // namespace vp::engine

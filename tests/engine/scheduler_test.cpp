@@ -1,0 +1,144 @@
+// The scheduler: input order and determinism whatever the parallelism, serial stages in order,
+// once-per-run stages once, per-worker instances, bounded items in flight, failures and fail-fast.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "support/engine_fixture.hpp"
+
+namespace vp::test {
+namespace {
+
+std::string pipeline(int count, const std::string& stages, const std::string& sink_input) {
+  return "vpipe: 1\nsource: {type: test.Source, params: {count: " + std::to_string(count) + "}}\nstages:\n" + stages +
+         "sinks:\n  - {type: test.Collect, in: {value: " + sink_input + "}}\n";
+}
+
+std::vector<Collected> collected() {
+  std::lock_guard lock(counters().mutex);
+  return counters().collected;
+}
+
+engine::RunConfig jobs(int n) {
+  engine::RunConfig c;
+  c.jobs = n;
+  return c;
+}
+
+const std::string kJittered = "  - {id: add, type: test.Add, in: {value: source.value}, params: {add: 0.5, jitter_us: 3000}}\n";
+
+TEST(Scheduler, ResultsComeInInputOrderWhateverTheParallelism) {
+  engine::RunSummary s = run(pipeline(40, kJittered, "add.value"), jobs(2));
+  EXPECT_EQ(s.ok, 40u);
+  std::vector<Collected> got = collected();
+  ASSERT_EQ(got.size(), 40u);
+  for (std::size_t i = 0; i < got.size(); ++i) {
+    char key[32];
+    std::snprintf(key, sizeof key, "item%03zu", i);
+    EXPECT_EQ(got[i].key, key);
+    EXPECT_DOUBLE_EQ(got[i].value, static_cast<double>(i) + 0.5);
+  }
+}
+
+TEST(Scheduler, OneAndTwoJobsGiveTheSameResults) {
+  run(pipeline(30, kJittered, "add.value"), jobs(1));
+  std::vector<Collected> one = collected();
+  run(pipeline(30, kJittered, "add.value"), jobs(2));
+  std::vector<Collected> two = collected();
+  ASSERT_EQ(one.size(), two.size());
+  for (std::size_t i = 0; i < one.size(); ++i) {
+    EXPECT_EQ(one[i].key, two[i].key);
+    EXPECT_EQ(one[i].value, two[i].value);
+  }
+}
+
+TEST(Scheduler, SerialStagesSeeItemsInInputOrder) {
+  run(pipeline(40, kJittered + "  - {id: serial, type: test.Serial, in: {value: add.value}}\n", "serial.value"), jobs(2));
+  EXPECT_EQ(collected().size(), 40u);
+  EXPECT_EQ(counters().serial_order_errors.load(), 0);
+}
+
+TEST(Scheduler, OncePerRunStageRunsOnceAndIsSharedByAllItems) {
+  run(pipeline(25,
+               "  - {id: once, type: test.Once}\n"
+               "  - {id: add, type: test.Add, in: {value: source.value, offset: once.value}, params: {add: 0}}\n",
+               "add.value"),
+      jobs(2));
+  EXPECT_EQ(counters().once_runs.load(), 1);
+  std::vector<Collected> got = collected();
+  ASSERT_EQ(got.size(), 25u);
+  EXPECT_DOUBLE_EQ(got[7].value, 1007.0);
+}
+
+TEST(Scheduler, EachWorkerHasItsOwnInstances) {
+  run(pipeline(40, kJittered, "add.value"), jobs(2));
+  int instances = counters().instances.load();
+  EXPECT_GE(instances, 1);
+  EXPECT_LE(instances, 8) << "instances are pooled per worker, not made per item";
+}
+
+TEST(Scheduler, ItemsInFlightAreBounded) {
+  engine::RunConfig c = jobs(2);
+  c.max_in_flight = 3;
+  run(pipeline(200, "  - {id: add, type: test.Add, in: {value: source.value}, params: {jitter_us: 200}}\n", "add.value"), c);
+  EXPECT_EQ(collected().size(), 200u);
+  EXPECT_LE(counters().max_live_items.load(), 3);
+}
+
+TEST(Scheduler, AFailedItemIsReportedAndTheRunGoesOn) {
+  engine::RunSummary s =
+      run(pipeline(10, "  - {id: fail, type: test.Fail, in: {value: source.value}, params: {on: item004}}\n", "fail.value"), jobs(2));
+  EXPECT_EQ(s.ok, 9u);
+  EXPECT_EQ(s.failed, 1u);
+  EXPECT_TRUE(s.complete());
+  std::vector<Collected> got = collected();
+  ASSERT_EQ(got.size(), 10u);
+  EXPECT_EQ(got[4].status, ItemStatus::failed);
+  EXPECT_EQ(got[4].error, "test failure for item004");
+  EXPECT_TRUE(std::isnan(got[4].value)) << "no value from a failed item";
+  EXPECT_EQ(got[5].status, ItemStatus::ok);
+}
+
+TEST(Scheduler, FailFastStopsAfterTheFirstFailure) {
+  engine::RunConfig c = jobs(2);
+  c.fail_fast = true;
+  engine::RunSummary s = run(pipeline(500, "  - {id: fail, type: test.Fail, in: {value: source.value}, params: {on: item010}}\n", "fail.value"), c);
+  EXPECT_EQ(s.failed, 1u);
+  EXPECT_TRUE(s.stopped_early);
+  std::vector<Collected> got = collected();
+  ASSERT_EQ(got.size(), 11u) << "the items before the failure, then the failure; nothing after it";
+  EXPECT_EQ(got.back().key, "item010");
+}
+
+TEST(Scheduler, BrokenContractsBecomeItemErrors) {
+  run(pipeline(2, "  - {id: bad, type: test.WrongOutput, in: {value: source.value}, params: {mode: type}}\n", "bad.value"), jobs(1));
+  ASSERT_EQ(collected().size(), 2u);
+  EXPECT_EQ(collected()[0].error, "stage wrote a vp.Image to output 'value', declared as vp.Measurements");
+  run(pipeline(2, "  - {id: bad, type: test.WrongOutput, in: {value: source.value}, params: {mode: none}}\n", "bad.value"), jobs(1));
+  EXPECT_EQ(collected()[0].error, "stage finished without producing its output 'value'");
+}
+
+TEST(Scheduler, AStopRequestEndsTheRunEarly) {
+  std::atomic<bool> stop{true};
+  engine::RunConfig c = jobs(2);
+  c.stop = &stop;
+  engine::RunSummary s = run(pipeline(50, kJittered, "add.value"), c);
+  EXPECT_TRUE(s.interrupted);
+  EXPECT_LT(s.ok, 50u);
+}
+
+TEST(Scheduler, SerialSegmentBetweenParallelOnesKeepsOrderAndValues) {
+  run(pipeline(30,
+               kJittered + "  - {id: serial, type: test.Serial, in: {value: add.value}}\n" +
+                   "  - {id: add2, type: test.Add, in: {value: serial.value}, params: {add: 1, jitter_us: 2000}}\n",
+               "add2.value"),
+      jobs(2));
+  std::vector<Collected> got = collected();
+  ASSERT_EQ(got.size(), 30u);
+  EXPECT_EQ(counters().serial_order_errors.load(), 0);
+  EXPECT_DOUBLE_EQ(got[29].value, 29 + 0.5 + 1);
+}
+
+}  // namespace
+}  // namespace vp::test

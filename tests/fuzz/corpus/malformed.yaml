@@ -1,0 +1,3 @@
+vpipe: 1
+stages: [
+  {id: a

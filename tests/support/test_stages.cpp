@@ -1,0 +1,288 @@
+// Example config:
+//   source: {type: test.Source, params: {count: 10}}
+//   stages:
+//     - {id: add, type: test.Add, in: {value: source.value}, params: {add: 1, jitter_us: 200}}
+//   sinks:
+//     - {type: test.Collect, in: {value: add.value}}
+#include "test_stages.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <thread>
+
+namespace vp::test {
+
+void Counters::reset() {
+  instances = 0;
+  once_runs = 0;
+  serial_order_errors = 0;
+  live_items = 0;
+  max_live_items = 0;
+  std::lock_guard lock(mutex);
+  collected.clear();
+}
+
+Counters& counters() {
+  static Counters c;
+  return c;
+}
+
+namespace {
+
+double value_of(const Context& ctx, std::string_view port) {
+  const Payload* p = ctx.find_input(port);
+  const Measurements* m = p ? p->get<Measurements>() : nullptr;
+  return (m && !m->values.empty()) ? m->values.front().second : std::nan("");
+}
+
+Measurements number(double v) { return Measurements{}.add("v", v); }
+
+// A deterministic per-item delay, so that parallel items finish out of input order.
+void jitter(const std::string& key, int max_us) {
+  if (max_us <= 0) return;
+  std::size_t h = std::hash<std::string>{}(key);
+  std::this_thread::sleep_for(std::chrono::microseconds(static_cast<int>(h % static_cast<std::size_t>(max_us))));
+}
+
+class TestSource final : public Source {
+ public:
+  static void declare(Contract& c) {
+    c.doc("Lists `count` items item000, item001, ...; each carries its index as value v.");
+    c.output<Measurements>("value", "v = the item's index");
+    c.param("count", 10, "Number of items").range(0, 10000000);
+  }
+  void open(const Params& p) override { count_ = p.get<int>("count"); }
+  std::vector<ItemSpec> enumerate() override {
+    std::vector<ItemSpec> items;
+    for (int i = 0; i < count_; ++i) {
+      char key[32];
+      std::snprintf(key, sizeof key, "item%03d", i);
+      items.push_back({key, {View{key, ""}}});
+    }
+    return items;
+  }
+  void process(Context& ctx) override {
+    int live = ++counters().live_items;
+    for (int m = counters().max_live_items; live > m && !counters().max_live_items.compare_exchange_weak(m, live);) {
+    }
+    ctx.out("value", number(std::atof(ctx.item().key.c_str() + 4)));
+  }
+
+ private:
+  int count_ = 0;
+};
+
+class Add final : public Stage {
+ public:
+  static void declare(Contract& c) {
+    c.doc("v + add, after a per-item delay of up to jitter_us.");
+    c.input<Measurements>("value", "v");
+    c.optional_input<Measurements>("offset", "Added to v too when connected");
+    c.output<Measurements>("value", "v + add (+ offset)");
+    c.param("add", 1.0, "Added to v");
+    c.param("jitter_us", 0, "Maximum per-item delay in microseconds").range(0, 1000000);
+  }
+  Add() { ++counters().instances; }
+  void open(const Params& p) override {
+    add_ = p.get<double>("add");
+    jitter_us_ = p.get<int>("jitter_us");
+  }
+  void process(Context& ctx) override {
+    jitter(ctx.item().key, jitter_us_);
+    double offset = ctx.has("offset") ? value_of(ctx, "offset") : 0.0;
+    ctx.out("value", number(value_of(ctx, "value") + add_ + offset));
+  }
+
+ private:
+  double add_ = 0;
+  int jitter_us_ = 0;
+};
+
+class Serial final : public Stage {
+ public:
+  static void declare(Contract& c) {
+    c.doc("Passes v through; counts items it sees out of input order.");
+    c.input<Measurements>("value", "v");
+    c.output<Measurements>("value", "v");
+    c.serial();
+  }
+  void process(Context& ctx) override {
+    const std::string& key = ctx.item().key;
+    if (!last_.empty() && key <= last_) ++counters().serial_order_errors;
+    last_ = key;
+    ctx.out("value", number(value_of(ctx, "value")));
+  }
+
+ private:
+  std::string last_;
+};
+
+class Once final : public Stage {
+ public:
+  static void declare(Contract& c) {
+    c.doc("Runs once per run; outputs v = 1000.");
+    c.output<Measurements>("value", "v = 1000");
+    c.once_per_run();
+  }
+  void process(Context& ctx) override {
+    ++counters().once_runs;
+    ctx.out("value", number(1000));
+  }
+};
+
+class Fail final : public Stage {
+ public:
+  static void declare(Contract& c) {
+    c.doc("Throws vp::Error for the item named `on`; passes v through otherwise.");
+    c.input<Measurements>("value", "v");
+    c.output<Measurements>("value", "v");
+    c.param("on", "", "Key of the item to fail");
+  }
+  void open(const Params& p) override { on_ = p.get<std::string>("on"); }
+  void process(Context& ctx) override {
+    if (ctx.item().key == on_) throw Error("test failure for " + on_);
+    ctx.out("value", number(value_of(ctx, "value")));
+  }
+
+ private:
+  std::string on_;
+};
+
+class Crash final : public Stage {
+ public:
+  static void declare(Contract& c) {
+    c.doc("Ends the process at once (as a kill would) when it reaches the item named `at`.");
+    c.input<Measurements>("value", "v");
+    c.output<Measurements>("value", "v");
+    c.param("at", "", "Key of the item to crash on; empty: never");
+  }
+  void open(const Params& p) override { at_ = p.get<std::string>("at"); }
+  void process(Context& ctx) override {
+    if (!at_.empty() && ctx.item().key == at_) std::_Exit(99);
+    ctx.out("value", number(value_of(ctx, "value")));
+  }
+
+ private:
+  std::string at_;
+};
+
+class Record final : public Stage {
+ public:
+  static void declare(Contract& c) {
+    c.doc("Appends each item's key to a file (to see which items a run processed).");
+    c.input<Measurements>("value", "v");
+    c.output<Measurements>("value", "v");
+    c.required_param("path", ParamType::string, "File to append keys to");
+    c.serial();
+  }
+  void open(const Params& p) override { path_ = p.get<std::string>("path"); }
+  void process(Context& ctx) override {
+    std::ofstream(path_, std::ios::app) << ctx.item().key << "\n";
+    ctx.out("value", number(value_of(ctx, "value")));
+  }
+
+ private:
+  std::string path_;
+};
+
+class Spin final : public Stage {
+ public:
+  static void declare(Contract& c) {
+    c.doc("CPU-bound work: `iterations` rounds of arithmetic; outputs a checksum.");
+    c.input<Measurements>("value", "v");
+    c.output<Measurements>("value", "checksum");
+    c.param("iterations", 100000, "Rounds of work").range(0, 1e12);
+  }
+  void open(const Params& p) override { iterations_ = p.get<std::int64_t>("iterations"); }
+  void process(Context& ctx) override {
+    double x = value_of(ctx, "value");
+    for (std::int64_t i = 0; i < iterations_; ++i) x = std::fmod(x * 1.0000001 + 0.5, 1e6);
+    ctx.out("value", number(x));
+  }
+
+ private:
+  std::int64_t iterations_ = 0;
+};
+
+class Noop final : public Stage {
+ public:
+  static void declare(Contract& c) {
+    c.doc("Passes its input payload through unchanged.");
+    c.input<Measurements>("value", "v");
+    c.output<Measurements>("value", "the same payload");
+  }
+  void process(Context& ctx) override { ctx.set_output("value", *ctx.find_input("value")); }
+};
+
+class WrongOutput final : public Stage {
+ public:
+  static void declare(Contract& c) {
+    c.doc("Breaks its contract: writes a vp.Image to a vp.Measurements output, or nothing.");
+    c.input<Measurements>("value", "v");
+    c.output<Measurements>("value", "never set correctly");
+    c.param("mode", "type", "type: write the wrong type; none: write nothing").one_of({"type", "none"});
+  }
+  void open(const Params& p) override { mode_ = p.get<std::string>("mode"); }
+  void process(Context& ctx) override {
+    if (mode_ == "type") ctx.out("value", Image{});
+  }
+
+ private:
+  std::string mode_;
+};
+
+class ImageOut final : public Stage {
+ public:
+  static void declare(Contract& c) {
+    c.doc("Outputs an empty vp.Image (to test type checks).");
+    c.output<Image>("image", "An empty image");
+  }
+  void process(Context& ctx) override { ctx.out("image", Image{}); }
+};
+
+class OnceWithInput final : public Stage {
+ public:
+  static void declare(Contract& c) {
+    c.doc("Runs once per run but declares an input (to test that per-item values cannot feed it).");
+    c.optional_input<Measurements>("value", "v");
+    c.output<Measurements>("value", "v = 1");
+    c.once_per_run();
+  }
+  void process(Context& ctx) override { ctx.out("value", number(1)); }
+};
+
+class Collect final : public Sink {
+ public:
+  static void declare(Contract& c) {
+    c.doc("Records what it receives in vp::test::counters() (in-process tests only).");
+    c.any_inputs("Any inputs; 'value' is recorded");
+  }
+  void write(const Context& ctx, const ItemReport& report) override {
+    --counters().live_items;
+    std::lock_guard lock(counters().mutex);
+    counters().collected.push_back({report.item.key, report.status, std::string(report.error), value_of(ctx, "value")});
+  }
+};
+
+}  // namespace
+
+void register_test_stages(Registrar& r) {
+  r.source<TestSource>("test.Source");
+  r.stage<Add>("test.Add");
+  r.stage<Serial>("test.Serial");
+  r.stage<Once>("test.Once");
+  r.stage<Fail>("test.Fail");
+  r.stage<Crash>("test.Crash");
+  r.stage<Record>("test.Record");
+  r.stage<Spin>("test.Spin");
+  r.stage<Noop>("test.Noop");
+  r.stage<WrongOutput>("test.WrongOutput");
+  r.stage<ImageOut>("test.ImageOut");
+  r.stage<OnceWithInput>("test.OnceWithInput");
+  r.sink<Collect>("test.Collect");
+}
+
+}  // namespace vp::test

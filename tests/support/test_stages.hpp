@@ -1,0 +1,35 @@
+#pragma once
+// Stages for the engine's tests and benchmarks: deterministic values, controllable delays,
+// failures and crashes, and counters that let a test see how the scheduler used them.
+#include <atomic>
+#include <mutex>
+#include <string>
+#include <vector>
+#include <vp/vp.hpp>
+
+namespace vp::test {
+
+void register_test_stages(Registrar& r);
+
+// What the in-process test sink test.Collect received, in the order it received it.
+struct Collected {
+  std::string key;
+  ItemStatus status;
+  std::string error;
+  double value;  // the "value" input's "v", or NaN when absent
+};
+
+struct Counters {
+  std::atomic<int> instances{0};       // test.Add instances created
+  std::atomic<int> once_runs{0};       // test.Once process() calls
+  std::atomic<int> serial_order_errors{0};  // test.Serial items seen out of input order
+  std::atomic<int> live_items{0};      // items between test.Source and test.Collect
+  std::atomic<int> max_live_items{0};
+  std::mutex mutex;
+  std::vector<Collected> collected;
+
+  void reset();
+};
+Counters& counters();
+
+}  // namespace vp::test
