@@ -4,7 +4,13 @@ project(vpipe VERSION 0.1.0 DESCRIPTION "Plugin-based vision pipelines" LANGUAGE
 option(VP_BUILD_TESTS "Build the GoogleTest suite and the test plugins" OFF)
 option(VP_BUILD_BENCH "Build the Google Benchmark programs in bench/" OFF)
 option(VP_BUILD_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
-option(VP_WERROR "Treat warnings in the project's own code as errors" OFF)
+# Warnings are errors under CI (CI=true), so that the README's test command is CI's exactly.
+if("$ENV{CI}" STREQUAL "true")
+  set(VP_WERROR_DEFAULT ON)
+else()
+  set(VP_WERROR_DEFAULT OFF)
+endif()
+option(VP_WERROR "Treat warnings in the project's own code as errors" ${VP_WERROR_DEFAULT})
 option(VP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
 set(CMAKE_CXX_STANDARD 20)

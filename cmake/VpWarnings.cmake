@@ -7,6 +7,11 @@ function(vp_set_warnings target)
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
     target_compile_options(${target} PRIVATE -Wno-restrict)
   endif()
+  # Sanitizer instrumentation makes GCC's flow analysis report uninitialised reads inside
+  # std::variant and std::optional that cannot happen; the sanitizers themselves check for real ones.
+  if(VP_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    target_compile_options(${target} PRIVATE -Wno-maybe-uninitialized)
+  endif()
   if(VP_WERROR)
     target_compile_options(${target} PRIVATE -Werror)
   endif()

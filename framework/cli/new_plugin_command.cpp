@@ -46,7 +46,9 @@ class Invert final : public vp::Stage {
   void process(vp::Context& ctx) override {
     const vp::Image& in = ctx.in<vp::Image>("image");
     if (in.pixels.depth() != CV_8U) throw vp::Error("@NAME@.Invert needs an 8-bit image");
-    vp::Image out = in;
+    // Inputs are shared with other stages and read-only: write into new pixels, never into
+    // in.pixels (a cv::Mat copy shares its buffer).
+    vp::Image out{cv::Mat(), in.path, in.view};
     cv::subtract(cv::Scalar::all(max_value_), in.pixels, out.pixels);
     ctx.out("image", std::move(out));
   }

@@ -191,16 +191,21 @@ class Record final : public Stage {
 class Spin final : public Stage {
  public:
   static void declare(Contract& c) {
-    c.doc("CPU-bound work: `iterations` rounds of arithmetic; outputs a checksum.");
+    c.doc("CPU-bound work: `iterations` xorshift rounds; outputs a checksum.");
     c.input<Measurements>("value", "v");
     c.output<Measurements>("value", "checksum");
     c.param("iterations", 100000, "Rounds of work").range(0, 1e12);
   }
   void open(const Params& p) override { iterations_ = p.get<std::int64_t>("iterations"); }
   void process(Context& ctx) override {
-    double x = value_of(ctx, "value");
-    for (std::int64_t i = 0; i < iterations_; ++i) x = std::fmod(x * 1.0000001 + 0.5, 1e6);
-    ctx.out("value", number(x));
+    // xorshift rounds: pure integer work, no memory traffic, so throughput is bound by cores only.
+    std::uint64_t x = 88172645463325252ull + static_cast<std::uint64_t>(value_of(ctx, "value"));
+    for (std::int64_t i = 0; i < iterations_; ++i) {
+      x ^= x << 13;
+      x ^= x >> 7;
+      x ^= x << 17;
+    }
+    ctx.out("value", number(static_cast<double>(x % 1000000)));
   }
 
  private:

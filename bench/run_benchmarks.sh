@@ -1,0 +1,26 @@
+#!/bin/bash
+# Reproduces the figures in docs/PERFORMANCE.md: builds a Release tree with the benchmarks in
+# build-bench/, runs the engine benchmarks, then times the shipped pipeline through the vpipe CLI
+# with --jobs 1 and --jobs 2 on generated images. Run from the project root.
+set -euo pipefail
+cmake -S . -B build-bench -DCMAKE_BUILD_TYPE=Release -DVP_BUILD_TESTS=ON -DVP_BUILD_BENCH=ON >/dev/null
+cmake --build build-bench -j2 --target vp_engine_bench vpipe_cli io image vp_make_shapes >/dev/null
+echo "machine: $(nproc) cores, $(lscpu | sed -n 's/^Model name: *//p')"
+echo
+build-bench/bin/vp_engine_bench
+
+images=build-bench/bench-images
+[ -d "$images" ] || build-bench/bin/vp_make_shapes "$images" --count 400 --size 640x480 >/dev/null
+echo "cli: pipelines/threshold_stats.yaml on 400 generated 640x480 PNGs (wall time, best of 3)"
+for jobs in 1 2; do
+  best=999
+  for _ in 1 2 3; do
+    rm -rf build-bench/bench-out
+    t0=$(date +%s.%N)
+    build-bench/bin/vpipe run pipelines/threshold_stats.yaml --input "$images" --output build-bench/bench-out --jobs $jobs --quiet
+    best=$(awk -v a="$(date +%s.%N)" -v b="$t0" -v m="$best" 'BEGIN { t = a - b; print (t < m ? t : m) }')
+  done
+  awk -v t="$best" -v j=$jobs 'BEGIN { printf "  --jobs %d: %.3f s (%.0f items/s)\n", j, t, 400 / t }'
+  eval "cli_$jobs=$best"
+done
+awk -v a="$cli_1" -v b="$cli_2" 'BEGIN { printf "  => speed-up %.2fx\n", a / b }'
