@@ -24,3 +24,18 @@ for jobs in 1 2; do
   eval "cli_$jobs=$best"
 done
 awk -v a="$cli_1" -v b="$cli_2" 'BEGIN { printf "  => speed-up %.2fx\n", a / b }'
+
+# Peak memory of a real folder run, 10,000 vs 100,000 small images (needs GNU time; ~2 minutes).
+if [ "${VP_BENCH_BIG:-0}" = 1 ]; then
+  echo
+  echo "cli memory: threshold_stats on folders of 32x32 PNGs, --jobs 2, peak RSS (GNU time)"
+  for n in 10000 100000; do
+    dir=build-bench/bench-folder-$n
+    [ -d "$dir" ] || build-bench/bin/vp_make_shapes "$dir" --count $n --size 32x32 >/dev/null
+    rm -rf build-bench/bench-big-out
+    /usr/bin/time -f "%M %e" -o build-bench/time.txt \
+      build-bench/bin/vpipe run pipelines/threshold_stats.yaml --input "$dir" --output build-bench/bench-big-out --jobs 2 --quiet
+    read -r kb secs <build-bench/time.txt
+    awk -v n=$n -v kb="$kb" -v s="$secs" 'BEGIN { printf "  %6d images: peak RSS %.1f MiB, %.1f s (%.0f items/s)\n", n, kb / 1024, s, n / s }'
+  done
+fi

@@ -40,7 +40,12 @@ int plugins_command(bool json) {
                             .c_str());
     return kOk;
   }
-  std::printf("vpipe %s, plugin ABI %u.%u, build %s\n\n", VP_VERSION, kAbiMajor, kAbiMinor, VP_BUILD_TAG);
+  std::printf("vpipe %s, plugin ABI %u.%u, build %s\n", VP_VERSION, kAbiMajor, kAbiMinor, VP_BUILD_TAG);
+  std::vector<std::string> builtin;
+  for (const auto& [name, type] : registry->types()) {
+    if (type.file == engine::kBuiltIn) builtin.push_back(name);
+  }
+  std::printf("built-in payload types: %s\n\n", joined(builtin).c_str());
   std::size_t n_loaded = 0;
   for (const engine::PluginRecord& p : plugins) {
     if (!p.loaded) continue;

@@ -91,7 +91,7 @@ std::atomic<const Registry*> g_active_types{nullptr};
 }  // namespace
 
 Registry::Registry() {
-  add_plugin("vpipe", "built-in", [](Registrar& r) {
+  add_plugin("vpipe", kBuiltIn, [](Registrar& r) {
     r.type<Image>();
     r.type<ImageSet>();
     r.type<Measurements>();

@@ -8,6 +8,9 @@
 
 namespace vp::engine {
 
+// The `file` of what the host itself registers (the SDK's payload types).
+inline constexpr const char* kBuiltIn = "built-in";
+
 enum class NodeKind { stage, source, sink };
 const char* to_string(NodeKind kind);
 
@@ -19,7 +22,7 @@ struct StageEntry {
   SourceFactory make_source = nullptr;  // for sources
   SinkFactory make_sink = nullptr;      // for sinks
   std::string plugin;                 // the plugin's name
-  std::string file;                   // the .so it came from ("built-in" for the host's own)
+  std::string file;                   // the .so it came from (kBuiltIn for the host's own)
 };
 
 struct TypeEntry {
