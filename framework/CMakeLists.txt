@@ -12,6 +12,7 @@ add_library(vpipe SHARED
   src/registry/registry.cpp
   src/pipeline/diagnostics.cpp
   src/pipeline/graph.cpp
+  src/pipeline/param_values.cpp
   src/pipeline/reader.cpp
   src/pipeline/suggest.cpp
   src/pipeline/validator.cpp

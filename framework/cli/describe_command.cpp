@@ -3,8 +3,10 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "pipeline/param_values.hpp"
 #include "pipeline/suggest.hpp"
 #include "run/log.hpp"
+#include "util/join.hpp"
 
 namespace vp::cli {
 
@@ -12,16 +14,8 @@ namespace {
 
 std::string value_text(const ParamSpec& p) { return p.default_value ? to_string(*p.default_value) : "(required)"; }
 
-std::string range_text(const ParamSpec& p) {
-  if (!p.choices.empty()) {
-    std::string out;
-    for (const std::string& c : p.choices) out += (out.empty() ? "" : "|") + c;
-    return out;
-  }
-  if (!p.min && !p.max) return "";
-  auto num = [](double v) { return to_string(ParamValue(v)); };
-  return "[" + (p.min ? num(*p.min) : std::string("-inf")) + ", " + (p.max ? num(*p.max) : std::string("inf")) + "]";
-}
+// Choices or numeric bounds, for the parameter table.
+std::string allowed_text(const ParamSpec& p) { return p.choices.empty() ? engine::range_text(p) : engine::join(p.choices, "|"); }
 
 nlohmann::json port_json(const PortSpec& p) {
   return {{"name", p.name}, {"type", p.type}, {"doc", p.doc}, {"required", p.required}};
@@ -68,7 +62,7 @@ int describe_stage(const engine::StageEntry& e, bool json) {
   if (c.params().empty()) std::printf("  none\n");
   for (const ParamSpec& p : c.params()) {
     std::printf("  %-14s %-7s default %-12s %-18s %s\n", p.name.c_str(), to_string(p.type), value_text(p).c_str(),
-                range_text(p).c_str(), p.doc.c_str());
+                allowed_text(p).c_str(), p.doc.c_str());
   }
   return kOk;
 }

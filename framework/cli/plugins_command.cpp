@@ -2,17 +2,13 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "util/join.hpp"
 
 namespace vp::cli {
 
 namespace {
 std::string abi(const engine::PluginRecord& p) { return std::to_string(p.abi_major) + "." + std::to_string(p.abi_minor); }
 
-std::string joined(const std::vector<std::string>& names) {
-  std::string out;
-  for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
-  return out;
-}
 }  // namespace
 
 int plugins_command(bool json) {
@@ -45,15 +41,15 @@ int plugins_command(bool json) {
   for (const auto& [name, type] : registry->types()) {
     if (type.file == engine::kBuiltIn) builtin.push_back(name);
   }
-  std::printf("built-in payload types: %s\n\n", joined(builtin).c_str());
+  std::printf("built-in payload types: %s\n\n", engine::join(builtin).c_str());
   std::size_t n_loaded = 0;
   for (const engine::PluginRecord& p : plugins) {
     if (!p.loaded) continue;
     ++n_loaded;
     std::printf("%s %s  (ABI %s)  %s\n", p.name.c_str(), p.version.c_str(), abi(p).c_str(), p.file.c_str());
     if (!p.description.empty()) std::printf("    %s\n", p.description.c_str());
-    if (!p.stage_types.empty()) std::printf("    stages: %s\n", joined(p.stage_types).c_str());
-    if (!p.payload_types.empty()) std::printf("    types:  %s\n", joined(p.payload_types).c_str());
+    if (!p.stage_types.empty()) std::printf("    stages: %s\n", engine::join(p.stage_types).c_str());
+    if (!p.payload_types.empty()) std::printf("    types:  %s\n", engine::join(p.payload_types).c_str());
   }
   if (n_loaded == 0) std::printf("no plugins loaded (search path: $VP_PLUGIN_PATH, then the installation's plugin folder)\n");
   bool header = false;

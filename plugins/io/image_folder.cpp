@@ -13,6 +13,7 @@
 #include <optional>
 #include <opencv2/imgcodecs.hpp>
 #include <regex>
+#include <set>
 #include <sstream>
 
 #include "stages.hpp"
@@ -96,7 +97,7 @@ class ImageFolder final : public Source {
   }
 
  private:
-  // Paths relative to dir_, sorted.
+  // Paths relative to dir_ (as reached, so a symlinked folder stays under dir_), sorted.
   std::vector<std::string> list_files() const {
     std::vector<std::string> files;
     auto consider = [&](const fs::directory_entry& e) {
@@ -105,14 +106,23 @@ class ImageFolder final : public Source {
       std::string name = e.path().filename().string();
       for (const std::string& p : patterns_) {
         if (::fnmatch(p.c_str(), name.c_str(), FNM_CASEFOLD) == 0) {
-          files.push_back(fs::relative(e.path(), dir_).generic_string());
+          files.push_back(e.path().lexically_relative(dir_).generic_string());
           return;
         }
       }
     };
     auto options = fs::directory_options::skip_permission_denied | fs::directory_options::follow_directory_symlink;
     if (recursive_) {
-      for (const auto& e : fs::recursive_directory_iterator(dir_, options)) consider(e);
+      // Symlinked folders are followed, but each real folder once, so a link loop ends.
+      std::set<fs::path> seen{fs::canonical(dir_)};
+      for (auto it = fs::recursive_directory_iterator(dir_, options); it != fs::recursive_directory_iterator(); ++it) {
+        std::error_code ec;
+        if (it->is_directory(ec) && !seen.insert(fs::canonical(it->path(), ec)).second) {
+          it.disable_recursion_pending();
+          continue;
+        }
+        consider(*it);
+      }
     } else {
       for (const auto& e : fs::directory_iterator(dir_, options)) consider(e);
     }

@@ -6,6 +6,8 @@
 //
 // Writes one image per successful item to <dir>/<item><suffix>.<format>, each file atomically
 // (a temporary file renamed into place), so an interrupted run never leaves a truncated image.
+// An image it cannot write fails that item (the results record says why); the run goes on.
+#include <algorithm>
 #include <opencv2/imgcodecs.hpp>
 
 #include "stages.hpp"
@@ -33,7 +35,12 @@ class ImageWriter final : public Sink {
   void write(const Context& ctx, const ItemReport& report) override {
     if (report.status != ItemStatus::ok) return;
     const Image& image = ctx.in<Image>("image");
-    std::filesystem::path path = std::filesystem::path(dir_) / (report.item.key + suffix_ + "." + format_);
+    std::filesystem::path name = report.item.key + suffix_ + "." + format_;
+    if (name.is_absolute() || std::any_of(name.begin(), name.end(), [](const auto& part) { return part == ".."; })) {
+      throw Error("item name '" + report.item.key + "' would write outside '" + dir_ + "'");
+    }
+    if (image.pixels.empty()) throw Error("the image of item '" + report.item.key + "' is empty; nothing to write");
+    std::filesystem::path path = std::filesystem::path(dir_) / name;
     std::vector<uchar> bytes;
     bool ok = false;
     try {

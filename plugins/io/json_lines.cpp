@@ -52,9 +52,14 @@ class JsonLines final : public Sink {
         write_records(resume_file_);
         fs::remove(partial, ec);
       }
-    } else if (fs::exists(partial)) {
-      log_warning("io.JsonLines: replacing the partial results of an earlier interrupted run in '" + partial.string() +
-                  "' (use --resume to keep them)");
+    } else {
+      std::error_code ec;
+      if (fs::exists(partial, ec)) {
+        log_warning("io.JsonLines: replacing the partial results of an earlier interrupted run in '" + partial.string() +
+                    "' (use --resume to keep them)");
+      }
+      // Records kept for an earlier resume belong to that series of runs, not to this fresh one.
+      fs::remove(resume_file_, ec);
     }
     out_.emplace(path_);
   }

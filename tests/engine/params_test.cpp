@@ -1,9 +1,10 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <vp/contract.hpp>
 #include <vp/types/measurements.hpp>
 
-#include "pipeline/validator.hpp"
+#include "pipeline/param_values.hpp"
 
 namespace vp::engine {
 namespace {

@@ -38,7 +38,7 @@ class Reader {
       return doc_;
     }
     check_keys(root, {"vpipe", "name", "doc", "variables", "source", "stages", "sinks"}, "");
-    if (!read_version(root)) return doc_;
+    if (!read_version(root)) return doc_;  // another schema: what follows cannot be read as ours
     read_variables(root["variables"]);
     if (YAML::Node n = root["name"]; n) doc_.name = scalar(n, "", "name");
     if (YAML::Node n = root["doc"]; n) doc_.doc = scalar(n, "", "doc");
@@ -64,7 +64,7 @@ class Reader {
     YAML::Node v = root["vpipe"];
     if (!v) {
       diag_.error(at(root.Mark()), "", "missing schema version: the file must start with 'vpipe: 1'");
-      return false;
+      return true;  // read the rest as version 1, so that its errors are reported too
     }
     if (!v.IsScalar() || v.Scalar() != std::to_string(kSchemaVersion)) {
       std::string shown = v.IsScalar() ? v.Scalar() : std::string("a non-scalar");
@@ -140,11 +140,10 @@ class Reader {
     } else if (role == NodeRole::stage) {
       diag_.error(node.at, "", "stage has no 'id'");
     }
+    node.type_at = node.at;  // an empty or missing type is reported by the validator
     if (YAML::Node type = n["type"]; type) {
       node.type = scalar(type, node.id, "type");
       node.type_at = at(type.Mark());
-    } else {
-      diag_.error(node.at, node.id, "no 'type' (run `vpipe plugins` to list the stage types)");
     }
     read_inputs(n["in"], node);
     read_params(n["params"], node);

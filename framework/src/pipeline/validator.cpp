@@ -1,29 +1,16 @@
 #include "pipeline/validator.hpp"
 
 #include <algorithm>
-#include <charconv>
-#include <cmath>
 #include <map>
 
 #include "pipeline/graph.hpp"
+#include "pipeline/param_values.hpp"
 #include "pipeline/suggest.hpp"
+#include "util/join.hpp"
 
 namespace vp::engine {
 
 namespace {
-
-std::string lower(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return s;
-}
-
-std::string number_text(double v) { return vp::to_string(ParamValue(v)); }
-
-std::string range_text(const ParamSpec& spec) {
-  std::string lo = spec.min ? number_text(*spec.min) : "-inf";
-  std::string hi = spec.max ? number_text(*spec.max) : "inf";
-  return "[" + lo + ", " + hi + "]";
-}
 
 std::string role_name(NodeRole role) {
   switch (role) {
@@ -77,6 +64,9 @@ class Validator {
       diag_.warning(doc_.source->at, "", "the pipeline has no sinks: results are computed and then discarded");
     }
     if (diag_.has_errors()) return std::nullopt;
+    for (const PlanNode& n : nodes_) {
+      if (n.entry == nullptr) throw Error("internal error: node '" + n.id + "' has no type but no error was reported");
+    }
 
     Plan plan;
     plan.file = doc_.file;
@@ -108,7 +98,10 @@ class Validator {
     n.id = s.id;
     n.role = s.role;
     n.at = s.at;
-    if (s.type.empty()) return;
+    if (s.type.empty()) {
+      diag_.error(s.type_at, s.id, "no 'type' given (`vpipe plugins` lists the types)");
+      return;
+    }
     const StageEntry* e = registry_.find_stage(s.type);
     NodeKind want = kind_for(s.role);
     if (e == nullptr) {
@@ -189,7 +182,7 @@ class Validator {
         port = n.entry->contract.find_input(w.port);
         if (port == nullptr && !n.entry->contract.accepts_any_inputs()) {
           std::string hint = did_you_mean(w.port, names_of(n.entry->contract.inputs()));
-          if (hint.empty()) hint = " (its inputs: " + join(names_of(n.entry->contract.inputs())) + ")";
+          if (hint.empty()) hint = " (its inputs: " + (n.entry->contract.inputs().empty() ? std::string("none") : join(names_of(n.entry->contract.inputs()))) + ")";
           diag_.error(w.port_at, s.label(), "'" + s.type + "' has no input '" + w.port + "'" + hint);
           continue;
         }
@@ -260,12 +253,6 @@ class Validator {
     return result.order;
   }
 
-  static std::string join(const std::vector<std::string>& names) {
-    std::string out;
-    for (const std::string& s : names) out += (out.empty() ? "" : ", ") + s;
-    return out.empty() ? "none" : out;
-  }
-
   const PipelineDocument& doc_;
   const Registry& registry_;
   Diagnostics& diag_;
@@ -276,52 +263,6 @@ class Validator {
 };
 
 }  // namespace
-
-std::string parse_param(const ParamSpec& spec, const std::string& text, ParamValue& out) {
-  const char* first = text.data();
-  const char* last = text.data() + text.size();
-  switch (spec.type) {
-    case ParamType::boolean: {
-      std::string t = lower(text);
-      if (t == "true" || t == "yes" || t == "on") {
-        out = true;
-      } else if (t == "false" || t == "no" || t == "off") {
-        out = false;
-      } else {
-        return "expected true or false, got '" + text + "'";
-      }
-      return {};
-    }
-    case ParamType::integer: {
-      std::int64_t v = 0;
-      auto [end, ec] = std::from_chars(first, last, v);
-      if (ec != std::errc() || end != last || text.empty()) return "expected an integer, got '" + text + "'";
-      if ((spec.min && static_cast<double>(v) < *spec.min) || (spec.max && static_cast<double>(v) > *spec.max)) {
-        return "value " + text + " is out of range " + range_text(spec);
-      }
-      out = v;
-      return {};
-    }
-    case ParamType::real: {
-      double v = 0;
-      auto [end, ec] = std::from_chars(first, last, v);
-      if (ec != std::errc() || end != last || text.empty()) return "expected a number, got '" + text + "'";
-      if (!std::isfinite(v)) return "expected a finite number, got '" + text + "'";
-      if ((spec.min && v < *spec.min) || (spec.max && v > *spec.max)) return "value " + text + " is out of range " + range_text(spec);
-      out = v;
-      return {};
-    }
-    case ParamType::string:
-      if (!spec.choices.empty() && std::find(spec.choices.begin(), spec.choices.end(), text) == spec.choices.end()) {
-        std::string all;
-        for (const std::string& c : spec.choices) all += (all.empty() ? "" : ", ") + c;
-        return "'" + text + "' is not one of: " + all + did_you_mean(text, spec.choices);
-      }
-      out = text;
-      return {};
-  }
-  return "unknown parameter type";
-}
 
 std::optional<Plan> validate(const PipelineDocument& doc, const Registry& registry, Diagnostics& diagnostics) {
   return Validator(doc, registry, diagnostics).run();

@@ -10,8 +10,4 @@ namespace vp::engine {
 
 std::optional<Plan> validate(const PipelineDocument& doc, const Registry& registry, Diagnostics& diagnostics);
 
-// Parses a parameter's text as its declared type and checks range and choices. Returns an error
-// message, or empty on success with `out` set.
-std::string parse_param(const ParamSpec& spec, const std::string& text, ParamValue& out);
-
 }  // namespace vp::engine

@@ -62,70 +62,103 @@ std::vector<fs::path> plugin_search_path() {
 
 void load_plugins(Registry& registry, const std::vector<fs::path>& dirs) {
   std::set<fs::path> seen;
+  std::vector<fs::path> files;
   for (const fs::path& dir : dirs) {
     std::error_code ec;
     if (!fs::is_directory(dir, ec)) continue;
-    std::vector<fs::path> files;
+    std::vector<fs::path> here;
     for (const auto& entry : fs::directory_iterator(dir, ec)) {
-      if (entry.path().extension() == ".so") files.push_back(entry.path());
+      if (entry.path().extension() == ".so") here.push_back(entry.path());
     }
-    std::sort(files.begin(), files.end());
-    for (const fs::path& file : files) {
+    std::sort(here.begin(), here.end());
+    for (const fs::path& file : here) {
       fs::path canonical = fs::weakly_canonical(file, ec);
-      if (!seen.insert(ec ? file : canonical).second) continue;
-      load_plugin(registry, file);
+      if (seen.insert(ec ? file : canonical).second) files.push_back(file);
     }
+  }
+  load_plugin_files(registry, files);
+}
+
+void load_plugin_files(Registry& registry, const std::vector<fs::path>& files) {
+  std::vector<PluginRecord> accepted;  // descriptors checked, registration staged
+  std::vector<StagedPlugin> staged;
+  for (const fs::path& file : files) {
+    PluginRecord record;
+    record.file = file.string();
+    auto reject = [&](std::string reason) {
+      record.reason = std::move(reason);
+      registry.add_record(std::move(record));
+    };
+
+    // Never dlclose'd: stage objects, payloads and type names live in the library's code.
+    void* handle = ::dlopen(file.c_str(), RTLD_NOW | RTLD_LOCAL);
+    if (handle == nullptr) {
+      const char* err = ::dlerror();
+      reject(std::string("cannot be loaded: ") + (err ? err : "unknown dlopen error"));
+      continue;
+    }
+    using EntryFn = const VpPluginDescriptor* (*)();
+    auto entry = reinterpret_cast<EntryFn>(::dlsym(handle, VP_PLUGIN_ENTRY));
+    if (entry == nullptr) {
+      reject("not a vpipe plugin: no '" VP_PLUGIN_ENTRY "' symbol (made by VP_PLUGIN)");
+      continue;
+    }
+    const VpPluginDescriptor* d = entry();
+    if (d == nullptr) {
+      reject("broken descriptor: " VP_PLUGIN_ENTRY "() returned null");
+      continue;
+    }
+    record.abi_major = d->abi_major;
+    record.abi_minor = d->abi_minor;
+    if (d->abi_major == kAbiMajor) {  // the layout of the other fields is only known for our major
+      record.build_tag = d->build_tag ? d->build_tag : "";
+      record.name = d->name ? d->name : "";
+      record.version = d->version ? d->version : "";
+      record.description = d->description ? d->description : "";
+    }
+    if (std::string why = incompatibility(*d); !why.empty()) {
+      reject(why);
+      continue;
+    }
+    auto same_name = [&](const PluginRecord& p) { return p.name == record.name; };
+    const PluginRecord* earlier = registry.find_plugin(record.name);
+    if (earlier == nullptr) {
+      auto it = std::find_if(accepted.begin(), accepted.end(), same_name);
+      if (it != accepted.end()) earlier = &*it;
+    }
+    if (earlier != nullptr) {
+      reject("shadowed by " + earlier->file + " (a plugin named '" + record.name + "' earlier on the search path)");
+      continue;
+    }
+    try {
+      staged.push_back(stage_plugin(record.name, record.file, d->register_plugin));
+    } catch (const std::exception& ex) {
+      reject(ex.what());
+      continue;
+    }
+    accepted.push_back(std::move(record));
+  }
+
+  std::vector<std::string> why = registry.add_plugins(std::move(staged));
+  for (std::size_t i = 0; i < accepted.size(); ++i) {
+    PluginRecord& record = accepted[i];
+    record.loaded = why[i].empty();
+    record.reason = why[i];
+    if (record.loaded) {
+      for (const auto& [type, stage] : registry.stages()) {
+        if (stage.file == record.file) record.stage_types.push_back(type);
+      }
+      for (const auto& [name, type] : registry.types()) {
+        if (type.file == record.file) record.payload_types.push_back(name);
+      }
+    }
+    registry.add_record(std::move(record));
   }
 }
 
 bool load_plugin(Registry& registry, const fs::path& file) {
-  PluginRecord record;
-  record.file = file.string();
-  auto reject = [&](std::string reason) {
-    record.reason = std::move(reason);
-    registry.add_record(std::move(record));
-    return false;
-  };
-
-  // Never dlclose'd: stage objects, payloads and type names live in the library's code.
-  void* handle = ::dlopen(file.c_str(), RTLD_NOW | RTLD_LOCAL);
-  if (handle == nullptr) {
-    const char* err = ::dlerror();
-    return reject(std::string("cannot be loaded: ") + (err ? err : "unknown dlopen error"));
-  }
-  using EntryFn = const VpPluginDescriptor* (*)();
-  auto entry = reinterpret_cast<EntryFn>(::dlsym(handle, VP_PLUGIN_ENTRY));
-  if (entry == nullptr) return reject("not a vpipe plugin: no '" VP_PLUGIN_ENTRY "' symbol (made by VP_PLUGIN)");
-  const VpPluginDescriptor* d = entry();
-  if (d == nullptr) return reject("broken descriptor: " VP_PLUGIN_ENTRY "() returned null");
-
-  record.abi_major = d->abi_major;
-  record.abi_minor = d->abi_minor;
-  if (d->abi_major == kAbiMajor) {  // the layout of the other fields is only known for our major
-    record.build_tag = d->build_tag ? d->build_tag : "";
-    record.name = d->name ? d->name : "";
-    record.version = d->version ? d->version : "";
-    record.description = d->description ? d->description : "";
-  }
-  if (std::string why = incompatibility(*d); !why.empty()) return reject(why);
-
-  if (PluginRecord* loaded = registry.find_plugin(record.name)) {
-    return reject("shadowed by " + loaded->file + " (a plugin named '" + record.name + "' earlier on the search path)");
-  }
-  try {
-    registry.add_plugin(record.name, record.file, d->register_plugin);
-  } catch (const std::exception& ex) {
-    return reject(ex.what());
-  }
-  for (const auto& [type, stage] : registry.stages()) {
-    if (stage.file == record.file) record.stage_types.push_back(type);
-  }
-  for (const auto& [name, type] : registry.types()) {
-    if (type.file == record.file) record.payload_types.push_back(name);
-  }
-  record.loaded = true;
-  registry.add_record(std::move(record));
-  return true;
+  load_plugin_files(registry, {file});
+  return registry.plugins().back().loaded;
 }
 
 }  // namespace vp::engine

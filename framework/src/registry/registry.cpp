@@ -1,7 +1,10 @@
 #include "registry/registry.hpp"
 
+#include "pipeline/param_values.hpp"
+
 #include <algorithm>
 #include <atomic>
+#include <functional>
 #include <regex>
 #include <set>
 #include <vp/types/image.hpp>
@@ -65,30 +68,46 @@ class StagingRegistrar final : public Registrar {
   }
 };
 
-void check_contract(const StageEntry& e, const auto& type_known) {
+// Empty when the contract is sound and every port's type is known.
+std::string contract_problem(const StageEntry& e, const std::function<bool(const std::string&)>& type_known) {
   auto where = [&](const std::string& what) { return "stage type '" + e.type + "': " + what; };
   for (const PortSpec& p : e.contract.inputs()) {
-    if (!type_known(p.type)) throw Error(where("input '" + p.name + "' has unregistered type '" + p.type + "'"));
+    if (!type_known(p.type)) return where("input '" + p.name + "' has unregistered type '" + p.type + "'");
   }
   for (const PortSpec& p : e.contract.outputs()) {
-    if (!type_known(p.type)) throw Error(where("output '" + p.name + "' has unregistered type '" + p.type + "'"));
+    if (!type_known(p.type)) return where("output '" + p.name + "' has unregistered type '" + p.type + "'");
   }
-  if (e.kind == NodeKind::sink && !e.contract.outputs().empty()) throw Error(where("a sink cannot have outputs"));
-  if (e.kind == NodeKind::source && !e.contract.inputs().empty()) throw Error(where("a source cannot have inputs"));
-  if (e.kind != NodeKind::stage && e.contract.execution() == Execution::once_per_run) {
-    throw Error(where("only stages can run once per run"));
-  }
+  if (e.kind == NodeKind::sink && !e.contract.outputs().empty()) return where("a sink cannot have outputs");
+  if (e.kind == NodeKind::source && !e.contract.inputs().empty()) return where("a source cannot have inputs");
+  if (e.kind != NodeKind::stage && e.contract.execution() == Execution::once_per_run) return where("only stages can run once per run");
   for (const ParamSpec& p : e.contract.params()) {
-    if (p.min && p.max && *p.min > *p.max) throw Error(where("parameter '" + p.name + "' has an empty range"));
-    if (!p.choices.empty() && p.type != ParamType::string) {
-      throw Error(where("parameter '" + p.name + "' has choices but is not a string"));
+    if (p.min && p.max && *p.min > *p.max) return where("parameter '" + p.name + "' has an empty range");
+    if (!p.choices.empty() && p.type != ParamType::string) return where("parameter '" + p.name + "' has choices but is not a string");
+    if (p.default_value) {
+      ParamValue parsed;
+      if (std::string err = parse_param(p, param_text(*p.default_value), parsed); !err.empty()) {
+        return where("the default of parameter '" + p.name + "' is invalid: " + err);
+      }
     }
   }
+  return {};
 }
 
 std::atomic<const Registry*> g_active_types{nullptr};
 
 }  // namespace
+
+StagedPlugin stage_plugin(const std::string& name, const std::string& file, void (*register_fn)(Registrar&)) {
+  StagingRegistrar staging;
+  try {
+    register_fn(staging);
+  } catch (const std::exception& ex) {
+    throw Error(std::string("registration threw: ") + ex.what());
+  } catch (...) {
+    throw Error("registration threw a non-standard exception");
+  }
+  return StagedPlugin{name, file, std::move(staging.stages), std::move(staging.types)};
+}
 
 Registry::Registry() {
   add_plugin("vpipe", kBuiltIn, [](Registrar& r) {
@@ -98,40 +117,76 @@ Registry::Registry() {
   });
 }
 
+Registry::~Registry() {
+  const Registry* self = this;
+  g_active_types.compare_exchange_strong(self, nullptr);
+}
+
+std::vector<std::string> Registry::add_plugins(std::vector<StagedPlugin> plugins) {
+  std::vector<std::string> why(plugins.size());
+  // Payload types first: each name once, the first plugin (in load order) keeps it.
+  std::map<std::string, std::size_t, std::less<>> type_owner;
+  for (std::size_t i = 0; i < plugins.size(); ++i) {
+    std::set<std::string, std::less<>> mine;
+    for (const TypeInfo& t : plugins[i].types) {
+      if (const TypeEntry* old = find_type(t.name)) {
+        why[i] = std::string("payload type '") + t.name + "' is already registered by " + old->file;
+      } else if (auto o = type_owner.find(t.name); o != type_owner.end()) {
+        why[i] = std::string("payload type '") + t.name + "' is already registered by " + plugins[o->second].file;
+      } else if (!mine.insert(t.name).second) {
+        why[i] = std::string("payload type '") + t.name + "' registered twice";
+      }
+      if (!why[i].empty()) break;
+    }
+    if (why[i].empty()) {
+      for (const std::string& t : mine) type_owner.emplace(t, i);
+    }
+  }
+  // Then stages, against every type that will be registered; rejecting a plugin withdraws its
+  // types, which may reject others, so repeat until nothing changes.
+  for (bool changed = true; changed;) {
+    changed = false;
+    std::map<std::string, std::size_t, std::less<>> stage_owner;
+    auto type_known = [&](const std::string& n) { return find_type(n) != nullptr || type_owner.count(n) > 0; };
+    for (std::size_t i = 0; i < plugins.size() && !changed; ++i) {
+      if (!why[i].empty()) continue;
+      std::string problem;
+      for (const StageEntry& e : plugins[i].stages) {
+        if (const StageEntry* old = find_stage(e.type)) {
+          problem = "stage type '" + e.type + "' is already registered by " + old->file;
+        } else if (auto o = stage_owner.find(e.type); o != stage_owner.end()) {
+          problem = o->second == i ? "stage type '" + e.type + "' registered twice"
+                                   : "stage type '" + e.type + "' is already registered by " + plugins[o->second].file;
+        } else {
+          problem = contract_problem(e, type_known);
+          stage_owner.emplace(e.type, i);
+        }
+        if (!problem.empty()) break;
+      }
+      if (problem.empty()) continue;
+      why[i] = problem;
+      std::erase_if(type_owner, [&](const auto& kv) { return kv.second == i; });
+      changed = true;
+    }
+  }
+  for (std::size_t i = 0; i < plugins.size(); ++i) {
+    if (!why[i].empty()) continue;
+    for (const TypeInfo& t : plugins[i].types) types_.emplace(t.name, TypeEntry{t, plugins[i].file});
+    for (StageEntry& e : plugins[i].stages) {
+      e.plugin = plugins[i].name;
+      e.file = plugins[i].file;
+      std::string key = e.type;
+      stages_.emplace(std::move(key), std::move(e));
+    }
+  }
+  return why;
+}
+
 void Registry::add_plugin(const std::string& name, const std::string& file, void (*register_fn)(Registrar&)) {
-  StagingRegistrar staging;
-  try {
-    register_fn(staging);
-  } catch (const std::exception& ex) {
-    throw Error(std::string("registration threw: ") + ex.what());
-  } catch (...) {
-    throw Error("registration threw a non-standard exception");
-  }
-
-  std::set<std::string, std::less<>> new_types;
-  for (const TypeInfo& t : staging.types) {
-    if (const TypeEntry* old = find_type(t.name)) {
-      throw Error(std::string("payload type '") + t.name + "' is already registered by " + old->file);
-    }
-    if (!new_types.insert(t.name).second) throw Error(std::string("payload type '") + t.name + "' registered twice");
-  }
-  auto type_known = [&](const std::string& n) { return new_types.count(n) > 0 || find_type(n) != nullptr; };
-  std::set<std::string> new_stages;
-  for (const StageEntry& e : staging.stages) {
-    if (const StageEntry* old = find_stage(e.type)) {
-      throw Error("stage type '" + e.type + "' is already registered by " + old->file);
-    }
-    if (!new_stages.insert(e.type).second) throw Error("stage type '" + e.type + "' registered twice");
-    check_contract(e, type_known);
-  }
-
-  for (const TypeInfo& t : staging.types) types_.emplace(t.name, TypeEntry{t, file});
-  for (StageEntry& e : staging.stages) {
-    e.plugin = name;
-    e.file = file;
-    std::string key = e.type;
-    stages_.emplace(std::move(key), std::move(e));
-  }
+  std::vector<StagedPlugin> one;
+  one.push_back(stage_plugin(name, file, register_fn));
+  std::string why = add_plugins(std::move(one)).front();
+  if (!why.empty()) throw Error(why);
 }
 
 const StageEntry* Registry::find_stage(std::string_view type) const {

@@ -40,13 +40,30 @@ struct PluginRecord {
   std::vector<std::string> payload_types;
 };
 
+// One plugin's declarations, collected but not yet registered.
+struct StagedPlugin {
+  std::string name, file;
+  std::vector<StageEntry> stages;
+  std::vector<TypeInfo> types;
+};
+
+// Runs a plugin's registration function into a StagedPlugin. Throws vp::Error if it throws or
+// declares something malformed.
+StagedPlugin stage_plugin(const std::string& name, const std::string& file, void (*register_fn)(Registrar&));
+
 class Registry {
  public:
   // A registry that knows the SDK's own payload types (vp.Image, vp.Measurements, ...).
   Registry();
+  ~Registry();
+  Registry(const Registry&) = delete;
+  Registry& operator=(const Registry&) = delete;
 
-  // Registers what `register_fn` declares, as coming from plugin `name` in `file`; all or nothing.
-  // Throws vp::Error (and registers nothing) if a declaration is invalid or a name is taken.
+  // Registers plugins together, so that one may use payload types another declares whatever the
+  // order. Each is all or nothing: the result holds, per plugin, why it was not registered (a
+  // name taken, a port of an unknown type), or an empty string when it was.
+  std::vector<std::string> add_plugins(std::vector<StagedPlugin> plugins);
+  // One plugin; throws vp::Error with the reason if it cannot be registered.
   void add_plugin(const std::string& name, const std::string& file, void (*register_fn)(Registrar&));
   void add_record(PluginRecord record) { plugins_.push_back(std::move(record)); }
 
@@ -64,7 +81,8 @@ class Registry {
   std::vector<PluginRecord> plugins_;
 };
 
-// The registry whose types write_json() uses. Set by the host when it builds its registry.
+// The registry whose types write_json() uses. Set by the host when it builds its registry;
+// cleared when that registry is destroyed.
 void set_active_types(const Registry* registry);
 
 }  // namespace vp::engine

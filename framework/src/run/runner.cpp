@@ -5,6 +5,7 @@
 #include <tbb/parallel_pipeline.h>
 #include <tbb/task_arena.h>
 
+#include <algorithm>
 #include <chrono>
 #include <memory>
 #include <mutex>
@@ -48,6 +49,8 @@ T opened(const PlanNode& node, T instance) {
     instance->open(node.params);
   } catch (const std::exception& e) {
     throw Error("stage '" + node.label() + "' cannot start: " + e.what());
+  } catch (...) {
+    throw Error("stage '" + node.label() + "' cannot start: it threw a non-standard exception");
   }
   return instance;
 }
@@ -59,12 +62,17 @@ std::unique_ptr<Stage> make_stage(const PlanNode& node) {
 
 // Per-worker stage instances. An item checks a set out for each parallel segment, so that no two
 // items ever share an instance, even when a thread waiting inside a stage's own parallel loop
-// picks up another item.
+// picks up another item. One set per worker is opened before the run, so that a stage that cannot
+// open stops the run before any item; more are only made for such re-entrant items.
 class InstancePool {
  public:
   using Set = std::vector<std::unique_ptr<Stage>>;  // by node index; null for other nodes
 
   explicit InstancePool(const Plan& plan) : plan_(plan) {}
+
+  void prefill(int sets) {
+    for (int i = 0; i < sets; ++i) free_.push_back(make_set());
+  }
 
   std::unique_ptr<Set> acquire() {
     {
@@ -75,12 +83,7 @@ class InstancePool {
         return set;
       }
     }
-    auto set = std::make_unique<Set>(plan_.nodes.size());
-    for (std::size_t i = 0; i < plan_.nodes.size(); ++i) {
-      const PlanNode& n = plan_.nodes[i];
-      if (n.execution() == Execution::per_worker) (*set)[i] = opened(n, make_stage(n));
-    }
-    return set;
+    return make_set();
   }
 
   void release(std::unique_ptr<Set> set) {
@@ -89,37 +92,54 @@ class InstancePool {
   }
 
  private:
+  std::unique_ptr<Set> make_set() const {
+    auto set = std::make_unique<Set>(plan_.nodes.size());
+    for (std::size_t i = 0; i < plan_.nodes.size(); ++i) {
+      const PlanNode& n = plan_.nodes[i];
+      if (n.execution() == Execution::per_worker) (*set)[i] = opened(n, make_stage(n));
+    }
+    return set;
+  }
+
   const Plan& plan_;
   std::mutex mutex_;
   std::vector<std::unique_ptr<Set>> free_;
 };
 
+struct OpenSink {
+  const PlanNode* node;
+  std::unique_ptr<Sink> sink;
+  bool keeps_records;  // what --resume trusts: written after every other sink has succeeded
+};
+
 class Runner {
  public:
-  Runner(const Plan& plan, const RunConfig& config) : plan_(plan), config_(config), pool_(plan), start_(Clock::now()) {}
+  Runner(const Plan& plan, const RunConfig& config)
+      : plan_(plan),
+        config_(config),
+        jobs_(config.jobs > 0 ? config.jobs : tbb::info::default_concurrency()),
+        pool_(plan),
+        start_(Clock::now()) {}
 
   RunSummary run() {
-    run_once_per_run_stages();
-    for (std::size_t i = 0; i < plan_.nodes.size(); ++i) {
-      if (plan_.nodes[i].execution() == Execution::serial) serial_[i] = opened(plan_.nodes[i], make_stage(plan_.nodes[i]));
-    }
-    list_items();
-    open_sinks();
-    if (!config_.trace_path.empty()) trace_.emplace(config_.trace_path);
-
-    int jobs = config_.jobs > 0 ? config_.jobs : tbb::info::default_concurrency();
-    std::size_t tokens = config_.max_in_flight > 0 ? config_.max_in_flight : static_cast<std::size_t>(4 * jobs);
-    progress_.emplace(config_.progress, items_.size());
-    {
-      // Caps every TBB thread in the process, including those of stages' own parallel loops.
-      tbb::global_control cap(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(jobs));
-      tbb::task_arena arena(jobs);
-      arena.execute([&] { tbb::parallel_pipeline(tokens, build_filters()); });
-    }
+    // Caps every TBB thread in the process, including those of stages' own parallel loops (and
+    // OpenCV's), for the whole run, once-per-run stages included.
+    tbb::global_control cap(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(jobs_));
+    tbb::task_arena arena(jobs_);
+    arena.execute([&] {
+      run_once_per_run_stages();
+      open_stages();
+      list_items();
+      open_sinks();
+      if (!config_.trace_path.empty()) trace_.emplace(config_.trace_path);
+      progress_.emplace(config_.progress, items_.size());
+      std::size_t tokens = config_.max_in_flight > 0 ? config_.max_in_flight : static_cast<std::size_t>(4 * jobs_);
+      tbb::parallel_pipeline(tokens, build_filters());
+    });
     progress_->finish();
 
-    summary_.interrupted = config_.stop != nullptr && config_.stop->load();
     std::size_t handled = summary_.ok + summary_.failed + summary_.resumed;
+    summary_.interrupted = config_.stop != nullptr && config_.stop->load() && handled < items_.size();
     summary_.stopped_early = !summary_.interrupted && handled < items_.size();
     finish_outputs();
     if (fatal_) throw Error(*fatal_);
@@ -142,27 +162,33 @@ class Runner {
     shared_values_ = std::move(run_item.values);
   }
 
+  void open_stages() {
+    for (std::size_t i = 0; i < plan_.nodes.size(); ++i) {
+      if (plan_.nodes[i].execution() == Execution::serial) serial_[i] = opened(plan_.nodes[i], make_stage(plan_.nodes[i]));
+    }
+    pool_.prefill(jobs_);
+  }
+
+  // The source instance that will also load the items lists them.
   void list_items() {
     const PlanNode& src = plan_.nodes.front();
-    std::unique_ptr<Stage> lister = opened(src, make_stage(src));
+    std::unique_ptr<InstancePool::Set> set;
+    Stage* source = serial_.count(0) ? serial_.at(0).get() : nullptr;
+    if (source == nullptr) {
+      set = pool_.acquire();
+      source = (*set)[0].get();
+    }
     try {
-      items_ = static_cast<Source&>(*lister).enumerate();
+      items_ = static_cast<Source&>(*source).enumerate();
     } catch (const std::exception& e) {
       throw Error("source '" + src.label() + "': " + e.what());
     }
+    if (set) pool_.release(std::move(set));
     std::unordered_set<std::string> keys;
     for (const ItemSpec& item : items_) {
       if (!keys.insert(item.key).second) throw Error("source '" + src.label() + "' listed item '" + item.key + "' twice");
     }
     summary_.items = items_.size();
-    // The instance that listed the items can serve them too.
-    if (src.execution() == Execution::serial) {
-      serial_[0] = std::move(lister);
-    } else {
-      auto set = pool_.acquire();
-      (*set)[0] = std::move(lister);
-      pool_.release(std::move(set));
-    }
   }
 
   void open_sinks() {
@@ -174,11 +200,11 @@ class Runner {
       bool keeps_records = false;
       try {
         sink->open(n.params, options);
-        keeps_records = config_.resume && sink->completed_items(keys);
+        keeps_records = sink->completed_items(keys);
       } catch (const std::exception& e) {
         throw Error("sink '" + n.label() + "' cannot start: " + e.what());
       }
-      if (keeps_records) {
+      if (keeps_records && config_.resume) {
         std::set<std::string> mine(keys.begin(), keys.end());
         if (done) {
           std::set<std::string> both;
@@ -190,8 +216,9 @@ class Runner {
           done = std::move(mine);
         }
       }
-      sinks_.push_back(std::move(sink));
+      sinks_.push_back({&n, std::move(sink), keeps_records});
     }
+    std::stable_partition(sinks_.begin(), sinks_.end(), [](const OpenSink& s) { return !s.keeps_records; });
     if (config_.resume && !done) log_warning("--resume: no sink of this pipeline keeps per-item results, so every item runs");
     if (done) {
       done_.insert(done->begin(), done->end());
@@ -238,7 +265,7 @@ class Runner {
     try {
       set = pool_.acquire();
     } catch (const std::exception& e) {
-      item.fail(plan_.nodes[seg.nodes.front()], e.what());
+      fail(item, plan_.nodes[seg.nodes.front()], e.what());
       return;
     }
     for (std::size_t i : seg.nodes) run_node(plan_.nodes[i], *(*set)[i], item);
@@ -257,9 +284,9 @@ class Runner {
         }
       }
     } catch (const std::exception& e) {
-      item.fail(node, e.what());
+      fail(item, node, e.what());
     } catch (...) {
-      item.fail(node, "stage threw a non-standard exception");
+      fail(item, node, "stage threw a non-standard exception");
     }
     Clock::time_point t1 = Clock::now();
     item.timings.push_back({node.id, std::chrono::duration<double, std::milli>(t1 - t0).count()});
@@ -269,44 +296,61 @@ class Runner {
       };
       item.trace.push_back({node.id, us(t0), us(t1) - us(t0), trace_thread_id()});
     }
-    if (item.status == ItemStatus::failed && config_.fail_fast) halted_ = true;
   }
 
+  void fail(ItemState& item, const PlanNode& node, std::string message) {
+    item.fail(node, std::move(message));
+    if (config_.fail_fast) halted_ = true;
+  }
+
+  // The output filter: never lets an exception escape into TBB.
   void finish_item(ItemState* raw) {
     std::unique_ptr<ItemState> item(raw);
     if (fatal_ || (config_.fail_fast && first_failure_ && item->index > *first_failure_)) return;
-    ItemReport report{item->spec, item->status, item->failed_stage, item->error, item->warnings, item->timings};
-    for (std::size_t s = 0; s < sinks_.size(); ++s) {
-      NodeContext ctx(plan_.sinks[s], *item, plan_.slot_types);
+    try {
+      deliver(*item);
+    } catch (const std::exception& e) {
+      fatal_ = e.what();
+    } catch (...) {
+      fatal_ = "a sink threw a non-standard exception on item '" + item->spec.key + "'";
+    }
+    if (fatal_) halted_ = true;
+  }
+
+  void deliver(ItemState& item) {
+    for (OpenSink& s : sinks_) {
+      ItemReport report{item.spec, item.status, item.failed_stage, item.error, item.warnings, item.timings};
+      NodeContext ctx(*s.node, item, plan_.slot_types);
       try {
-        sinks_[s]->write(ctx, report);
+        s.sink->write(ctx, report);
       } catch (const std::exception& e) {
-        fatal_ = "sink '" + plan_.sinks[s].label() + "' failed on item '" + item->spec.key + "': " + e.what();
-        halted_ = true;
-        return;
+        // A sink that keeps the records --resume trusts cannot go on; any other sink's failure is
+        // this item's failure, which the record-keeping sinks (written last) then record.
+        if (s.keeps_records) throw Error("sink '" + s.node->label() + "' failed on item '" + item.spec.key + "': " + e.what());
+        if (item.status != ItemStatus::failed) fail(item, *s.node, e.what());
       }
     }
-    switch (item->status) {
+    switch (item.status) {
       case ItemStatus::ok: ++summary_.ok; break;
       case ItemStatus::resumed: ++summary_.resumed; break;
       case ItemStatus::failed:
         ++summary_.failed;
-        if (!first_failure_) first_failure_ = item->index;
-        log_error("item '" + item->spec.key + "': stage '" + item->failed_stage + "': " + item->error);
+        if (!first_failure_) first_failure_ = item.index;
+        log_error("item '" + item.spec.key + "': stage '" + item.failed_stage + "': " + item.error);
         break;
     }
-    for (const std::string& w : item->warnings) log_warning("item '" + item->spec.key + "': " + w);
-    if (trace_) trace_->add(item->spec.key, item->trace);
+    for (const std::string& w : item.warnings) log_warning("item '" + item.spec.key + "': " + w);
+    if (trace_) trace_->add(item.spec.key, item.trace);
     progress_->update(summary_.ok + summary_.failed + summary_.resumed, summary_.failed);
   }
 
   void finish_outputs() {
     bool complete = summary_.complete() && !fatal_;
-    for (std::size_t s = 0; s < sinks_.size(); ++s) {
+    for (OpenSink& s : sinks_) {
       try {
-        sinks_[s]->close(complete);
+        s.sink->close(complete);
       } catch (const std::exception& e) {
-        if (!fatal_) fatal_ = "sink '" + plan_.sinks[s].label() + "' failed to finish: " + e.what();
+        if (!fatal_) fatal_ = "sink '" + s.node->label() + "' failed to finish: " + e.what();
       }
     }
     if (trace_) trace_->finish();
@@ -314,6 +358,7 @@ class Runner {
 
   const Plan& plan_;
   const RunConfig& config_;
+  int jobs_;
   InstancePool pool_;
   Clock::time_point start_;
   std::map<std::size_t, std::unique_ptr<Stage>> serial_;
@@ -321,7 +366,7 @@ class Runner {
   std::vector<ItemSpec> items_;
   std::size_t next_ = 0;
   std::unordered_set<std::string> done_;
-  std::vector<std::unique_ptr<Sink>> sinks_;
+  std::vector<OpenSink> sinks_;
   std::optional<TraceWriter> trace_;
   std::optional<Progress> progress_;
   std::atomic<bool> halted_{false};
