@@ -31,6 +31,16 @@ vp_bad_plugin(bad_build_tag VP_BAD_TAG="libc++/opencv3")
 vp_bad_plugin(bad_throws VP_BAD_THROWS)
 vp_bad_plugin(bad_duplicate VP_BAD_DUPLICATE)
 vp_bad_plugin(bad_no_descriptor VP_BAD_NO_DESCRIPTOR)
+# A plugin that uses a payload type declared by a plugin loaded after it.
+set(VP_TEST_DEP_PLUGINS ${CMAKE_CURRENT_BINARY_DIR}/plugins/deps)
+function(vp_dep_plugin name define)
+  vpipe_add_plugin(${name} SOURCES plugins/dep_plugins.cpp)
+  target_compile_definitions(${name} PRIVATE ${define})
+  set_target_properties(${name} PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${VP_TEST_DEP_PLUGINS})
+  vp_set_warnings(${name})
+endfunction()
+vp_dep_plugin(a_consumer VP_DEP_CONSUMER)
+vp_dep_plugin(b_provider VP_DEP_PROVIDER)
 # A file named like a plugin that is not a shared library at all.
 file(WRITE ${VP_TEST_BAD_PLUGINS}/bad_not_elf.so "this is not a shared library\n")
 
@@ -43,6 +53,7 @@ function(vp_test name)
     VP_TEST_VPIPE="$<TARGET_FILE:vpipe_cli>"
     VP_TEST_GOOD_PLUGINS="${VP_TEST_GOOD_PLUGINS}"
     VP_TEST_BAD_PLUGINS="${VP_TEST_BAD_PLUGINS}"
+    VP_TEST_DEP_PLUGINS="${VP_TEST_DEP_PLUGINS}"
     VP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     VP_TEST_DATA_DIR="${VP_DATA_DIR}")
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -54,7 +65,7 @@ vp_test(vp_sdk_tests SOURCES engine/params_test.cpp engine/json_test.cpp engine/
   engine/graph_test.cpp engine/progress_test.cpp LABELS unit)
 vp_test(vp_validate_tests SOURCES engine/validate_test.cpp LABELS unit)
 vp_test(vp_loader_tests SOURCES engine/loader_test.cpp LABELS unit)
-add_dependencies(vp_loader_tests test_stages bad_abi_major bad_abi_minor bad_build_tag bad_throws bad_duplicate bad_no_descriptor)
+add_dependencies(vp_loader_tests test_stages bad_abi_major bad_abi_minor bad_build_tag bad_throws bad_duplicate bad_no_descriptor a_consumer b_provider)
 vp_test(vp_scheduler_tests SOURCES engine/scheduler_test.cpp LABELS unit)
 vp_test(vp_cli_tests SOURCES cli/cli_test.cpp cli/run_test.cpp cli/resume_test.cpp LABELS cli)
 add_dependencies(vp_cli_tests vpipe_cli io image test_stages)

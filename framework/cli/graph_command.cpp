@@ -13,14 +13,17 @@ namespace vp::cli {
 
 namespace {
 
-std::string quoted(const std::string& s) {
-  std::string out = "\"";
+// Text safe inside a DOT double-quoted string.
+std::string escaped(const std::string& s) {
+  std::string out;
   for (char c : s) {
     if (c == '"' || c == '\\') out += '\\';
-    out += c;
+    out += (c == '\n') ? ' ' : c;
   }
-  return out + "\"";
+  return out;
 }
+
+std::string quoted(const std::string& s) { return "\"" + escaped(s) + "\""; }
 
 std::string dot_of(const engine::Plan& plan) {
   std::map<int, std::pair<std::string, std::string>> producer;  // slot -> (node id, port)
@@ -31,7 +34,7 @@ std::string dot_of(const engine::Plan& plan) {
   dot << "digraph " << quoted(plan.name.empty() ? "pipeline" : plan.name) << " {\n"
       << "  rankdir=LR;\n  node [shape=box, style=rounded, fontname=\"Helvetica\"];\n  edge [fontname=\"Helvetica\", fontsize=10];\n";
   auto node_line = [&](const engine::PlanNode& n, const char* extra) {
-    std::string label = n.id + "\\n" + n.entry->type;
+    std::string label = escaped(n.id) + "\\n" + escaped(n.entry->type);
     if (n.execution() == Execution::serial) label += "\\n(serial)";
     if (n.execution() == Execution::once_per_run) label += "\\n(once per run)";
     dot << "  " << quoted(n.id) << " [label=\"" << label << "\"" << extra << "];\n";
@@ -41,7 +44,7 @@ std::string dot_of(const engine::Plan& plan) {
   auto edges = [&](const engine::PlanNode& n) {
     for (const engine::PortBinding& in : n.inputs) {
       const auto& [from, port] = producer.at(in.slot);
-      std::string label = port + " → " + in.port + "\\n" + plan.slot_types[static_cast<std::size_t>(in.slot)];
+      std::string label = escaped(port) + " → " + escaped(in.port) + "\\n" + escaped(plan.slot_types[static_cast<std::size_t>(in.slot)]);
       dot << "  " << quoted(from) << " -> " << quoted(n.id) << " [label=\"" << label << "\"];\n";
     }
   };

@@ -77,6 +77,9 @@ int main(int argc, char** argv) {
   } catch (const std::exception& e) {
     vp::engine::log_error(e.what());
     return kInvalid;
+  } catch (...) {
+    vp::engine::log_error("a plugin threw a non-standard exception");
+    return kInvalid;
   }
   return kInvalid;
 }

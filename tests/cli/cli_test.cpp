@@ -122,6 +122,14 @@ TEST(Cli, GraphIsDotWithPortTypesOnTheEdges) {
   EXPECT_THAT(r.out, HasSubstr("\"stats\" -> \"sink1\" [label=\"values → mask\\nvp.Measurements\"]"));
 }
 
+TEST(Cli, GraphEscapesPortNames) {
+  Scratch dir;
+  std::ofstream(dir / "p.yaml") << "vpipe: 1\nsource: {type: test.Source}\nsinks:\n  - {type: test.Collect, in: {'a\"b\\c': source.value}}\n";
+  Result r = vpipe({"graph", (dir / "p.yaml").string()}, with_test_plugins());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(r.out, HasSubstr("[label=\"value → a\\\"b\\\\c\\nvp.Measurements\"]"));
+}
+
 TEST(Cli, NewPluginRefusesToOverwrite) {
   Scratch dir;
   Result r = vpipe({"new-plugin", "widgets", "--dir", dir.path().string()});

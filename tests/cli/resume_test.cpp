@@ -3,6 +3,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "support/cli.hpp"
 
 namespace vp::test {
@@ -83,6 +85,46 @@ TEST(Resume, InterruptKeepsPartialResultsAndExits130) {
   ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
   EXPECT_THAT(resumed.err, HasSubstr("resuming: " + std::to_string(kept) + " of 10 items are already done"));
   EXPECT_EQ(read_jsonl(dir / "out/results.jsonl").size(), 10u);
+}
+
+TEST(Resume, RepeatedCrashesLoseNothing) {
+  Scratch dir;
+  write_pipeline(dir, "  - {id: last, type: test.Crash, in: {value: record.value}, params: {at: \"${crash_at}\"}}\n");
+  std::vector<std::string> args{"run", (dir / "p.yaml").string(), "-o", (dir / "out").string(), "--jobs", "1", "--quiet"};
+  auto with = [&](std::vector<std::string> extra) {
+    std::vector<std::string> a = args;
+    a.insert(a.end(), extra.begin(), extra.end());
+    return vpipe(a, with_test_plugins());
+  };
+  ASSERT_EQ(with({"--set", "crash_at=item003"}).exit_code, 99);
+  ASSERT_EQ(with({"--resume", "--set", "crash_at=item007"}).exit_code, 99);
+  EXPECT_TRUE(fs::exists(dir / "out/results.jsonl.resume")) << "the first run's records are kept while the second is partial";
+  ASSERT_EQ(with({"--resume"}).exit_code, 0);
+  std::vector<nlohmann::json> all = read_jsonl(dir / "out/results.jsonl");
+  ASSERT_EQ(all.size(), 10u);
+  for (int i = 0; i < 10; ++i) EXPECT_EQ(all[i]["item"], item(i));
+  std::vector<std::string> processed = lines_of(dir / "out/processed.txt");
+  for (int i = 0; i < 10; ++i) {
+    long n = std::count(processed.begin(), processed.end(), item(i));
+    EXPECT_GE(n, 1) << item(i);
+    EXPECT_LE(n, (i == 3 || i == 7) ? 2 : 1) << item(i) << ": only the items a crash interrupted run twice";
+  }
+  EXPECT_FALSE(fs::exists(dir / "out/results.jsonl.resume"));
+}
+
+TEST(Resume, AFreshRunForgetsRecordsKeptForAnEarlierResume) {
+  Scratch dir;
+  write_pipeline(dir, "  - {id: last, type: test.Fail, in: {value: record.value}, params: {on: \"${fail_on}\"}}\n");
+  fs::create_directories(dir / "out");
+  std::ofstream(dir / "out/results.jsonl.resume") << R"({"item":"item000","status":"ok","STALE":true})" << "\n";
+  std::vector<std::string> args{"run", (dir / "p.yaml").string(), "-o", (dir / "out").string(), "--quiet", "--jobs", "1"};
+  std::vector<std::string> fresh = args;
+  fresh.insert(fresh.end(), {"--fail-fast", "--set", "fail_on=item002"});
+  ASSERT_EQ(vpipe(fresh, with_test_plugins()).exit_code, 1);
+  args.push_back("--resume");
+  ASSERT_EQ(vpipe(args, with_test_plugins()).exit_code, 0);
+  std::string results = slurp(dir / "out/results.jsonl");
+  EXPECT_EQ(results.find("STALE"), std::string::npos) << results;
 }
 
 TEST(Resume, FailedItemsRunAgain) {

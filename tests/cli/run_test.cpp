@@ -163,10 +163,53 @@ TEST(Run, ExistingResultsAreReplacedOnlyWhenTheNewRunCompletes) {
   std::vector<std::string> args{"run", pipeline_path("threshold_stats.yaml"), "-i", (dir / "in").string(), "-o", (dir / "out").string(), "--quiet"};
   ASSERT_EQ(vpipe(args).exit_code, 0);
   std::string before = slurp(dir / "out/results.jsonl");
+
   write_images(dir / "in", 3);
+  write_truncated_png(dir / "in/img01b.png");
+  std::vector<std::string> stopping = args;
+  stopping.push_back("--fail-fast");
+  ASSERT_EQ(vpipe(stopping).exit_code, 1);
+  EXPECT_EQ(slurp(dir / "out/results.jsonl"), before) << "an incomplete run does not touch the complete results";
+  EXPECT_TRUE(fs::exists(dir / "out/results.jsonl.partial"));
+
+  fs::remove(dir / "in/img01b.png");
   ASSERT_EQ(vpipe(args).exit_code, 0);
   EXPECT_EQ(read_jsonl(dir / "out/results.jsonl").size(), 3u);
-  EXPECT_NE(before, slurp(dir / "out/results.jsonl"));
+  EXPECT_FALSE(fs::exists(dir / "out/results.jsonl.partial"));
+}
+
+TEST(Run, SymlinkedFoldersStayInsideTheOutputAndLoopsEnd) {
+  Scratch dir;
+  write_images(dir / "elsewhere", 1);
+  write_images(dir / "in", 1);
+  fs::create_directory_symlink(dir / "elsewhere", dir / "in/linked");
+  fs::create_directory_symlink(dir / "in", dir / "in/loop");
+  Result r = vpipe({"run", pipeline_path("threshold_stats.yaml"), "-i", (dir / "in").string(), "-o", (dir / "out").string(), "--set",
+                    "source.recursive=true", "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::vector<nlohmann::json> records = read_jsonl(dir / "out/results.jsonl");
+  ASSERT_EQ(records.size(), 2u);
+  EXPECT_EQ(records[0]["item"], "img00");
+  EXPECT_EQ(records[1]["item"], "linked/img00");
+  EXPECT_TRUE(fs::exists(dir / "out/masks/linked/img00_mask.png"));
+  EXPECT_FALSE(fs::exists(dir / "elsewhere_mask.png"));
+}
+
+TEST(Run, AnImageSinkFailureFailsTheItemAndTheRecordSaysWhy) {
+  Scratch dir;
+  std::ofstream(dir / "p.yaml") << "vpipe: 1\n"
+                                   "source: {type: test.Source, params: {count: 3}}\n"
+                                   "stages:\n  - {id: empty, type: test.ImageOut}\n"
+                                   "sinks:\n"
+                                   "  - {type: io.JsonLines, in: {}, params: {path: \"${output}/r.jsonl\"}}\n"
+                                   "  - {type: io.ImageWriter, in: {image: empty.image}, params: {dir: \"${output}/img\"}}\n";
+  Result r = vpipe({"run", (dir / "p.yaml").string(), "-o", (dir / "out").string(), "--quiet"}, with_test_plugins());
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  std::vector<nlohmann::json> records = read_jsonl(dir / "out/r.jsonl");
+  ASSERT_EQ(records.size(), 3u) << "the run went on";
+  EXPECT_EQ(records[0]["status"], "error") << "written after the image sink, whatever the order in the file";
+  EXPECT_EQ(records[0]["error"]["stage"], "sink2 (io.ImageWriter)");
+  EXPECT_EQ(records[0]["error"]["message"], "the image of item 'item000' is empty; nothing to write");
 }
 
 }  // namespace

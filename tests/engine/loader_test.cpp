@@ -91,6 +91,40 @@ TEST(Loader, ListsEveryFileOfAFolderNoneSilently) {
   EXPECT_EQ(loaded, 1u) << "only the good test plugin";
 }
 
+TEST(Loader, APluginMayUseAPayloadTypeThatALaterPluginDeclares) {
+  Registry r;
+  load_plugins(r, {VP_TEST_DEP_PLUGINS});
+  ASSERT_EQ(r.plugins().size(), 2u);
+  EXPECT_EQ(r.plugins()[0].name, "a_consumer") << "loaded first";
+  for (const PluginRecord& p : r.plugins()) EXPECT_TRUE(p.loaded) << p.file << ": " << p.reason;
+  ASSERT_NE(r.find_stage("dep.Use"), nullptr);
+  EXPECT_EQ(r.find_type("dep.Thing")->file, std::string(VP_TEST_DEP_PLUGINS) + "/vp_b_provider.so");
+}
+
+TEST(Loader, APluginNeedingATypeNobodyDeclaresIsRejected) {
+  Registry r;
+  EXPECT_FALSE(load_plugin(r, fs::path(VP_TEST_DEP_PLUGINS) / "vp_a_consumer.so"));
+  EXPECT_EQ(last_record(r).reason, "stage type 'dep.Use': input 'thing' has unregistered type 'dep.Thing'");
+}
+
+TEST(Registry, RejectsADefaultOutsideItsOwnRange) {
+  struct Bad final : Stage {
+    static void declare(Contract& c) {
+      c.doc("bad default");
+      c.param("k", 500, "a size").range(0, 255);
+    }
+    void process(Context&) override {}
+  };
+  Registry r;
+  try {
+    r.add_plugin("bad", "bad.so", [](Registrar& reg) { reg.stage<Bad>("bad.Default"); });
+    FAIL() << "accepted";
+  } catch (const Error& e) {
+    EXPECT_STREQ(e.what(), "stage type 'bad.Default': the default of parameter 'k' is invalid: value 500 is out of range [0, 255]");
+  }
+  EXPECT_EQ(r.find_stage("bad.Default"), nullptr);
+}
+
 TEST(Loader, SearchPathStartsWithVpPluginPath) {
   ::setenv("VP_PLUGIN_PATH", "/a:/b::/c", 1);
   std::vector<fs::path> dirs = plugin_search_path();

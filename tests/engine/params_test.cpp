@@ -64,6 +64,18 @@ TEST(Params, GetChecksTheCxxType) {
   EXPECT_DOUBLE_EQ(p.get<double>("n"), 3.0) << "an integer may be read as a double";
   EXPECT_THROW(p.get<std::string>("n"), Error);
   EXPECT_THROW(p.get<int>("missing"), Error);
+  Params big({{"n", ParamValue(std::int64_t{5000000000})}});
+  EXPECT_EQ(big.get<std::int64_t>("n"), 5000000000);
+  EXPECT_THROW(big.get<int>("n"), Error) << "no silent narrowing";
+}
+
+TEST(ParamText, RoundTripsThroughParseParam) {
+  ParamSpec s = spec(ParamType::real);
+  ParamValue v;
+  ASSERT_EQ(parse_param(s, param_text(ParamValue(0.1)), v), "");
+  EXPECT_EQ(std::get<double>(v), 0.1);
+  EXPECT_EQ(param_text(ParamValue(std::string("a b"))), "a b");
+  EXPECT_EQ(param_text(ParamValue(true)), "true");
 }
 
 TEST(Contract, RejectsDuplicateDeclarations) {

@@ -3,7 +3,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
+#include <thread>
 
 #include "support/engine_fixture.hpp"
 
@@ -71,11 +73,12 @@ TEST(Scheduler, OncePerRunStageRunsOnceAndIsSharedByAllItems) {
   EXPECT_DOUBLE_EQ(got[7].value, 1007.0);
 }
 
-TEST(Scheduler, EachWorkerHasItsOwnInstances) {
-  run(pipeline(40, kJittered, "add.value"), jobs(2));
+TEST(Scheduler, NoTwoItemsShareAnInstanceAndInstancesArePooled) {
+  run(pipeline(60, kJittered, "add.value"), jobs(2));
+  EXPECT_EQ(counters().concurrent_use.load(), 0);
   int instances = counters().instances.load();
-  EXPECT_GE(instances, 1);
-  EXPECT_LE(instances, 8) << "instances are pooled per worker, not made per item";
+  EXPECT_GE(instances, 2) << "one per worker, opened before the run";
+  EXPECT_LE(instances, 8) << "pooled per worker, not made per item (8 = items in flight)";
 }
 
 TEST(Scheduler, ItemsInFlightAreBounded) {
@@ -119,13 +122,28 @@ TEST(Scheduler, BrokenContractsBecomeItemErrors) {
   EXPECT_EQ(collected()[0].error, "stage finished without producing its output 'value'");
 }
 
-TEST(Scheduler, AStopRequestEndsTheRunEarly) {
-  std::atomic<bool> stop{true};
+TEST(Scheduler, AStopRequestMidRunFinishesTheItemsInFlightAndClosesIncomplete) {
+  std::atomic<bool> stop{false};
   engine::RunConfig c = jobs(2);
   c.stop = &stop;
-  engine::RunSummary s = run(pipeline(50, kJittered, "add.value"), c);
+  std::thread stopper([&] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(150));
+    stop = true;
+  });
+  engine::RunSummary s = run(pipeline(400, "  - {id: add, type: test.Add, in: {value: source.value}, params: {jitter_us: 5000}}\n", "add.value"), c);
+  stopper.join();
   EXPECT_TRUE(s.interrupted);
-  EXPECT_LT(s.ok, 50u);
+  EXPECT_GT(s.ok, 0u);
+  EXPECT_LT(s.ok, 400u);
+  std::vector<Collected> got = collected();
+  ASSERT_EQ(got.size(), s.ok) << "every item taken in was finished and delivered";
+  for (std::size_t i = 0; i < got.size(); ++i) EXPECT_EQ(got[i].key, "item" + std::string(3 - std::to_string(i).size(), '0') + std::to_string(i));
+  EXPECT_EQ(counters().closed.load(), 0) << "sinks are told the run is incomplete";
+}
+
+TEST(Scheduler, ACompleteRunClosesItsSinksComplete) {
+  run(pipeline(5, kJittered, "add.value"), jobs(2));
+  EXPECT_EQ(counters().closed.load(), 1);
 }
 
 TEST(Scheduler, SerialSegmentBetweenParallelOnesKeepsOrderAndValues) {

@@ -40,6 +40,16 @@ TEST(Validate, UnknownStageTypeSuggestsTheClosest) {
                "stage 'a': unknown stage type 'test.Ad'; did you mean 'test.Add'?");
 }
 
+TEST(Validate, EmptyTypeIsAnError) {
+  expect_error(std::string("vpipe: 1\nvariables: {t: \"\"}\nsource: {type: test.Source}\n") +
+                   "stages:\n  - {id: a, type: \"${t}\", in: {value: source.value}}\n",
+               5, 19, "stage 'a': no 'type' given");
+}
+
+TEST(Validate, MissingTypeIsAnError) {
+  expect_error(std::string(kHeader) + "stages:\n  - {id: a, in: {value: source.value}}\n", 4, 5, "stage 'a': no 'type' given");
+}
+
 TEST(Validate, NodeOfTheWrongKindSaysWhereItBelongs) {
   expect_error(std::string(kHeader) + "stages:\n  - {id: a, type: test.Collect}\n", 4, 19,
                "'test.Collect' is a sink, not a stage: it belongs under 'sinks:'");
@@ -169,8 +179,11 @@ TEST(Validate, UnsupportedSchemaVersion) {
   expect_error("vpipe: 2\nsource: {type: test.Source}\n", 1, 8, "unsupported schema version '2' (this vpipe reads 'vpipe: 1')");
 }
 
-TEST(Validate, MissingSchemaVersion) {
-  expect_error("source: {type: test.Source}\n", 1, 1, "missing schema version: the file must start with 'vpipe: 1'");
+TEST(Validate, MissingSchemaVersionDoesNotHideOtherErrors) {
+  Checked c = check("source: {type: test.Sourc}\n");
+  ASSERT_EQ(c.diagnostics.error_count(), 2u) << c.text();
+  EXPECT_THAT(c.text(), HasSubstr("t.yaml:1:1: error: missing schema version: the file must start with 'vpipe: 1'"));
+  EXPECT_THAT(c.text(), HasSubstr("unknown source type 'test.Sourc'; did you mean 'test.Source'?"));
 }
 
 TEST(Validate, MalformedYamlPointsAtTheProblem) {

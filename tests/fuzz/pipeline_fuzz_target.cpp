@@ -1,6 +1,7 @@
 // Fuzz target: any bytes given to the pipeline reader and validator must produce diagnostics or a
 // plan, never a crash, a hang or an escaping exception.
 #include <cstddef>
+#include <cstdlib>
 #include <cstdint>
 #include <string>
 
@@ -28,5 +29,18 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   vp::engine::PipelineDocument doc = vp::engine::parse_pipeline(text, "fuzz.yaml", options, diagnostics);
   auto plan = vp::engine::validate(doc, registry(), diagnostics);
   for (const vp::engine::Diagnostic& d : diagnostics.all()) (void)d.format();
-  return plan.has_value() == diagnostics.has_errors() ? 1 : 0;  // a plan exactly when no error
+  // Invariants the runner relies on; breaking one is a crash waiting to happen, so abort.
+  if (plan.has_value() == diagnostics.has_errors()) std::abort();  // a plan exactly when no error
+  if (plan) {
+    if (plan->nodes.empty() || plan->nodes.front().role != vp::engine::NodeRole::source) std::abort();
+    for (const auto* nodes : {&plan->nodes, &plan->sinks}) {
+      for (const vp::engine::PlanNode& n : *nodes) {
+        if (n.entry == nullptr) std::abort();
+        for (const auto& b : n.inputs) {
+          if (b.slot < 0 || static_cast<std::size_t>(b.slot) >= plan->slot_types.size()) std::abort();
+        }
+      }
+    }
+  }
+  return 0;
 }

@@ -17,6 +17,8 @@ namespace vp::test {
 
 void Counters::reset() {
   instances = 0;
+  concurrent_use = 0;
+  closed = -1;
   once_runs = 0;
   serial_order_errors = 0;
   live_items = 0;
@@ -91,14 +93,17 @@ class Add final : public Stage {
     jitter_us_ = p.get<int>("jitter_us");
   }
   void process(Context& ctx) override {
+    if (busy_.exchange(true)) ++counters().concurrent_use;
     jitter(ctx.item().key, jitter_us_);
     double offset = ctx.has("offset") ? value_of(ctx, "offset") : 0.0;
     ctx.out("value", number(value_of(ctx, "value") + add_ + offset));
+    busy_ = false;
   }
 
  private:
   double add_ = 0;
   int jitter_us_ = 0;
+  std::atomic<bool> busy_{false};
 };
 
 class Serial final : public Stage {
@@ -270,6 +275,7 @@ class Collect final : public Sink {
     std::lock_guard lock(counters().mutex);
     counters().collected.push_back({report.item.key, report.status, std::string(report.error), value_of(ctx, "value")});
   }
+  void close(bool complete) override { counters().closed = complete ? 1 : 0; }
 };
 
 }  // namespace

@@ -21,7 +21,7 @@ struct PortSpec {
 
 enum class Execution {
   per_worker,    // one instance per worker; items run concurrently (the default)
-  serial,        // one instance; sees every item, one at a time, in input order
+  serial,        // one instance; sees the items that reach it one at a time, in input order
   once_per_run,  // runs once before the items; its outputs are shared read-only by all of them
 };
 const char* to_string(Execution execution);

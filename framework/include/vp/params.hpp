@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <variant>
 #include <vector>
 #include <vp/error.hpp>
@@ -73,7 +74,10 @@ T Params::get(std::string_view name) const {
     if (auto* d = std::get_if<double>(&v)) return static_cast<T>(*d);
     if (auto* i = std::get_if<std::int64_t>(&v)) return static_cast<T>(*i);
   } else if constexpr (std::is_integral_v<T>) {
-    if (auto* i = std::get_if<std::int64_t>(&v)) return static_cast<T>(*i);
+    if (auto* i = std::get_if<std::int64_t>(&v)) {
+      if (!std::in_range<T>(*i)) throw Error("parameter '" + std::string(name) + "' = " + std::to_string(*i) + " does not fit the stage's integer type");
+      return static_cast<T>(*i);
+    }
   }
   throw Error("parameter '" + std::string(name) + "' read with the wrong C++ type (it holds " + to_string(v) + ")");
 }

@@ -30,12 +30,20 @@ void write_file_atomically(const fs::path& path, std::string_view bytes) {
   std::FILE* f = std::fopen(tmp.c_str(), "wb");
   if (f == nullptr) throw Error("cannot write '" + path.string() + "': " + errno_text());
   bool ok = std::fwrite(bytes.data(), 1, bytes.size(), f) == bytes.size();
-  ok = (std::fclose(f) == 0) && ok;
+  ok = ok && std::fflush(f) == 0 && ::fsync(fileno(f)) == 0;  // on disk before it takes the name
+  std::string why = ok ? std::string() : errno_text();
+  if (std::fclose(f) != 0 && ok) {
+    ok = false;
+    why = errno_text();
+  }
+  if (ok && std::rename(tmp.c_str(), path.c_str()) != 0) {
+    ok = false;
+    why = errno_text();
+  }
   if (!ok) {
     std::remove(tmp.c_str());
-    throw Error("cannot write '" + path.string() + "': " + errno_text());
+    throw Error("cannot write '" + path.string() + "': " + why);
   }
-  rename_or_throw(tmp, path);
 }
 
 PartialFile::PartialFile(fs::path final_path) : final_(std::move(final_path)) {
