@@ -31,30 +31,21 @@ class StagingRegistrar final : public Registrar {
 
  protected:
   void add_stage(std::string type, DeclareFn declare, StageFactory make) override {
-    StageEntry e;
-    e.type = std::move(type);
-    e.kind = NodeKind::stage;
-    e.make_stage = make;
-    add(std::move(e), declare);
+    add(std::move(type), NodeKind::stage, declare).make_stage = make;
   }
   void add_source(std::string type, DeclareFn declare, SourceFactory make) override {
-    StageEntry e;
-    e.type = std::move(type);
-    e.kind = NodeKind::source;
-    e.make_source = make;
-    add(std::move(e), declare);
+    add(std::move(type), NodeKind::source, declare).make_source = make;
   }
   void add_sink(std::string type, DeclareFn declare, SinkFactory make) override {
-    StageEntry e;
-    e.type = std::move(type);
-    e.kind = NodeKind::sink;
-    e.make_sink = make;
-    add(std::move(e), declare);
+    add(std::move(type), NodeKind::sink, declare).make_sink = make;
   }
   void add_type(const TypeInfo& info) override { types.push_back(info); }
 
  private:
-  void add(StageEntry e, DeclareFn declare) {
+  StageEntry& add(std::string type, NodeKind kind, DeclareFn declare) {
+    StageEntry e;
+    e.type = std::move(type);
+    e.kind = kind;
     static const std::regex kTypeName(R"([A-Za-z][A-Za-z0-9_]*(\.[A-Za-z][A-Za-z0-9_]*)+)");
     if (!std::regex_match(e.type, kTypeName)) {
       throw Error("stage type name '" + e.type + "' is not of the form 'namespace.Name'");
@@ -65,6 +56,7 @@ class StagingRegistrar final : public Registrar {
       throw Error("declaring stage type '" + e.type + "' failed: " + ex.what());
     }
     stages.push_back(std::move(e));
+    return stages.back();
   }
 };
 
