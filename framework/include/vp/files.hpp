@@ -1,6 +1,7 @@
 #pragma once
 // Writing output files so that an interrupted run never leaves a truncated file that looks
 // complete: everything is written to a temporary file next to the target and renamed over it.
+// This holds when the process is killed; only PartialFile::commit also syncs to disk (power loss).
 #include <vp/error.hpp>
 #include <vp/export.hpp>
 #include <cstdio>

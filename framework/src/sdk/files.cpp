@@ -29,8 +29,10 @@ void write_file_atomically(const fs::path& path, std::string_view bytes) {
   tmp += ".tmp" + std::to_string(::getpid());
   std::FILE* f = std::fopen(tmp.c_str(), "wb");
   if (f == nullptr) throw Error("cannot write '" + path.string() + "': " + errno_text());
-  bool ok = std::fwrite(bytes.data(), 1, bytes.size(), f) == bytes.size();
-  ok = ok && std::fflush(f) == 0 && ::fsync(fileno(f)) == 0;  // on disk before it takes the name
+  // No fsync: the rename alone guarantees that a killed or interrupted run never leaves a
+  // truncated file under the final name; syncing every file would also survive power loss, at
+  // four times the cost per small image (docs/PERFORMANCE.md).
+  bool ok = std::fwrite(bytes.data(), 1, bytes.size(), f) == bytes.size() && std::fflush(f) == 0;
   std::string why = ok ? std::string() : errno_text();
   if (std::fclose(f) != 0 && ok) {
     ok = false;
