@@ -21,6 +21,10 @@ for jobs in 1 2; do
     best=$(awk -v a="$(date +%s.%N)" -v b="$t0" -v m="$best" 'BEGIN { t = a - b; print (t < m ? t : m) }')
   done
   awk -v t="$best" -v j=$jobs 'BEGIN { printf "  --jobs %d: %.3f s (%.0f items/s)\n", j, t, 400 / t }'
+  # Mean per-item time of each stage in the last run, from the records' timings_ms.
+  for stage in source gray blur mask; do
+    grep -o "\"$stage\":[0-9.]*" build-bench/bench-out/results.jsonl | awk -F: -v st=$stage '{ s += $2 } END { printf "    %-6s %.3f ms/item\n", st, s / NR }'
+  done
   eval "cli_$jobs=$best"
 done
 awk -v a="$cli_1" -v b="$cli_2" 'BEGIN { printf "  => speed-up %.2fx\n", a / b }'

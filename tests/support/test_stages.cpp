@@ -42,6 +42,9 @@ double value_of(const Context& ctx, std::string_view port) {
 
 Measurements number(double v) { return Measurements{}.add("v", v); }
 
+// The input payload, unchanged, on the output of the same name.
+void pass_value(Context& ctx) { ctx.set_output("value", *ctx.find_input("value")); }
+
 // A deterministic per-item delay, so that parallel items finish out of input order.
 void jitter(const std::string& key, int max_us) {
   if (max_us <= 0) return;
@@ -118,7 +121,7 @@ class Serial final : public Stage {
     const std::string& key = ctx.item().key;
     if (!last_.empty() && key <= last_) ++counters().serial_order_errors;
     last_ = key;
-    ctx.out("value", number(value_of(ctx, "value")));
+    pass_value(ctx);
   }
 
  private:
@@ -149,7 +152,7 @@ class Fail final : public Stage {
   void open(const Params& p) override { on_ = p.get<std::string>("on"); }
   void process(Context& ctx) override {
     if (ctx.item().key == on_) throw Error("test failure for " + on_);
-    ctx.out("value", number(value_of(ctx, "value")));
+    pass_value(ctx);
   }
 
  private:
@@ -167,7 +170,7 @@ class Crash final : public Stage {
   void open(const Params& p) override { at_ = p.get<std::string>("at"); }
   void process(Context& ctx) override {
     if (!at_.empty() && ctx.item().key == at_) std::_Exit(99);
-    ctx.out("value", number(value_of(ctx, "value")));
+    pass_value(ctx);
   }
 
  private:
@@ -186,7 +189,7 @@ class Record final : public Stage {
   void open(const Params& p) override { path_ = p.get<std::string>("path"); }
   void process(Context& ctx) override {
     std::ofstream(path_, std::ios::app) << ctx.item().key << "\n";
-    ctx.out("value", number(value_of(ctx, "value")));
+    pass_value(ctx);
   }
 
  private:
@@ -224,7 +227,7 @@ class Noop final : public Stage {
     c.input<Measurements>("value", "v");
     c.output<Measurements>("value", "the same payload");
   }
-  void process(Context& ctx) override { ctx.set_output("value", *ctx.find_input("value")); }
+  void process(Context& ctx) override { pass_value(ctx); }
 };
 
 class WrongOutput final : public Stage {

@@ -30,7 +30,6 @@ class VP_API PartialFile {
   // Leaves `<path>.partial` in place.
   void abandon();
 
-  const std::filesystem::path& final_path() const { return final_; }
   const std::filesystem::path& partial_path() const { return partial_; }
 
  private:

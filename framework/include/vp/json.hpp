@@ -53,7 +53,7 @@ class VP_API JsonText final : public JsonWriter {
   void null() override;
 
   // The finished document (throws vp::Error if objects or arrays are left open).
-  std::string str(int indent = -1) const;
+  std::string str() const;
 
  private:
   struct State;

@@ -22,7 +22,6 @@ struct PlanNode {
   Params params;
   std::vector<PortBinding> inputs;   // connected inputs only
   std::vector<PortBinding> outputs;  // every declared output
-  SourceLocation at;
 
   Execution execution() const { return entry->contract.execution(); }
   std::string label() const { return id + " (" + entry->type + ")"; }

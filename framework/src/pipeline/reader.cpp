@@ -156,6 +156,7 @@ class Reader {
       diag_.error(at(in.Mark()), node.label(), "'in' must map input ports to 'stage.port'");
       return;
     }
+    check_duplicates(in, node.label(), "input");
     for (auto it = in.begin(); it != in.end(); ++it) {
       Wire w;
       w.port = it->first.Scalar();
@@ -179,6 +180,7 @@ class Reader {
       diag_.error(at(params.Mark()), node.label(), "'params' must map parameter names to values");
       return;
     }
+    check_duplicates(params, node.label(), "parameter");
     for (auto it = params.begin(); it != params.end(); ++it) {
       ParamSetting p;
       p.name = it->first.Scalar();
@@ -204,12 +206,9 @@ class Reader {
         diag_.error(at(it->first.Mark()), stage, "unknown key '" + key + "'" + did_you_mean(key, allowed));
       }
     }
-    check_duplicates_in(map["in"], stage, "input");
-    check_duplicates_in(map["params"], stage, "parameter");
   }
 
-  void check_duplicates_in(const YAML::Node& map, const std::string& stage, const char* what) {
-    if (!map || !map.IsMap()) return;
+  void check_duplicates(const YAML::Node& map, const std::string& stage, const char* what) {
     std::set<std::string> seen;
     for (auto it = map.begin(); it != map.end(); ++it) {
       if (it->first.IsScalar() && !seen.insert(it->first.Scalar()).second) {

@@ -97,7 +97,6 @@ class Validator {
     PlanNode& n = nodes_[i];
     n.id = s.id;
     n.role = s.role;
-    n.at = s.at;
     if (s.type.empty()) {
       diag_.error(s.type_at, s.id, "no 'type' given (`vpipe plugins` lists the types)");
       return;

@@ -67,10 +67,10 @@ void JsonText::value(std::int64_t number) { state_->place(number); }
 void JsonText::value(bool flag) { state_->place(flag); }
 void JsonText::null() { state_->place(nullptr); }
 
-std::string JsonText::str(int indent) const {
+std::string JsonText::str() const {
   if (!state_->open.empty()) throw Error("JSON writer: unclosed object or array");
   // Replace invalid UTF-8 (for example from file names) rather than throwing mid-run.
-  return state_->root.dump(indent, ' ', false, nlohmann::ordered_json::error_handler_t::replace);
+  return state_->root.dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace);
 }
 
 }  // namespace vp
