@@ -1,0 +1,69 @@
+// Example config:
+//   - id: edges
+//     type: edges.Canny
+//     in: {image: source.image}
+//     params: {sigma: 1.4, median: 5, auto_threshold: true}
+//
+// The paper's edge step (section III-A): grayscale, Gaussian, optional median against
+// salt-and-pepper noise, Canny. Each edge pixel keeps the orientation of its edge.
+#include "canny.hpp"
+#include "gray8.hpp"
+#include "stages.hpp"
+
+namespace vp::edges {
+
+namespace {
+
+class CannyStage final : public Stage {
+ public:
+  static void declare(Contract& c) {
+    c.doc("Canny edges of a photo, after Gaussian and optional median smoothing, with each edge pixel's orientation "
+          "(from the same Sobel gradient, turned along the edge, in [0, pi)).");
+    c.input<Image>("image", "1, 3 or 4 channels of 8U, 16U (scaled to 8 bits) or 32F (0..1)");
+    c.output<EdgeMap>("edges", "The edge map with orientations");
+    c.output<Measurements>("stats", "low and high thresholds used, edge_pixels");
+    c.param("sigma", 1.0, "Gaussian standard deviation in pixels; 0 = no Gaussian").range(0.0, 50.0);
+    c.param("ksize", 0, "Gaussian kernel size (odd); 0 = derived from sigma").range(0, 255);
+    c.param("median", 0, "Median filter size after the Gaussian (odd; 0 = none)").range(0, 255);
+    c.param("low", 50.0, "Canny low threshold on the gradient magnitude").range(0.0, 10000.0);
+    c.param("high", 150.0, "Canny high threshold on the gradient magnitude").range(0.0, 10000.0);
+    c.param("l2_gradient", true, "Gradient magnitude sqrt(gx^2 + gy^2) instead of |gx| + |gy|");
+    c.param("auto_threshold", false, "Derive low/high from the smoothed image's median m: (1 -/+ auto_spread) * m");
+    c.param("auto_spread", 0.33, "Spread around the median for auto_threshold").range(0.0, 1.0);
+  }
+
+  void open(const Params& p) override {
+    s_.sigma = p.get<double>("sigma");
+    s_.gaussian_ksize = p.get<int>("ksize");
+    s_.median_ksize = p.get<int>("median");
+    s_.low = p.get<double>("low");
+    s_.high = p.get<double>("high");
+    s_.l2_gradient = p.get<bool>("l2_gradient");
+    s_.auto_threshold = p.get<bool>("auto_threshold");
+    s_.auto_spread = p.get<double>("auto_spread");
+    if (s_.gaussian_ksize % 2 == 0 && s_.gaussian_ksize != 0) throw Error("parameter 'ksize' must be odd or 0, got " + std::to_string(s_.gaussian_ksize));
+    if (s_.gaussian_ksize != 0 && s_.sigma == 0) throw Error("parameter 'ksize' is set but 'sigma' is 0 (no Gaussian)");
+    if (s_.median_ksize % 2 == 0 && s_.median_ksize != 0) throw Error("parameter 'median' must be odd or 0, got " + std::to_string(s_.median_ksize));
+    if (!s_.auto_threshold && s_.low > s_.high) throw Error("parameter 'low' (" + std::to_string(s_.low) + ") is above 'high' (" + std::to_string(s_.high) + ")");
+  }
+
+  void process(Context& ctx) override {
+    const Image& in = ctx.in<Image>("image");
+    CannyResult result = canny_edges(to_gray8(in.pixels), s_);
+    result.map.path = in.path;
+    result.map.view = in.view;
+    const int count = cv::countNonZero(result.map.edges);
+    if (count == 0) ctx.warn("no edges found (a uniform image, or thresholds above every gradient)");
+    ctx.out("stats", Measurements{}.add("low", result.low).add("high", result.high).add("edge_pixels", count));
+    ctx.out("edges", std::move(result.map));
+  }
+
+ private:
+  CannySettings s_;
+};
+
+}  // namespace
+
+void register_canny(Registrar& r) { r.stage<CannyStage>("edges.Canny"); }
+
+}  // namespace vp::edges

@@ -1,0 +1,92 @@
+#include "normalize.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <opencv2/imgproc.hpp>
+#include <vp/error.hpp>
+
+namespace vp::shape {
+
+namespace {
+
+constexpr int kShift = 4;  // cv::line's fractional bits: endpoints at 1/16 pixel
+constexpr double kOne = 1 << kShift;
+
+cv::Point fixed_point(cv::Point2d p) { return {cvRound(p.x * kOne), cvRound(p.y * kOne)}; }
+
+}  // namespace
+
+Normalized normalize_contour(const Contour& contour, cv::Point2d centre, double rotation, const NormalizeSettings& s) {
+  if (contour.points.empty()) throw Error("the contour is empty: nothing to normalise");
+  if (contour.orientations.size() != contour.points.size()) throw Error("malformed contour: not one orientation per point");
+  const cv::Rect bounds(0, 0, contour.size.width, contour.size.height);
+  for (const cv::Point& p : contour.points) {
+    if (!bounds.contains(p)) throw Error("malformed contour: a point lies outside its image size");
+  }
+  Normalized out;
+  out.rotation = rotation;
+  out.centre = centre;
+  const double c = std::cos(rotation), sn = std::sin(rotation);
+  std::vector<cv::Point2d> turned(contour.points.size());
+  cv::Point2d low(std::numeric_limits<double>::max(), std::numeric_limits<double>::max()), high = -low;
+  for (std::size_t i = 0; i < contour.points.size(); ++i) {
+    const double dx = contour.points[i].x - centre.x, dy = contour.points[i].y - centre.y;
+    turned[i] = {c * dx - sn * dy, sn * dx + c * dy};
+    low = {std::min(low.x, turned[i].x), std::min(low.y, turned[i].y)};
+    high = {std::max(high.x, turned[i].x), std::max(high.y, turned[i].y)};
+  }
+  const double extent = std::max(high.x - low.x, high.y - low.y);
+  const int inner = s.size - 1 - 2 * s.margin;
+  out.scale = extent > 0 ? inner / extent : 1.0;
+  out.origin = cv::Point2d(s.margin, s.margin) - low * out.scale;
+  const cv::Size size(static_cast<int>(std::ceil((high.x - low.x) * out.scale)) + 2 * s.margin + 1,
+                      static_cast<int>(std::ceil((high.y - low.y) * out.scale)) + 2 * s.margin + 1);
+
+  // Index + 1 of each input point, to find its 8-neighbours.
+  cv::Mat index = cv::Mat::zeros(contour.size, CV_32S);
+  for (std::size_t i = 0; i < contour.points.size(); ++i) index.at<int>(contour.points[i]) = static_cast<int>(i) + 1;
+  cv::Mat mask = cv::Mat::zeros(size, CV_8U), angle = cv::Mat::zeros(size, CV_32F);
+  auto target = [&](std::size_t i) { return fixed_point((turned[i] - low) * out.scale + cv::Point2d(s.margin, s.margin)); };
+  const cv::Point forward[] = {{1, 0}, {-1, 1}, {0, 1}, {1, 1}};  // each neighbour pair once
+  for (std::size_t i = 0; i < contour.points.size(); ++i) {
+    const cv::Point from = target(i);
+    const float turned_angle = vision::fold_orientation(contour.orientations[i] + static_cast<float>(rotation));
+    bool joined = false;
+    for (const cv::Point& step : forward) {
+      const cv::Point q = contour.points[i] + step;
+      if (!bounds.contains(q) || index.at<int>(q) == 0) continue;
+      const cv::Point to = target(static_cast<std::size_t>(index.at<int>(q) - 1));
+      cv::line(mask, from, to, 255, 1, cv::LINE_8, kShift);
+      cv::line(angle, from, to, turned_angle, 1, cv::LINE_8, kShift);
+      joined = true;
+    }
+    if (!joined) {  // an isolated point, or the last of a run: draw it alone
+      cv::line(mask, from, from, 255, 1, cv::LINE_8, kShift);
+      cv::line(angle, from, from, turned_angle, 1, cv::LINE_8, kShift);
+    }
+  }
+
+  Contour& result = out.contour;
+  result.size = size;
+  result.path = contour.path;
+  result.view = contour.view;
+  cv::findNonZero(mask, result.points);
+  result.orientations.reserve(result.points.size());
+  for (const cv::Point& p : result.points) result.orientations.push_back(angle.at<float>(p));
+  return out;
+}
+
+double chamfer_cost(const Contour& query, const Contour& reference) {
+  if (query.points.empty() || reference.points.empty()) return std::numeric_limits<double>::infinity();
+  const cv::Size size(std::max(query.size.width, reference.size.width), std::max(query.size.height, reference.size.height));
+  cv::Mat background(size, CV_8U, cv::Scalar(255));
+  for (const cv::Point& p : reference.points) background.at<uchar>(p) = 0;
+  cv::Mat distance;
+  cv::distanceTransform(background, distance, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+  double sum = 0;
+  for (const cv::Point& p : query.points) sum += distance.at<float>(p);
+  return sum / static_cast<double>(query.points.size());
+}
+
+}  // namespace vp::shape

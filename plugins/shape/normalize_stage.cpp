@@ -1,0 +1,83 @@
+// Example config:
+//   - id: normal
+//     type: shape.Normalize
+//     in: {contour: contour.contour, template: drawing_contour.contour}
+//     params: {size: 150, margin: 4}
+//
+// Turns a contour so that its principal orientation matches the template's, trying both θ and
+// θ + π (the one whose chamfer cost to the template is lower wins), then crops and scales it to
+// the target size (paper, Fig. 3 e-f). Without a template it turns to `template_angle`.
+#include <numbers>
+
+#include "normalize.hpp"
+#include "principal_axis.hpp"
+#include "stages.hpp"
+
+namespace vp::shape {
+
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+class NormalizeStage final : public Stage {
+ public:
+  static void declare(Contract& c) {
+    c.doc("Turns a contour to a template's orientation (trying theta and theta + pi), crops it to its box plus a margin and "
+          "scales it so that the box's longer side fills `size`. Nothing is cut off by the turn.");
+    c.input<Contour>("contour", "The contour to normalise (at least 2 points)");
+    c.optional_input<Contour>("template", "The template's contour: its orientation is the target, and its shape picks theta or theta + pi");
+    c.output<Contour>("contour", "The normalised contour, at most size x size pixels");
+    c.output<Measurements>("transform", "angle_deg (fitted), rotation_deg, scale, flipped, and with a template cost_theta, cost_theta_pi");
+    c.param("size", 150, "Longer side of the result in pixels, margins included (paper: ~150 coarse, ~400 fine)").range(8, 8192);
+    c.param("margin", 4, "Empty pixels around the shape").range(0, 1000);
+    c.param("template_angle", 0.0, "Target orientation in degrees when no template is connected (0 = principal axis along +x)")
+        .range(-360.0, 360.0);
+  }
+
+  void open(const Params& p) override {
+    settings_.size = p.get<int>("size");
+    settings_.margin = p.get<int>("margin");
+    template_angle_ = p.get<double>("template_angle") * kPi / 180;
+    if (2 * settings_.margin + 2 > settings_.size) {
+      throw Error("parameter 'margin' (" + std::to_string(settings_.margin) + ") leaves no room in 'size' (" + std::to_string(settings_.size) + ")");
+    }
+  }
+
+  void process(Context& ctx) override {
+    const Contour& contour = ctx.in<Contour>("contour");
+    const PrincipalAxis axis = fit_principal_axis(contour.points);
+    Measurements transform;
+    transform.add("angle_deg", axis.angle * 180 / kPi);
+    Normalized best;
+    bool flipped = false;
+    if (ctx.has("template")) {
+      const Contour& reference_contour = ctx.in<Contour>("template");
+      const PrincipalAxis reference_axis = fit_principal_axis(reference_contour.points);
+      const Contour reference = normalize_contour(reference_contour, reference_axis.centre, 0, settings_).contour;
+      const double rotation = reference_axis.angle - axis.angle;
+      best = normalize_contour(contour, axis.centre, rotation, settings_);
+      Normalized other = normalize_contour(contour, axis.centre, rotation + kPi, settings_);
+      const double cost = chamfer_cost(best.contour, reference), other_cost = chamfer_cost(other.contour, reference);
+      transform.add("cost_theta", cost).add("cost_theta_pi", other_cost);
+      if (other_cost < cost) best = std::move(other), flipped = true;
+    } else {
+      best = normalize_contour(contour, axis.centre, template_angle_ - axis.angle, settings_);
+    }
+    if (axis.ambiguous) ctx.warn("the contour has no dominant or no oriented axis: the turn is arbitrary");
+    double rotation_deg = std::fmod(best.rotation * 180 / kPi, 360.0);
+    if (rotation_deg < 0) rotation_deg += 360;
+    transform.add("rotation_deg", rotation_deg).add("scale", best.scale).add("flipped", flipped ? 1 : 0);
+    ctx.out("transform", std::move(transform));
+    ctx.out("contour", std::move(best.contour));
+  }
+
+ private:
+  NormalizeSettings settings_;
+  double template_angle_ = 0;
+};
+
+}  // namespace
+
+void register_normalize(Registrar& r) { r.stage<NormalizeStage>("shape.Normalize"); }
+
+}  // namespace vp::shape

@@ -1,0 +1,40 @@
+#pragma once
+// vp.Contour: the pixels of an object's outer contour, with their orientations — what the shape
+// stages normalise and the matcher compares. Provided by the `contour` plugin.
+#include <opencv2/core.hpp>
+#include <string>
+#include <vector>
+#include <vp/payload.hpp>
+#include <vp/vision/orientation.hpp>
+
+namespace vp {
+
+struct Contour {
+  std::vector<cv::Point> points;    // contour pixels, in row-major order
+  std::vector<float> orientations;  // tangent angle in [0, π) of each point
+  cv::Size size;                    // the image the points lie in
+  std::string path;                 // the image it was computed from, if any
+  std::string view;
+};
+
+inline void to_json(const Contour& c, JsonWriter& out) {
+  out.begin_object();
+  out.field("points", static_cast<std::int64_t>(c.points.size()));
+  out.field("width", c.size.width);
+  out.field("height", c.size.height);
+  if (!c.path.empty()) out.field("path", c.path);
+  out.end_object();
+}
+
+// Contour pixels coloured by their orientation, on black.
+inline void to_image(const Contour& c, cv::Mat& out) {
+  out = cv::Mat::zeros(c.size, CV_8UC3);
+  for (std::size_t i = 0; i < c.points.size(); ++i) {
+    out.at<cv::Vec3b>(c.points[i]) = vision::orientation_colour(c.orientations[i]);
+  }
+}
+
+}  // namespace vp
+
+VP_PAYLOAD_TYPE(vp::Contour, "vp.Contour",
+                "Outer-contour pixels (row-major) with each one's tangent orientation in [0, pi) and the image size");
