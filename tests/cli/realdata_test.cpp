@@ -1,28 +1,14 @@
-// The shipped pipeline on real photos from ../shared/data (label realdata). Without the data the
-// tests skip with a message, except under CI (CI=true), where missing data is a failure.
+// The shipped pipelines on real photos from ../shared/data (label realdata).
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cstdlib>
 
 #include "support/cli.hpp"
+#include "support/real_data.hpp"
 
 namespace vp::test {
 namespace {
-
-fs::path data_dir() {
-  const char* env = std::getenv("VP_DATA_DIR");
-  return env ? fs::path(env) : fs::path(VP_TEST_DATA_DIR);
-}
-
-#define REQUIRE_DATA(sub)                                                                                          \
-  do {                                                                                                             \
-    if (!fs::exists(data_dir() / sub)) {                                                                           \
-      const char* ci = std::getenv("CI");                                                                          \
-      if (ci && std::string(ci) == "true") FAIL() << "real data missing under CI: " << (data_dir() / sub);         \
-      GTEST_SKIP() << "real data not found at " << (data_dir() / sub) << " (set VP_DATA_DIR to ../shared/data)"; \
-    }                                                                                                              \
-  } while (0)
 
 TEST(RealData, ThresholdStatsOnRealPhotos) {
   REQUIRE_DATA("opencv/box.png");

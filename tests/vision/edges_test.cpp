@@ -1,0 +1,185 @@
+// The edges plugin's kernels: input conversion, Canny with orientations, line art.
+#include <gtest/gtest.h>
+
+#include <numbers>
+#include <opencv2/imgproc.hpp>
+#include <vp/error.hpp>
+
+#include "canny.hpp"
+#include "gray8.hpp"
+#include "line_art.hpp"
+
+namespace vp::edges {
+namespace {
+
+constexpr float kPi = std::numbers::pi_v<float>;
+
+// Smallest difference between two orientations, modulo π.
+float orientation_error(float a, float b) {
+  float d = std::fmod(std::abs(a - b), kPi);
+  return std::min(d, kPi - d);
+}
+
+cv::Mat rectangle_photo() {
+  cv::Mat image(120, 160, CV_8UC3, cv::Scalar(30, 30, 30));
+  cv::rectangle(image, cv::Rect(40, 30, 80, 60), cv::Scalar(200, 180, 160), cv::FILLED);
+  return image;
+}
+
+TEST(Gray8, AcceptsTheDocumentedLayoutsAndNamesTheOthers) {
+  const cv::Mat colour = rectangle_photo();
+  cv::Mat gray;
+  cv::cvtColor(colour, gray, cv::COLOR_BGR2GRAY);
+  EXPECT_EQ(cv::norm(to_gray8(colour), gray, cv::NORM_INF), 0);
+  cv::Mat bgra;
+  cv::cvtColor(colour, bgra, cv::COLOR_BGR2BGRA);
+  EXPECT_EQ(cv::norm(to_gray8(bgra), gray, cv::NORM_INF), 0);
+  cv::Mat wide;
+  gray.convertTo(wide, CV_16U, 257);
+  EXPECT_EQ(cv::norm(to_gray8(wide), gray, cv::NORM_INF), 0) << "16-bit is scaled to 8 bits";
+  cv::Mat unit;
+  gray.convertTo(unit, CV_32F, 1.0 / 255);
+  EXPECT_LE(cv::norm(to_gray8(unit), gray, cv::NORM_INF), 1) << "float is 0..1";
+
+  EXPECT_THROW(to_gray8(cv::Mat()), Error);
+  try {
+    to_gray8(cv::Mat(4, 4, CV_8UC2, cv::Scalar(1, 2)));
+    FAIL() << "2 channels accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("2-channel"), std::string::npos) << e.what();
+  }
+  try {
+    to_gray8(cv::Mat(4, 4, CV_64F, cv::Scalar(0.5)));
+    FAIL() << "64F accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("64F"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Canny, FindsTheRectangleWithTangentOrientations) {
+  cv::Mat gray = to_gray8(rectangle_photo());
+  CannyResult r = canny_edges(gray, {});
+  ASSERT_EQ(r.map.edges.size(), gray.size());
+  ASSERT_EQ(r.map.orientation.type(), CV_32F);
+  int horizontal = 0, vertical = 0, off = 0;
+  for (int y = 0; y < gray.rows; ++y) {
+    for (int x = 0; x < gray.cols; ++x) {
+      if (r.map.edges.at<uchar>(y, x) == 0) continue;
+      const float a = r.map.orientation.at<float>(y, x);
+      ASSERT_GE(a, 0.0F);
+      ASSERT_LT(a, kPi);
+      const bool near_top_bottom = (std::abs(y - 30) <= 1 || std::abs(y - 89) <= 1) && x > 45 && x < 115;
+      const bool near_sides = (std::abs(x - 40) <= 1 || std::abs(x - 119) <= 1) && y > 35 && y < 85;
+      if (near_top_bottom) horizontal += orientation_error(a, 0) < 0.05F;
+      else if (near_sides) vertical += orientation_error(a, kPi / 2) < 0.05F;
+      else if (std::min({std::abs(y - 30), std::abs(y - 89), std::abs(x - 40), std::abs(x - 119)}) > 3) ++off;
+    }
+  }
+  EXPECT_GE(horizontal, 2 * 65) << "top and bottom sides, oriented along x";
+  EXPECT_GE(vertical, 2 * 45) << "left and right sides, oriented along y";
+  EXPECT_EQ(off, 0) << "edge pixels away from the rectangle's sides";
+}
+
+TEST(Canny, OrientationFollowsARotatedLine) {
+  for (double degrees : {0.0, 20.0, 45.0, 70.0, 110.0, 160.0}) {
+    cv::Mat image(200, 200, CV_8U, cv::Scalar(20));
+    const double a = degrees * std::numbers::pi / 180;
+    const cv::Point2d c(100, 100), d(std::cos(a), std::sin(a)), n(-d.y, d.x);
+    // A half-plane whose boundary runs along d through the centre.
+    std::vector<cv::Point> half{c + 300 * d, c + 300 * d + 300 * n, c - 300 * d + 300 * n, c - 300 * d};
+    cv::fillConvexPoly(image, half, 220, cv::LINE_AA);
+    CannyResult r = canny_edges(image, {});
+    int near = 0, agree = 0;
+    for (int y = 60; y < 140; ++y) {
+      for (int x = 60; x < 140; ++x) {
+        if (r.map.edges.at<uchar>(y, x) == 0) continue;
+        ++near;
+        agree += orientation_error(r.map.orientation.at<float>(y, x), static_cast<float>(a)) < 0.1F;
+      }
+    }
+    ASSERT_GT(near, 50) << degrees << " deg";
+    EXPECT_GE(agree, near * 9 / 10) << degrees << " deg";
+  }
+}
+
+TEST(Canny, AutoThresholdFollowsTheMedian) {
+  cv::Mat gray = to_gray8(rectangle_photo());
+  CannySettings s;
+  s.auto_threshold = true;
+  CannyResult r = canny_edges(gray, s);
+  const int m = median_level(gray);
+  EXPECT_EQ(m, 30) << "the background covers most of the image";
+  EXPECT_DOUBLE_EQ(r.low, 0.67 * m);
+  EXPECT_DOUBLE_EQ(r.high, 1.33 * m);
+  EXPECT_GT(cv::countNonZero(r.map.edges), 200);
+}
+
+TEST(Canny, MedianFilterRemovesSaltAndPepper) {
+  cv::Mat gray(100, 100, CV_8U, cv::Scalar(128));
+  cv::RNG rng(7);
+  for (int i = 0; i < 300; ++i) gray.at<uchar>(rng.uniform(0, 100), rng.uniform(0, 100)) = rng.uniform(0, 2) != 0 ? 255 : 0;
+  CannySettings s;
+  s.sigma = 0;
+  EXPECT_GT(cv::countNonZero(canny_edges(gray, s).map.edges), 300) << "noise alone makes edges";
+  s.median_ksize = 3;
+  EXPECT_EQ(cv::countNonZero(canny_edges(gray, s).map.edges), 0) << "the median filter removes isolated pixels";
+}
+
+TEST(Canny, UniformImagesHaveNoEdges) {
+  for (uchar level : {0, 255}) {
+    CannySettings s;
+    s.auto_threshold = true;
+    CannyResult r = canny_edges(cv::Mat(50, 70, CV_8U, cv::Scalar(level)), s);
+    EXPECT_EQ(cv::countNonZero(r.map.edges), 0);
+    EXPECT_EQ(r.map.orientation.size(), cv::Size(70, 50));
+  }
+}
+
+TEST(LineArt, ThickLinesBecomeOnePixelWideAndOrientedAlongTheLine) {
+  cv::Mat page(200, 200, CV_8U, cv::Scalar(255));
+  cv::line(page, {20, 20}, {180, 180}, 0, 7);   // thick diagonal, 45 deg in image coordinates
+  cv::line(page, {20, 180}, {120, 180}, 0, 5);  // thick horizontal
+  LineArtResult r = line_art_edges(page, {});
+  EXPECT_EQ(r.polarity, Polarity::dark_lines) << "a white page with dark lines";
+  const cv::Mat& e = r.map.edges;
+  // One pixel wide: no 2x2 block fully on.
+  for (int y = 0; y + 1 < e.rows; ++y) {
+    for (int x = 0; x + 1 < e.cols; ++x) {
+      ASSERT_FALSE(e.at<uchar>(y, x) && e.at<uchar>(y + 1, x) && e.at<uchar>(y, x + 1) && e.at<uchar>(y + 1, x + 1)) << x << "," << y;
+    }
+  }
+  // Each line has about one pixel per unit of its length (minus the thinned ends), not seven.
+  const int diagonal = cv::countNonZero(e(cv::Rect(40, 40, 120, 120)));
+  EXPECT_GE(diagonal, 110);
+  EXPECT_LE(diagonal, 130);
+  int along = 0, counted = 0;
+  for (int y = 40; y < 160; ++y) {
+    for (int x = 40; x < 160; ++x) {
+      if (e.at<uchar>(y, x) == 0) continue;
+      ++counted;
+      along += orientation_error(r.map.orientation.at<float>(y, x), kPi / 4) < 0.05F;
+    }
+  }
+  EXPECT_EQ(along, counted) << "orientation of the diagonal's centre line";
+  const cv::Mat bottom = e(cv::Rect(40, 170, 60, 20));
+  EXPECT_GE(cv::countNonZero(bottom), 55);
+  EXPECT_LE(cv::countNonZero(bottom), 65);
+}
+
+TEST(LineArt, EdgeMapsAreBrightOnDarkAndKeptAsTheyAre) {
+  cv::Mat map = cv::Mat::zeros(80, 80, CV_8U);
+  cv::circle(map, {40, 40}, 25, 90, 1, cv::LINE_8);  // a soft-valued, already thin edge map
+  LineArtSettings s;
+  s.threshold = 0;
+  LineArtResult r = line_art_edges(map, s);
+  EXPECT_EQ(r.polarity, Polarity::bright_lines);
+  EXPECT_EQ(cv::countNonZero(r.map.edges != (map > 0)), 0) << "thinning keeps a one-pixel curve";
+}
+
+TEST(LineArt, BlankPagesHaveNoLines) {
+  EXPECT_EQ(cv::countNonZero(line_art_edges(cv::Mat(60, 60, CV_8U, cv::Scalar(255)), {}).map.edges), 0);
+  EXPECT_EQ(cv::countNonZero(line_art_edges(cv::Mat::zeros(60, 60, CV_8U), {}).map.edges), 0);
+}
+
+}  // namespace
+}  // namespace vp::edges

@@ -1,0 +1,154 @@
+// contour.RayCast's kernel: the sweep against the naive oracle, the ray definition, diagonal gaps.
+#include <gtest/gtest.h>
+
+#include <opencv2/imgproc.hpp>
+#include <random>
+
+#include "digital_rays.hpp"
+#include "ray_cast.hpp"
+
+namespace vp::contour {
+namespace {
+
+cv::Mat random_edges(cv::Size size, double density, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::bernoulli_distribution on(density);
+  cv::Mat edges(size, CV_8U);
+  for (int y = 0; y < size.height; ++y) {
+    for (int x = 0; x < size.width; ++x) edges.at<uchar>(y, x) = on(rng) ? 255 : 0;
+  }
+  return edges;
+}
+
+// Outlines of random shapes plus sparse clutter: closer to real edge maps than noise.
+cv::Mat random_outlines(cv::Size size, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_int_distribution<int> x(0, size.width - 1), y(0, size.height - 1), r(3, std::max(4, size.width / 4));
+  std::uniform_real_distribution<double> angle(0, 180);
+  cv::Mat edges = random_edges(size, 0.002, seed + 1);
+  for (int i = 0; i < 6; ++i) {
+    cv::ellipse(edges, cv::Point(x(rng), y(rng)), cv::Size(r(rng), r(rng)), angle(rng), 0, 360, 255, 1, cv::LINE_8);
+    cv::line(edges, cv::Point(x(rng), y(rng)), cv::Point(x(rng), y(rng)), 255, 1, cv::LINE_8);
+  }
+  return edges;
+}
+
+void expect_same(const cv::Mat& edges, const RayCastSettings& s, const std::string& what) {
+  const cv::Mat fast = outer_contour(edges, s), naive = outer_contour_naive(edges, s);
+  ASSERT_EQ(cv::countNonZero(fast != naive), 0) << what << ": rays " << s.rays << ", max_length " << s.max_length << ", gaps closed "
+                                                << s.close_diagonal_gaps << " (" << cv::countNonZero(naive) << " outer by the oracle)";
+}
+
+TEST(RayCast, SweepMatchesTheNaiveOracleOnRandomImages) {
+  unsigned seed = 1;
+  for (cv::Size size : {cv::Size(1, 1), cv::Size(1, 17), cv::Size(23, 1), cv::Size(2, 2), cv::Size(37, 29), cv::Size(64, 64), cv::Size(97, 61)}) {
+    for (int rays : {1, 2, 3, 4, 5, 8, 16, 32}) {
+      for (int max_length : {0, 1, 5, 20}) {
+        for (bool gaps : {false, true}) {
+          for (double density : {0.02, 0.1, 0.4}) {
+            expect_same(random_edges(size, density, seed++), {rays, max_length, gaps}, "noise " + std::to_string(size.width) + "x" + std::to_string(size.height));
+          }
+          if (size.area() > 100) expect_same(random_outlines(size, seed++), {rays, max_length, gaps}, "outlines");
+        }
+      }
+    }
+  }
+}
+
+TEST(RayCast, RingKeepsItsOutsideAndDropsWhatItEncloses) {
+  cv::Mat edges = cv::Mat::zeros(60, 80, CV_8U);
+  cv::rectangle(edges, cv::Rect(10, 10, 50, 40), 255);  // outer ring
+  cv::rectangle(edges, cv::Rect(25, 20, 10, 10), 255);  // a square inside it
+  edges.at<uchar>(40, 45) = 255;                         // a lone pixel inside it
+  const cv::Mat outer = outer_contour(edges, {16, 0, true});
+  cv::Mat ring = cv::Mat::zeros(edges.size(), CV_8U);
+  cv::rectangle(ring, cv::Rect(10, 10, 50, 40), 255);
+  EXPECT_EQ(cv::countNonZero(outer != ring), 0) << "outer contour should be the ring exactly";
+}
+
+TEST(RayCast, OpenShapeSeesOutThroughItsGap) {
+  cv::Mat edges = cv::Mat::zeros(60, 60, CV_8U);
+  cv::rectangle(edges, cv::Rect(10, 10, 40, 40), 255);
+  cv::line(edges, cv::Point(20, 10), cv::Point(40, 10), 0);  // a wide gap in the top side
+  edges.at<uchar>(30, 30) = 255;                             // the centre sees out through it
+  EXPECT_EQ(outer_contour(edges, {16, 0, true}).at<uchar>(30, 30), 255);
+  EXPECT_EQ(outer_contour(edges, {16, 0, true}).at<uchar>(49, 30), 255);  // the bottom side still sees down
+}
+
+TEST(RayCast, MaxLengthMakesDistantEdgesInvisible) {
+  cv::Mat edges = cv::Mat::zeros(101, 101, CV_8U);
+  cv::circle(edges, cv::Point(50, 50), 40, 255, 1, cv::LINE_8);
+  edges.at<uchar>(50, 50) = 255;
+  EXPECT_EQ(outer_contour(edges, {16, 0, true}).at<uchar>(50, 50), 0) << "enclosed centre";
+  EXPECT_EQ(outer_contour(edges, {16, 30, true}).at<uchar>(50, 50), 255) << "the circle is 40 px away, rays are 30";
+  EXPECT_EQ(outer_contour(edges, {16, 45, true}).at<uchar>(50, 50), 0);
+}
+
+TEST(RayCast, DiagonalGapsLeakUnlessClosed) {
+  // A diamond drawn with 8-connected diagonal sides encloses its centre, but a ray along the
+  // other diagonal slips between two side pixels that touch only at a corner.
+  cv::Mat edges = cv::Mat::zeros(41, 41, CV_8U);
+  const cv::Point corners[] = {{20, 4}, {36, 20}, {20, 36}, {4, 20}};
+  for (int i = 0; i < 4; ++i) cv::line(edges, corners[i], corners[(i + 1) % 4], 255, 1, cv::LINE_8);
+  for (cv::Point p : {cv::Point(20, 20), cv::Point(19, 20), cv::Point(20, 19)}) edges.at<uchar>(p) = 255;
+  const cv::Mat leaky = outer_contour(edges, {8, 0, false});
+  const cv::Mat closed = outer_contour(edges, {8, 0, true});
+  EXPECT_GT(cv::countNonZero(leaky(cv::Rect(18, 18, 5, 5))), 0) << "without closing, the 45-degree rays leak";
+  EXPECT_EQ(cv::countNonZero(closed(cv::Rect(18, 18, 5, 5))), 0) << "with closing, the centre is enclosed";
+  EXPECT_EQ(cv::countNonZero(closed), cv::countNonZero(edges) - 3) << "every side pixel is still outer";
+}
+
+// The blockers by their definition, on 2x2 windows: a diagonal pair with both other corners empty
+// gets its lower empty corner filled.
+cv::Mat blockers_by_windows(const cv::Mat& edges) {
+  cv::Mat b = edges != 0;
+  for (int y = 0; y + 1 < edges.rows; ++y) {
+    for (int x = 0; x + 1 < edges.cols; ++x) {
+      const bool tl = edges.at<uchar>(y, x) != 0, tr = edges.at<uchar>(y, x + 1) != 0;
+      const bool bl = edges.at<uchar>(y + 1, x) != 0, br = edges.at<uchar>(y + 1, x + 1) != 0;
+      if (tl && br && !tr && !bl) b.at<uchar>(y + 1, x) = 255;
+      if (tr && bl && !tl && !br) b.at<uchar>(y + 1, x + 1) = 255;
+    }
+  }
+  return b;
+}
+
+TEST(RayCast, BlockersFillExactlyTheDiagonalSteps) {
+  for (unsigned seed = 0; seed < 20; ++seed) {
+    const cv::Mat edges = random_edges({53, 47}, 0.15, seed);
+    EXPECT_EQ(cv::countNonZero(ray_blockers(edges, true) != blockers_by_windows(edges)), 0) << "seed " << seed;
+    EXPECT_EQ(cv::countNonZero(ray_blockers(edges, false) != (edges != 0)), 0);
+  }
+}
+
+TEST(DigitalRays, LinesTileTheImageAndRaysAreEightConnected) {
+  for (int rays : {3, 8, 16, 32, 360}) {
+    for (const RayDirection& d : ray_directions(rays, 0)) {
+      ASSERT_LE(std::abs(d.slope), 1.0 + 1e-9);
+      const std::vector<int> offset = line_offsets(200, d.slope);
+      EXPECT_EQ(offset[0], 0);
+      for (std::size_t m = 1; m < offset.size(); ++m) ASSERT_LE(std::abs(offset[m] - offset[m - 1]), 1) << "a ray step skips a pixel";
+    }
+  }
+  // The k directions are evenly spread: 8 rays are the 4 axis and 4 diagonal directions.
+  const std::vector<RayDirection> eight = ray_directions(8, 0);
+  ASSERT_EQ(eight.size(), 8U);
+  for (std::size_t j = 0; j < 8; ++j) EXPECT_DOUBLE_EQ(std::abs(eight[j].slope), j % 2 == 0 ? 0.0 : 1.0) << "direction " << j;
+}
+
+TEST(RayCast, RayLengthCountsEuclideanPixels) {
+  // Along a diagonal a step is sqrt(2) long: 10 px reach 7 steps.
+  EXPECT_EQ(ray_directions(8, 10)[1].max_steps, 7);
+  EXPECT_EQ(ray_directions(8, 10)[0].max_steps, 10);
+}
+
+TEST(RayCast, EmptyAndBlankMapsGiveNoContour) {
+  EXPECT_TRUE(outer_contour_points(cv::Mat(), {}).empty());
+  EXPECT_TRUE(outer_contour_points(cv::Mat::zeros(30, 30, CV_8U), {}).empty());
+  cv::Mat one = cv::Mat::zeros(30, 30, CV_8U);
+  one.at<uchar>(7, 9) = 1;  // any non-zero value is an edge
+  EXPECT_EQ(outer_contour_points(one, {}), std::vector<cv::Point>{cv::Point(9, 7)});
+}
+
+}  // namespace
+}  // namespace vp::contour
