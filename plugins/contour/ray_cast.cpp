@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <cstring>
 
 #include "digital_rays.hpp"
 
@@ -10,20 +11,46 @@ namespace vp::contour {
 namespace {
 
 // Points grouped by their major coordinate: those with major coordinate m are
-// minor[start[m]] .. minor[start[m+1] - 1]; `id` is each one's index in the edge list.
+// minor[start[m]] .. minor[start[m+1] - 1]; `id` is each one's index in the edge list (edge
+// pixels only; blockers need none).
 struct Grouped {
   std::vector<int> start, minor, id;
 };
 
-Grouped by_row(const std::vector<cv::Point>& points, int rows) {
+// The non-zero pixels of an 8-bit map in row-major order, grouped by row. Skips empty runs eight
+// bytes at a time: edge maps are mostly empty.
+Grouped nonzero_by_row(const cv::Mat& edges, std::vector<cv::Point>& points) {
+  Grouped g;
+  g.start.assign(static_cast<std::size_t>(edges.rows) + 1, 0);
+  for (int y = 0; y < edges.rows; ++y) {
+    const uchar* row = edges.ptr<uchar>(y);
+    int x = 0;
+    for (; x + 8 <= edges.cols; x += 8) {
+      std::uint64_t word;
+      std::memcpy(&word, row + x, sizeof word);
+      if (word == 0) continue;
+      for (int i = 0; i < 8; ++i) {
+        if (row[x + i] != 0) points.emplace_back(x + i, y);
+      }
+    }
+    for (; x < edges.cols; ++x) {
+      if (row[x] != 0) points.emplace_back(x, y);
+    }
+    g.start[static_cast<std::size_t>(y) + 1] = static_cast<int>(points.size());
+  }
+  g.minor.resize(points.size());
+  g.id.resize(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) g.minor[i] = points[i].x, g.id[i] = static_cast<int>(i);
+  return g;
+}
+
+Grouped by_row(const std::vector<cv::Point>& points, int rows) {  // points in row-major order
   Grouped g;
   g.start.assign(static_cast<std::size_t>(rows) + 1, 0);
   g.minor.resize(points.size());
-  g.id.resize(points.size());
-  for (std::size_t i = 0; i < points.size(); ++i) {  // points are in row-major order already
+  for (std::size_t i = 0; i < points.size(); ++i) {
     ++g.start[static_cast<std::size_t>(points[i].y) + 1];
     g.minor[i] = points[i].x;
-    g.id[i] = static_cast<int>(i);
   }
   for (int y = 0; y < rows; ++y) g.start[static_cast<std::size_t>(y) + 1] += g.start[static_cast<std::size_t>(y)];
   return g;
@@ -78,11 +105,12 @@ void sweep(const Grouped& edges, const Grouped& extra_blockers, int major_extent
     const int shift = base - offset[static_cast<std::size_t>(m)];
     const auto begin = static_cast<std::size_t>(edges.start[static_cast<std::size_t>(m)]);
     const auto end = static_cast<std::size_t>(edges.start[static_cast<std::size_t>(m) + 1]);
-    for (std::size_t e = begin; e < end; ++e) {  // ask before this row's own pixels block
-      const int distance = d.step * (nearest[static_cast<std::size_t>(edges.minor[e] + shift)] - m);
-      if (distance > max_steps) outer[static_cast<std::size_t>(edges.id[e])] = 1;
+    // A line holds one pixel per row, so a pixel's own update never reaches another's question.
+    for (std::size_t e = begin; e < end; ++e) {
+      int& blocker = nearest[static_cast<std::size_t>(edges.minor[e] + shift)];
+      if (d.step * (blocker - m) > max_steps) outer[static_cast<std::size_t>(edges.id[e])] = 1;
+      blocker = m;
     }
-    for (std::size_t e = begin; e < end; ++e) nearest[static_cast<std::size_t>(edges.minor[e] + shift)] = m;
     const auto extra_end = static_cast<std::size_t>(extra_blockers.start[static_cast<std::size_t>(m) + 1]);
     for (auto b = static_cast<std::size_t>(extra_blockers.start[static_cast<std::size_t>(m)]); b < extra_end; ++b) {
       nearest[static_cast<std::size_t>(extra_blockers.minor[b] + shift)] = m;
@@ -105,17 +133,17 @@ std::vector<cv::Point> outer_contour_points(const cv::Mat& edges, const RayCastS
   CV_Assert(edges.type() == CV_8UC1);
   std::vector<cv::Point> points;
   if (edges.empty()) return points;
-  cv::findNonZero(edges, points);  // row-major
+  const Grouped rows = nonzero_by_row(edges, points);
   if (points.empty()) return points;
   std::vector<cv::Point> extra;
   if (settings.close_diagonal_gaps) extra = diagonal_gap_blockers(edges, points);
+  const Grouped rows_extra = by_row(extra, edges.rows);
 
   std::vector<std::uint8_t> outer(points.size(), 0);
   std::vector<int> nearest;
-  Grouped rows, rows_extra, columns, columns_extra;
+  Grouped columns, columns_extra;
   for (const RayDirection& d : ray_directions(settings.rays, settings.max_length)) {
     if (d.y_major) {
-      if (rows.start.empty()) rows = by_row(points, edges.rows), rows_extra = by_row(extra, edges.rows);
       sweep(rows, rows_extra, edges.rows, edges.cols, d, nearest, outer);
     } else {
       if (columns.start.empty()) columns = by_column(points, edges.cols), columns_extra = by_column(extra, edges.cols);
