@@ -6,6 +6,6 @@ vp_set_warnings(vp_engine_bench)
 
 get_filename_component(VP_BENCH_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" ABSOLUTE)
 add_executable(vp_contour_bench contour_bench.cpp)
-target_link_libraries(vp_contour_bench PRIVATE vp_edges_core vp_contour_core opencv_imgcodecs)
+target_link_libraries(vp_contour_bench PRIVATE vp_edges_core vp_contour_core opencv_imgcodecs opencv_ximgproc)
 target_compile_definitions(vp_contour_bench PRIVATE VP_BENCH_DATA_DIR="${VP_BENCH_DATA_DIR}")
 vp_set_warnings(vp_contour_bench)

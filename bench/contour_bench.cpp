@@ -3,7 +3,8 @@
 //             400x400 and a 600x450 edge map with k = 8, 16, 32 rays (target: sweep <= 0.3 ms
 //             for 400x400, k = 16, one core);
 //   edges   — the whole edges.Canny kernel (gray, Gaussian, median, Sobel, Canny, orientations)
-//             and edges.FromLineArt against bare cv::Canny on the same image.
+//             and edges.FromLineArt against bare cv::Canny on the same image, and the sparse
+//             Zhang-Suen thinning against cv::ximgproc::thinning (same output, tested).
 // Real inputs from VP_DATA_DIR (default ../shared/data): fdcm_liu/ray.jpg, its shipped edge map
 // and an IKEA manual page; synthetic outlines stand in when the data is missing.
 // Usage: vp_contour_bench [raycast|edges]...   (default: both). One core unless VP_BENCH_THREADS.
@@ -16,6 +17,7 @@
 #include <opencv2/core/utility.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <opencv2/ximgproc.hpp>
 #include <random>
 #include <string>
 #include <vector>
@@ -24,6 +26,7 @@
 #include "gray8.hpp"
 #include "line_art.hpp"
 #include "ray_cast.hpp"
+#include "thinning.hpp"
 
 namespace {
 
@@ -119,6 +122,12 @@ void bench_edges() {
     std::printf("  %-22s cv::Canny %6.3f ms   edges.Canny %6.3f ms (%4.1fx)   edges.FromLineArt %6.3f ms (%4.1fx)\n", name, bare,
                 canny, canny / bare, lines, lines / bare);
   }
+  cv::Mat ink;
+  cv::threshold(edges::to_gray8(page), ink, 128, 255, cv::THRESH_BINARY_INV);
+  const double opencv = median_ms([&] { cv::Mat t; cv::ximgproc::thinning(ink, t, cv::ximgproc::THINNING_ZHANGSUEN); });
+  const double sparse = median_ms([&] { cv::Mat t = edges::zhang_suen_thinning(ink); });
+  std::printf("  thinning the manual page's ink: cv::ximgproc::thinning %.3f ms   sparse Zhang-Suen %.3f ms => %.1fx\n", opencv, sparse,
+              opencv / sparse);
 }
 
 }  // namespace

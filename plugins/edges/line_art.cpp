@@ -1,37 +1,34 @@
 #include "line_art.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
-#include <opencv2/ximgproc.hpp>
 
 #include "canny.hpp"
+#include "thinning.hpp"
 
 namespace vp::edges {
 
-cv::Mat structure_tensor_orientation(const cv::Mat& mask, const cv::Mat& edges, double sigma) {
-  cv::Mat ink;
-  mask.convertTo(ink, CV_32F, 1.0 / 255.0);
-  cv::Mat gx, gy;
-  cv::Sobel(ink, gx, CV_32F, 1, 0, 3, 1, 0, cv::BORDER_REPLICATE);
-  cv::Sobel(ink, gy, CV_32F, 0, 1, 3, 1, 0, cv::BORDER_REPLICATE);
-  cv::Mat jxx = gx.mul(gx), jyy = gy.mul(gy), jxy = gx.mul(gy);
-  const cv::Size window(0, 0);
-  cv::GaussianBlur(jxx, jxx, window, sigma, sigma, cv::BORDER_REPLICATE);
-  cv::GaussianBlur(jyy, jyy, window, sigma, sigma, cv::BORDER_REPLICATE);
-  cv::GaussianBlur(jxy, jxy, window, sigma, sigma, cv::BORDER_REPLICATE);
-
-  cv::Mat orientation = cv::Mat::zeros(mask.size(), CV_32F);
-  for (int y = 0; y < mask.rows; ++y) {
-    const uchar* edge = edges.ptr<uchar>(y);
-    const float* xx = jxx.ptr<float>(y);
-    const float* yy = jyy.ptr<float>(y);
-    const float* xy = jxy.ptr<float>(y);
-    float* angle = orientation.ptr<float>(y);
-    for (int x = 0; x < mask.cols; ++x) {
-      if (edge[x] == 0) continue;
-      // The dominant gradient direction is half the angle of (Jxx - Jyy, 2 Jxy); the line runs across it.
-      const float gradient = 0.5F * std::atan2(2.0F * xy[x], xx[x] - yy[x]);
-      angle[x] = vision::tangent_from_gradient(std::cos(gradient), std::sin(gradient));
+cv::Mat line_orientation(const cv::Mat& lines, int radius) {
+  cv::Mat orientation = cv::Mat::zeros(lines.size(), CV_32F);
+  for (int y = 0; y < lines.rows; ++y) {
+    const uchar* row = lines.ptr<uchar>(y);
+    for (int x = 0; x < lines.cols; ++x) {
+      if (row[x] == 0) continue;
+      // Second moments of the neighbours' offsets; the axis of the largest one runs along the line.
+      int n = 0, sx = 0, sy = 0, sxx = 0, syy = 0, sxy = 0;
+      for (int v = std::max(0, y - radius); v <= std::min(lines.rows - 1, y + radius); ++v) {
+        const uchar* near = lines.ptr<uchar>(v);
+        for (int u = std::max(0, x - radius); u <= std::min(lines.cols - 1, x + radius); ++u) {
+          if (near[u] == 0) continue;
+          const int dx = u - x, dy = v - y;
+          ++n, sx += dx, sy += dy, sxx += dx * dx, syy += dy * dy, sxy += dx * dy;
+        }
+      }
+      if (n < 2) continue;
+      const double cxx = sxx - static_cast<double>(sx) * sx / n, cyy = syy - static_cast<double>(sy) * sy / n;
+      const double cxy = sxy - static_cast<double>(sx) * sy / n;
+      orientation.at<float>(y, x) = vision::fold_orientation(static_cast<float>(0.5 * std::atan2(2 * cxy, cxx - cyy)));
     }
   }
   return orientation;
@@ -51,12 +48,8 @@ LineArtResult line_art_edges(const cv::Mat& gray, const LineArtSettings& s) {
     mask.setTo(0, gray == s.threshold);
   }
   EdgeMap& map = result.map;
-  if (s.thin) {
-    cv::ximgproc::thinning(mask, map.edges, cv::ximgproc::THINNING_ZHANGSUEN);
-  } else {
-    map.edges = mask;
-  }
-  map.orientation = structure_tensor_orientation(mask, map.edges, s.orientation_sigma);
+  map.edges = s.thin ? zhang_suen_thinning(mask) : mask;
+  map.orientation = line_orientation(map.edges, s.orientation_radius);
   return result;
 }
 

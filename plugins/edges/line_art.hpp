@@ -1,8 +1,8 @@
 #pragma once
 // Edges of a drawing that already is lines: a manual's line art (dark on light) or an edge map
-// computed elsewhere (bright on dark). The lines become a one-pixel-wide edge map; orientations
-// come from the structure tensor of the line mask, which is defined on a line's centre too
-// (where the plain gradient of a symmetric line vanishes).
+// computed elsewhere (bright on dark). The lines become a one-pixel-wide edge map; each pixel's
+// orientation is the principal axis of the line pixels around it (on a line's centre line the
+// image gradient vanishes, so it cannot serve as for photos).
 #include <opencv2/core.hpp>
 #include <vp/vision/edge_map.hpp>
 
@@ -14,7 +14,7 @@ struct LineArtSettings {
   Polarity polarity = Polarity::automatic;  // automatic: dark lines when the median level is >= 128
   int threshold = 128;                      // ink: darker (dark lines) or brighter (bright lines) than this
   bool thin = true;                         // Zhang-Suen thinning to one-pixel-wide lines
-  double orientation_sigma = 2.0;           // structure-tensor window; use more than half the line width
+  int orientation_radius = 3;               // neighbourhood (pixels) whose line pixels give the orientation
 };
 
 struct LineArtResult {
@@ -25,8 +25,9 @@ struct LineArtResult {
 // `gray` is 8-bit single-channel.
 LineArtResult line_art_edges(const cv::Mat& gray, const LineArtSettings& settings);
 
-// The tangent orientation in [0, π) of every nonzero pixel of `edges`, from the structure tensor
-// of `mask` (nonzero = line) smoothed with a Gaussian of standard deviation `sigma`.
-cv::Mat structure_tensor_orientation(const cv::Mat& mask, const cv::Mat& edges, double sigma);
+// The tangent orientation in [0, π) of every non-zero pixel of `lines`, from the principal axis of
+// the non-zero pixels within `radius` (a square window); 0 for an isolated pixel. Lines should
+// be thinner than the window, so thin them first.
+cv::Mat line_orientation(const cv::Mat& lines, int radius);
 
 }  // namespace vp::edges

@@ -7,7 +7,7 @@ function(vp_kernel_test name)
   gtest_discover_tests(${name} PROPERTIES LABELS unit DISCOVERY_TIMEOUT 30)
 endfunction()
 
-vp_kernel_test(vp_edges_tests SOURCES edges_test.cpp LIBRARIES vp_edges_core)
+vp_kernel_test(vp_edges_tests SOURCES edges_test.cpp thinning_test.cpp LIBRARIES vp_edges_core opencv_ximgproc)
 vp_kernel_test(vp_contour_tests SOURCES ray_cast_test.cpp LIBRARIES vp_contour_core opencv_imgproc)
 vp_kernel_test(vp_shape_tests SOURCES shape_test.cpp LIBRARIES vp_shape_core)
 

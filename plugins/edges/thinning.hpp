@@ -1,0 +1,13 @@
+#pragma once
+// Zhang-Suen thinning of a binary image, the same result as cv::ximgproc::thinning
+// (THINNING_ZHANGSUEN) but visiting only the ink pixels still alive instead of every pixel on
+// every pass: a manual page is ~2% ink, and OpenCV's version spends ~50 ms on one.
+#include <opencv2/core.hpp>
+
+namespace vp::edges {
+
+// `binary` is 8-bit, non-zero = ink. Returns 255 on the skeleton, 0 elsewhere. Like OpenCV's,
+// pixels on the image border are never removed.
+cv::Mat zhang_suen_thinning(const cv::Mat& binary);
+
+}  // namespace vp::edges
