@@ -73,10 +73,14 @@ int describe_command(const std::string& type, bool json) {
   auto registry = load_registry(!json);
   if (const engine::StageEntry* e = registry->find_stage(type)) return describe_stage(*e, json);
   if (const engine::TypeEntry* t = registry->find_type(type)) {
+    bool drawable = t->draw != nullptr;
     if (json) {
-      std::printf("%s\n", nlohmann::json{{"type", t->info.name}, {"kind", "payload"}, {"doc", t->info.doc}, {"file", t->file}}.dump(2).c_str());
+      std::printf("%s\n", nlohmann::json{{"type", t->info.name}, {"kind", "payload"}, {"doc", t->info.doc}, {"file", t->file}, {"drawable", drawable}}
+                              .dump(2)
+                              .c_str());
     } else {
-      std::printf("%s  (payload type, from %s)\n\n  %s\n", t->info.name, t->file.c_str(), t->info.doc);
+      std::printf("%s  (payload type, from %s)\n\n  %s\n\n  drawable: %s\n", t->info.name, t->file.c_str(), t->info.doc,
+                  drawable ? "yes (vpipe run --tap STAGE.PORT writes it as images)" : "no (it has no to_image, so --tap cannot show it)");
     }
     return kOk;
   }

@@ -9,6 +9,16 @@ namespace vp::cli {
 namespace {
 std::string abi(const engine::PluginRecord& p) { return std::to_string(p.abi_major) + "." + std::to_string(p.abi_minor); }
 
+// Payload type names, those --tap can draw marked.
+std::string types_text(const engine::Registry& registry, const std::vector<std::string>& names) {
+  std::vector<std::string> marked;
+  for (const std::string& n : names) {
+    const engine::TypeEntry* t = registry.find_type(n);
+    marked.push_back(t != nullptr && t->draw != nullptr ? n + " (drawable)" : n);
+  }
+  return engine::join(marked);
+}
+
 }  // namespace
 
 int plugins_command(bool json) {
@@ -30,6 +40,7 @@ int plugins_command(bool json) {
     }
     std::printf("%s\n", nlohmann::json{{"abi", std::to_string(kAbiMajor) + "." + std::to_string(kAbiMinor)},
                                        {"build_tag", VP_BUILD_TAG},
+                                       {"drawable_types", registry->drawable_types()},
                                        {"loaded", loaded},
                                        {"rejected", rejected}}
                             .dump(2)
@@ -41,7 +52,7 @@ int plugins_command(bool json) {
   for (const auto& [name, type] : registry->types()) {
     if (type.file == engine::kBuiltIn) builtin.push_back(name);
   }
-  std::printf("built-in payload types: %s\n\n", engine::join(builtin).c_str());
+  std::printf("built-in payload types: %s\n\n", types_text(*registry, builtin).c_str());
   std::size_t n_loaded = 0;
   for (const engine::PluginRecord& p : plugins) {
     if (!p.loaded) continue;
@@ -49,7 +60,7 @@ int plugins_command(bool json) {
     std::printf("%s %s  (ABI %s)  %s\n", p.name.c_str(), p.version.c_str(), abi(p).c_str(), p.file.c_str());
     if (!p.description.empty()) std::printf("    %s\n", p.description.c_str());
     if (!p.stage_types.empty()) std::printf("    stages: %s\n", engine::join(p.stage_types).c_str());
-    if (!p.payload_types.empty()) std::printf("    types:  %s\n", engine::join(p.payload_types).c_str());
+    if (!p.payload_types.empty()) std::printf("    types:  %s\n", types_text(*registry, p.payload_types).c_str());
   }
   if (n_loaded == 0) std::printf("no plugins loaded (search path: $VP_PLUGIN_PATH, then the installation's plugin folder)\n");
   bool header = false;

@@ -59,9 +59,9 @@ TEST(Cli, ValidateOfAMissingFileNamesIt) {
 TEST(Cli, PluginsListsLoadedAndRejectedWithVersionsAndFiles) {
   Result r = vpipe({"plugins"}, "VP_PLUGIN_PATH=" + quote(VP_TEST_BAD_PLUGINS));
   EXPECT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_THAT(r.out, HasSubstr("io 0.1.0  (ABI 1.0)"));
+  EXPECT_THAT(r.out, HasSubstr("io 0.1.0  (ABI 1.1)"));
   EXPECT_THAT(r.out, HasSubstr("stages: image.GaussianBlur"));
-  EXPECT_THAT(r.out, HasSubstr("REJECTED " + std::string(VP_TEST_BAD_PLUGINS) + "/vp_bad_abi_major.so: incompatible: plugin ABI 999.0, vpipe ABI 1.0"));
+  EXPECT_THAT(r.out, HasSubstr("REJECTED " + std::string(VP_TEST_BAD_PLUGINS) + "/vp_bad_abi_major.so: incompatible: plugin ABI 999.1, vpipe ABI 1.1"));
   EXPECT_THAT(r.out, HasSubstr("vp_bad_throws.so: registration threw: cannot find my model file"));
 }
 
@@ -77,6 +77,16 @@ TEST(Cli, PluginsJson) {
   bool found = false;
   for (const auto& p : j["loaded"]) found |= p["name"] == "image";
   EXPECT_TRUE(found) << r.out;
+}
+
+TEST(Cli, PluginsSayWhichPayloadTypesAreDrawable) {
+  Result r = vpipe({"plugins"}, with_test_plugins());
+  EXPECT_THAT(r.out, HasSubstr("built-in payload types: vp.Image (drawable), vp.ImageSet, vp.Measurements"));
+  EXPECT_THAT(r.out, HasSubstr("types:  test.Swatch (drawable)"));
+  nlohmann::json j = nlohmann::json::parse(vpipe({"plugins", "--json"}, with_test_plugins()).out);
+  std::vector<std::string> drawable = j["drawable_types"];
+  EXPECT_THAT(drawable, ::testing::IsSupersetOf({"test.Swatch", "vp.Image"}));
+  EXPECT_THAT(drawable, ::testing::Not(::testing::Contains("vp.Measurements")));
 }
 
 TEST(Cli, DescribeShowsPortsParametersDefaultsRangesAndDocs) {
@@ -112,6 +122,9 @@ TEST(Cli, DescribeAPayloadType) {
   Result r = vpipe({"describe", "vp.Image"});
   EXPECT_EQ(r.exit_code, 0);
   EXPECT_THAT(r.out, HasSubstr("payload type"));
+  EXPECT_THAT(r.out, HasSubstr("drawable: yes"));
+  EXPECT_THAT(vpipe({"describe", "vp.Measurements"}).out, HasSubstr("drawable: no"));
+  EXPECT_EQ(nlohmann::json::parse(vpipe({"describe", "--json", "vp.Image"}).out)["drawable"], true);
 }
 
 TEST(Cli, GraphIsDotWithPortTypesOnTheEdges) {

@@ -33,14 +33,31 @@ TEST(Loader, RejectsAnotherAbiMajorNamingBothVersions) {
   Registry r;
   EXPECT_FALSE(load_plugin(r, kBad / "vp_bad_abi_major.so"));
   EXPECT_EQ(last_record(r).file, (kBad / "vp_bad_abi_major.so").string());
-  EXPECT_THAT(last_record(r).reason, HasSubstr("incompatible: plugin ABI 999.0, vpipe ABI 1.0 (major versions differ"));
+  EXPECT_THAT(last_record(r).reason, HasSubstr("incompatible: plugin ABI 999.1, vpipe ABI 1.1 (major versions differ"));
   EXPECT_EQ(r.find_stage("bad.Dummy"), nullptr) << "nothing of a rejected plugin is registered";
 }
 
 TEST(Loader, RejectsANewerAbiMinor) {
   Registry r;
   EXPECT_FALSE(load_plugin(r, kBad / "vp_bad_abi_minor.so"));
-  EXPECT_THAT(last_record(r).reason, HasSubstr("plugin ABI 1.99 is newer than vpipe ABI 1.0"));
+  EXPECT_THAT(last_record(r).reason, HasSubstr("plugin ABI 1.99 is newer than vpipe ABI 1.1"));
+}
+
+TEST(Loader, LoadsAPluginBuiltAgainstAnOlderAbiMinor) {
+  Registry r;
+  ASSERT_TRUE(load_plugin(r, fs::path(VP_TEST_OLD_PLUGINS) / "vp_abi_1_0.so")) << last_record(r).reason;
+  EXPECT_EQ(last_record(r).abi_minor, 0u);
+  ASSERT_NE(r.find_stage("old.MakeCount"), nullptr);
+  ASSERT_NE(r.find_type("old.Count"), nullptr);
+  EXPECT_EQ(r.find_type("old.Count")->draw, nullptr) << "it has no to_image";
+}
+
+TEST(Loader, APluginDefinedTypeWithToImageIsDrawable) {
+  Registry r;
+  ASSERT_TRUE(load_plugin(r, kGood / "vp_test_stages.so")) << last_record(r).reason;
+  ASSERT_NE(r.find_type("test.Swatch"), nullptr);
+  EXPECT_NE(r.find_type("test.Swatch")->draw, nullptr);
+  EXPECT_EQ(r.find_type("test.Swatch")->file, (kGood / "vp_test_stages.so").string());
 }
 
 TEST(Loader, RejectsAnotherBuildTag) {

@@ -14,6 +14,23 @@
 #include <thread>
 
 namespace vp::test {
+// A payload type defined by a plugin and drawable (for --tap): a patch of one grey level.
+struct Swatch {
+  int level = 0;
+};
+void to_json(const Swatch& s, JsonWriter& j) {
+  j.begin_object();
+  j.field("level", s.level);
+  j.end_object();
+}
+void to_image(const Swatch& s, cv::Mat& out) {
+  if (s.level < 0 || s.level > 255) throw Error("level " + std::to_string(s.level) + " is not a grey level");
+  out = cv::Mat(8, 16, CV_8UC3, cv::Scalar::all(s.level));
+}
+}  // namespace vp::test
+VP_PAYLOAD_TYPE(vp::test::Swatch, "test.Swatch", "A 16x8 patch of one grey level (drawable)");
+
+namespace vp::test {
 
 void Counters::reset() {
   instances = 0;
@@ -284,6 +301,7 @@ class Collect final : public Sink {
 }  // namespace
 
 void register_test_stages(Registrar& r) {
+  r.type<Swatch>();
   r.source<TestSource>("test.Source");
   r.stage<Add>("test.Add");
   r.stage<Serial>("test.Serial");

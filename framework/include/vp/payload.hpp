@@ -10,12 +10,22 @@
 //   namespace my { struct Blob { int count; };
 //                  inline void to_json(const Blob& b, vp::JsonWriter& j) { j.begin_object(); j.field("count", b.count); j.end_object(); } }
 //   VP_PAYLOAD_TYPE(my::Blob, "my.Blob", "A count of blobs");
+//
+// A payload type is also drawable (so that `vpipe run --tap` can show it) when a `to_image` is
+// found the same way: `void to_image(const my::Blob& b, cv::Mat& out)`, writing an 8-bit image
+// with 1 channel or 3 (BGR). It may throw vp::Error to say why a value cannot be drawn.
 #include <concepts>
 #include <cstring>
 #include <memory>
 #include <string>
 #include <vp/error.hpp>
 #include <vp/json.hpp>
+
+// Declared only: the concept below names cv::Mat without making every user of this header include
+// OpenCV.
+namespace cv {
+class Mat;
+}
 
 namespace vp {
 
@@ -40,6 +50,17 @@ template <PayloadType T>
 TypeInfo type_info_of() {
   return TypeInfo{PayloadTraits<T>::name, PayloadTraits<T>::doc,
                   [](const void* value, JsonWriter& out) { to_json(*static_cast<const T*>(value), out); }};
+}
+
+template <class T>
+concept Drawable = PayloadType<T> && requires(const T& value, cv::Mat& out) { to_image(value, out); };
+
+// Draws a value of a drawable type (passed as the payload's raw pointer) into `out`.
+using DrawFn = void (*)(const void* value, cv::Mat& out);
+
+template <Drawable T>
+DrawFn draw_fn_of() {
+  return [](const void* value, cv::Mat& out) { to_image(*static_cast<const T*>(value), out); };
 }
 
 class Payload {

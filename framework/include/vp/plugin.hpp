@@ -21,7 +21,7 @@ namespace vp {
 
 // Major: incompatible changes to the SDK's classes. Minor: additions a newer host can still load.
 inline constexpr std::uint32_t kAbiMajor = 1;
-inline constexpr std::uint32_t kAbiMinor = 0;
+inline constexpr std::uint32_t kAbiMinor = 1;  // 1.1 added drawable types (Registrar::add_type_drawing)
 
 using StageFactory = std::unique_ptr<Stage> (*)();
 using SourceFactory = std::unique_ptr<Source> (*)();
@@ -52,6 +52,7 @@ class VP_API Registrar {
   template <PayloadType T>
   void type() {
     add_type(type_info_of<T>());
+    if constexpr (Drawable<T>) add_type_drawing(PayloadTraits<T>::name, draw_fn_of<T>());
   }
 
  protected:
@@ -59,6 +60,9 @@ class VP_API Registrar {
   virtual void add_source(std::string type, DeclareFn declare, SourceFactory make) = 0;
   virtual void add_sink(std::string type, DeclareFn declare, SinkFactory make) = 0;
   virtual void add_type(const TypeInfo& info) = 0;
+  // New virtuals go last, so that the vtable of plugins built against an older minor is a prefix.
+  // Since 1.1: called after add_type for a type that has a to_image.
+  virtual void add_type_drawing(const char* type, DrawFn draw) = 0;
 };
 
 }  // namespace vp

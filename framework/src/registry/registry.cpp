@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cstring>
 #include <functional>
 #include <regex>
 #include <set>
@@ -27,7 +28,7 @@ namespace {
 class StagingRegistrar final : public Registrar {
  public:
   std::vector<StageEntry> stages;
-  std::vector<TypeInfo> types;
+  std::vector<TypeEntry> types;
 
  protected:
   void add_stage(std::string type, DeclareFn declare, StageFactory make) override {
@@ -39,7 +40,12 @@ class StagingRegistrar final : public Registrar {
   void add_sink(std::string type, DeclareFn declare, SinkFactory make) override {
     add(std::move(type), NodeKind::sink, declare).make_sink = make;
   }
-  void add_type(const TypeInfo& info) override { types.push_back(info); }
+  void add_type(const TypeInfo& info) override { types.push_back(TypeEntry{info, nullptr, {}}); }
+  void add_type_drawing(const char* type, DrawFn draw) override {
+    auto it = std::find_if(types.begin(), types.end(), [&](const TypeEntry& t) { return std::strcmp(t.info.name, type) == 0; });
+    if (it == types.end()) throw Error(std::string("payload type '") + type + "' has a drawing but was not registered");
+    it->draw = draw;
+  }
 
  private:
   StageEntry& add(std::string type, NodeKind kind, DeclareFn declare) {
@@ -120,7 +126,8 @@ std::vector<std::string> Registry::add_plugins(std::vector<StagedPlugin> plugins
   std::map<std::string, std::size_t, std::less<>> type_owner;
   for (std::size_t i = 0; i < plugins.size(); ++i) {
     std::set<std::string, std::less<>> mine;
-    for (const TypeInfo& t : plugins[i].types) {
+    for (const TypeEntry& entry : plugins[i].types) {
+      const TypeInfo& t = entry.info;
       if (const TypeEntry* old = find_type(t.name)) {
         why[i] = std::string("payload type '") + t.name + "' is already registered by " + old->file;
       } else if (auto o = type_owner.find(t.name); o != type_owner.end()) {
@@ -163,7 +170,10 @@ std::vector<std::string> Registry::add_plugins(std::vector<StagedPlugin> plugins
   }
   for (std::size_t i = 0; i < plugins.size(); ++i) {
     if (!why[i].empty()) continue;
-    for (const TypeInfo& t : plugins[i].types) types_.emplace(t.name, TypeEntry{t, plugins[i].file});
+    for (TypeEntry& t : plugins[i].types) {
+      t.file = plugins[i].file;
+      types_.emplace(t.info.name, std::move(t));
+    }
     for (StageEntry& e : plugins[i].stages) {
       e.plugin = plugins[i].name;
       e.file = plugins[i].file;
@@ -194,6 +204,14 @@ const TypeEntry* Registry::find_type(std::string_view name) const {
 std::vector<std::string> Registry::stage_types() const {
   std::vector<std::string> out;
   for (const auto& [type, entry] : stages_) out.push_back(type);
+  return out;
+}
+
+std::vector<std::string> Registry::drawable_types() const {
+  std::vector<std::string> out;
+  for (const auto& [name, entry] : types_) {
+    if (entry.draw != nullptr) out.push_back(name);
+  }
   return out;
 }
 

@@ -27,6 +27,7 @@ struct StageEntry {
 
 struct TypeEntry {
   TypeInfo info;
+  DrawFn draw = nullptr;  // null: the type has no to_image, so it cannot be tapped
   std::string file;
 };
 
@@ -44,7 +45,7 @@ struct PluginRecord {
 struct StagedPlugin {
   std::string name, file;
   std::vector<StageEntry> stages;
-  std::vector<TypeInfo> types;
+  std::vector<TypeEntry> types;  // `file` is set when they are registered
 };
 
 // Runs a plugin's registration function into a StagedPlugin. Throws vp::Error if it throws or
@@ -70,6 +71,7 @@ class Registry {
   const StageEntry* find_stage(std::string_view type) const;
   const TypeEntry* find_type(std::string_view name) const;
   std::vector<std::string> stage_types() const;
+  std::vector<std::string> drawable_types() const;
   const std::map<std::string, StageEntry, std::less<>>& stages() const { return stages_; }
   const std::map<std::string, TypeEntry, std::less<>>& types() const { return types_; }
   const std::vector<PluginRecord>& plugins() const { return plugins_; }

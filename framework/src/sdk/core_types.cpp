@@ -1,3 +1,5 @@
+#include <opencv2/core.hpp>
+#include <vp/error.hpp>
 #include <vp/types/image.hpp>
 #include <vp/types/measurements.hpp>
 
@@ -32,6 +34,28 @@ void to_json(const ImageSet& set, JsonWriter& out) {
   out.begin_array();
   for (const Image& view : set.views) to_json(view, out);
   out.end_array();
+}
+
+void to_image(const Image& image, cv::Mat& out) {
+  const cv::Mat& m = image.pixels;
+  if (m.empty()) throw Error("the image is empty");
+  cv::Mat shown;
+  if (m.channels() == 1 || m.channels() == 3) {
+    shown = m;
+  } else if (m.channels() == 4) {
+    shown.create(m.size(), CV_MAKETYPE(m.depth(), 3));
+    const int bgr[] = {0, 0, 1, 1, 2, 2};
+    cv::mixChannels(&m, 1, &shown, 1, bgr, 3);
+  } else {
+    cv::extractChannel(m, shown, 0);
+  }
+  if (shown.depth() == CV_8U) {
+    out = shown;
+    return;
+  }
+  // minMaxIdx, behind normalize, has no half-float support.
+  if (shown.depth() == CV_16F) shown.convertTo(shown, CV_32F);
+  cv::normalize(shown, out, 0, 255, cv::NORM_MINMAX, CV_8U);
 }
 
 void to_json(const Measurements& m, JsonWriter& out) {

@@ -19,6 +19,9 @@ struct ImageSet {
 
 void to_json(const Image& image, JsonWriter& out);
 void to_json(const ImageSet& set, JsonWriter& out);
+// For debug taps: 8-bit pixels as they are, other depths stretched from their minimum and maximum
+// to 0..255; 4 channels lose alpha, 2 or more than 4 show the first. Throws vp::Error if empty.
+void to_image(const Image& image, cv::Mat& out);
 
 // "8U", "16U", "32F", ...: OpenCV's depth names without the CV_ prefix.
 const char* depth_name(int cv_depth);
