@@ -20,6 +20,7 @@ add_library(vpipe SHARED
   src/run/log.cpp
   src/run/progress.cpp
   src/run/runner.cpp
+  src/run/taps.cpp
   src/run/trace.cpp)
 add_library(vpipe::vpipe ALIAS vpipe)
 set_target_properties(vpipe PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 1 EXPORT_NAME vpipe)
@@ -28,7 +29,7 @@ target_include_directories(vpipe
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(vpipe
   PUBLIC opencv_core
-  PRIVATE yaml-cpp TBB::tbb nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS} Threads::Threads)
+  PRIVATE opencv_imgcodecs yaml-cpp TBB::tbb nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS} Threads::Threads)
 file(RELATIVE_PATH VP_PLUGIN_RELDIR ${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_BINDIR} ${CMAKE_INSTALL_PREFIX}/${VP_PLUGIN_INSTALL_DIR})
 target_compile_definitions(vpipe PRIVATE VP_PLUGIN_RELDIR="${VP_PLUGIN_RELDIR}")
 vp_set_warnings(vpipe)

@@ -1,6 +1,8 @@
 #pragma once
 // The vpipe subcommands. Each returns the process exit code (see ExitCode in host.hpp).
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "host.hpp"
 
@@ -13,6 +15,8 @@ struct RunArgs {
   bool resume = false;
   bool quiet = false;
   std::string trace;
+  std::vector<std::string> taps;          // "stage.port"
+  std::optional<std::string> tap_dir;     // default: <output>/taps
 };
 
 int run_command(const RunArgs& args);

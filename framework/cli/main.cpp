@@ -31,6 +31,9 @@ int main(int argc, char** argv) {
   run_cmd->add_flag("--fail-fast", run.fail_fast, "Stop at the first item that fails");
   run_cmd->add_flag("--resume", run.resume, "Skip items the results of an earlier, interrupted run already hold");
   run_cmd->add_option("--trace", run.trace, "Write per-stage timings as Chrome trace JSON to this file");
+  run_cmd->add_option("--tap", run.taps, "STAGE.PORT: draw what this output carries for every item, as <tap dir>/STAGE.PORT/<item>.png (repeatable)")
+      ->allow_extra_args(false);
+  run_cmd->add_option("--tap-dir", run.tap_dir, "Folder for --tap images (default: <output>/taps)");
   run_cmd->add_flag("--quiet,-q", run.quiet, "No progress or information, only warnings and errors");
 
   PipelineArgs validate;

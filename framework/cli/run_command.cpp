@@ -26,6 +26,25 @@ void install_stop_handlers() {
   sigaction(SIGTERM, &action, nullptr);
 }
 
+// The --tap outputs, checked against the plan; nullopt, after printing why, if any is wrong.
+std::optional<std::vector<engine::Tap>> taps_for(const engine::Registry& registry, const engine::Plan& plan, const RunArgs& args) {
+  if (args.taps.empty()) return std::vector<engine::Tap>{};
+  engine::Diagnostics diagnostics;
+  std::vector<engine::Tap> taps;
+  if (!args.tap_dir && !args.pipeline.output) {
+    diagnostics.error({plan.file, 0, 0}, "", "--tap needs a folder for its images: pass --tap-dir DIR, or --output DIR to use DIR/taps");
+  } else {
+    std::filesystem::path dir = args.tap_dir ? std::filesystem::path(*args.tap_dir) : std::filesystem::path(*args.pipeline.output) / "taps";
+    taps = engine::resolve_taps(plan, registry, args.taps, dir, diagnostics);
+  }
+  for (const engine::Diagnostic& d : diagnostics.all()) std::fprintf(stderr, "%s\n", d.format().c_str());
+  if (diagnostics.has_errors()) {
+    engine::log_error(args.pipeline.path + ": " + std::to_string(diagnostics.error_count()) + " error(s) in --tap; nothing was run");
+    return std::nullopt;
+  }
+  return taps;
+}
+
 }  // namespace
 
 int run_command(const RunArgs& args) {
@@ -37,6 +56,8 @@ int run_command(const RunArgs& args) {
     engine::log_error(args.pipeline.path + ": " + std::to_string(diagnostics.error_count()) + " error(s); nothing was run");
     return kInvalid;
   }
+  std::optional<std::vector<engine::Tap>> taps = taps_for(*registry, *plan, args);
+  if (!taps) return kInvalid;
   if (args.pipeline.output) {
     std::error_code ec;
     std::filesystem::create_directories(*args.pipeline.output, ec);
@@ -48,6 +69,7 @@ int run_command(const RunArgs& args) {
   config.fail_fast = args.fail_fast;
   config.resume = args.resume;
   config.trace_path = args.trace;
+  config.taps = std::move(*taps);
   config.progress = engine::progress_mode_for_stderr(args.quiet);
   config.stop = &g_stop;
   install_stop_handlers();

@@ -273,6 +273,26 @@ class ImageOut final : public Stage {
   void process(Context& ctx) override { ctx.out("image", Image{}); }
 };
 
+class MakeSwatch final : public Stage {
+ public:
+  static void declare(Contract& c) {
+    c.doc("Outputs a test.Swatch of grey level v (which cannot be drawn outside 0..255).");
+    c.input<Measurements>("value", "v");
+    c.output<Swatch>("swatch", "level = v");
+  }
+  void process(Context& ctx) override { ctx.out("swatch", Swatch{static_cast<int>(value_of(ctx, "value"))}); }
+};
+
+class OnceSwatch final : public Stage {
+ public:
+  static void declare(Contract& c) {
+    c.doc("Runs once per run; outputs a test.Swatch of grey level 7.");
+    c.output<Swatch>("swatch", "level = 7");
+    c.once_per_run();
+  }
+  void process(Context& ctx) override { ctx.out("swatch", Swatch{7}); }
+};
+
 class OnceWithInput final : public Stage {
  public:
   static void declare(Contract& c) {
@@ -313,6 +333,8 @@ void register_test_stages(Registrar& r) {
   r.stage<Noop>("test.Noop");
   r.stage<WrongOutput>("test.WrongOutput");
   r.stage<ImageOut>("test.ImageOut");
+  r.stage<MakeSwatch>("test.MakeSwatch");
+  r.stage<OnceSwatch>("test.OnceSwatch");
   r.stage<OnceWithInput>("test.OnceWithInput");
   r.sink<Collect>("test.Collect");
 }

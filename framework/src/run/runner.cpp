@@ -126,6 +126,7 @@ class Runner {
     // OpenCV's), for the whole run, once-per-run stages included.
     tbb::global_control cap(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(jobs_));
     tbb::task_arena arena(jobs_);
+    make_tap_folders(config_.taps);
     arena.execute([&] {
       run_once_per_run_stages();
       open_stages();
@@ -152,10 +153,11 @@ class Runner {
     ItemState run_item;
     run_item.spec.key = "(run)";
     run_item.values.resize(plan_.slot_types.size());
-    for (const PlanNode& n : plan_.nodes) {
+    for (std::size_t i = 0; i < plan_.nodes.size(); ++i) {
+      const PlanNode& n = plan_.nodes[i];
       if (n.execution() != Execution::once_per_run) continue;
       auto stage = opened(n, n.entry->make_stage());
-      run_node(n, *stage, run_item);
+      run_node(i, *stage, run_item);
       if (run_item.status == ItemStatus::failed) throw Error("stage '" + n.label() + "' failed: " + run_item.error);
     }
     for (const std::string& w : run_item.warnings) log_warning(w);
@@ -258,7 +260,7 @@ class Runner {
   void run_segment(const Segment& seg, ItemState& item) {
     if (item.status != ItemStatus::ok) return;
     if (seg.serial) {
-      for (std::size_t i : seg.nodes) run_node(plan_.nodes[i], *serial_.at(i), item);
+      for (std::size_t i : seg.nodes) run_node(i, *serial_.at(i), item);
       return;
     }
     std::unique_ptr<InstancePool::Set> set;
@@ -268,12 +270,13 @@ class Runner {
       fail(item, plan_.nodes[seg.nodes.front()], e.what());
       return;
     }
-    for (std::size_t i : seg.nodes) run_node(plan_.nodes[i], *(*set)[i], item);
+    for (std::size_t i : seg.nodes) run_node(i, *(*set)[i], item);
     pool_.release(std::move(set));
   }
 
-  void run_node(const PlanNode& node, Stage& stage, ItemState& item) {
+  void run_node(std::size_t index, Stage& stage, ItemState& item) {
     if (item.status != ItemStatus::ok) return;
+    const PlanNode& node = plan_.nodes[index];
     NodeContext ctx(node, item, plan_.slot_types);
     Clock::time_point t0 = Clock::now();
     try {
@@ -296,6 +299,8 @@ class Runner {
       };
       item.trace.push_back({node.id, us(t0), us(t1) - us(t0), trace_thread_id()});
     }
+    // After the clock stops: drawing and writing taps is not the stage's time.
+    if (item.status == ItemStatus::ok) write_taps(config_.taps, index, item);
   }
 
   void fail(ItemState& item, const PlanNode& node, std::string message) {

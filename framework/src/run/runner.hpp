@@ -5,9 +5,11 @@
 #include <atomic>
 #include <cstddef>
 #include <string>
+#include <vector>
 
 #include "pipeline/plan.hpp"
 #include "run/progress.hpp"
+#include "run/taps.hpp"
 
 namespace vp::engine {
 
@@ -17,6 +19,7 @@ struct RunConfig {
   bool fail_fast = false;         // stop at the first failed item
   bool resume = false;            // skip items the sinks already hold
   std::string trace_path;         // Chrome trace JSON, if not empty
+  std::vector<Tap> taps;          // outputs drawn to files for every item (resolve_taps)
   ProgressMode progress = ProgressMode::none;
   const std::atomic<bool>* stop = nullptr;  // set (by a signal handler) to interrupt the run
 };
