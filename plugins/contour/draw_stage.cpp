@@ -19,7 +19,7 @@ class DrawStage final : public Stage {
     c.doc("Draws a contour (coloured by orientation) over its edge map (grey) and, if given, the dimmed image.");
     c.input<Contour>("contour", "The contour to draw");
     c.optional_input<EdgeMap>("edges", "All edges, drawn in grey under the contour");
-    c.optional_input<Image>("image", "Background (8-bit, 1 or 3 channels, the contour's size), dimmed");
+    c.optional_input<Image>("image", "Background (the contour's size; 1, 3 or 4 channels of 8U, 16U or 32F 0..1), dimmed");
     c.output<Image>("image", "8-bit BGR drawing, the contour's size");
     c.param("dim", 0.35, "Brightness kept of the background image").range(0.0, 1.0);
   }
@@ -32,13 +32,7 @@ class DrawStage final : public Stage {
     if (ctx.has("image")) {
       const cv::Mat& background = ctx.in<Image>("image").pixels;
       if (background.size() != contour.size) throw Error("input 'image' is " + size_text(background.size()) + ", the contour " + size_text(contour.size));
-      if (background.depth() != CV_8U || (background.channels() != 1 && background.channels() != 3)) {
-        throw Error("input 'image' must be 8-bit with 1 or 3 channels");
-      }
-      cv::Mat colour;
-      if (background.channels() == 1) cv::cvtColor(background, colour, cv::COLOR_GRAY2BGR);
-      else colour = background;
-      colour.convertTo(canvas, CV_8UC3, dim_);
+      canvas = dimmed_bgr(background, dim_);
     }
     if (ctx.has("edges")) {
       const EdgeMap& edges = ctx.in<EdgeMap>("edges");
@@ -52,6 +46,23 @@ class DrawStage final : public Stage {
   }
 
  private:
+  // The background as 8-bit BGR at `dim` of its brightness.
+  static cv::Mat dimmed_bgr(const cv::Mat& image, double dim) {
+    const int channels = image.channels();
+    if (channels != 1 && channels != 3 && channels != 4) throw Error("input 'image' has " + std::to_string(channels) + " channels (1, 3 or 4)");
+    double scale = dim;
+    switch (image.depth()) {
+      case CV_8U: break;
+      case CV_16U: scale /= 257.0; break;
+      case CV_32F: scale *= 255.0; break;
+      default: throw Error(std::string("input 'image' is ") + depth_name(image.depth()) + " (8U, 16U or 32F)");
+    }
+    cv::Mat depth8, bgr;
+    image.convertTo(depth8, CV_8U, scale);
+    if (channels == 3) return depth8;
+    cv::cvtColor(depth8, bgr, channels == 1 ? cv::COLOR_GRAY2BGR : cv::COLOR_BGRA2BGR);
+    return bgr;
+  }
   static std::string size_text(cv::Size s) { return std::to_string(s.width) + "x" + std::to_string(s.height); }
   double dim_ = 0.35;
 };

@@ -18,3 +18,7 @@ target_include_directories(vp_vision_realdata_tests PRIVATE ${PROJECT_SOURCE_DIR
 target_compile_definitions(vp_vision_realdata_tests PRIVATE VP_TEST_DATA_DIR="${VP_DATA_DIR}")
 vp_set_warnings(vp_vision_realdata_tests)
 gtest_discover_tests(vp_vision_realdata_tests PROPERTIES LABELS realdata DISCOVERY_TIMEOUT 30)
+
+vp_test(vp_vision_cli_tests SOURCES stages_cli_test.cpp LABELS cli)
+target_include_directories(vp_vision_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+add_dependencies(vp_vision_cli_tests vpipe_cli io edges contour shape)

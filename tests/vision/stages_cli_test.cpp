@@ -1,0 +1,142 @@
+// The edges, contour and shape stages through the vpipe CLI: the shipped pipeline on generated
+// images, every input layout the issue names (colour, grey, 16-bit, black, empty file) and more
+// (alpha, float, double), and a normalisation pipeline. (2-channel images cannot come from a
+// file through OpenCV; the kernel tests cover them.)
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "support/cli.hpp"
+
+namespace vp::test {
+namespace {
+
+using ::testing::HasSubstr;
+
+// A dark frame with a bright ring-shaped plate: the outer contour is the plate's outline, the
+// hole's edge is inside it.
+cv::Mat plate(int depth = CV_8U, int channels = 3) {
+  cv::Mat image(120, 160, CV_8UC1, cv::Scalar(20));
+  cv::rectangle(image, cv::Rect(30, 20, 100, 80), cv::Scalar(220), cv::FILLED);
+  cv::rectangle(image, cv::Rect(65, 45, 30, 30), cv::Scalar(20), cv::FILLED);
+  if (channels == 3) cv::cvtColor(image, image, cv::COLOR_GRAY2BGR);
+  if (channels == 4) cv::cvtColor(image, image, cv::COLOR_GRAY2BGRA);
+  if (depth == CV_16U) image.convertTo(image, CV_16U, 257);
+  if (depth == CV_32F || depth == CV_64F) image.convertTo(image, depth, 1.0 / 255);
+  return image;
+}
+
+std::map<std::string, nlohmann::json> by_item(const std::vector<nlohmann::json>& records) {
+  std::map<std::string, nlohmann::json> out;
+  for (const nlohmann::json& r : records) out[r["item"]] = r;
+  return out;
+}
+
+TEST(EdgesContours, PipelineWritesContourImagesAndCounts) {
+  Scratch dir;
+  fs::create_directories(dir / "in");
+  cv::imwrite((dir / "in/plate.png").string(), plate());
+  Result r = vpipe({"run", pipeline_path("edges_contours.yaml"), "-i", (dir / "in").string(), "-o", (dir / "out").string(), "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto records = read_jsonl(dir / "out/results.jsonl");
+  ASSERT_EQ(records.size(), 1U);
+  const nlohmann::json& out = records[0]["outputs"];
+  const double edges = out["edges"]["edge_pixels"], contour = out["contour"]["contour_pixels"];
+  // The outline is ~2 x (100 + 80) pixels, the hole's edge ~4 x 30 more: the contour keeps only the first.
+  EXPECT_GT(edges, 400);
+  EXPECT_NEAR(contour, 2 * (100 + 80), 40);
+  const cv::Mat drawing = cv::imread((dir / "out/contours/plate_contour.png").string(), cv::IMREAD_COLOR);
+  ASSERT_EQ(drawing.size(), cv::Size(160, 120));
+  cv::Mat lit;
+  cv::cvtColor(drawing, lit, cv::COLOR_BGR2GRAY);
+  EXPECT_EQ(cv::countNonZero(lit(cv::Rect(55, 35, 50, 50))), 0) << "nothing drawn around the hole";
+  EXPECT_EQ(cv::countNonZero(lit), static_cast<int>(contour));
+  EXPECT_TRUE(fs::exists(dir / "out/overlays/plate_overlay.png"));
+}
+
+TEST(EdgesContours, EveryInputLayoutGivesAResultOrAClearError) {
+  Scratch dir;
+  fs::create_directories(dir / "in");
+  cv::imwrite((dir / "in/colour.png").string(), plate());
+  cv::imwrite((dir / "in/grey.png").string(), plate(CV_8U, 1));
+  cv::imwrite((dir / "in/deep.png").string(), plate(CV_16U, 1));
+  cv::imwrite((dir / "in/alpha.png").string(), plate(CV_8U, 4));
+  cv::imwrite((dir / "in/float.tiff").string(), plate(CV_32F, 1));
+  cv::imwrite((dir / "in/double.tiff").string(), plate(CV_64F, 1));
+  cv::imwrite((dir / "in/black.png").string(), cv::Mat::zeros(50, 50, CV_8UC3));
+  std::ofstream(dir / "in/empty.png").close();
+  Result r = vpipe({"run", pipeline_path("edges_contours.yaml"), "-i", (dir / "in").string(), "-o", (dir / "out").string(),
+                    "--set", "source.mode=unchanged", "--quiet"});
+  EXPECT_EQ(r.exit_code, 1) << "two items fail, the others go on: " << r.err;
+  auto records = by_item(read_jsonl(dir / "out/results.jsonl"));
+  ASSERT_EQ(records.size(), 8U);
+  const double reference = records["colour"]["outputs"]["contour"]["contour_pixels"];
+  EXPECT_GT(reference, 300);
+  for (const char* same : {"grey", "deep", "alpha", "float"}) {
+    ASSERT_EQ(records[same]["status"], "ok") << same;
+    EXPECT_EQ(records[same]["outputs"]["contour"]["contour_pixels"], reference) << same << " gives the colour image's contour";
+  }
+  EXPECT_EQ(records["black"]["status"], "ok");
+  EXPECT_EQ(records["black"]["outputs"]["edges"]["edge_pixels"], 0);
+  EXPECT_THAT(records["black"]["warnings"].dump(), HasSubstr("no edges found"));
+  EXPECT_TRUE(fs::exists(dir / "out/contours/black_contour.png")) << "an empty contour is still a (black) picture";
+  EXPECT_EQ(records["double"]["status"], "error");
+  EXPECT_EQ(records["double"]["error"]["stage"], "edges (edges.Canny)");
+  EXPECT_THAT(records["double"]["error"]["message"].get<std::string>(), HasSubstr("64F image (8U, 16U or 32F)"));
+  EXPECT_EQ(records["empty"]["status"], "error");
+  EXPECT_THAT(records["empty"]["error"]["message"].get<std::string>(), HasSubstr("empty.png"));
+  EXPECT_FALSE(fs::exists(dir / "out/contours/empty_contour.png"));
+}
+
+TEST(EdgesContours, NormalisePipelineTurnsScalesAndReports) {
+  Scratch dir;
+  fs::create_directories(dir / "in");
+  // A bar at 30 degrees with a knob at one end.
+  cv::Mat image(300, 400, CV_8UC3, cv::Scalar(10, 10, 10));
+  cv::ellipse(image, {200, 150}, {120, 25}, 30, 0, 360, cv::Scalar(230, 230, 230), cv::FILLED);
+  cv::circle(image, {200 + 104, 150 + 60}, 35, cv::Scalar(230, 230, 230), cv::FILLED);
+  cv::imwrite((dir / "in/bar.png").string(), image);
+  const fs::path yaml = dir / "normalise.yaml";
+  std::ofstream(yaml) << R"(vpipe: 1
+source: {type: io.ImageFolder, params: {dir: "${input}"}}
+stages:
+  - {id: edges, type: edges.Canny, in: {image: source.image}}
+  - {id: contour, type: contour.RayCast, in: {edges: edges.edges}}
+  - {id: axis, type: shape.Orientation, in: {contour: contour.contour}}
+  - {id: normal, type: shape.Normalize, in: {contour: contour.contour}, params: {size: 150, margin: 5}}
+  - {id: drawing, type: contour.Draw, in: {contour: normal.contour}}
+sinks:
+  - {type: io.JsonLines, in: {axis: axis.axis, transform: normal.transform, contour: normal.contour}, params: {path: "${output}/results.jsonl"}}
+  - {type: io.ImageWriter, in: {image: drawing.image}, params: {dir: "${output}"}}
+)";
+  Result r = vpipe({"run", yaml.string(), "-i", (dir / "in").string(), "-o", (dir / "out").string(), "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto records = read_jsonl(dir / "out/results.jsonl");
+  ASSERT_EQ(records.size(), 1U);
+  const nlohmann::json& out = records[0]["outputs"];
+  const double angle = out["axis"]["angle_deg"];
+  EXPECT_NEAR(std::fmod(angle, 180.0), 30.0, 3.0) << "the bar's axis";
+  EXPECT_NEAR(out["transform"]["rotation_deg"].get<double>(), std::fmod(360.0 - angle, 360.0), 1e-6) << "turned onto +x";
+  EXPECT_EQ(out["contour"]["width"], 150) << "the longer side fills the size";
+  EXPECT_LT(out["contour"]["height"].get<int>(), 100) << "a bar lying along x";
+  const cv::Mat drawing = cv::imread((dir / "out/bar.png").string(), cv::IMREAD_GRAYSCALE);
+  ASSERT_EQ(drawing.cols, 150);
+  EXPECT_EQ(cv::countNonZero(drawing.colRange(0, 5)), 0) << "the margin";
+  EXPECT_GT(cv::countNonZero(drawing.colRange(5, 6)), 0) << "the shape touches the margin";
+}
+
+TEST(EdgesContours, StageParametersAreCheckedBeforeAnythingRuns) {
+  Scratch dir;
+  write_images(dir / "in", 1);
+  Result r = vpipe({"run", pipeline_path("edges_contours.yaml"), "-i", (dir / "in").string(), "-o", (dir / "out").string(), "--set",
+                    "contour.rays=0", "--quiet"});
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("rays"));
+  r = vpipe({"run", pipeline_path("edges_contours.yaml"), "-i", (dir / "in").string(), "-o", (dir / "out").string(), "--set",
+             "edges.median=4", "--quiet"});
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_THAT(r.err, HasSubstr("'median' must be odd"));
+  EXPECT_FALSE(fs::exists(dir / "out/results.jsonl"));
+}
+
+}  // namespace
+}  // namespace vp::test
