@@ -85,3 +85,4 @@ add_test(NAME out_of_tree_plugin
 set_tests_properties(out_of_tree_plugin PROPERTIES LABELS cli TIMEOUT 600)
 
 add_subdirectory(fuzz)
+add_subdirectory(vision)
