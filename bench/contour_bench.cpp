@@ -68,7 +68,8 @@ edges::CannySettings pipeline_canny() {  // pipelines/edges_contours.yaml
   edges::CannySettings s;
   s.sigma = 1.4;
   s.median_ksize = 3;
-  s.auto_threshold = true;
+  s.low = 40;
+  s.high = 120;
   return s;
 }
 

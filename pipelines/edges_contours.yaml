@@ -14,7 +14,7 @@ stages:
   - id: edges
     type: edges.Canny
     in: {image: source.image}
-    params: {sigma: 1.4, median: 3, auto_threshold: true}
+    params: {sigma: 1.4, median: 3, low: 40, high: 120}   # chosen on the FDCM demo photos (docs/stages.md)
   - id: contour
     type: contour.RayCast
     in: {edges: edges.edges}

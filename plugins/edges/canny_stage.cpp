@@ -2,7 +2,7 @@
 //   - id: edges
 //     type: edges.Canny
 //     in: {image: source.image}
-//     params: {sigma: 1.4, median: 5, auto_threshold: true}
+//     params: {sigma: 1.4, median: 3, low: 40, high: 120}
 //
 // The paper's edge step (section III-A): grayscale, Gaussian, optional median against
 // salt-and-pepper noise, Canny. Each edge pixel keeps the orientation of its edge.
@@ -53,7 +53,10 @@ class CannyStage final : public Stage {
     result.map.path = in.path;
     result.map.view = in.view;
     const int count = cv::countNonZero(result.map.edges);
-    if (count == 0) ctx.warn("no edges found (a uniform image, or thresholds above every gradient)");
+    if (count == 0) {
+      ctx.warn("no edges found: a uniform image, or thresholds (low " + std::to_string(result.low) + ", high " + std::to_string(result.high) +
+               (s_.auto_threshold ? ", from the median level" : "") + ") above every gradient");
+    }
     ctx.out("stats", Measurements{}.add("low", result.low).add("high", result.high).add("edge_pixels", count));
     ctx.out("edges", std::move(result.map));
   }

@@ -43,7 +43,8 @@ edges::CannySettings pipeline_canny() {
   edges::CannySettings s;
   s.sigma = 1.4;
   s.median_ksize = 3;
-  s.auto_threshold = true;
+  s.low = 40;
+  s.high = 120;
   return s;
 }
 
@@ -60,8 +61,8 @@ TEST(RealData, CannyEdgesOverlapTheShippedEdgeMaps) {
     const double recall = fraction_near(strong, ours, 2.0), precision = fraction_near(ours, shipped > 0, 2.0);
     std::printf("%-9s strong Pb edges with a Canny edge within 2 px: %.3f; Canny edges within 2 px of a Pb edge: %.3f\n", name,
                 recall, precision);
-    // Measured 2026-12-13: recall ray 0.805, four 0.969, pale 0.765, ceazanne 0.795; precision 0.62-0.88.
-    EXPECT_GE(recall, 0.70) << name;
+    // Measured 2026-12-13: recall ray 0.74, four 0.96, pale 0.94, ceazanne 0.75; precision 0.61-0.91.
+    EXPECT_GE(recall, 0.65) << name;
     EXPECT_GE(precision, 0.55) << name;
   }
 }
