@@ -34,7 +34,7 @@ PrincipalAxis fit_principal_axis(const std::vector<cv::Point>& points) {
   if (angle < 0) angle += 2 * std::numbers::pi;
   axis.angle = angle;
   // Relative thresholds: a symmetric shape's skew is rounding noise against major^1.5.
-  axis.ambiguous = axis.elongation < 1.05 || std::abs(skew) < 1e-3 * std::pow(major, 1.5);
+  axis.ambiguous = major == 0 || axis.elongation < 1.05 || std::abs(skew) < 1e-3 * std::pow(major, 1.5);
   return axis;
 }
 

@@ -181,5 +181,20 @@ TEST(LineArt, BlankPagesHaveNoLines) {
   EXPECT_EQ(cv::countNonZero(line_art_edges(cv::Mat::zeros(60, 60, CV_8U), {}).map.edges), 0);
 }
 
+TEST(EdgeKernels, TinyImagesGiveEmptyOrTinyResults) {
+  for (cv::Size size : {cv::Size(1, 1), cv::Size(2, 2), cv::Size(1, 40), cv::Size(40, 1), cv::Size(3, 3)}) {
+    cv::Mat image(size, CV_8U);
+    cv::randu(image, 0, 256);
+    CannySettings s;
+    s.median_ksize = 5;
+    CannyResult canny = canny_edges(image, s);
+    EXPECT_EQ(canny.map.edges.size(), size);
+    EXPECT_EQ(canny.map.orientation.size(), size);
+    LineArtResult lines = line_art_edges(image, {});
+    EXPECT_EQ(lines.map.edges.size(), size);
+    EXPECT_EQ(lines.map.orientation.size(), size);
+  }
+}
+
 }  // namespace
 }  // namespace vp::edges

@@ -113,5 +113,24 @@ TEST(Normalize, RejectsEmptyAndMalformedContours) {
   EXPECT_THROW(normalize_contour(mismatched, {150, 150}, 0, {}), Error);
 }
 
+TEST(Normalize, DegenerateContoursStillGiveAResult) {
+  Contour line;
+  line.size = {50, 50};
+  for (int x = 10; x < 40; ++x) line.points.emplace_back(x, 20), line.orientations.push_back(0.0F);
+  const Normalized flat = normalize_contour(line, fit_principal_axis(line.points).centre, 0, {150, 4});
+  EXPECT_EQ(flat.contour.size, cv::Size(150, 9)) << "a straight line is the longer side and a margin either way";
+  EXPECT_EQ(flat.contour.points.size(), 150U - 8);
+
+  Contour twice;
+  twice.size = {10, 10};
+  twice.points = {{3, 3}, {3, 3}};
+  twice.orientations = {0.0F, 0.0F};
+  const PrincipalAxis axis = fit_principal_axis(twice.points);
+  EXPECT_TRUE(axis.ambiguous) << "one point twice has no axis";
+  const Normalized dot = normalize_contour(twice, axis.centre, 0, {150, 4});
+  EXPECT_EQ(dot.contour.points.size(), 1U);
+  EXPECT_DOUBLE_EQ(dot.scale, 1.0);
+}
+
 }  // namespace
 }  // namespace vp::shape
