@@ -1,13 +1,15 @@
 #!/bin/bash
 # Reproduces the figures in docs/PERFORMANCE.md: builds a Release tree with the benchmarks in
-# build-bench/, runs the engine benchmarks, then times the shipped pipeline through the vpipe CLI
-# with --jobs 1 and --jobs 2 on generated images. Run from the project root.
+# build-bench/, runs the engine and vision-kernel benchmarks, then times the shipped pipelines
+# through the vpipe CLI on generated images. Run from the project root.
 set -euo pipefail
 cmake -S . -B build-bench -DCMAKE_BUILD_TYPE=Release -DVP_BUILD_TESTS=ON -DVP_BUILD_BENCH=ON >/dev/null
-cmake --build build-bench -j2 --target vp_engine_bench vpipe_cli io image vp_make_shapes >/dev/null
+cmake --build build-bench -j2 --target vp_engine_bench vp_contour_bench vpipe_cli io image edges contour vp_make_shapes >/dev/null
 echo "machine: $(nproc) cores, $(lscpu | sed -n 's/^Model name: *//p')"
 echo
 build-bench/bin/vp_engine_bench
+echo
+build-bench/bin/vp_contour_bench
 
 images=build-bench/bench-images
 [ -d "$images" ] || build-bench/bin/vp_make_shapes "$images" --count 400 --size 640x480 >/dev/null
@@ -23,11 +25,24 @@ for jobs in 1 2; do
   awk -v t="$best" -v j=$jobs 'BEGIN { printf "  --jobs %d: %.3f s (%.0f items/s)\n", j, t, 400 / t }'
   # Mean per-item time of each stage in the last run, from the records' timings_ms.
   for stage in source gray blur mask; do
-    grep -o "\"$stage\":[0-9.]*" build-bench/bench-out/results.jsonl | awk -F: -v st=$stage '{ s += $2 } END { printf "    %-6s %.3f ms/item\n", st, s / NR }'
+    grep -o "\"$stage\":[0-9.]\+" build-bench/bench-out/results.jsonl | awk -F: -v st=$stage '{ s += $2 } END { printf "    %-6s %.3f ms/item\n", st, s / NR }'
   done
   eval "cli_$jobs=$best"
 done
 awk -v a="$cli_1" -v b="$cli_2" 'BEGIN { printf "  => speed-up %.2fx\n", a / b }'
+
+echo "cli: pipelines/edges_contours.yaml on the same 400 images, --jobs 2 (wall time, best of 3)"
+best=999
+for _ in 1 2 3; do
+  rm -rf build-bench/bench-out
+  t0=$(date +%s.%N)
+  build-bench/bin/vpipe run pipelines/edges_contours.yaml --input "$images" --output build-bench/bench-out --jobs 2 --quiet
+  best=$(awk -v a="$(date +%s.%N)" -v b="$t0" -v m="$best" 'BEGIN { t = a - b; print (t < m ? t : m) }')
+done
+awk -v t="$best" 'BEGIN { printf "  %.3f s (%.0f items/s)\n", t, 400 / t }'
+for stage in source edges contour contour_image overlay; do
+  grep -o "\"$stage\":[0-9.]\+" build-bench/bench-out/results.jsonl | awk -F: -v st=$stage '{ s += $2 } END { printf "    %-13s %.3f ms/item\n", st, s / NR }'
+done
 
 # Peak memory of a real folder run, 10,000 vs 100,000 small images (needs GNU time; ~2 minutes).
 if [ "${VP_BENCH_BIG:-0}" = 1 ]; then
