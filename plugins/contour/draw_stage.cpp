@@ -28,6 +28,7 @@ class DrawStage final : public Stage {
 
   void process(Context& ctx) override {
     const Contour& contour = ctx.in<Contour>("contour");
+    if (std::string problem = contour_problem(contour); !problem.empty()) throw Error(problem);
     cv::Mat canvas = cv::Mat::zeros(contour.size, CV_8UC3);
     if (ctx.has("image")) {
       const cv::Mat& background = ctx.in<Image>("image").pixels;
@@ -36,6 +37,7 @@ class DrawStage final : public Stage {
     }
     if (ctx.has("edges")) {
       const EdgeMap& edges = ctx.in<EdgeMap>("edges");
+      if (std::string problem = edge_map_problem(edges); !problem.empty()) throw Error(problem);
       if (edges.edges.size() != contour.size) throw Error("input 'edges' is " + size_text(edges.edges.size()) + ", the contour " + size_text(contour.size));
       canvas.setTo(cv::Scalar(110, 110, 110), edges.edges);
     }

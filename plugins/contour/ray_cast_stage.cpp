@@ -34,9 +34,7 @@ class RayCastStage final : public Stage {
 
   void process(Context& ctx) override {
     const EdgeMap& edges = ctx.in<EdgeMap>("edges");
-    if (edges.edges.type() != CV_8UC1 || edges.orientation.type() != CV_32FC1 || edges.orientation.size() != edges.edges.size()) {
-      throw Error("malformed edge map: needs 8-bit edges and a 32-bit float orientation image of the same size");
-    }
+    if (std::string problem = edge_map_problem(edges); !problem.empty()) throw Error(problem);
     Contour contour;
     contour.points = outer_contour_points(edges.edges, s_);
     contour.orientations.reserve(contour.points.size());

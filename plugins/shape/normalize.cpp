@@ -19,11 +19,7 @@ cv::Point fixed_point(cv::Point2d p) { return {cvRound(p.x * kOne), cvRound(p.y 
 
 Normalized normalize_contour(const Contour& contour, cv::Point2d centre, double rotation, const NormalizeSettings& s) {
   if (contour.points.empty()) throw Error("the contour is empty: nothing to normalise");
-  if (contour.orientations.size() != contour.points.size()) throw Error("malformed contour: not one orientation per point");
-  const cv::Rect bounds(0, 0, contour.size.width, contour.size.height);
-  for (const cv::Point& p : contour.points) {
-    if (!bounds.contains(p)) throw Error("malformed contour: a point lies outside its image size");
-  }
+  if (std::string problem = contour_problem(contour); !problem.empty()) throw Error(problem);
   Normalized out;
   out.rotation = rotation;
   out.centre = centre;
@@ -49,6 +45,7 @@ Normalized normalize_contour(const Contour& contour, cv::Point2d centre, double 
   cv::Mat mask = cv::Mat::zeros(size, CV_8U), angle = cv::Mat::zeros(size, CV_32F);
   auto target = [&](std::size_t i) { return fixed_point((turned[i] - low) * out.scale + cv::Point2d(s.margin, s.margin)); };
   const cv::Point forward[] = {{1, 0}, {-1, 1}, {0, 1}, {1, 1}};  // each neighbour pair once
+  const cv::Rect bounds(0, 0, contour.size.width, contour.size.height);
   for (std::size_t i = 0; i < contour.points.size(); ++i) {
     const cv::Point from = target(i);
     const float turned_angle = vision::fold_orientation(contour.orientations[i] + static_cast<float>(rotation));

@@ -17,6 +17,17 @@ struct Contour {
   std::string view;
 };
 
+// Why a contour is malformed (not one orientation per point, a point outside its size), or ""
+// when it is sound. Stages check what they receive: a contour may come from any plugin.
+inline std::string contour_problem(const Contour& c) {
+  if (c.orientations.size() != c.points.size()) return "malformed contour: not one orientation per point";
+  const cv::Rect bounds(0, 0, c.size.width, c.size.height);
+  for (const cv::Point& p : c.points) {
+    if (!bounds.contains(p)) return "malformed contour: a point lies outside its image size";
+  }
+  return "";
+}
+
 inline void to_json(const Contour& c, JsonWriter& out) {
   out.begin_object();
   out.field("points", static_cast<std::int64_t>(c.points.size()));
@@ -28,6 +39,7 @@ inline void to_json(const Contour& c, JsonWriter& out) {
 
 // Contour pixels coloured by their orientation, on black.
 inline void to_image(const Contour& c, cv::Mat& out) {
+  if (std::string problem = contour_problem(c); !problem.empty()) throw Error(problem);
   out = cv::Mat::zeros(c.size, CV_8UC3);
   for (std::size_t i = 0; i < c.points.size(); ++i) {
     out.at<cv::Vec3b>(c.points[i]) = vision::orientation_colour(c.orientations[i]);

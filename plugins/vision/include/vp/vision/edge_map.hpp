@@ -16,6 +16,14 @@ struct EdgeMap {
   std::string view;
 };
 
+// Why an edge map is malformed, or "" when it is sound.
+inline std::string edge_map_problem(const EdgeMap& e) {
+  if (e.edges.type() != CV_8UC1 || e.orientation.type() != CV_32FC1 || e.orientation.size() != e.edges.size()) {
+    return "malformed edge map: needs 8-bit edges and a 32-bit float orientation image of the same size";
+  }
+  return "";
+}
+
 inline void to_json(const EdgeMap& e, JsonWriter& out) {
   out.begin_object();
   out.field("width", e.edges.cols);
@@ -27,6 +35,7 @@ inline void to_json(const EdgeMap& e, JsonWriter& out) {
 
 // Edge pixels coloured by their orientation, on black.
 inline void to_image(const EdgeMap& e, cv::Mat& out) {
+  if (std::string problem = edge_map_problem(e); !problem.empty()) throw Error(problem);
   out = cv::Mat::zeros(e.edges.size(), CV_8UC3);
   for (int y = 0; y < e.edges.rows; ++y) {
     const uchar* edge = e.edges.ptr<uchar>(y);
