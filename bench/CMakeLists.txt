@@ -8,4 +8,5 @@ get_filename_component(VP_BENCH_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" 
 add_executable(vp_contour_bench contour_bench.cpp)
 target_link_libraries(vp_contour_bench PRIVATE vp_edges_core vp_contour_core opencv_imgcodecs opencv_ximgproc)
 target_compile_definitions(vp_contour_bench PRIVATE VP_BENCH_DATA_DIR="${VP_BENCH_DATA_DIR}")
+target_include_directories(vp_contour_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 vp_set_warnings(vp_contour_bench)

@@ -26,6 +26,7 @@
 #include "gray8.hpp"
 #include "line_art.hpp"
 #include "ray_cast.hpp"
+#include "support/edge_settings.hpp"
 #include "thinning.hpp"
 
 namespace {
@@ -64,15 +65,6 @@ cv::Mat synthetic_outlines(cv::Size size) {
   return edges;
 }
 
-edges::CannySettings pipeline_canny() {  // pipelines/edges_contours.yaml
-  edges::CannySettings s;
-  s.sigma = 1.4;
-  s.median_ksize = 3;
-  s.low = 40;
-  s.high = 120;
-  return s;
-}
-
 struct EdgeInput {
   std::string name;
   cv::Mat edges;
@@ -88,8 +80,8 @@ std::vector<EdgeInput> ray_cast_inputs() {
   }
   cv::Mat small;
   cv::resize(photo, small, {400, 400}, 0, 0, cv::INTER_AREA);
-  return {{"400x400 Canny of ray.jpg", edges::canny_edges(edges::to_gray8(small), pipeline_canny()).map.edges},
-          {"600x450 Canny of ray.jpg", edges::canny_edges(edges::to_gray8(photo), pipeline_canny()).map.edges},
+  return {{"400x400 Canny of ray.jpg", edges::canny_edges(edges::to_gray8(small), test::shipped_canny_settings()).map.edges},
+          {"600x450 Canny of ray.jpg", edges::canny_edges(edges::to_gray8(photo), test::shipped_canny_settings()).map.edges},
           {"600x450 ray_edges.pgm", shipped}};
 }
 
@@ -118,7 +110,7 @@ void bench_edges() {
   for (const auto& [name, image] : {std::pair{"ray.jpg 600x450", photo}, std::pair{"manual page_4 794x1123", page}}) {
     const cv::Mat gray = edges::to_gray8(image);
     const double bare = median_ms([&] { cv::Mat e; cv::Canny(gray, e, 50, 150, 3, true); });
-    const double canny = median_ms([&] { auto r = edges::canny_edges(edges::to_gray8(image), pipeline_canny()); });
+    const double canny = median_ms([&] { auto r = edges::canny_edges(edges::to_gray8(image), test::shipped_canny_settings()); });
     const double lines = median_ms([&] { auto r = edges::line_art_edges(edges::to_gray8(image), {}); });
     std::printf("  %-22s cv::Canny %6.3f ms   edges.Canny %6.3f ms (%4.1fx)   edges.FromLineArt %6.3f ms (%4.1fx)\n", name, bare,
                 canny, canny / bare, lines, lines / bare);

@@ -57,7 +57,7 @@ class DrawStage final : public Stage {
       case CV_8U: break;
       case CV_16U: scale /= 257.0; break;
       case CV_32F: scale *= 255.0; break;
-      default: throw Error(std::string("input 'image' is ") + depth_name(image.depth()) + " (8U, 16U or 32F)");
+      default: throw Error(std::string("input 'image' has depth ") + depth_name(image.depth()) + " (8U, 16U or 32F)");
     }
     cv::Mat depth8, bgr;
     image.convertTo(depth8, CV_8U, scale);

@@ -1,6 +1,7 @@
 #include "ray_cast.hpp"
 
 #include <algorithm>
+#include <climits>
 #include <cstdint>
 #include <cstring>
 
@@ -11,8 +12,7 @@ namespace vp::contour {
 namespace {
 
 // Points grouped by their major coordinate: those with major coordinate m are
-// minor[start[m]] .. minor[start[m+1] - 1]; `id` is each one's index in the edge list (edge
-// pixels only; blockers need none).
+// minor[start[m]] .. minor[start[m+1] - 1]; `id` is each one's index in the edge list.
 struct Grouped {
   std::vector<int> start, minor, id;
 };
@@ -44,18 +44,6 @@ Grouped nonzero_by_row(const cv::Mat& edges, std::vector<cv::Point>& points) {
   return g;
 }
 
-Grouped by_row(const std::vector<cv::Point>& points, int rows) {  // points in row-major order
-  Grouped g;
-  g.start.assign(static_cast<std::size_t>(rows) + 1, 0);
-  g.minor.resize(points.size());
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    ++g.start[static_cast<std::size_t>(points[i].y) + 1];
-    g.minor[i] = points[i].x;
-  }
-  for (int y = 0; y < rows; ++y) g.start[static_cast<std::size_t>(y) + 1] += g.start[static_cast<std::size_t>(y)];
-  return g;
-}
-
 Grouped by_column(const std::vector<cv::Point>& points, int cols) {  // a counting sort on x
   Grouped g;
   g.start.assign(static_cast<std::size_t>(cols) + 1, 0);
@@ -72,62 +60,48 @@ Grouped by_column(const std::vector<cv::Point>& points, int cols) {  // a counti
   return g;
 }
 
-// The lower corner pixel of every diagonal step between edge pixels whose corners are both empty:
-// for an upper pixel (x, y) it is (x, y + 1), whichever way the step goes. Row-major order.
-std::vector<cv::Point> diagonal_gap_blockers(const cv::Mat& edges, const std::vector<cv::Point>& points) {
-  std::vector<cv::Point> blockers;
-  const int last_row = edges.rows - 1, last_col = edges.cols - 1;
-  for (const cv::Point& p : points) {
-    if (p.y == last_row) continue;
-    const uchar* row = edges.ptr<uchar>(p.y);
-    const uchar* below = edges.ptr<uchar>(p.y + 1);
-    if (below[p.x] != 0) continue;
-    const bool down_right = p.x < last_col && below[p.x + 1] != 0 && row[p.x + 1] == 0;
-    const bool down_left = p.x > 0 && below[p.x - 1] != 0 && row[p.x - 1] == 0;
-    if (down_right || down_left) blockers.emplace_back(p.x, p.y + 1);
-  }
-  return blockers;
+bool is_edge(const cv::Mat& edges, bool y_major, int major, int minor) {
+  return (y_major ? edges.at<uchar>(major, minor) : edges.at<uchar>(minor, major)) != 0;
 }
 
 // One direction: walk the major axis from the far end of the rays back, keeping for every line the
 // major coordinate of the nearest blocker already passed, i.e. the first one the ray would meet.
-void sweep(const Grouped& edges, const Grouped& extra_blockers, int major_extent, int minor_extent, const RayDirection& d,
-           std::vector<int>& nearest, std::vector<std::uint8_t>& outer) {
+void sweep(const cv::Mat& edges, const Grouped& points, int major_extent, int minor_extent, const RayDirection& d,
+           bool close_diagonal_gaps, std::vector<int>& nearest, std::vector<std::uint8_t>& outer) {
   const std::vector<int> offset = line_offsets(major_extent, d.slope);
   const auto [lowest, highest] = std::minmax_element(offset.begin(), offset.end());
   const int base = *highest;  // line index c = u - offset[m] + base is in [0, minor_extent + highest - lowest)
-  const int max_steps = std::min(d.max_steps, major_extent);
-  const int none = d.step > 0 ? 3 * major_extent : -3 * major_extent;  // farther than any ray reaches
+  const std::int64_t max_steps = std::min(d.max_steps, major_extent);
+  const int none = d.step > 0 ? INT_MAX : INT_MIN;  // no blocker: farther than any ray reaches
   nearest.assign(static_cast<std::size_t>(minor_extent + *highest - *lowest), none);
 
   for (int i = 0; i < major_extent; ++i) {
     const int m = d.step > 0 ? major_extent - 1 - i : i;
     const int shift = base - offset[static_cast<std::size_t>(m)];
-    const auto begin = static_cast<std::size_t>(edges.start[static_cast<std::size_t>(m)]);
-    const auto end = static_cast<std::size_t>(edges.start[static_cast<std::size_t>(m) + 1]);
+    const auto begin = static_cast<std::size_t>(points.start[static_cast<std::size_t>(m)]);
+    const auto end = static_cast<std::size_t>(points.start[static_cast<std::size_t>(m) + 1]);
     // A line holds one pixel per row, so a pixel's own update never reaches another's question.
     for (std::size_t e = begin; e < end; ++e) {
-      int& blocker = nearest[static_cast<std::size_t>(edges.minor[e] + shift)];
-      if (d.step * (blocker - m) > max_steps) outer[static_cast<std::size_t>(edges.id[e])] = 1;
+      int& blocker = nearest[static_cast<std::size_t>(points.minor[e] + shift)];
+      if (d.step * (static_cast<std::int64_t>(blocker) - m) > max_steps) outer[static_cast<std::size_t>(points.id[e])] = 1;
       blocker = m;
     }
-    const auto extra_end = static_cast<std::size_t>(extra_blockers.start[static_cast<std::size_t>(m) + 1]);
-    for (auto b = static_cast<std::size_t>(extra_blockers.start[static_cast<std::size_t>(m)]); b < extra_end; ++b) {
-      nearest[static_cast<std::size_t>(extra_blockers.minor[b] + shift)] = m;
+    // Rays that step diagonally from the previous row a into this one slip between two edge pixels
+    // touching at a corner, (a, u + s) and (m, u): that step blocks them as a pixel here would.
+    const int a = m - d.step;
+    if (!close_diagonal_gaps || a < 0 || a >= major_extent) continue;
+    const int s = offset[static_cast<std::size_t>(m)] - offset[static_cast<std::size_t>(a)];
+    if (s == 0) continue;
+    for (std::size_t e = begin; e < end; ++e) {
+      const int u = points.minor[e];
+      if (u + s >= 0 && u + s < minor_extent && is_edge(edges, d.y_major, a, u + s)) {
+        nearest[static_cast<std::size_t>(u + s + shift)] = m;
+      }
     }
   }
 }
 
 }  // namespace
-
-cv::Mat ray_blockers(const cv::Mat& edges, bool close_diagonal_gaps) {
-  cv::Mat blockers = edges != 0;
-  if (!close_diagonal_gaps) return blockers;
-  std::vector<cv::Point> points;
-  cv::findNonZero(edges, points);
-  for (const cv::Point& p : diagonal_gap_blockers(edges, points)) blockers.at<uchar>(p) = 255;
-  return blockers;
-}
 
 std::vector<cv::Point> outer_contour_points(const cv::Mat& edges, const RayCastSettings& settings) {
   CV_Assert(edges.type() == CV_8UC1);
@@ -135,19 +109,16 @@ std::vector<cv::Point> outer_contour_points(const cv::Mat& edges, const RayCastS
   if (edges.empty()) return points;
   const Grouped rows = nonzero_by_row(edges, points);
   if (points.empty()) return points;
-  std::vector<cv::Point> extra;
-  if (settings.close_diagonal_gaps) extra = diagonal_gap_blockers(edges, points);
-  const Grouped rows_extra = by_row(extra, edges.rows);
 
   std::vector<std::uint8_t> outer(points.size(), 0);
   std::vector<int> nearest;
-  Grouped columns, columns_extra;
+  Grouped columns;
   for (const RayDirection& d : ray_directions(settings.rays, settings.max_length)) {
     if (d.y_major) {
-      sweep(rows, rows_extra, edges.rows, edges.cols, d, nearest, outer);
+      sweep(edges, rows, edges.rows, edges.cols, d, settings.close_diagonal_gaps, nearest, outer);
     } else {
-      if (columns.start.empty()) columns = by_column(points, edges.cols), columns_extra = by_column(extra, edges.cols);
-      sweep(columns, columns_extra, edges.cols, edges.rows, d, nearest, outer);
+      if (columns.start.empty()) columns = by_column(points, edges.cols);
+      sweep(edges, columns, edges.cols, edges.rows, d, settings.close_diagonal_gaps, nearest, outer);
     }
   }
   std::vector<cv::Point> contour;

@@ -4,11 +4,10 @@
 // ray does. Rays are the digital rays of digital_rays.hpp.
 //
 // Diagonal gaps: an 8-connected contour has diagonal steps a digital ray can slip through (a ray
-// at 45° crosses the line {(i, i)} between (i, i) and (i+1, i+1) without touching either). With
-// `close_diagonal_gaps` rays are stopped there too: each diagonal step whose two corner pixels
-// are both empty gets a blocker in its lower corner pixel, which makes every contour 4-connected,
-// and no 8-connected ray crosses a 4-connected curve. Blockers stop rays but are not edge pixels:
-// they are never reported as contour.
+// at 45° crosses the line {(i, i)} between (i, i) and (i+1, i+1) without touching either). A ray
+// can only cross a curve without sharing a pixel that way: by a diagonal step of its own across
+// the 2x2 block whose other diagonal holds two edge pixels. With `close_diagonal_gaps` such a
+// step stops the ray as an edge pixel would; nothing else changes.
 #include <opencv2/core.hpp>
 #include <vector>
 
@@ -19,10 +18,6 @@ struct RayCastSettings {
   int max_length = 0;  // pixels; 0 = rays run to the image border
   bool close_diagonal_gaps = true;
 };
-
-// What stops rays: the edges (non-zero pixels of an 8-bit map), plus the diagonal-gap blockers
-// when asked. 255 / 0.
-cv::Mat ray_blockers(const cv::Mat& edges, bool close_diagonal_gaps);
 
 // The edge pixels on the outer contour, in row-major order. One sweep per direction over the edge
 // pixels only: O(k · (edge pixels + width + height)) after one pass that lists them.

@@ -22,9 +22,18 @@ int median_level(const cv::Mat& gray) {
 }
 
 CannyResult canny_edges(const cv::Mat& gray, const CannySettings& s) {
+  // Fresh buffers: `gray` may be the source's own pixels, which other stages read too.
   cv::Mat smooth = gray;
-  if (s.sigma > 0) cv::GaussianBlur(gray, smooth, cv::Size(s.gaussian_ksize, s.gaussian_ksize), s.sigma, s.sigma, cv::BORDER_REPLICATE);
-  if (s.median_ksize > 0) cv::medianBlur(smooth, smooth, s.median_ksize);
+  if (s.sigma > 0) {
+    cv::Mat blurred;
+    cv::GaussianBlur(smooth, blurred, cv::Size(s.gaussian_ksize, s.gaussian_ksize), s.sigma, s.sigma, cv::BORDER_REPLICATE);
+    smooth = blurred;
+  }
+  if (s.median_ksize > 0) {
+    cv::Mat filtered;
+    cv::medianBlur(smooth, filtered, s.median_ksize);
+    smooth = filtered;
+  }
 
   CannyResult result;
   result.low = s.low;

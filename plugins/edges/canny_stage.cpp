@@ -6,6 +6,8 @@
 //
 // The paper's edge step (section III-A): grayscale, Gaussian, optional median against
 // salt-and-pepper noise, Canny. Each edge pixel keeps the orientation of its edge.
+#include <cstdio>
+
 #include "canny.hpp"
 #include "gray8.hpp"
 #include "stages.hpp"
@@ -54,8 +56,9 @@ class CannyStage final : public Stage {
     result.map.view = in.view;
     const int count = cv::countNonZero(result.map.edges);
     if (count == 0) {
-      ctx.warn("no edges found: a uniform image, or thresholds (low " + std::to_string(result.low) + ", high " + std::to_string(result.high) +
-               (s_.auto_threshold ? ", from the median level" : "") + ") above every gradient");
+      char thresholds[96];
+      std::snprintf(thresholds, sizeof thresholds, "low %g, high %g%s", result.low, result.high, s_.auto_threshold ? ", from the median level" : "");
+      ctx.warn(std::string("no edges found: a uniform image, or thresholds (") + thresholds + ") above every gradient");
     }
     ctx.out("stats", Measurements{}.add("low", result.low).add("high", result.high).add("edge_pixels", count));
     ctx.out("edges", std::move(result.map));

@@ -36,24 +36,25 @@ Normalized normalize_contour(const Contour& contour, cv::Point2d centre, double 
   const int inner = s.size - 1 - 2 * s.margin;
   out.scale = extent > 0 ? inner / extent : 1.0;
   out.origin = cv::Point2d(s.margin, s.margin) - low * out.scale;
-  const cv::Size size(static_cast<int>(std::ceil((high.x - low.x) * out.scale)) + 2 * s.margin + 1,
-                      static_cast<int>(std::ceil((high.y - low.y) * out.scale)) + 2 * s.margin + 1);
+  // ceil(extent · inner / extent) can round up past `inner`: clamp, so the result never exceeds `size`.
+  auto side = [&](double length) { return std::min(inner, static_cast<int>(std::ceil(length * out.scale - 1e-9))) + 2 * s.margin + 1; };
+  const cv::Size size(side(high.x - low.x), side(high.y - low.y));
 
-  // Index + 1 of each input point, to find its 8-neighbours.
-  cv::Mat index = cv::Mat::zeros(contour.size, CV_32S);
-  for (std::size_t i = 0; i < contour.points.size(); ++i) index.at<int>(contour.points[i]) = static_cast<int>(i) + 1;
+  // Index + 1 of each input point over their bounding box, to find their 8-neighbours.
+  const cv::Rect bounds = cv::boundingRect(contour.points);
+  cv::Mat index = cv::Mat::zeros(bounds.size(), CV_32S);
+  for (std::size_t i = 0; i < contour.points.size(); ++i) index.at<int>(contour.points[i] - bounds.tl()) = static_cast<int>(i) + 1;
   cv::Mat mask = cv::Mat::zeros(size, CV_8U), angle = cv::Mat::zeros(size, CV_32F);
   auto target = [&](std::size_t i) { return fixed_point((turned[i] - low) * out.scale + cv::Point2d(s.margin, s.margin)); };
   const cv::Point forward[] = {{1, 0}, {-1, 1}, {0, 1}, {1, 1}};  // each neighbour pair once
-  const cv::Rect bounds(0, 0, contour.size.width, contour.size.height);
   for (std::size_t i = 0; i < contour.points.size(); ++i) {
     const cv::Point from = target(i);
     const float turned_angle = vision::fold_orientation(contour.orientations[i] + static_cast<float>(rotation));
     bool joined = false;
     for (const cv::Point& step : forward) {
       const cv::Point q = contour.points[i] + step;
-      if (!bounds.contains(q) || index.at<int>(q) == 0) continue;
-      const cv::Point to = target(static_cast<std::size_t>(index.at<int>(q) - 1));
+      if (!bounds.contains(q) || index.at<int>(q - bounds.tl()) == 0) continue;
+      const cv::Point to = target(static_cast<std::size_t>(index.at<int>(q - bounds.tl()) - 1));
       cv::line(mask, from, to, 255, 1, cv::LINE_8, kShift);
       cv::line(angle, from, to, turned_angle, 1, cv::LINE_8, kShift);
       joined = true;

@@ -27,7 +27,9 @@ class NormalizeStage final : public Stage {
     c.input<Contour>("contour", "The contour to normalise (at least 2 points)");
     c.optional_input<Contour>("template", "The template's contour: its orientation is the target, and its shape picks theta or theta + pi");
     c.output<Contour>("contour", "The normalised contour, at most size x size pixels");
-    c.output<Measurements>("transform", "angle_deg (fitted), rotation_deg, scale, flipped, and with a template cost_theta, cost_theta_pi");
+    c.output<Measurements>("transform",
+                           "angle_deg (fitted), rotation_deg, scale, half_turn (1 when theta + pi won), and with a template cost_theta, "
+                           "cost_theta_pi");
     c.param("size", 150, "Longer side of the result in pixels, margins included (paper: ~150 coarse, ~400 fine)").range(8, 8192);
     c.param("margin", 4, "Empty pixels around the shape").range(0, 1000);
     c.param("template_angle", 0.0, "Target orientation in degrees when no template is connected (0 = principal axis along +x)")
@@ -49,7 +51,7 @@ class NormalizeStage final : public Stage {
     Measurements transform;
     transform.add("angle_deg", axis.angle * 180 / kPi);
     Normalized best;
-    bool flipped = false;
+    bool half_turn = false;
     if (ctx.has("template")) {
       const Contour& reference_contour = ctx.in<Contour>("template");
       const PrincipalAxis reference_axis = fit_principal_axis(reference_contour.points);
@@ -59,14 +61,16 @@ class NormalizeStage final : public Stage {
       Normalized other = normalize_contour(contour, axis.centre, rotation + kPi, settings_);
       const double cost = chamfer_cost(best.contour, reference), other_cost = chamfer_cost(other.contour, reference);
       transform.add("cost_theta", cost).add("cost_theta_pi", other_cost);
-      if (other_cost < cost) best = std::move(other), flipped = true;
+      if (other_cost < cost) best = std::move(other), half_turn = true;
+      // The template's shape settles the sense; only a missing axis leaves the turn arbitrary.
+      if (axis.elongation < 1.05) ctx.warn("the contour has no dominant axis: the turn is arbitrary");
     } else {
       best = normalize_contour(contour, axis.centre, template_angle_ - axis.angle, settings_);
+      if (axis.ambiguous) ctx.warn("the contour has no dominant or no oriented axis: the turn is arbitrary");
     }
-    if (axis.ambiguous) ctx.warn("the contour has no dominant or no oriented axis: the turn is arbitrary");
     double rotation_deg = std::fmod(best.rotation * 180 / kPi, 360.0);
     if (rotation_deg < 0) rotation_deg += 360;
-    transform.add("rotation_deg", rotation_deg).add("scale", best.scale).add("flipped", flipped ? 1 : 0);
+    transform.add("rotation_deg", rotation_deg).add("scale", best.scale).add("half_turn", half_turn ? 1 : 0);
     ctx.out("transform", std::move(transform));
     ctx.out("contour", std::move(best.contour));
   }

@@ -52,7 +52,7 @@ TEST(Gray8, AcceptsTheDocumentedLayoutsAndNamesTheOthers) {
     to_gray8(cv::Mat(4, 4, CV_64F, cv::Scalar(0.5)));
     FAIL() << "64F accepted";
   } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("64F"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("depth 64F"), std::string::npos) << e.what();
   }
 }
 
@@ -181,19 +181,46 @@ TEST(LineArt, BlankPagesHaveNoLines) {
   EXPECT_EQ(cv::countNonZero(line_art_edges(cv::Mat::zeros(60, 60, CV_8U), {}).map.edges), 0);
 }
 
-TEST(EdgeKernels, TinyImagesGiveEmptyOrTinyResults) {
+// A valid edge map of `size`: 0/255 edges, orientations in [0, π) on them and 0 elsewhere.
+void expect_valid_edge_map(const EdgeMap& map, cv::Size size, const std::string& what) {
+  ASSERT_EQ(map.edges.size(), size) << what;
+  ASSERT_EQ(map.orientation.size(), size) << what;
+  for (int y = 0; y < size.height; ++y) {
+    for (int x = 0; x < size.width; ++x) {
+      const uchar e = map.edges.at<uchar>(y, x);
+      const float a = map.orientation.at<float>(y, x);
+      ASSERT_TRUE(e == 0 || e == 255) << what;
+      ASSERT_TRUE(e != 0 ? (a >= 0 && a < kPi) : a == 0) << what << " at " << x << "," << y;
+    }
+  }
+}
+
+TEST(EdgeKernels, TinyImagesGiveValidMaps) {
   for (cv::Size size : {cv::Size(1, 1), cv::Size(2, 2), cv::Size(1, 40), cv::Size(40, 1), cv::Size(3, 3)}) {
     cv::Mat image(size, CV_8U);
     cv::randu(image, 0, 256);
     CannySettings s;
     s.median_ksize = 5;
-    CannyResult canny = canny_edges(image, s);
-    EXPECT_EQ(canny.map.edges.size(), size);
-    EXPECT_EQ(canny.map.orientation.size(), size);
-    LineArtResult lines = line_art_edges(image, {});
-    EXPECT_EQ(lines.map.edges.size(), size);
-    EXPECT_EQ(lines.map.orientation.size(), size);
+    const std::string what = std::to_string(size.width) + "x" + std::to_string(size.height);
+    expect_valid_edge_map(canny_edges(image, s).map, size, "canny " + what);
+    expect_valid_edge_map(line_art_edges(image, {}).map, size, "line art " + what);
+    EXPECT_EQ(cv::countNonZero(canny_edges(cv::Mat(size, CV_8U, cv::Scalar(90)), s).map.edges), 0) << "uniform " << what;
   }
+}
+
+TEST(EdgeKernels, InputsAreNeverWrittenTo) {
+  // Stages share their inputs: the source's pixels feed every stage that reads them.
+  cv::Mat gray = to_gray8(rectangle_photo());
+  cv::randn(gray, 128, 40);
+  const cv::Mat before = gray.clone();
+  CannySettings s;
+  s.median_ksize = 5;
+  canny_edges(gray, s);
+  s.sigma = 0;
+  canny_edges(gray, s);
+  line_art_edges(gray, {});
+  EXPECT_EQ(cv::norm(gray, before, cv::NORM_INF), 0);
+  EXPECT_EQ(to_gray8(gray).data, gray.data) << "8-bit grey passes through without a copy, so the kernels must not write it";
 }
 
 }  // namespace

@@ -84,40 +84,60 @@ TEST(RayCast, MaxLengthMakesDistantEdgesInvisible) {
   EXPECT_EQ(outer_contour(edges, {16, 45, true}).at<uchar>(50, 50), 0);
 }
 
-TEST(RayCast, DiagonalGapsLeakUnlessClosed) {
-  // A diamond drawn with 8-connected diagonal sides encloses its centre, but a ray along the
-  // other diagonal slips between two side pixels that touch only at a corner.
+cv::Mat diamond_with_centre() {
   cv::Mat edges = cv::Mat::zeros(41, 41, CV_8U);
   const cv::Point corners[] = {{20, 4}, {36, 20}, {20, 36}, {4, 20}};
   for (int i = 0; i < 4; ++i) cv::line(edges, corners[i], corners[(i + 1) % 4], 255, 1, cv::LINE_8);
   for (cv::Point p : {cv::Point(20, 20), cv::Point(19, 20), cv::Point(20, 19)}) edges.at<uchar>(p) = 255;
+  return edges;
+}
+
+TEST(RayCast, DiagonalGapsLeakUnlessClosed) {
+  // A diamond drawn with 8-connected diagonal sides encloses its centre, but a ray along the
+  // other diagonal slips between two side pixels that touch only at a corner.
+  const cv::Mat edges = diamond_with_centre();
   const cv::Mat leaky = outer_contour(edges, {8, 0, false});
-  const cv::Mat closed = outer_contour(edges, {8, 0, true});
   EXPECT_GT(cv::countNonZero(leaky(cv::Rect(18, 18, 5, 5))), 0) << "without closing, the 45-degree rays leak";
-  EXPECT_EQ(cv::countNonZero(closed(cv::Rect(18, 18, 5, 5))), 0) << "with closing, the centre is enclosed";
-  EXPECT_EQ(cv::countNonZero(closed), cv::countNonZero(edges) - 3) << "every side pixel is still outer";
-}
-
-// The blockers by their definition, on 2x2 windows: a diagonal pair with both other corners empty
-// gets its lower empty corner filled.
-cv::Mat blockers_by_windows(const cv::Mat& edges) {
-  cv::Mat b = edges != 0;
-  for (int y = 0; y + 1 < edges.rows; ++y) {
-    for (int x = 0; x + 1 < edges.cols; ++x) {
-      const bool tl = edges.at<uchar>(y, x) != 0, tr = edges.at<uchar>(y, x + 1) != 0;
-      const bool bl = edges.at<uchar>(y + 1, x) != 0, br = edges.at<uchar>(y + 1, x + 1) != 0;
-      if (tl && br && !tr && !bl) b.at<uchar>(y + 1, x) = 255;
-      if (tr && bl && !tl && !br) b.at<uchar>(y + 1, x + 1) = 255;
-    }
+  for (int rays : {3, 5, 6, 8, 12, 16, 32}) {
+    const cv::Mat closed = outer_contour(edges, {rays, 0, true});
+    EXPECT_EQ(cv::countNonZero(closed(cv::Rect(18, 18, 5, 5))), 0) << rays << " rays: with closing, the centre is enclosed";
+    EXPECT_EQ(cv::countNonZero(closed), cv::countNonZero(edges) - 3) << rays << " rays: every side pixel is still outer";
   }
-  return b;
 }
 
-TEST(RayCast, BlockersFillExactlyTheDiagonalSteps) {
-  for (unsigned seed = 0; seed < 20; ++seed) {
-    const cv::Mat edges = random_edges({53, 47}, 0.15, seed);
-    EXPECT_EQ(cv::countNonZero(ray_blockers(edges, true) != blockers_by_windows(edges)), 0) << "seed " << seed;
-    EXPECT_EQ(cv::countNonZero(ray_blockers(edges, false) != (edges != 0)), 0);
+// A pixel in the inner corner of a diagonal step of its curve: two of its 4-neighbours at right
+// angles are edge pixels, so the curve runs past it through their corner.
+bool behind_a_diagonal_step(const cv::Mat& edges, int x, int y) {
+  auto on = [&](int u, int v) { return u >= 0 && v >= 0 && u < edges.cols && v < edges.rows && edges.at<uchar>(v, u) != 0; };
+  const bool n = on(x, y - 1), e = on(x + 1, y), s = on(x, y + 1), w = on(x - 1, y);
+  return (n && e) || (e && s) || (s && w) || (w && n);
+}
+
+TEST(RayCast, ClosingGapsKeepsEveryPixelOfAnEmptyOutline) {
+  // Outlines with nothing inside: every pixel sees out, whatever the number of rays. Except 3 and
+  // 5, whose rays are so far apart that a slanted side's pixels may have no outward ray but ones
+  // running along the side, which cross it at one of its diagonal steps.
+  for (double angle : {0.0, 17.0, 30.0, 45.0, 62.0}) {
+    cv::Mat rectangle = cv::Mat::zeros(160, 160, CV_8U);
+    cv::Point2f corners[4];
+    cv::RotatedRect({80, 80}, {110, 50}, static_cast<float>(angle)).points(corners);
+    for (int i = 0; i < 4; ++i) cv::line(rectangle, corners[i], corners[(i + 1) % 4], 255, 1, cv::LINE_8);
+    cv::Mat ellipse = cv::Mat::zeros(160, 160, CV_8U);
+    cv::ellipse(ellipse, {80, 80}, {60, 25}, angle, 0, 360, 255, 1, cv::LINE_8);
+    for (int rays = 4; rays <= 40; ++rays) {
+      if (rays == 5) continue;
+      EXPECT_EQ(cv::countNonZero(outer_contour(rectangle, {rays, 0, true})), cv::countNonZero(rectangle))
+          << rays << " rays, rectangle turned " << angle << " deg";
+      // The ellipse's staircases have redundant pixels; those behind a step count as inside.
+      const cv::Mat outer = outer_contour(ellipse, {rays, 0, true});
+      for (int y = 0; y < 160; ++y) {
+        for (int x = 0; x < 160; ++x) {
+          if (ellipse.at<uchar>(y, x) != 0 && outer.at<uchar>(y, x) == 0 && rays >= 8) {
+            EXPECT_TRUE(behind_a_diagonal_step(ellipse, x, y)) << rays << " rays, ellipse turned " << angle << " deg, lost " << x << "," << y;
+          }
+        }
+      }
+    }
   }
 }
 

@@ -13,6 +13,7 @@
 #include "gray8.hpp"
 #include "line_art.hpp"
 #include "ray_cast.hpp"
+#include "support/edge_settings.hpp"
 #include "support/real_data.hpp"
 
 namespace vp::test {
@@ -38,16 +39,6 @@ double fraction_near(const cv::Mat& a, const cv::Mat& b, double radius) {
   return static_cast<double>(near) / static_cast<double>(points.size());
 }
 
-// The settings of pipelines/edges_contours.yaml.
-edges::CannySettings pipeline_canny() {
-  edges::CannySettings s;
-  s.sigma = 1.4;
-  s.median_ksize = 3;
-  s.low = 40;
-  s.high = 120;
-  return s;
-}
-
 TEST(RealData, CannyEdgesOverlapTheShippedEdgeMaps) {
   REQUIRE_DATA("fdcm_liu/ray.jpg");
   for (const char* name : {"ray", "four", "pale", "ceazanne"}) {
@@ -55,7 +46,7 @@ TEST(RealData, CannyEdgesOverlapTheShippedEdgeMaps) {
     const cv::Mat photo = read(dir / (std::string(name) + ".jpg"), cv::IMREAD_COLOR);
     const cv::Mat shipped = read(dir / (std::string(name) + "_edges.pgm"), cv::IMREAD_GRAYSCALE);
     ASSERT_EQ(photo.size(), shipped.size()) << name;
-    const cv::Mat ours = edges::canny_edges(edges::to_gray8(photo), pipeline_canny()).map.edges;
+    const cv::Mat ours = edges::canny_edges(edges::to_gray8(photo), shipped_canny_settings()).map.edges;
     // The shipped maps are soft (Berkeley Pb): their strong edges are the ones to find.
     const cv::Mat strong = shipped >= 64;
     const double recall = fraction_near(strong, ours, 2.0), precision = fraction_near(ours, shipped > 0, 2.0);
@@ -151,8 +142,8 @@ TEST(RealData, PartDrawingContoursLieOnTheirMaskBoundaries) {
     const double lines_on_boundary = fraction_near(lines, boundary, 3.0);
     std::printf("step %d parts %-12s contour on mask boundary %.3f (all lines %.3f), boundary covered %.3f\n", label.step,
                 label.parts.c_str(), on_boundary, lines_on_boundary, covered);
-    // Measured 2026-12-13 over the 8 labelled regions: on boundary 0.945-0.998 (all lines 0.34-0.70),
-    // outer boundary covered 0.941-1.000.
+    // Measured 2026-12-13 over the 8 labelled regions: on boundary 0.934-0.999 (all lines 0.34-0.70),
+    // outer boundary covered 0.947-1.000.
     EXPECT_GE(on_boundary, 0.90) << "parts " << label.parts;
     EXPECT_GT(on_boundary, lines_on_boundary) << "the contour is closer to the boundary than the drawing's lines are";
     EXPECT_GE(covered, 0.90) << "parts " << label.parts;

@@ -113,6 +113,25 @@ TEST(Normalize, RejectsEmptyAndMalformedContours) {
   EXPECT_THROW(normalize_contour(mismatched, {150, 150}, 0, {}), Error);
 }
 
+TEST(Normalize, NeverExceedsTheTargetSize) {
+  // Rounding once made ceil(extent * size / extent) one more than the size.
+  cv::RNG rng(11);
+  for (int i = 0; i < 500; ++i) {
+    Contour c;
+    c.size = {300, 300};
+    cv::Mat mask = cv::Mat::zeros(c.size, CV_8U);
+    cv::line(mask, {rng.uniform(0, 300), rng.uniform(0, 300)}, {rng.uniform(0, 300), rng.uniform(0, 300)}, 255);
+    cv::findNonZero(mask, c.points);
+    c.orientations.assign(c.points.size(), 0.0F);
+    const int size = rng.uniform(8, 500), margin = rng.uniform(0, size / 2 - 1);
+    const Normalized n = normalize_contour(c, {150, 150}, rng.uniform(-4.0, 4.0), {size, margin});
+    ASSERT_LE(n.contour.size.width, size) << "case " << i;
+    ASSERT_LE(n.contour.size.height, size) << "case " << i;
+    ASSERT_TRUE(c.points.size() < 2 || std::max(n.contour.size.width, n.contour.size.height) >= size - 1) << "case " << i;
+    ASSERT_EQ(contour_problem(n.contour), "") << "case " << i;
+  }
+}
+
 TEST(Normalize, DegenerateContoursStillGiveAResult) {
   Contour line;
   line.size = {50, 50};

@@ -75,13 +75,19 @@ TEST(EdgesContours, EveryInputLayoutGivesAResultOrAClearError) {
     ASSERT_EQ(records[same]["status"], "ok") << same;
     EXPECT_EQ(records[same]["outputs"]["contour"]["contour_pixels"], reference) << same << " gives the colour image's contour";
   }
+  const cv::Mat colour_overlay = cv::imread((dir / "out/overlays/colour_overlay.png").string());
+  for (const char* same : {"grey", "deep", "alpha"}) {
+    const cv::Mat overlay = cv::imread((dir / "out/overlays" / (std::string(same) + "_overlay.png")).string());
+    ASSERT_EQ(overlay.size(), colour_overlay.size()) << same;
+    EXPECT_LE(cv::norm(overlay, colour_overlay, cv::NORM_INF), 1) << same << ": the same picture, the source untouched by the edge stage";
+  }
   EXPECT_EQ(records["black"]["status"], "ok");
   EXPECT_EQ(records["black"]["outputs"]["edges"]["edge_pixels"], 0);
   EXPECT_THAT(records["black"]["warnings"].dump(), HasSubstr("no edges found"));
   EXPECT_TRUE(fs::exists(dir / "out/contours/black_contour.png")) << "an empty contour is still a (black) picture";
   EXPECT_EQ(records["double"]["status"], "error");
   EXPECT_EQ(records["double"]["error"]["stage"], "edges (edges.Canny)");
-  EXPECT_THAT(records["double"]["error"]["message"].get<std::string>(), HasSubstr("64F image (8U, 16U or 32F)"));
+  EXPECT_THAT(records["double"]["error"]["message"].get<std::string>(), HasSubstr("depth 64F (8U, 16U or 32F)"));
   EXPECT_EQ(records["empty"]["status"], "error");
   EXPECT_THAT(records["empty"]["error"]["message"].get<std::string>(), HasSubstr("empty.png"));
   EXPECT_FALSE(fs::exists(dir / "out/contours/empty_contour.png"));

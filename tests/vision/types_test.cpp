@@ -37,6 +37,11 @@ TEST(VisionTypes, MalformedValuesAreNamedNotDrawn) {
   EXPECT_NE(contour_problem(c).find("orientation"), std::string::npos);
   c.orientations.pop_back();
   EXPECT_EQ(contour_problem(c), "");
+  c.orientations[0] = NAN;
+  EXPECT_NE(contour_problem(c).find("finite"), std::string::npos);
+  EdgeMap nan{cv::Mat::zeros(4, 4, CV_8U), cv::Mat(4, 4, CV_32F, cv::Scalar(NAN)), "", ""};
+  EXPECT_NE(edge_map_problem(nan).find("finite"), std::string::npos);
+  EXPECT_EQ(vision::orientation_colour(NAN), cv::Vec3b(255, 255, 255));
 }
 
 TEST(VisionTypes, OrientationsFoldIntoAHalfTurn) {

@@ -1,6 +1,7 @@
 #pragma once
 // vp.Contour: the pixels of an object's outer contour, with their orientations — what the shape
 // stages normalise and the matcher compares. Provided by the `contour` plugin.
+#include <cmath>
 #include <opencv2/core.hpp>
 #include <string>
 #include <vector>
@@ -17,10 +18,15 @@ struct Contour {
   std::string view;
 };
 
-// Why a contour is malformed (not one orientation per point, a point outside its size), or ""
-// when it is sound. Stages check what they receive: a contour may come from any plugin.
+// Why a contour is malformed (a negative size, not one finite orientation per point, a point
+// outside its size), or "" when it is sound. Stages check what they receive: a contour may come
+// from any plugin.
 inline std::string contour_problem(const Contour& c) {
+  if (c.size.width < 0 || c.size.height < 0) return "malformed contour: negative image size";
   if (c.orientations.size() != c.points.size()) return "malformed contour: not one orientation per point";
+  for (float a : c.orientations) {
+    if (!std::isfinite(a)) return "malformed contour: an orientation is not a finite number";
+  }
   const cv::Rect bounds(0, 0, c.size.width, c.size.height);
   for (const cv::Point& p : c.points) {
     if (!bounds.contains(p)) return "malformed contour: a point lies outside its image size";

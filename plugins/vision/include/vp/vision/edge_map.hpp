@@ -16,11 +16,12 @@ struct EdgeMap {
   std::string view;
 };
 
-// Why an edge map is malformed, or "" when it is sound.
+// Why an edge map is malformed (layouts, sizes, non-finite orientations), or "" when it is sound.
 inline std::string edge_map_problem(const EdgeMap& e) {
   if (e.edges.type() != CV_8UC1 || e.orientation.type() != CV_32FC1 || e.orientation.size() != e.edges.size()) {
     return "malformed edge map: needs 8-bit edges and a 32-bit float orientation image of the same size";
   }
+  if (!e.orientation.empty() && !cv::checkRange(e.orientation)) return "malformed edge map: an orientation is not a finite number";
   return "";
 }
 

@@ -19,8 +19,10 @@ inline float tangent_from_gradient(float gx, float gy) {
   return fold_orientation(std::atan2(gy, gx) + std::numbers::pi_v<float> / 2);
 }
 
-// A fully saturated BGR colour whose hue walks once around the colour wheel over [0, π).
+// A fully saturated BGR colour whose hue walks once around the colour wheel over [0, π); white
+// for what is not a number.
 inline cv::Vec3b orientation_colour(float radians) {
+  if (!std::isfinite(radians)) return {255, 255, 255};
   float h = fold_orientation(radians) / std::numbers::pi_v<float> * 6.0F;  // sector 0..6
   int sector = static_cast<int>(h);
   float f = h - static_cast<float>(sector);
