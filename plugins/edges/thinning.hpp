@@ -1,7 +1,7 @@
 #pragma once
 // Zhang-Suen thinning of a binary image, the same result as cv::ximgproc::thinning
 // (THINNING_ZHANGSUEN) but visiting only the ink pixels still alive instead of every pixel on
-// every pass: a manual page is ~2% ink, and OpenCV's version spends ~50 ms on one.
+// every pass: a manual page is ~2% ink (docs/PERFORMANCE.md has both timings).
 #include <opencv2/core.hpp>
 
 namespace vp::edges {
