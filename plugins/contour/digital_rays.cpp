@@ -9,6 +9,12 @@ std::vector<RayDirection> ray_directions(int rays, int max_length) {
   std::vector<RayDirection> directions;
   directions.reserve(static_cast<std::size_t>(rays));
   for (int j = 0; j < rays; ++j) {
+    if (rays % 2 == 0 && j >= rays / 2) {  // the opposite of ray j - k/2: the very same lines
+      RayDirection opposite = directions[static_cast<std::size_t>(j - rays / 2)];
+      opposite.step = -opposite.step;
+      directions.push_back(opposite);
+      continue;
+    }
     const double angle = 2.0 * std::numbers::pi * j / rays;
     double dx = std::cos(angle), dy = std::sin(angle);
     // Snap sin/cos of multiples of π/2 (6e-17, not 0) so that axis rays are exactly straight.
