@@ -16,7 +16,12 @@ std::string lower(std::string s) {
   return s;
 }
 
-std::string number_text(double v) { return vp::to_string(ParamValue(v)); }
+// Shortest text that reads back as the same number: 1048576, not 1.04858e+06.
+std::string number_text(double v) {
+  char buf[64];
+  auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
+  return ec == std::errc() ? std::string(buf, end) : vp::to_string(ParamValue(v));
+}
 
 }  // namespace
 
@@ -29,11 +34,7 @@ std::string range_text(const ParamSpec& spec) {
 
 std::string param_text(const ParamValue& value) {
   if (const auto* s = std::get_if<std::string>(&value)) return *s;
-  if (const auto* d = std::get_if<double>(&value)) {
-    char buf[64];
-    auto [end, ec] = std::to_chars(buf, buf + sizeof buf, *d);
-    return ec == std::errc() ? std::string(buf, end) : number_text(*d);
-  }
+  if (const auto* d = std::get_if<double>(&value)) return number_text(*d);
   return vp::to_string(value);
 }
 
