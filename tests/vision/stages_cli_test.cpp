@@ -130,6 +130,52 @@ sinks:
   EXPECT_GT(cv::countNonZero(drawing.colRange(5, 6)), 0) << "the shape touches the margin";
 }
 
+// An arrow: a bar with a wide head, pointing along `degrees`, as a closed polygon.
+std::vector<cv::Point> arrow(cv::Point2d centre, double length, double degrees) {
+  const double a = degrees * CV_PI / 180, half = length / 2;
+  const cv::Point2d d(std::cos(a), std::sin(a)), n(-d.y, d.x);
+  const double w = length / 16, head = length / 5, wing = length / 6;
+  std::vector<cv::Point> out;
+  for (cv::Point2d p : {centre - half * d + w * n, centre + (half - head) * d + w * n, centre + (half - head) * d + wing * n,
+                        centre + half * d, centre + (half - head) * d - wing * n, centre + (half - head) * d - w * n,
+                        centre - half * d - w * n}) {
+    out.emplace_back(cvRound(p.x), cvRound(p.y));
+  }
+  return out;
+}
+
+TEST(EdgesContours, NormaliseToTemplateTurnsEachPhotoOntoTheDrawing) {
+  Scratch dir;
+  fs::create_directories(dir / "in");
+  cv::Mat drawing(300, 300, CV_8UC3, cv::Scalar(255, 255, 255));  // the manual's line art, pointing along +x
+  cv::polylines(drawing, arrow({150, 150}, 220, 0), true, cv::Scalar(0, 0, 0), 3, cv::LINE_AA);
+  cv::imwrite((dir / "template.png").string(), drawing);
+  const std::vector<double> turns{30, 135, 200, 290};
+  for (double degrees : turns) {
+    cv::Mat photo(360, 480, CV_8UC3, cv::Scalar(40, 50, 60));
+    cv::fillPoly(photo, std::vector<std::vector<cv::Point>>{arrow({240, 180}, 260, degrees)}, cv::Scalar(200, 190, 170), cv::LINE_AA);
+    cv::imwrite((dir / "in" / ("arrow_" + std::to_string(static_cast<int>(degrees)) + ".png")).string(), photo);
+  }
+  Result r = vpipe({"run", pipeline_path("normalise_to_template.yaml"), "-i", (dir / "in").string(), "-o", (dir / "out").string(),
+                    "--set", "template=" + (dir / "template.png").string(), "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  auto records = by_item(read_jsonl(dir / "out/results.jsonl"));
+  ASSERT_EQ(records.size(), turns.size());
+  for (double degrees : turns) {
+    const std::string item = "arrow_" + std::to_string(static_cast<int>(degrees));
+    const nlohmann::json& t = records[item]["outputs"]["transform"];
+    const double rotation = t["rotation_deg"], expected = std::fmod(360.0 - degrees, 360.0);
+    const double error = std::min(std::abs(rotation - expected), 360.0 - std::abs(rotation - expected));
+    EXPECT_LT(error, 3.0) << item << ": turned by " << rotation << ", back onto the drawing is " << expected;
+    const double chosen = t["half_turn"] == 1 ? t["cost_theta_pi"].get<double>() : t["cost_theta"].get<double>();
+    const double other = t["half_turn"] == 1 ? t["cost_theta"].get<double>() : t["cost_theta_pi"].get<double>();
+    EXPECT_LT(chosen, 2.0) << item << ": the turned contour lies on the drawing's";
+    EXPECT_GT(other, 1.5 * chosen) << item << ": the other half-turn is clearly worse (measured: 2-2.7 times the cost)";
+    EXPECT_EQ(records[item]["outputs"]["contour"]["width"], 150);
+    EXPECT_TRUE(fs::exists(dir / "out/normalised" / (item + "_normalised.png")));
+  }
+}
+
 TEST(EdgesContours, StageParametersAreCheckedBeforeAnythingRuns) {
   Scratch dir;
   write_images(dir / "in", 1);
