@@ -45,7 +45,7 @@ Normalized normalize_contour(const Contour& contour, cv::Point2d centre, double 
   cv::Mat index = cv::Mat::zeros(bounds.size(), CV_32S);
   for (std::size_t i = 0; i < contour.points.size(); ++i) index.at<int>(contour.points[i] - bounds.tl()) = static_cast<int>(i) + 1;
   cv::Mat mask = cv::Mat::zeros(size, CV_8U), angle = cv::Mat::zeros(size, CV_32F);
-  auto target = [&](std::size_t i) { return fixed_point((turned[i] - low) * out.scale + cv::Point2d(s.margin, s.margin)); };
+  auto target = [&](std::size_t i) { return fixed_point(turned[i] * out.scale + out.origin); };
   const cv::Point forward[] = {{1, 0}, {-1, 1}, {0, 1}, {1, 1}};  // each neighbour pair once
   for (std::size_t i = 0; i < contour.points.size(); ++i) {
     const cv::Point from = target(i);

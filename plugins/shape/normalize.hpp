@@ -15,10 +15,11 @@ struct NormalizeSettings {
 
 struct Normalized {
   Contour contour;
-  double rotation = 0;  // radians applied about `centre`
+  // An input point p lands at q = scale · R(rotation) · (p - centre) + origin.
+  double rotation = 0;  // radians
   double scale = 1;
   cv::Point2d centre;   // of the input, where the turn happens
-  cv::Point2d origin;   // where the input's rotated bounding-box corner lands: q = s·(R(p - centre) - min) + margin
+  cv::Point2d origin;
 };
 
 // Throws vp::Error for an empty contour.

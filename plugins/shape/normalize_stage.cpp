@@ -28,8 +28,8 @@ class NormalizeStage final : public Stage {
     c.optional_input<Contour>("template", "The template's contour: its orientation is the target, and its shape picks theta or theta + pi");
     c.output<Contour>("contour", "The normalised contour, at most size x size pixels");
     c.output<Measurements>("transform",
-                           "angle_deg (fitted), rotation_deg, scale, half_turn (1 when theta + pi won), and with a template cost_theta, "
-                           "cost_theta_pi");
+                           "angle_deg (fitted), rotation_deg, scale, centre_x/y, origin_x/y (a point p lands at scale * R(rotation) * "
+                           "(p - centre) + origin), half_turn (1 when theta + pi won), and with a template cost_theta, cost_theta_pi");
     c.param("size", 150, "Longer side of the result in pixels, margins included (paper: ~150 coarse, ~400 fine)").range(8, 8192);
     c.param("margin", 4, "Empty pixels around the shape").range(0, 1000);
     c.param("template_angle", 0.0, "Target orientation in degrees when no template is connected (0 = principal axis along +x)")
@@ -70,7 +70,9 @@ class NormalizeStage final : public Stage {
     }
     double rotation_deg = std::fmod(best.rotation * 180 / kPi, 360.0);
     if (rotation_deg < 0) rotation_deg += 360;
-    transform.add("rotation_deg", rotation_deg).add("scale", best.scale).add("half_turn", half_turn ? 1 : 0);
+    transform.add("rotation_deg", rotation_deg).add("scale", best.scale);
+    transform.add("centre_x", best.centre.x).add("centre_y", best.centre.y).add("origin_x", best.origin.x).add("origin_y", best.origin.y);
+    transform.add("half_turn", half_turn ? 1 : 0);
     ctx.out("transform", std::move(transform));
     ctx.out("contour", std::move(best.contour));
   }

@@ -77,6 +77,17 @@ TEST(Normalize, FitsTheTargetSizeWithoutCuttingAndKeepsTheAspect) {
     EXPECT_NEAR(static_cast<double>(box.height) / box.width, 60.0 / 300.0, 0.02);
     EXPECT_NEAR(n.scale, (size - 9) / 300.0, 0.02 * n.scale);
     EXPECT_EQ(components(n.contour), 1) << "scaling up keeps a closed outline closed";
+    // Every input point lands where the reported transform says, on the output contour.
+    cv::Mat drawn = cv::Mat::zeros(n.contour.size, CV_8U);
+    for (const cv::Point& q : n.contour.points) drawn.at<uchar>(q) = 255;
+    cv::Mat distance;
+    cv::distanceTransform(drawn == 0, distance, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+    const double c = std::cos(n.rotation), sn = std::sin(n.rotation);
+    for (const cv::Point& p : input.points) {
+      const cv::Point2d d = cv::Point2d(p) - n.centre;
+      const cv::Point2d q = n.scale * cv::Point2d(c * d.x - sn * d.y, sn * d.x + c * d.y) + n.origin;
+      ASSERT_LE(distance.at<float>(cvRound(q.y), cvRound(q.x)), 1.0F) << "input " << p << " maps to " << q;
+    }
   }
 }
 

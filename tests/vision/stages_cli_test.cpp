@@ -123,6 +123,11 @@ sinks:
   EXPECT_NEAR(std::fmod(angle, 180.0), 30.0, 3.0) << "the bar's axis";
   EXPECT_NEAR(out["transform"]["rotation_deg"].get<double>(), std::fmod(360.0 - angle, 360.0), 1e-6) << "turned onto +x";
   EXPECT_EQ(out["contour"]["width"], 150) << "the longer side fills the size";
+  // The centre of the bar maps to where the transform says: scale * R * (p - centre) + origin.
+  const nlohmann::json& t = out["transform"];
+  EXPECT_NEAR(t["centre_x"].get<double>(), out["axis"]["centre_x"].get<double>(), 1e-9);
+  EXPECT_GT(t["origin_x"].get<double>(), 5.0);
+  EXPECT_LT(t["origin_x"].get<double>(), 145.0) << "the centre lands inside the normalised frame";
   EXPECT_LT(out["contour"]["height"].get<int>(), 100) << "a bar lying along x";
   const cv::Mat drawing = cv::imread((dir / "out/bar.png").string(), cv::IMREAD_GRAYSCALE);
   ASSERT_EQ(drawing.cols, 150);
