@@ -2,6 +2,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <regex>
+#include <set>
+
 #include "support/cli.hpp"
 
 namespace vp::test {
@@ -12,7 +15,16 @@ using ::testing::HasSubstr;
 TEST(Cli, ValidateAcceptsTheShippedPipelines) {
   for (const auto& e : fs::directory_iterator(std::string(VP_SOURCE_DIR) + "/pipelines")) {
     if (e.path().extension() != ".yaml") continue;
-    Result r = vpipe({"validate", e.path().string()});
+    // Variables a pipeline needs from the command line (such as ${template}) are given a value.
+    std::vector<std::string> args{"validate", e.path().string()};
+    const std::string text = slurp(e.path());
+    const std::regex variable(R"(\$\{([A-Za-z_][A-Za-z0-9_]*)\})");
+    std::set<std::string> names;
+    for (auto m = std::sregex_iterator(text.begin(), text.end(), variable); m != std::sregex_iterator(); ++m) names.insert((*m)[1]);
+    for (const std::string& name : names) {
+      if (name != "input" && name != "output") args.insert(args.end(), {"--set", name + "=value"});
+    }
+    Result r = vpipe(args);
     EXPECT_EQ(r.exit_code, 0) << e.path() << "\n" << r.err;
     EXPECT_THAT(r.out, HasSubstr(": ok (")) << e.path();
   }
