@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <opencv2/imgproc.hpp>
 #include <vp/error.hpp>
 
@@ -73,6 +74,18 @@ Normalized normalize_contour(const Contour& contour, cv::Point2d centre, double 
   result.orientations.reserve(result.points.size());
   for (const cv::Point& p : result.points) result.orientations.push_back(angle.at<float>(p));
   return out;
+}
+
+TemplateFit normalize_to_template(const Contour& contour, cv::Point2d centre, double angle, const Contour& reference,
+                                  double template_angle, const NormalizeSettings& settings) {
+  const Contour target = normalize_contour(reference, cv::Point2d(0, 0), 0, settings).contour;
+  TemplateFit fit;
+  fit.normalized = normalize_contour(contour, centre, template_angle - angle, settings);
+  Normalized other = normalize_contour(contour, centre, template_angle - angle + std::numbers::pi, settings);
+  fit.cost_theta = chamfer_cost(fit.normalized.contour, target);
+  fit.cost_theta_pi = chamfer_cost(other.contour, target);
+  if (fit.cost_theta_pi < fit.cost_theta) fit.normalized = std::move(other), fit.half_turn = true;
+  return fit;
 }
 
 double chamfer_cost(const Contour& query, const Contour& reference) {

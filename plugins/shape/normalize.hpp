@@ -29,4 +29,16 @@ Normalized normalize_contour(const Contour& contour, cv::Point2d centre, double 
 // same frame (a chamfer cost; lower is more alike).
 double chamfer_cost(const Contour& query, const Contour& reference);
 
+struct TemplateFit {
+  Normalized normalized;
+  double cost_theta = 0, cost_theta_pi = 0;  // chamfer costs against the normalised template
+  bool half_turn = false;                    // theta + pi won
+};
+
+// Turns `contour` (its direction `angle` about `centre`) onto the direction `template_angle` of
+// `reference` (normalised as it stands), trying the turn theta and theta + pi: an axis fit knows
+// its line but may have its sense wrong, and the template's shape settles it.
+TemplateFit normalize_to_template(const Contour& contour, cv::Point2d centre, double angle, const Contour& reference,
+                                  double template_angle, const NormalizeSettings& settings);
+
 }  // namespace vp::shape

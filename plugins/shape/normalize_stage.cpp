@@ -53,15 +53,11 @@ class NormalizeStage final : public Stage {
     Normalized best;
     bool half_turn = false;
     if (ctx.has("template")) {
-      const Contour& reference_contour = ctx.in<Contour>("template");
-      const PrincipalAxis reference_axis = fit_principal_axis(reference_contour.points);
-      const Contour reference = normalize_contour(reference_contour, reference_axis.centre, 0, settings_).contour;
-      const double rotation = reference_axis.angle - axis.angle;
-      best = normalize_contour(contour, axis.centre, rotation, settings_);
-      Normalized other = normalize_contour(contour, axis.centre, rotation + kPi, settings_);
-      const double cost = chamfer_cost(best.contour, reference), other_cost = chamfer_cost(other.contour, reference);
-      transform.add("cost_theta", cost).add("cost_theta_pi", other_cost);
-      if (other_cost < cost) best = std::move(other), half_turn = true;
+      const Contour& reference = ctx.in<Contour>("template");
+      const TemplateFit fit = normalize_to_template(contour, axis.centre, axis.angle, reference,
+                                                    fit_principal_axis(reference.points).angle, settings_);
+      transform.add("cost_theta", fit.cost_theta).add("cost_theta_pi", fit.cost_theta_pi);
+      best = fit.normalized, half_turn = fit.half_turn;
       // The template's shape settles the sense; only a missing axis leaves the turn arbitrary.
       if (axis.elongation < 1.05) ctx.warn("the contour has no dominant axis: the turn is arbitrary");
     } else {

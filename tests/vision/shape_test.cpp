@@ -104,6 +104,24 @@ TEST(Normalize, TurningByKnownAnglesGivesTheSameShape) {
   }
 }
 
+TEST(Normalize, TheTemplateSettlesTheSenseWhenTheAxisHasItWrong) {
+  const Contour drawing = arrow(0);
+  for (int degrees : {40, 160, 250}) {
+    const Contour photo = arrow(degrees * kPi / 180);
+    const PrincipalAxis axis = fit_principal_axis(photo.points), reference = fit_principal_axis(drawing.points);
+    for (bool wrong : {false, true}) {
+      // An axis whose sense is wrong (as a third moment near zero can make it) must still end on the drawing.
+      const double angle = axis.angle + (wrong ? kPi : 0);
+      const TemplateFit fit = normalize_to_template(photo, axis.centre, angle, drawing, reference.angle, {150, 4});
+      EXPECT_EQ(fit.half_turn, wrong) << degrees << " deg";
+      const double turned = fit.normalized.rotation;
+      EXPECT_LT(std::abs(std::remainder(turned + degrees * kPi / 180, 2 * kPi)), 2 * kPi / 180) << degrees << " deg, wrong sense " << wrong;
+      EXPECT_LT(std::min(fit.cost_theta, fit.cost_theta_pi), 1.0);
+      EXPECT_GT(std::max(fit.cost_theta, fit.cost_theta_pi), 3.0);
+    }
+  }
+}
+
 TEST(Normalize, OrientationsTurnWithThePoints) {
   Contour bar;
   bar.size = {100, 100};
