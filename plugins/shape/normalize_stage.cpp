@@ -66,6 +66,7 @@ class NormalizeStage final : public Stage {
     }
     double rotation_deg = std::fmod(best.rotation * 180 / kPi, 360.0);
     if (rotation_deg < 0) rotation_deg += 360;
+    if (rotation_deg >= 360) rotation_deg -= 360;  // -1e-15 + 360 rounds to 360
     transform.add("rotation_deg", rotation_deg).add("scale", best.scale);
     transform.add("centre_x", best.centre.x).add("centre_y", best.centre.y).add("origin_x", best.origin.x).add("origin_y", best.origin.y);
     transform.add("half_turn", half_turn ? 1 : 0);
