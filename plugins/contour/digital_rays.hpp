@@ -8,7 +8,7 @@
 // coordinate exactly once, so they tile the image. The ray from a pixel is the rest of the line
 // through it, in the direction's sense, up to `max_steps` steps (the maximum length in pixels,
 // divided by the step length sqrt(1 + slope²)). Lines shared by all the pixels on them are what
-// lets one sweep per direction answer for every pixel. With an even k, ray j + k/2 is ray j with
+// lets one sweep answer for every pixel. With an even k, ray j + k/2 is ray j with
 // the opposite step, on exactly the same lines.
 #include <climits>
 #include <vector>

@@ -19,8 +19,9 @@ struct RayCastSettings {
   bool close_diagonal_gaps = true;
 };
 
-// The edge pixels on the outer contour, in row-major order. One sweep per direction over the edge
-// pixels only: O(k · (edge pixels + width + height)) after one pass that lists them.
+// The edge pixels on the outer contour, in row-major order. One sweep per family of lines (a
+// direction and its opposite) over the edge pixels only: O(k · (edge pixels + width + height))
+// after one pass that lists them.
 std::vector<cv::Point> outer_contour_points(const cv::Mat& edges, const RayCastSettings& settings);
 
 // The same as a mask: 255 on the outer contour, 0 elsewhere.

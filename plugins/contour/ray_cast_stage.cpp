@@ -17,7 +17,7 @@ class RayCastStage final : public Stage {
  public:
   static void declare(Contract& c) {
     c.doc("Outer contour by ray casting: an edge pixel is on it if at least one of k evenly spread rays from it meets no other "
-          "edge pixel. Exact digital rays, one sweep per direction (see docs/stages.md).");
+          "edge pixel. Exact digital rays, one sweep per pair of opposite directions (see docs/stages.md).");
     c.input<EdgeMap>("edges", "Edge map with orientations");
     c.output<Contour>("contour", "The outer-contour pixels, with their orientations");
     c.output<Measurements>("stats", "edge_pixels, contour_pixels");
