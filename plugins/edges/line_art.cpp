@@ -40,13 +40,10 @@ LineArtResult line_art_edges(const cv::Mat& gray, const LineArtSettings& s) {
   if (result.polarity == Polarity::automatic) {
     result.polarity = median_level(gray) >= 128 ? Polarity::dark_lines : Polarity::bright_lines;
   }
+  // Ink is strictly darker (v <= threshold - 1, what THRESH_BINARY_INV keeps) or strictly brighter.
+  const bool dark = result.polarity == Polarity::dark_lines;
   cv::Mat mask;
-  cv::threshold(gray, mask, s.threshold, 255,
-                result.polarity == Polarity::dark_lines ? cv::THRESH_BINARY_INV : cv::THRESH_BINARY);
-  if (result.polarity == Polarity::dark_lines) {
-    // THRESH_BINARY_INV keeps v <= threshold; ink is strictly darker.
-    mask.setTo(0, gray == s.threshold);
-  }
+  cv::threshold(gray, mask, dark ? s.threshold - 1 : s.threshold, 255, dark ? cv::THRESH_BINARY_INV : cv::THRESH_BINARY);
   EdgeMap& map = result.map;
   map.edges = s.thin ? zhang_suen_thinning(mask) : mask;
   map.orientation = line_orientation(map.edges, s.orientation_radius);

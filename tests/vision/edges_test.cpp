@@ -176,6 +176,24 @@ TEST(LineArt, EdgeMapsAreBrightOnDarkAndKeptAsTheyAre) {
   EXPECT_EQ(cv::countNonZero(r.map.edges != (map > 0)), 0) << "thinning keeps a one-pixel curve";
 }
 
+TEST(LineArt, InkIsStrictlyBeyondTheThreshold) {
+  cv::Mat page(1, 3, CV_8U);
+  page.at<uchar>(0, 0) = 127, page.at<uchar>(0, 1) = 128, page.at<uchar>(0, 2) = 129;
+  LineArtSettings s;
+  s.thin = false;
+  s.polarity = Polarity::dark_lines;
+  const cv::Mat dark = line_art_edges(page, s).map.edges;
+  EXPECT_EQ(dark.at<uchar>(0, 0), 255);
+  EXPECT_EQ(cv::countNonZero(dark), 1) << "128 is not darker than 128";
+  s.polarity = Polarity::bright_lines;
+  const cv::Mat bright = line_art_edges(page, s).map.edges;
+  EXPECT_EQ(bright.at<uchar>(0, 2), 255);
+  EXPECT_EQ(cv::countNonZero(bright), 1) << "128 is not brighter than 128";
+  s.threshold = 0;
+  s.polarity = Polarity::dark_lines;
+  EXPECT_EQ(cv::countNonZero(line_art_edges(page, s).map.edges), 0) << "nothing is darker than 0";
+}
+
 TEST(LineArt, BlankPagesHaveNoLines) {
   EXPECT_EQ(cv::countNonZero(line_art_edges(cv::Mat(60, 60, CV_8U, cv::Scalar(255)), {}).map.edges), 0);
   EXPECT_EQ(cv::countNonZero(line_art_edges(cv::Mat::zeros(60, 60, CV_8U), {}).map.edges), 0);
