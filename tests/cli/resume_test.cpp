@@ -72,8 +72,8 @@ TEST(Resume, AfterACrashOnlyTheMissingItemsRun) {
 TEST(Resume, InterruptKeepsPartialResultsAndExits130) {
   Scratch dir;
   write_pipeline(dir, "  - {id: last, type: test.Add, in: {value: record.value}, params: {add: 0, jitter_us: \"${jitter}\"}}\n");
-  Result r = vpipe({"run", (dir / "p.yaml").string(), "-o", (dir / "out").string(), "--jobs", "1", "--set", "jitter=400000"},
-                   with_test_plugins() + " timeout --preserve-status -s INT 1");
+  Result r = vpipe_interrupted_once({"run", (dir / "p.yaml").string(), "-o", (dir / "out").string(), "--jobs", "1", "--set", "jitter=400000"},
+                                    dir / "out/results.jsonl.partial", with_test_plugins());
   EXPECT_EQ(r.exit_code, 130) << r.err;
   EXPECT_THAT(r.err, HasSubstr("interrupted after"));
   EXPECT_THAT(r.err, HasSubstr("rerun with --resume"));

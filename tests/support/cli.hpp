@@ -71,6 +71,25 @@ inline Result vpipe(const std::vector<std::string>& args, const std::string& pre
   return r;
 }
 
+// Runs vpipe and sends it SIGINT once `started` (a file the run writes) is not empty, so that the
+// signal never arrives before vpipe handles it, however slowly it starts on a loaded machine.
+inline Result vpipe_interrupted_once(const std::vector<std::string>& args, const fs::path& started, const std::string& prefix = "") {
+  std::string run = prefix + " " + quote(VP_TEST_VPIPE);
+  for (const std::string& a : args) run += " " + quote(a);
+  const fs::path base = fs::temp_directory_path() / ("vpipe_int_" + std::to_string(::getpid()));
+  const std::string script = run + " >" + quote(base.string() + ".out") + " 2>" + quote(base.string() + ".err") + " & pid=$!; " +
+                             "while kill -0 $pid 2>/dev/null && [ ! -s " + quote(started.string()) + " ]; do sleep 0.02; done; " +
+                             "kill -INT $pid 2>/dev/null; wait $pid";
+  const int status = std::system(("sh -c " + quote(script)).c_str());
+  Result r;
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  r.out = slurp(base.string() + ".out");
+  r.err = slurp(base.string() + ".err");
+  fs::remove(base.string() + ".out");
+  fs::remove(base.string() + ".err");
+  return r;
+}
+
 inline std::string with_test_plugins() { return "VP_PLUGIN_PATH=" + quote(VP_TEST_GOOD_PLUGINS); }
 
 // `count` small synthetic images named img00.png, img01.png, ... (different content each).
