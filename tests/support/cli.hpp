@@ -54,40 +54,39 @@ class Scratch {
   fs::path path_;
 };
 
-// Runs `prefix vpipe args...` in a shell; `prefix` may set environment variables.
-inline Result vpipe(const std::vector<std::string>& args, const std::string& prefix = "") {
-  static int counter = 0;
-  fs::path base = fs::temp_directory_path() / ("vpipe_cli_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
+// `prefix vpipe args...` as shell words; `prefix` may set environment variables.
+inline std::string vpipe_command(const std::vector<std::string>& args, const std::string& prefix) {
   std::string cmd = prefix + " " + quote(VP_TEST_VPIPE);
   for (const std::string& a : args) cmd += " " + quote(a);
-  cmd += " >" + quote(base.string() + ".out") + " 2>" + quote(base.string() + ".err");
-  int status = std::system(cmd.c_str());
+  return cmd;
+}
+
+// Runs `script` with sh, handing it the files its stdout and stderr must go to ($1, $2).
+inline Result run_script(const std::string& script) {
+  static int counter = 0;
+  const fs::path base = fs::temp_directory_path() / ("vpipe_cli_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
+  const std::string out = base.string() + ".out", err = base.string() + ".err";
+  const int status = std::system(("sh -c " + quote(script) + " sh " + quote(out) + " " + quote(err)).c_str());
   Result r;
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  r.out = slurp(base.string() + ".out");
-  r.err = slurp(base.string() + ".err");
-  fs::remove(base.string() + ".out");
-  fs::remove(base.string() + ".err");
+  r.out = slurp(out);
+  r.err = slurp(err);
+  fs::remove(out);
+  fs::remove(err);
   return r;
+}
+
+// Runs `prefix vpipe args...` in a shell.
+inline Result vpipe(const std::vector<std::string>& args, const std::string& prefix = "") {
+  return run_script(vpipe_command(args, prefix) + " >\"$1\" 2>\"$2\"");
 }
 
 // Runs vpipe and sends it SIGINT once `started` (a file the run writes) is not empty, so that the
 // signal never arrives before vpipe handles it, however slowly it starts on a loaded machine.
 inline Result vpipe_interrupted_once(const std::vector<std::string>& args, const fs::path& started, const std::string& prefix = "") {
-  std::string run = prefix + " " + quote(VP_TEST_VPIPE);
-  for (const std::string& a : args) run += " " + quote(a);
-  const fs::path base = fs::temp_directory_path() / ("vpipe_int_" + std::to_string(::getpid()));
-  const std::string script = run + " >" + quote(base.string() + ".out") + " 2>" + quote(base.string() + ".err") + " & pid=$!; " +
-                             "while kill -0 $pid 2>/dev/null && [ ! -s " + quote(started.string()) + " ]; do sleep 0.02; done; " +
-                             "kill -INT $pid 2>/dev/null; wait $pid";
-  const int status = std::system(("sh -c " + quote(script)).c_str());
-  Result r;
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  r.out = slurp(base.string() + ".out");
-  r.err = slurp(base.string() + ".err");
-  fs::remove(base.string() + ".out");
-  fs::remove(base.string() + ".err");
-  return r;
+  return run_script(vpipe_command(args, prefix) + " >\"$1\" 2>\"$2\" & pid=$!; " +
+                    "while kill -0 $pid 2>/dev/null && [ ! -s " + quote(started.string()) + " ]; do sleep 0.02; done; " +
+                    "kill -INT $pid 2>/dev/null; wait $pid");
 }
 
 inline std::string with_test_plugins() { return "VP_PLUGIN_PATH=" + quote(VP_TEST_GOOD_PLUGINS); }
