@@ -86,3 +86,4 @@ set_tests_properties(out_of_tree_plugin PROPERTIES LABELS cli TIMEOUT 600)
 
 add_subdirectory(fuzz)
 add_subdirectory(vision)
+add_subdirectory(fdcm)

@@ -1,0 +1,331 @@
+// Fast directional chamfer matching benchmarks, each against a plain implementation kept here as
+// the baseline and measured in the same run:
+//   field    — the directional field of a 600x450 query, 60 channels (target <= 10 ms on 2 cores),
+//              against a per-channel cv::distanceTransform build, and against a write floor:
+//              filling a buffer of the field's size once (the least any build must do);
+//   demo     — the whole ray demo from its edge map: line fitting, field, 1 template over
+//              8 scales x 3 aspects (target <= 30 ms; the reference takes 2.35 s), against the
+//              plain build plus an exhaustive search without early termination;
+//   template — the cost of each extra template over those 24 scale/aspect combinations
+//              (target <= 0.5 ms; the reference about 11 ms), against the exhaustive search;
+//   memory   — bytes of the field per pixel and channel, with 1 and 16 templates.
+// Data from VP_DATA_DIR (default ../shared/data): fdcm_liu/ray_edges.pgm and handdrawn_bottle.txt.
+// Usage: vp_fdcm_bench [field|demo|template|memory]...   (default: all). Threads: VP_BENCH_THREADS
+// (default 2).
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <functional>
+#include <limits>
+#include <memory>
+#include <numbers>
+#include <oneapi/tbb/global_control.h>
+#include <oneapi/tbb/parallel_for.h>
+#include <opencv2/core/utility.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <string>
+#include <vector>
+
+#include "field.hpp"
+#include "fit_lines.hpp"
+#include "match.hpp"
+#include "template_files.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace vp;
+using namespace vp::fdcm;
+
+fs::path data_dir() {
+  const char* env = std::getenv("VP_DATA_DIR");
+  return env ? fs::path(env) : fs::path(VP_BENCH_DATA_DIR);
+}
+
+double median_ms(const std::function<void()>& work, double budget_ms = 400) {
+  using clock = std::chrono::steady_clock;
+  work();  // warm-up
+  auto start = clock::now();
+  work();
+  const double once = std::chrono::duration<double, std::milli>(clock::now() - start).count();
+  const int repeats = std::clamp(static_cast<int>(budget_ms / std::max(once, 1e-3)), 3, 2000);
+  std::vector<double> times(static_cast<std::size_t>(repeats));
+  for (double& t : times) {
+    start = clock::now();
+    work();
+    t = std::chrono::duration<double, std::milli>(clock::now() - start).count();
+  }
+  std::nth_element(times.begin(), times.begin() + repeats / 2, times.end());
+  return times[static_cast<std::size_t>(repeats / 2)];
+}
+
+// The reference demo's parameters (../shared/data/PROVENANCE.md).
+SearchSettings demo_search() {
+  SearchSettings s;
+  s.template_scale = 0.6761;
+  s.scale_base = 1.2;
+  s.scale_from = -7;
+  s.scale_to = 0;
+  s.aspect_base = 1.1;
+  s.aspect_from = -1;
+  s.aspect_to = 1;
+  s.step = 2;
+  s.threshold = 0.12;
+  return s;
+}
+const FieldSettings kDemoField{60, 30.0, 0.5};
+const lines::FitSettings kQueryFit{2.0, 2.0, 1.0};
+
+struct Query {
+  cv::Mat edges;  // non-zero = edge
+  std::vector<LineSegment> lines;
+};
+
+Query load_query() {
+  const fs::path file = data_dir() / "fdcm_liu" / "ray_edges.pgm";
+  Query q;
+  cv::Mat map = cv::imread(file.string(), cv::IMREAD_GRAYSCALE);
+  if (map.empty()) {
+    std::printf("(%s not found: a synthetic 600x450 query instead)\n", file.c_str());
+    map = cv::Mat::zeros(450, 600, CV_8U);
+    for (int i = 0; i < 60; ++i) cv::ellipse(map, {(i * 97) % 600, (i * 61) % 450}, {20 + i % 50, 10 + i % 70}, i * 13.0, 0, 360, 255);
+  }
+  q.edges = map > 0;
+  q.lines = lines::fit_lines(q.edges, kQueryFit);
+  return q;
+}
+
+TemplateSet load_bottle() {
+  const fs::path file = data_dir() / "fdcm_liu" / "handdrawn_bottle.txt";
+  TemplateSet set;
+  LineTemplate t;
+  t.name = "bottle";
+  t.file = file.string();
+  if (fs::exists(file)) {
+    t.lines = read_segment_file(file);
+  } else {
+    t.lines.size = {71, 181};
+    t.lines.segments = {{{2, 2}, {68, 2}}, {{68, 2}, {68, 178}}, {{68, 178}, {2, 178}}, {{2, 178}, {2, 2}}};
+  }
+  set.templates.push_back(t);
+  return set;
+}
+
+// --- the plain baseline: one cv::distanceTransform per channel, float volume, per-pixel
+// min-plus, float prefix sums along the same digital lines, exhaustive search.
+struct PlainField {
+  cv::Size size;
+  int q;
+  std::vector<cv::Mat> prefix;  // per channel, (h + 1) x (w + 2) with the zero border of DirectionalField
+};
+
+PlainField plain_field(const ChannelPixels& pixels, cv::Size size, const FieldSettings& s) {
+  const int q = s.channels;
+  std::vector<cv::Mat> dt(static_cast<std::size_t>(q));
+  for (int c = 0; c < q; ++c) {
+    cv::Mat free_pixels(size, CV_8U, cv::Scalar(255));
+    for (const cv::Point& p : pixels.pixels[static_cast<std::size_t>(c)]) free_pixels.at<uchar>(p) = 0;
+    cv::distanceTransform(free_pixels, dt[static_cast<std::size_t>(c)], cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
+    cv::min(dt[static_cast<std::size_t>(c)], s.truncation, dt[static_cast<std::size_t>(c)]);
+  }
+  const auto lambda = static_cast<float>(s.direction_cost);
+  std::vector<float> v(static_cast<std::size_t>(q));
+  for (int y = 0; y < size.height; ++y) {
+    for (int x = 0; x < size.width; ++x) {
+      for (int c = 0; c < q; ++c) v[static_cast<std::size_t>(c)] = dt[static_cast<std::size_t>(c)].at<float>(y, x);
+      for (int round = 0; round < 2; ++round) {
+        for (int c = 0; c < q; ++c) v[static_cast<std::size_t>(c)] = std::min(v[static_cast<std::size_t>(c)], v[static_cast<std::size_t>((c + q - 1) % q)] + lambda);
+        for (int c = q - 1; c >= 0; --c) v[static_cast<std::size_t>(c)] = std::min(v[static_cast<std::size_t>(c)], v[static_cast<std::size_t>((c + 1) % q)] + lambda);
+      }
+      for (int c = 0; c < q; ++c) dt[static_cast<std::size_t>(c)].at<float>(y, x) = v[static_cast<std::size_t>(c)];
+    }
+  }
+  PlainField out{size, q, {}};
+  const Channels channels(q, size);
+  for (int c = 0; c < q; ++c) {
+    cv::Mat p = cv::Mat::zeros(size.height + 1, size.width + 2, CV_32F);
+    const ChannelLines& lines = channels.lines(c);
+    for (int y = 0; y < size.height; ++y) {
+      auto visit = [&](int x) {
+        const cv::Point prev = lines.previous({x, y}, size.width);
+        p.at<float>(y + 1, x + 1) = dt[static_cast<std::size_t>(c)].at<float>(y, x) + p.at<float>(prev.y + 1, prev.x + 1);
+      };
+      if (lines.x_major && lines.sign < 0) {
+        for (int x = size.width - 1; x >= 0; --x) visit(x);
+      } else {
+        for (int x = 0; x < size.width; ++x) visit(x);
+      }
+    }
+    out.prefix.push_back(p);
+  }
+  return out;
+}
+
+// Exhaustive search over the same variants and grid, no early termination: the best cost.
+double plain_search(const PlainField& f, const std::vector<TemplateVariant>& variants, const Channels& channels, const SearchSettings& s,
+                    double truncation) {
+  double best = std::numeric_limits<double>::infinity();
+  for (const TemplateVariant& v : variants) {
+    for (int y = -v.reach.y; y + v.reach.y + v.reach.height <= f.size.height; y += s.step) {
+      for (int x = -v.reach.x; x + v.reach.x + v.reach.width <= f.size.width; x += s.step) {
+        double sum = 0;
+        for (const PlacedSegment& seg : v.segments) {
+          const ChannelLines& lines = channels.lines(seg.channel);
+          const cv::Point start = seg.start + cv::Point(x, y);
+          const cv::Point end = lines.advance(start, seg.steps, f.size.width), before = lines.previous(start, f.size.width);
+          const cv::Mat& p = f.prefix[static_cast<std::size_t>(seg.channel)];
+          sum += p.at<float>(end.y + 1, end.x + 1) - p.at<float>(before.y + 1, before.x + 1);
+        }
+        best = std::min(best, sum / (truncation * v.pixels));
+      }
+    }
+  }
+  return best;
+}
+
+void bench_field(const Query& q) {
+  const Channels channels(kDemoField.channels, q.edges.size());
+  const ChannelPixels pixels = rasterize(q.lines, q.edges.size(), channels);
+  std::size_t edge_pixels = 0;
+  for (const auto& list : pixels.pixels) edge_pixels += list.size();
+  auto cold_start = std::chrono::steady_clock::now();
+  DirectionalField field(pixels, q.edges.size(), kDemoField);
+  const double cold = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - cold_start).count();
+  const double ours = median_ms([&] { field.rebuild(pixels, q.edges.size()); });
+  const std::size_t bytes = field.bytes();
+  std::vector<std::uint32_t> buffer(bytes / sizeof(std::uint32_t));
+  const double floor = median_ms([&] {
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, buffer.size(), 1 << 16), [&](const tbb::blocked_range<std::size_t>& r) {
+      std::fill(buffer.begin() + static_cast<std::ptrdiff_t>(r.begin()), buffer.begin() + static_cast<std::ptrdiff_t>(r.end()), 7u);
+    });
+  });
+  const double plain = median_ms([&] { PlainField f = plain_field(pixels, q.edges.size(), kDemoField); }, 1500);
+  std::printf("field %dx%d, %d channels, %zu query segments, %zu channel pixels, %.1f MB:\n", q.edges.cols, q.edges.rows, kDemoField.channels,
+              q.lines.size(), edge_pixels, bytes / 1e6);
+  std::printf("  ours %.2f ms (first build into fresh memory %.1f ms) | write floor %.2f ms (ours = %.1fx floor) | plain "
+              "cv::distanceTransform build %.1f ms (%.0fx ours)\n",
+              ours, cold, floor, ours / floor, plain, plain / ours);
+}
+
+void print_detections(const char* label, const Detections& found) {
+  std::printf("  %s: %zu detections", label, found.detections.size());
+  for (std::size_t i = 0; i < std::min<std::size_t>(found.detections.size(), 4); ++i) {
+    const Detection& d = found.detections[i];
+    std::printf("%s (%d,%d,%d,%d) cost %.4f s %.3f a %.3f", i ? ";" : " —", d.box.x, d.box.y, d.box.width, d.box.height, d.cost, d.scale, d.aspect);
+  }
+  std::printf("\n");
+}
+
+void bench_demo(const Query& q) {
+  const TemplateSet bottle = load_bottle();
+  const SearchSettings s = demo_search();
+  Detections found;
+  SearchStats stats;
+  DirectionalField reused(ChannelPixels{std::vector<std::vector<cv::Point>>(60)}, q.edges.size(), kDemoField);
+  std::unique_ptr<DirectionalField> scratch;
+  const double whole = median_ms([&] {  // what fdcm_demo does per query once its field memory exists
+    const QueryEdges edges = QueryEdges::from_lines(lines::fit_lines(q.edges, kQueryFit), q.edges.size());
+    reused.rebuild(edges.at_scale(1.0, reused.channels()), q.edges.size());
+    found = search(reused, edges, bottle, make_variants(bottle, s, reused.channels()), s, scratch, &stats);
+  });
+  const double fit = median_ms([&] { (void)lines::fit_lines(q.edges, kQueryFit); });
+  const Channels channels(kDemoField.channels, q.edges.size());
+  const ChannelPixels pixels = rasterize(q.lines, q.edges.size(), channels);
+  const DirectionalField field(pixels, q.edges.size(), kDemoField);
+  const QueryEdges edges = QueryEdges::from_lines(q.lines, q.edges.size());
+  const std::vector<TemplateVariant> variants = make_variants(bottle, s, field.channels());
+  const double match = median_ms([&] { (void)search(field, edges, bottle, variants, s, scratch); });
+  const auto start = std::chrono::steady_clock::now();
+  double plain_best = std::numeric_limits<double>::infinity();
+  for (double sigma : query_scales(s)) {
+    const cv::Size size = edges.scaled_size(sigma);
+    const Channels scaled(kDemoField.channels, size);
+    const PlainField plain = plain_field(edges.at_scale(sigma, scaled), size, kDemoField);
+    plain_best = std::min(plain_best, plain_search(plain, variants, scaled, s, kDemoField.truncation));
+  }
+  const double plain_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  std::printf("ray demo (1 template, 8 scales x %zu aspect variants, %zu placements, %zu under the threshold):\n", variants.size(), stats.placements,
+              stats.candidates);
+  std::printf("  whole %.2f ms (fit %.2f, fields of 7 scaled queries + search %.2f) | plain builds + exhaustive search %.0f ms (%.0fx ours) | reference 2350 ms (%.0fx ours)\n",
+              whole, fit, match, plain_ms, plain_ms / whole, 2350.0 / whole);
+  std::printf("  best cost ours %.5f, plain %.5f\n", found.detections.empty() ? -1.0 : found.detections.front().cost, plain_best);
+  print_detections("ours", found);
+}
+
+void bench_templates(const Query& q) {
+  const TemplateSet bottle = load_bottle();
+  const SearchSettings s = demo_search();
+  const Channels channels(kDemoField.channels, q.edges.size());
+  const ChannelPixels pixels = rasterize(q.lines, q.edges.size(), channels);
+  const DirectionalField field(pixels, q.edges.size(), kDemoField);
+  // 16 distinct templates: the bottle turned by 0, 3, 6, ... degrees.
+  TemplateSet many;
+  for (int i = 0; i < 16; ++i) {
+    LineTemplate t = bottle.templates.front();
+    const cv::Point2f centre(t.lines.size.width / 2.0F, t.lines.size.height / 2.0F);
+    const cv::Matx23f turn = cv::getRotationMatrix2D(centre, 3.0 * i, 1.0);
+    for (LineSegment& seg : t.lines.segments) {
+      auto move = [&](cv::Point2f p) { return cv::Point2f(turn(0, 0) * p.x + turn(0, 1) * p.y + turn(0, 2), turn(1, 0) * p.x + turn(1, 1) * p.y + turn(1, 2)); };
+      seg = {move(seg.a), move(seg.b)};
+    }
+    t.name = "bottle_" + std::to_string(3 * i);
+    many.templates.push_back(t);
+  }
+  TemplateSet one;
+  one.templates.push_back(many.templates.front());
+  const QueryEdges edges = QueryEdges::from_lines(q.lines, q.edges.size());
+  std::unique_ptr<DirectionalField> scratch;
+  const double t1 = median_ms([&] { (void)search(field, edges, one, make_variants(one, s, field.channels()), s, scratch); });
+  const double t16 = median_ms([&] { (void)search(field, edges, many, make_variants(many, s, field.channels()), s, scratch); });
+  const double per_template = (t16 - t1) / 15.0;
+  double plain_ms = 0;  // exhaustive search of one template over the 8 scaled fields (builds not counted)
+  for (double sigma : query_scales(s)) {
+    const cv::Size size = edges.scaled_size(sigma);
+    const Channels scaled(kDemoField.channels, size);
+    const PlainField plain = plain_field(edges.at_scale(sigma, scaled), size, kDemoField);
+    const auto start = std::chrono::steady_clock::now();
+    (void)plain_search(plain, make_variants(one, s, scaled), scaled, s, kDemoField.truncation);
+    plain_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  }
+  std::printf("extra templates (24 scale/aspect variants each): 1 template %.2f ms, 16 templates %.2f ms -> %.3f ms per extra template "
+              "| exhaustive search %.0f ms per template (%.0fx) | reference ~11 ms (%.0fx)\n",
+              t1, t16, per_template, plain_ms, plain_ms / per_template, 11.0 / per_template);
+}
+
+void bench_memory(const Query& q) {
+  const Channels channels(kDemoField.channels, q.edges.size());
+  const DirectionalField field(rasterize(q.lines, q.edges.size(), channels), q.edges.size(), kDemoField);
+  const double per = static_cast<double>(field.bytes()) / (static_cast<double>(q.edges.total()) * kDemoField.channels);
+  std::printf("memory: field %.1f MB = %.2f bytes per pixel per channel (4-byte prefix sums + a 1-pixel zero border); "
+              "the same for any number of templates (templates add only their variants' segment lists)\n",
+              field.bytes() / 1e6, per);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const char* threads_env = std::getenv("VP_BENCH_THREADS");
+  const int threads = threads_env ? std::max(1, std::atoi(threads_env)) : 2;
+  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));
+  cv::setNumThreads(1);
+  std::printf("vp_fdcm_bench: %d thread(s)\n", threads);
+  const Query q = load_query();
+  std::vector<std::string> what(argv + 1, argv + argc);
+  if (what.empty()) what = {"field", "demo", "template", "memory"};
+  for (const std::string& w : what) {
+    if (w == "field") bench_field(q);
+    else if (w == "demo") bench_demo(q);
+    else if (w == "template") bench_templates(q);
+    else if (w == "memory") bench_memory(q);
+    else {
+      std::fprintf(stderr, "unknown benchmark '%s' (field, demo, template, memory)\n", w.c_str());
+      return 2;
+    }
+  }
+  return 0;
+}

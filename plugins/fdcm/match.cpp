@@ -1,0 +1,344 @@
+#include "match.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <memory>
+#include <numbers>
+#include <oneapi/tbb/enumerable_thread_specific.h>
+#include <oneapi/tbb/parallel_for.h>
+#include <string>
+
+namespace vp::fdcm {
+
+namespace {
+
+struct Candidate {
+  double cost;
+  int scale;    // index into query_scales()
+  int variant;
+  int x, y;     // placement top-left in the scaled query
+};
+
+bool better(const Candidate& a, const Candidate& b) {
+  if (a.cost != b.cost) return a.cost < b.cost;
+  if (a.scale != b.scale) return a.scale < b.scale;
+  if (a.variant != b.variant) return a.variant < b.variant;
+  return a.y != b.y ? a.y < b.y : a.x < b.x;
+}
+
+// A segment as the inner loop reads it.
+struct SegmentReader {
+  const std::uint32_t* plane;
+  const int* offset;
+  const int* back;
+  std::ptrdiff_t stride;
+  int start_x, start_y, steps, sign;
+  bool x_major;
+
+  [[nodiscard]] std::uint32_t sum(int tx, int ty, int width) const {
+    const int x = start_x + tx, y = start_y + ty;
+    if (x_major) {
+      const int u = sign > 0 ? x : width - 1 - x;
+      const int rise = offset[u + steps] - offset[u];
+      const std::ptrdiff_t end = static_cast<std::ptrdiff_t>(y + rise) * stride + (x + sign * steps);
+      const std::ptrdiff_t before = static_cast<std::ptrdiff_t>(y - back[u]) * stride + (x - sign);
+      return plane[end] - plane[before];
+    }
+    const int shift = offset[y + steps] - offset[y];
+    const std::ptrdiff_t end = static_cast<std::ptrdiff_t>(y + steps) * stride + (x + sign * shift);
+    const std::ptrdiff_t before = static_cast<std::ptrdiff_t>(y - 1) * stride + (x - sign * back[y]);
+    return plane[end] - plane[before];
+  }
+};
+
+std::vector<SegmentReader> readers(const DirectionalField& field, const TemplateVariant& v) {
+  std::vector<SegmentReader> out;
+  out.reserve(v.segments.size());
+  for (const PlacedSegment& s : v.segments) {
+    const ChannelLines& lines = field.channels().lines(s.channel);
+    out.push_back({field.plane(s.channel), lines.offset.data(), lines.back.data(), field.stride(), s.start.x, s.start.y, s.steps,
+                   lines.sign, lines.x_major});
+  }
+  return out;
+}
+
+// The placements' top-left range keeping the variant inside the query; empty when it cannot fit.
+cv::Rect placements(const TemplateVariant& v, cv::Size query) {
+  const int x0 = -v.reach.x, y0 = -v.reach.y;
+  const int x1 = query.width - (v.reach.x + v.reach.width), y1 = query.height - (v.reach.y + v.reach.height);
+  if (x1 < x0 || y1 < y0) return {};
+  return {x0, y0, x1 - x0 + 1, y1 - y0 + 1};
+}
+
+double normaliser(const DirectionalField& field, const TemplateVariant& v, const SearchSettings& s) {
+  return kFixedPointOne * field.settings().truncation * std::pow(static_cast<double>(std::max(v.pixels, 1)), s.size_bias);
+}
+
+// The template's apparent length in query pixels.
+double apparent_pixels(const TemplateVariant& v, double sigma) { return v.pixels / sigma; }
+
+double size_term(const TemplateVariant& v, double sigma, const SearchSettings& s, double max_apparent) {
+  return s.object_size_weight * (1.0 - apparent_pixels(v, sigma) / std::max(max_apparent, 1.0));
+}
+
+Detection to_detection(const Candidate& c, const TemplateVariant& v, double sigma, const TemplateSet& templates) {
+  Detection d;
+  d.box = cv::Rect(static_cast<int>(std::lround(c.x / sigma)), static_cast<int>(std::lround(c.y / sigma)),
+                   static_cast<int>(std::lround(v.box.width / sigma)), static_cast<int>(std::lround(v.box.height / sigma)));
+  d.cost = c.cost;
+  d.template_index = v.template_index;
+  d.template_name = templates.templates[static_cast<std::size_t>(v.template_index)].name;
+  d.scale = v.scale / sigma;
+  d.aspect = v.aspect;
+  d.angle = v.angle;
+  d.to_query = v.to_placement;
+  d.to_query(0, 2) += c.x;
+  d.to_query(1, 2) += c.y;
+  d.to_query *= 1.0 / sigma;
+  return d;
+}
+
+// Greedy suppression over candidates sorted best first: keeps a candidate unless it overlaps a
+// kept one by nms_iou or more; stops at `keep`.
+std::vector<Detection> suppress(const std::vector<Detection>& sorted, double nms_iou, std::size_t keep) {
+  std::vector<Detection> kept;
+  for (const Detection& d : sorted) {
+    if (kept.size() >= keep) break;
+    const bool overlaps = std::any_of(kept.begin(), kept.end(), [&](const Detection& k) { return iou(k.box, d.box) >= nms_iou; });
+    if (!overlaps) kept.push_back(d);
+  }
+  return kept;
+}
+
+}  // namespace
+
+std::string search_settings_problem(const SearchSettings& s) {
+  auto finite = [](double v) { return std::isfinite(v); };
+  if (!finite(s.template_scale) || s.template_scale <= 0) return "template_scale must be a number > 0";
+  if (!finite(s.scale_base) || s.scale_base <= 0) return "scale_base must be a number > 0";
+  if (!finite(s.aspect_base) || s.aspect_base <= 0) return "aspect_base must be a number > 0";
+  if (s.scale_from > s.scale_to) return "scale_from must not exceed scale_to";
+  if (s.aspect_from > s.aspect_to) return "aspect_from must not exceed aspect_to";
+  if (!finite(s.angle_from) || !finite(s.angle_to) || s.angle_from > s.angle_to) return "angle_from must be a number not above angle_to";
+  if (!finite(s.angle_step) || s.angle_step <= 0) return "angle_step must be a number > 0";
+  if (s.step < 1) return "step must be at least 1 pixel";
+  if (!finite(s.threshold) || s.threshold < 0) return "threshold must be a number >= 0";
+  if (!finite(s.size_bias) || s.size_bias < 0) return "size_bias must be a number >= 0";
+  if (!finite(s.object_size_weight) || s.object_size_weight < 0) return "object_size_weight must be a number >= 0";
+  if (!finite(s.nms_iou) || s.nms_iou <= 0 || s.nms_iou > 1) return "nms_iou must be in (0, 1]";
+  if (s.top_k < 1 || s.per_template_k < 0) return "top_k must be at least 1 and per_template_k at least 0";
+  return "";
+}
+
+TemplateVariant make_variant(const LineSet& lines, int template_index, double scale, double aspect, double angle_degrees,
+                             const Channels& channels) {
+  TemplateVariant v;
+  v.template_index = template_index;
+  v.scale = scale;
+  v.aspect = aspect;
+  v.angle = angle_degrees;
+  const double a = angle_degrees * std::numbers::pi / 180.0, c = std::cos(a), s = std::sin(a);
+  // Stretch (x by scale·aspect, y by scale), then turn about the origin; shift so the turned
+  // template's extent starts at (0, 0).
+  const cv::Matx22d linear = cv::Matx22d(c, -s, s, c) * cv::Matx22d(scale * aspect, 0, 0, scale);
+  std::vector<std::pair<cv::Point2d, cv::Point2d>> ends;
+  double min_x = std::numeric_limits<double>::infinity(), min_y = min_x, max_x = -min_x, max_y = -min_x;
+  for (const LineSegment& seg : lines.segments) {
+    const cv::Vec2d p = linear * cv::Vec2d(seg.a.x, seg.a.y), q = linear * cv::Vec2d(seg.b.x, seg.b.y);
+    ends.emplace_back(cv::Point2d(p[0], p[1]), cv::Point2d(q[0], q[1]));
+    min_x = std::min({min_x, p[0], q[0]});
+    min_y = std::min({min_y, p[1], q[1]});
+    max_x = std::max({max_x, p[0], q[0]});
+    max_y = std::max({max_y, p[1], q[1]});
+  }
+  if (ends.empty()) return v;
+  v.to_placement = cv::Matx23d(linear(0, 0), linear(0, 1), -min_x, linear(1, 0), linear(1, 1), -min_y);
+  v.box = cv::Size(cvRound(max_x - min_x) + 1, cvRound(max_y - min_y) + 1);
+
+  int r_x0 = std::numeric_limits<int>::max(), r_y0 = r_x0, r_x1 = std::numeric_limits<int>::min(), r_y1 = r_x1;
+  for (auto [p, q] : ends) {
+    p -= cv::Point2d(min_x, min_y);
+    q -= cv::Point2d(min_x, min_y);
+    PlacedSegment ps;
+    ps.channel = channels.channel_of(std::atan2(q.y - p.y, q.x - p.x));
+    const ChannelLines& cl = channels.lines(ps.channel);
+    const bool forward = cl.x_major ? (q.x - p.x) * cl.sign >= 0 : q.y >= p.y;
+    if (!forward) std::swap(p, q);
+    ps.start = cv::Point(cvRound(p.x), cvRound(p.y));
+    ps.steps = cl.x_major ? std::abs(cvRound(q.x) - ps.start.x) : std::abs(cvRound(q.y) - ps.start.y);
+    v.pixels += ps.steps + 1;
+    // The end's minor coordinate moves floor(n·t) or one more, depending on where the line starts.
+    const int rise_lo = static_cast<int>(std::floor(ps.steps * cl.slope)), rise_hi = rise_lo + 1;
+    cv::Point e_lo, e_hi;
+    if (cl.x_major) {
+      e_lo = {ps.start.x + cl.sign * ps.steps, ps.start.y + rise_lo};
+      e_hi = {e_lo.x, ps.start.y + rise_hi};
+    } else {
+      e_lo = {ps.start.x + cl.sign * rise_lo, ps.start.y + ps.steps};
+      e_hi = {ps.start.x + cl.sign * rise_hi, e_lo.y};
+    }
+    for (cv::Point e : {ps.start, e_lo, e_hi}) {
+      r_x0 = std::min(r_x0, e.x);
+      r_y0 = std::min(r_y0, e.y);
+      r_x1 = std::max(r_x1, e.x);
+      r_y1 = std::max(r_y1, e.y);
+    }
+    v.segments.push_back(ps);
+  }
+  v.reach = cv::Rect(r_x0, r_y0, r_x1 - r_x0 + 1, r_y1 - r_y0 + 1);
+  std::stable_sort(v.segments.begin(), v.segments.end(), [](const PlacedSegment& x, const PlacedSegment& y) { return x.steps > y.steps; });
+  return v;
+}
+
+std::vector<TemplateVariant> make_variants(const TemplateSet& templates, const SearchSettings& s, const Channels& channels) {
+  std::vector<TemplateVariant> out;
+  for (std::size_t t = 0; t < templates.templates.size(); ++t) {
+    for (int ai = s.aspect_from; ai <= s.aspect_to; ++ai) {
+      const double aspect = std::pow(s.aspect_base, ai);
+      for (int k = 0;; ++k) {
+        const double angle = s.angle_from + k * s.angle_step;
+        if (angle > s.angle_to + 1e-9) break;
+        TemplateVariant v = make_variant(templates.templates[t].lines, static_cast<int>(t), s.template_scale, aspect, angle, channels);
+        if (!v.segments.empty()) out.push_back(std::move(v));
+      }
+    }
+  }
+  return out;
+}
+
+double placement_cost(const DirectionalField& field, const TemplateVariant& v, cv::Point at, const SearchSettings& s) {
+  const cv::Rect reach = v.reach + at;
+  if (v.segments.empty() || (reach & cv::Rect({0, 0}, field.size())) != reach) return std::numeric_limits<double>::infinity();
+  std::uint64_t sum = 0;
+  for (const PlacedSegment& seg : v.segments) sum += field.line_sum(seg.channel, seg.start + at, seg.steps);
+  return static_cast<double>(sum) / normaliser(field, v, s);
+}
+
+std::vector<double> query_scales(const SearchSettings& s) {
+  std::vector<double> out;
+  for (int e = s.scale_to; e >= s.scale_from; --e) out.push_back(std::pow(s.scale_base, e));
+  std::sort(out.begin(), out.end(), std::greater<>());
+  return out;
+}
+
+namespace {
+
+// Every placement of every variant in one field (the query at scale `sigma`) under the threshold.
+void search_field(const DirectionalField& field, double sigma, int scale_index, const std::vector<TemplateVariant>& variants,
+                  const SearchSettings& s, double max_apparent, std::vector<std::vector<Candidate>>& by_template, SearchStats& stats) {
+  const int width = field.size().width;
+  struct Row {
+    int variant, y;
+  };
+  std::vector<Row> rows;  // one task per (variant, placement row)
+  std::vector<cv::Rect> ranges(variants.size());
+  for (std::size_t i = 0; i < variants.size(); ++i) {
+    ranges[i] = placements(variants[i], field.size());
+    for (int y = ranges[i].y; y < ranges[i].y + ranges[i].height; y += s.step) rows.push_back({static_cast<int>(i), y});
+  }
+  tbb::enumerable_thread_specific<std::vector<Candidate>> found;
+  tbb::enumerable_thread_specific<std::size_t> examined(0);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, rows.size(), 16), [&](const tbb::blocked_range<std::size_t>& range) {
+    auto& mine = found.local();
+    std::size_t& count = examined.local();
+    int current = -1;
+    std::vector<SegmentReader> segs;
+    double norm = 1, extra = 0;
+    std::uint64_t budget = 0;
+    bool hopeless = false;
+    for (std::size_t r = range.begin(); r < range.end(); ++r) {
+      const Row row = rows[r];
+      if (row.variant != current) {
+        const TemplateVariant& v = variants[static_cast<std::size_t>(row.variant)];
+        current = row.variant;
+        segs = readers(field, v);
+        norm = normaliser(field, v, s);
+        extra = size_term(v, sigma, s, max_apparent);
+        hopeless = s.threshold - extra < 0;
+        budget = hopeless ? 0 : static_cast<std::uint64_t>(std::floor((s.threshold - extra) * norm));
+      }
+      if (hopeless) continue;
+      const cv::Rect& range_x = ranges[static_cast<std::size_t>(row.variant)];
+      for (int x = range_x.x; x < range_x.x + range_x.width; x += s.step) {
+        ++count;
+        std::uint64_t sum = 0;
+        bool within = true;
+        for (const SegmentReader& seg : segs) {
+          sum += seg.sum(x, row.y, width);
+          if (sum > budget) {
+            within = false;
+            break;
+          }
+        }
+        if (within) mine.push_back({static_cast<double>(sum) / norm + extra, scale_index, row.variant, x, row.y});
+      }
+    }
+  });
+  for (const auto& list : found) {
+    for (const Candidate& c : list) by_template[static_cast<std::size_t>(variants[static_cast<std::size_t>(c.variant)].template_index)].push_back(c);
+    stats.candidates += list.size();
+  }
+  for (std::size_t n : examined) stats.placements += n;
+}
+
+}  // namespace
+
+Detections search(const DirectionalField& native, const QueryEdges& edges, const TemplateSet& templates,
+                  const std::vector<TemplateVariant>& variants, const SearchSettings& s, std::unique_ptr<DirectionalField>& scratch,
+                  SearchStats* stats) {
+  const std::vector<double> sigmas = query_scales(s);
+  double max_apparent = 1;
+  for (const TemplateVariant& v : variants) max_apparent = std::max(max_apparent, apparent_pixels(v, sigmas.back()));
+
+  SearchStats counts;
+  std::vector<std::vector<Candidate>> by_template(templates.templates.size());
+  for (std::size_t k = 0; k < sigmas.size(); ++k) {
+    const double sigma = sigmas[k];
+    const DirectionalField* field = &native;
+    if (std::abs(sigma - 1.0) > 1e-12) {
+      const cv::Size size = edges.scaled_size(sigma);
+      if (!scratch || scratch->settings().channels != native.settings().channels ||
+          scratch->settings().truncation != native.settings().truncation ||
+          scratch->settings().direction_cost != native.settings().direction_cost) {
+        scratch = std::make_unique<DirectionalField>(edges.at_scale(sigma, Channels(native.settings().channels, size)), size, native.settings());
+      } else {
+        scratch->rebuild(edges.at_scale(sigma, Channels(native.settings().channels, size)), size);
+      }
+      field = scratch.get();
+    }
+    search_field(*field, sigma, static_cast<int>(k), variants, s, max_apparent, by_template, counts);
+  }
+  if (stats != nullptr) *stats = counts;
+
+  Detections out;
+  out.size = edges.size;
+  const std::size_t keep = static_cast<std::size_t>(std::max(s.top_k, s.per_template_k));
+  std::vector<Detection> pooled;
+  for (std::size_t t = 0; t < by_template.size(); ++t) {
+    auto& list = by_template[t];
+    std::sort(list.begin(), list.end(), better);
+    std::vector<Detection> sorted;
+    sorted.reserve(list.size());
+    for (const Candidate& c : list) {
+      sorted.push_back(to_detection(c, variants[static_cast<std::size_t>(c.variant)], sigmas[static_cast<std::size_t>(c.scale)], templates));
+    }
+    std::vector<Detection> kept = suppress(sorted, s.nms_iou, keep);
+    TemplateDetections own{static_cast<int>(t), templates.templates[t].name, {}};
+    own.detections.assign(kept.begin(), kept.begin() + static_cast<std::ptrdiff_t>(std::min(kept.size(), static_cast<std::size_t>(s.per_template_k))));
+    out.per_template.push_back(std::move(own));
+    pooled.insert(pooled.end(), kept.begin(), kept.end());
+  }
+  std::stable_sort(pooled.begin(), pooled.end(), [](const Detection& a, const Detection& b) { return a.cost < b.cost; });
+  out.detections = suppress(pooled, s.nms_iou, static_cast<std::size_t>(s.top_k));
+  return out;
+}
+
+double iou(const cv::Rect& a, const cv::Rect& b) {
+  const double inter = (a & b).area();
+  const double uni = static_cast<double>(a.area()) + b.area() - inter;
+  return uni > 0 ? inter / uni : 0.0;
+}
+
+}  // namespace vp::fdcm

@@ -1,0 +1,119 @@
+// Example config:
+//   - id: match
+//     type: fdcm.Match
+//     in: {field: field.field, templates: templates.templates}
+//     params: {template_scale: 0.6761, scale_from: 0, scale_to: 7, aspect_from: -1, aspect_to: 1,
+//              step: 2, threshold: 0.12}
+//
+// Fast directional chamfer matching: every template over the scale, aspect and angle series at
+// every translation of the step grid; detections under the threshold after suppression, best
+// first (docs/fdcm.md explains cost, threshold and size bias).
+#include <chrono>
+#include <limits>
+#include <memory>
+
+#include "match.hpp"
+#include "stages.hpp"
+
+namespace vp::fdcm {
+
+namespace {
+
+class MatchStage final : public Stage {
+ public:
+  static void declare(Contract& c) {
+    c.doc("Directional chamfer matching of every template (at template_scale, width stretched by aspect_base^a, turned by "
+          "in-plane angles) at every step-grid translation of the query scaled by scale_base^s; cost = mean truncated directional "
+          "distance / tau (size_bias 1), plus the object-size term; early termination at the threshold; IoU suppression.");
+    c.input<QueryField>("field", "The query's directional distance field");
+    c.input<TemplateSet>("templates", "The templates");
+    c.output<Detections>("detections", "Detections under the threshold, best first, and each template's own best");
+    c.output<Measurements>("stats", "variants, placements, candidates, detections, best_cost, search_ms");
+    c.param("template_scale", 1.0, "Scale applied to every template first").range(1e-3, 1e3);
+    c.param("scale_base", 1.2, "The query is searched scaled by scale_base^s (s < 0 shrinks it: the template looks larger)").range(1.001, 1e3);
+    c.param("scale_from", 0, "First exponent s").range(-50, 50);
+    c.param("scale_to", 0, "Last exponent s").range(-50, 50);
+    c.param("aspect_base", 1.1, "Ratio between successive width stretches").range(1e-3, 1e3);
+    c.param("aspect_from", 0, "First exponent a of aspect_base^a").range(-50, 50);
+    c.param("aspect_to", 0, "Last exponent a").range(-50, 50);
+    c.param("angle_from", 0.0, "First in-plane turn, degrees (clockwise on screen)").range(-360.0, 360.0);
+    c.param("angle_to", 0.0, "Last in-plane turn, degrees").range(-360.0, 360.0);
+    c.param("angle_step", 10.0, "Turn between successive angles, degrees").range(0.01, 360.0);
+    c.param("step", 2, "Translation grid step, pixels").range(1, 1000);
+    c.param("threshold", 0.12, "Keep placements costing at most this (cost scale: mean distance / tau)").range(0.0, 100.0);
+    c.param("size_bias", 1.0, "Cost divides the summed distances by tau * N^size_bias (N template pixels); < 1 favours larger "
+            "templates").range(0.0, 2.0);
+    c.param("object_size_weight", 0.0, "Adds this * (1 - N / N_max): favours the variants with the most template pixels").range(0.0, 10.0);
+    c.param("nms_iou", 0.2, "A detection overlapping a better one by at least this IoU is suppressed").range(0.01, 1.0);
+    c.param("top_k", 100, "Detections kept over all templates").range(1, 100000);
+    c.param("per_template_k", 5, "Detections kept per template").range(0, 100000);
+  }
+
+  void open(const Params& p) override {
+    s_.template_scale = p.get<double>("template_scale");
+    s_.scale_base = p.get<double>("scale_base");
+    s_.scale_from = p.get<int>("scale_from");
+    s_.scale_to = p.get<int>("scale_to");
+    s_.aspect_base = p.get<double>("aspect_base");
+    s_.aspect_from = p.get<int>("aspect_from");
+    s_.aspect_to = p.get<int>("aspect_to");
+    s_.angle_from = p.get<double>("angle_from");
+    s_.angle_to = p.get<double>("angle_to");
+    s_.angle_step = p.get<double>("angle_step");
+    s_.step = p.get<int>("step");
+    s_.threshold = p.get<double>("threshold");
+    s_.size_bias = p.get<double>("size_bias");
+    s_.object_size_weight = p.get<double>("object_size_weight");
+    s_.nms_iou = p.get<double>("nms_iou");
+    s_.top_k = p.get<int>("top_k");
+    s_.per_template_k = p.get<int>("per_template_k");
+    if (std::string problem = search_settings_problem(s_); !problem.empty()) throw Error(problem);
+  }
+
+  void process(Context& ctx) override {
+    const QueryField& query = ctx.in<QueryField>("field");
+    if (!query.field || !query.edges) throw Error("input 'field' is empty");
+    const TemplateSet& templates = ctx.in<TemplateSet>("templates");
+    const auto start = std::chrono::steady_clock::now();
+    const std::vector<TemplateVariant> variants = make_variants(templates, s_, query.field->channels());
+    warn_about_misfits(ctx, templates, variants, *query.edges);
+    SearchStats stats;
+    Detections found = search(*query.field, *query.edges, templates, variants, s_, scratch_, &stats);
+    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    found.path = query.path;
+    found.view = query.view;
+    ctx.out("stats", Measurements{}
+                         .add("variants", static_cast<double>(variants.size()))
+                         .add("placements", static_cast<double>(stats.placements))
+                         .add("candidates", static_cast<double>(stats.candidates))
+                         .add("detections", static_cast<double>(found.detections.size()))
+                         .add("best_cost", found.detections.empty() ? std::numeric_limits<double>::quiet_NaN() : found.detections.front().cost)
+                         .add("search_ms", ms));
+    ctx.out("detections", std::move(found));
+  }
+
+ private:
+  // A template that fits the query at none of its scales is searched nowhere: say so, by file.
+  void warn_about_misfits(Context& ctx, const TemplateSet& templates, const std::vector<TemplateVariant>& variants, const QueryEdges& query) const {
+    std::vector<bool> fits(templates.templates.size(), false);
+    const cv::Size largest = query.scaled_size(query_scales(s_).front());
+    for (const TemplateVariant& v : variants) {
+      if (v.reach.width <= largest.width && v.reach.height <= largest.height) fits[static_cast<std::size_t>(v.template_index)] = true;
+    }
+    for (std::size_t t = 0; t < fits.size(); ++t) {
+      if (!fits[t]) {
+        ctx.warn("template " + templates.templates[t].file + " is larger than the query (" + std::to_string(query.size.width) + "x" +
+                 std::to_string(query.size.height) + ") at every searched scale: not searched");
+      }
+    }
+  }
+
+  SearchSettings s_;
+  std::unique_ptr<DirectionalField> scratch_;  // the scaled queries' fields, reused from query to query
+};
+
+}  // namespace
+
+void register_match(Registrar& r) { r.stage<MatchStage>("fdcm.Match"); }
+
+}  // namespace vp::fdcm

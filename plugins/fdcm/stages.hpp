@@ -1,0 +1,18 @@
+#pragma once
+// The fdcm plugin's stages; each source file registers its own.
+#include <vp/vision/detections.hpp>
+#include <vp/vision/edge_map.hpp>
+#include <vp/vision/line_set.hpp>
+#include <vp/vision/template_set.hpp>
+#include <vp/vp.hpp>
+
+#include "field_payload.hpp"
+
+namespace vp::fdcm {
+
+void register_templates(Registrar& r);
+void register_field(Registrar& r);
+void register_match(Registrar& r);
+void register_draw(Registrar& r);
+
+}  // namespace vp::fdcm

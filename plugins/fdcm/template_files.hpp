@@ -1,0 +1,31 @@
+#pragma once
+// Reading template sets: a single file, a folder of them, or a manifest listing them with their
+// metadata. A template file is either
+//   - a line-segment file (.txt, the FDCM demo's format): "width height", the segment count,
+//     then "x1 y1 x2 y2" per segment; or
+//   - an image of a line drawing or an edge map (.png .pgm .jpg ...), whose lines are thinned
+//     and fitted with lines.Fit's fitter.
+// Metadata (name, part, theta, phi, psi; angles in degrees) comes from a manifest
+// (.yaml/.yml/.json: {templates: [{file: ..., name: ..., part: ..., theta: ..., ...}]}, files
+// relative to it) or from a sidecar beside a template file (<stem>.yaml or <stem>.json).
+// Every error names the file, and the line where there is one.
+#include <filesystem>
+#include <vp/vision/template_set.hpp>
+
+#include "fit_lines.hpp"
+
+namespace vp::fdcm {
+
+struct TemplateLoadSettings {
+  lines::FitSettings fit;  // for image templates
+};
+
+TemplateSet load_templates(const std::filesystem::path& path, const TemplateLoadSettings& settings);
+
+// One line-segment file. Throws vp::Error naming the file and line.
+LineSet read_segment_file(const std::filesystem::path& file);
+
+// One image template: its drawing's lines, fitted.
+LineSet read_image_template(const std::filesystem::path& file, const TemplateLoadSettings& settings);
+
+}  // namespace vp::fdcm

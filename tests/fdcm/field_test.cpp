@@ -1,0 +1,145 @@
+// The directional field and the matcher's sums against the definition, computed directly:
+//   DT3(x, c) = min(τ, min over edge pixels u of min(τ, |x - u|) + λ · steps(c, channel(u)))
+// and a placement's cost = Σ over its pixels of DT3 / (τ · N).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <random>
+
+#include "field.hpp"
+#include "match.hpp"
+
+namespace vp::fdcm {
+namespace {
+
+std::vector<LineSegment> random_segments(std::mt19937& rng, cv::Size size, int count, float margin = 0) {
+  std::uniform_real_distribution<float> x(-margin, static_cast<float>(size.width - 1) + margin);
+  std::uniform_real_distribution<float> y(-margin, static_cast<float>(size.height - 1) + margin);
+  std::vector<LineSegment> out;
+  for (int i = 0; i < count; ++i) out.push_back({{x(rng), y(rng)}, {x(rng), y(rng)}});
+  return out;
+}
+
+// DT3 at one pixel, straight from the definition.
+double brute_dt3(const ChannelPixels& edges, const Channels& channels, const FieldSettings& s, int c, cv::Point p) {
+  double best = s.truncation;
+  for (int j = 0; j < channels.count(); ++j) {
+    for (const cv::Point& u : edges.pixels[static_cast<std::size_t>(j)]) {
+      const double d = std::min(s.truncation, std::hypot(p.x - u.x, p.y - u.y)) + s.direction_cost * channels.circular_distance(c, j);
+      best = std::min(best, d);
+    }
+  }
+  return best;
+}
+
+constexpr double kPixelTolerance = 0.5 / kFixedPointOne + 1e-9;  // fixed-point rounding of one distance
+
+struct FieldCase {
+  cv::Size size;
+  FieldSettings settings;
+  int segments;
+};
+
+class FieldMatchesDefinition : public ::testing::TestWithParam<FieldCase> {};
+
+TEST_P(FieldMatchesDefinition, AtEveryPixelAndChannel) {
+  const FieldCase& fc = GetParam();
+  std::mt19937 rng(static_cast<unsigned>(fc.size.area() + fc.settings.channels + fc.segments));
+  const Channels channels(fc.settings.channels, fc.size);
+  const ChannelPixels edges = rasterize(random_segments(rng, fc.size, fc.segments, 5), fc.size, channels);
+  const DirectionalField field(edges, fc.size, fc.settings);
+  double worst = 0;
+  for (int c = 0; c < channels.count(); ++c) {
+    for (int y = 0; y < fc.size.height; ++y) {
+      for (int x = 0; x < fc.size.width; ++x) {
+        const double got = static_cast<double>(field.cost_at(c, x, y)) / kFixedPointOne;
+        worst = std::max(worst, std::abs(got - brute_dt3(edges, channels, fc.settings, c, {x, y})));
+      }
+    }
+  }
+  EXPECT_LE(worst, kPixelTolerance);
+}
+
+INSTANTIATE_TEST_SUITE_P(Settings, FieldMatchesDefinition,
+                         ::testing::Values(FieldCase{{37, 29}, {8, 6.0, 0.5}, 6}, FieldCase{{64, 48}, {60, 30.0, 0.5}, 10},
+                                           FieldCase{{50, 70}, {13, 9.5, 2.0}, 8}, FieldCase{{41, 33}, {4, 12.0, 0.0}, 5},
+                                           FieldCase{{1, 1}, {60, 30.0, 0.5}, 2}, FieldCase{{90, 3}, {30, 4.25, 1.0}, 4},
+                                           FieldCase{{3, 90}, {30, 4.25, 1.0}, 4}, FieldCase{{45, 45}, {1, 20.0, 0.5}, 3}));
+
+TEST(Field, NoEdgesCostsTauEverywhere) {
+  const cv::Size size(23, 17);
+  const FieldSettings s{12, 7.0, 0.5};
+  const DirectionalField field(ChannelPixels{std::vector<std::vector<cv::Point>>(12)}, size, s);
+  for (int c = 0; c < 12; ++c) {
+    for (int y = 0; y < size.height; ++y) {
+      for (int x = 0; x < size.width; ++x) ASSERT_EQ(field.cost_at(c, x, y), 7u * kFixedPointOne);
+    }
+  }
+}
+
+TEST(Field, RejectsBadSettings) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (const FieldSettings& s : {FieldSettings{0, 30, 0.5}, FieldSettings{60, nan, 0.5}, FieldSettings{60, -1, 0.5}, FieldSettings{60, 200, 0.5},
+                                 FieldSettings{60, 30, nan}, FieldSettings{60, 30, -0.1}}) {
+    EXPECT_NE(field_settings_problem(s), "");
+    EXPECT_THROW(DirectionalField(ChannelPixels{std::vector<std::vector<cv::Point>>(static_cast<std::size_t>(std::max(s.channels, 1)))}, {8, 8}, s),
+                 std::invalid_argument);
+  }
+}
+
+TEST(Channels, EveryPixelContinuesItsPredecessor) {
+  const cv::Size size(31, 19);
+  const Channels channels(60, size);
+  for (int c = 0; c < 60; ++c) {
+    for (int y = 0; y < size.height; ++y) {
+      for (int x = 0; x < size.width; ++x) {
+        const cv::Point prev = channels.lines(c).previous({x, y}, size.width);
+        ASSERT_LE(std::abs(prev.x - x) + std::abs(prev.y - y), 2);
+        if (prev.x >= 0 && prev.x < size.width && prev.y >= 0) {
+          ASSERT_EQ(channels.lines(c).advance(prev, 1, size.width), cv::Point(x, y));
+        }
+      }
+    }
+  }
+}
+
+TEST(Channels, LinesFollowTheChannelDirection) {
+  const Channels channels(60, {400, 400});
+  for (int c = 0; c < 60; ++c) {
+    const cv::Point start(c < 30 ? 10 : 389, 10);  // lines going right start left, those going left start right
+    const cv::Point end = channels.lines(c).advance(start, 300, 400);
+    const double angle = std::atan2(end.y - start.y, end.x - start.x);
+    EXPECT_NEAR(angle, channels.centre(c), 0.004) << "channel " << c;
+  }
+}
+
+TEST(Field, LineSumsAreSumsOfTheirPixels) {
+  std::mt19937 rng(7);
+  const cv::Size size(80, 60);
+  const Channels channels(60, size);
+  const DirectionalField field(rasterize(random_segments(rng, size, 12), size, channels), size, FieldSettings{60, 30.0, 0.5});
+  std::uniform_int_distribution<int> pick_c(0, 59), pick_x(0, size.width - 1), pick_y(0, size.height - 1), pick_n(0, 58);
+  int checked = 0;
+  for (int trial = 0; trial < 5000; ++trial) {
+    const int c = pick_c(rng), steps = pick_n(rng);
+    const cv::Point start(pick_x(rng), pick_y(rng));
+    const ChannelLines& lines = channels.lines(c);
+    if (lines.u_of(start.x, start.y, size.width) + steps >= static_cast<int>(lines.offset.size())) continue;
+    const cv::Point end = lines.advance(start, steps, size.width);
+    if (end.x < 0 || end.x >= size.width || end.y >= size.height) continue;
+    std::uint64_t expected = 0;
+    cv::Point p = start;
+    for (int i = 0; i <= steps; ++i) {
+      expected += field.cost_at(c, p.x, p.y);
+      if (i < steps) p = lines.advance(p, 1, size.width);
+    }
+    ASSERT_EQ(p, end) << "n single steps must land where one n-step jump does";
+    ASSERT_EQ(field.line_sum(c, start, steps), static_cast<std::uint32_t>(expected));
+    ++checked;
+  }
+  EXPECT_GT(checked, 1000);
+}
+
+}  // namespace
+}  // namespace vp::fdcm
