@@ -158,27 +158,18 @@ TemplateVariant make_variant(const LineSet& lines, int template_index, double sc
   v.box = cv::Size(cvRound(max_x - min_x) + 1, cvRound(max_y - min_y) + 1);
 
   int r_x0 = std::numeric_limits<int>::max(), r_y0 = r_x0, r_x1 = std::numeric_limits<int>::min(), r_y1 = r_x1;
-  for (auto [p, q] : ends) {
-    p -= cv::Point2d(min_x, min_y);
-    q -= cv::Point2d(min_x, min_y);
+  auto add_piece = [&](cv::Point2d p, cv::Point2d q, int channel) {
+    const ChannelLines& cl = channels.lines(channel);
     PlacedSegment ps;
-    ps.channel = channels.channel_of(std::atan2(q.y - p.y, q.x - p.x));
-    const ChannelLines& cl = channels.lines(ps.channel);
-    const bool forward = cl.x_major ? (q.x - p.x) * cl.sign >= 0 : q.y >= p.y;
-    if (!forward) std::swap(p, q);
+    ps.channel = channel;
     ps.start = cv::Point(cvRound(p.x), cvRound(p.y));
     ps.steps = cl.x_major ? std::abs(cvRound(q.x) - ps.start.x) : std::abs(cvRound(q.y) - ps.start.y);
     v.pixels += ps.steps + 1;
     // The end's minor coordinate moves floor(n·t) or one more, depending on where the line starts.
     const int rise_lo = static_cast<int>(std::floor(ps.steps * cl.slope)), rise_hi = rise_lo + 1;
-    cv::Point e_lo, e_hi;
-    if (cl.x_major) {
-      e_lo = {ps.start.x + cl.sign * ps.steps, ps.start.y + rise_lo};
-      e_hi = {e_lo.x, ps.start.y + rise_hi};
-    } else {
-      e_lo = {ps.start.x + cl.sign * rise_lo, ps.start.y + ps.steps};
-      e_hi = {ps.start.x + cl.sign * rise_hi, e_lo.y};
-    }
+    const cv::Point e_lo = cl.x_major ? cv::Point(ps.start.x + cl.sign * ps.steps, ps.start.y + rise_lo)
+                                      : cv::Point(ps.start.x + cl.sign * rise_lo, ps.start.y + ps.steps);
+    const cv::Point e_hi = cl.x_major ? cv::Point(e_lo.x, ps.start.y + rise_hi) : cv::Point(ps.start.x + cl.sign * rise_hi, e_lo.y);
     for (cv::Point e : {ps.start, e_lo, e_hi}) {
       r_x0 = std::min(r_x0, e.x);
       r_y0 = std::min(r_y0, e.y);
@@ -186,6 +177,30 @@ TemplateVariant make_variant(const LineSet& lines, int template_index, double sc
       r_y1 = std::max(r_y1, e.y);
     }
     v.segments.push_back(ps);
+  };
+  for (auto [p, q] : ends) {
+    p -= cv::Point2d(min_x, min_y);
+    q -= cv::Point2d(min_x, min_y);
+    const double theta = std::atan2(q.y - p.y, q.x - p.x);
+    const int channel = channels.channel_of(theta);
+    const ChannelLines& cl = channels.lines(channel);
+    const bool forward = cl.x_major ? (q.x - p.x) * cl.sign >= 0 : q.y >= p.y;
+    if (!forward) std::swap(p, q);
+    // The channel's line runs at its centre angle, not the segment's: it drifts off the segment by
+    // length · sin(difference). Long segments are cut into pieces that each start on the segment
+    // again, so the drift stays under a pixel.
+    const double drift = cv::norm(q - p) * std::abs(std::sin(theta - channels.centre(channel)));
+    const int pieces = std::max(1, static_cast<int>(std::ceil(drift)));
+    const double major = cl.x_major ? std::abs(q.x - p.x) : std::abs(q.y - p.y);
+    const int total = static_cast<int>(std::lround(major));
+    int done = 0;  // major-axis steps already covered
+    for (int k = 0; k < pieces && done <= total; ++k) {
+      const int last = k + 1 == pieces ? total : static_cast<int>(std::lround(total * (k + 1.0) / pieces));
+      if (last < done) continue;
+      const double f0 = total > 0 ? static_cast<double>(done) / total : 0.0, f1 = total > 0 ? static_cast<double>(last) / total : 1.0;
+      add_piece(p + (q - p) * f0, p + (q - p) * f1, channel);
+      done = last + 1;
+    }
   }
   v.reach = cv::Rect(r_x0, r_y0, r_x1 - r_x0 + 1, r_y1 - r_y0 + 1);
   std::stable_sort(v.segments.begin(), v.segments.end(), [](const PlacedSegment& x, const PlacedSegment& y) { return x.steps > y.steps; });

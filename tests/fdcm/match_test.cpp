@@ -1,0 +1,297 @@
+// The matcher against the definition: a placement's cost from prefix sums equals the mean of the
+// directional distances of its pixels computed directly; the search finds what an exhaustive
+// scan finds; planted templates are found where they were put.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <random>
+
+#include "match.hpp"
+
+namespace vp::fdcm {
+namespace {
+
+LineSet random_template(std::mt19937& rng, cv::Size size, int count) {
+  std::uniform_real_distribution<float> x(0, static_cast<float>(size.width - 1)), y(0, static_cast<float>(size.height - 1));
+  LineSet t;
+  t.size = size;
+  for (int i = 0; i < count; ++i) t.segments.push_back({{x(rng), y(rng)}, {x(rng), y(rng)}});
+  return t;
+}
+
+TemplateSet one_template(LineSet lines, std::string name = "t") {
+  TemplateSet set;
+  LineTemplate t;
+  t.lines = std::move(lines);
+  t.name = std::move(name);
+  t.file = t.name + ".txt";
+  set.templates.push_back(std::move(t));
+  return set;
+}
+
+// DT3 of one pixel from the definition, over the field's own edge pixels.
+double brute_dt3(const ChannelPixels& edges, const Channels& channels, const FieldSettings& s, int c, cv::Point p) {
+  double best = s.truncation;
+  for (int j = 0; j < channels.count(); ++j) {
+    for (const cv::Point& u : edges.pixels[static_cast<std::size_t>(j)]) {
+      best = std::min(best, std::min(s.truncation, std::hypot(p.x - u.x, p.y - u.y)) + s.direction_cost * channels.circular_distance(c, j));
+    }
+  }
+  return best;
+}
+
+// The cost of a placement from the definition: walk every template pixel.
+double brute_cost(const ChannelPixels& edges, const DirectionalField& field, const TemplateVariant& v, cv::Point at) {
+  double sum = 0;
+  int n = 0;
+  for (const PlacedSegment& seg : v.segments) {
+    cv::Point p = seg.start + at;
+    for (int i = 0; i <= seg.steps; ++i) {
+      sum += brute_dt3(edges, field.channels(), field.settings(), seg.channel, p);
+      ++n;
+      if (i < seg.steps) p = field.channels().lines(seg.channel).advance(p, 1, field.size().width);
+    }
+  }
+  EXPECT_EQ(n, v.pixels);
+  return sum / (field.settings().truncation * n);
+}
+
+TEST(Match, PlacementCostEqualsTheDefinition) {
+  std::mt19937 rng(11);
+  const cv::Size query(90, 70);
+  const FieldSettings fs{60, 30.0, 0.5};
+  const Channels channels(60, query);
+  const LineSet query_lines = random_template(rng, query, 14);
+  const ChannelPixels edges = rasterize(query_lines.segments, query, channels);
+  const DirectionalField field(edges, query, fs);
+  SearchSettings s;
+  for (int trial = 0; trial < 40; ++trial) {
+    std::uniform_real_distribution<double> angle(-180, 180), scale(0.4, 1.3), aspect(0.8, 1.25);
+    const TemplateVariant v = make_variant(random_template(rng, {40, 50}, 1 + trial % 9), 0, scale(rng), aspect(rng), angle(rng), channels);
+    std::uniform_int_distribution<int> x(-v.reach.x, query.width - v.reach.x - v.reach.width), y(-v.reach.y, query.height - v.reach.y - v.reach.height);
+    if (query.width - v.reach.width < 0 || query.height - v.reach.height < 0) continue;
+    const cv::Point at(x(rng), y(rng));
+    // Each pixel's distance is rounded to 1/128 px: the mean is off by at most half of that, over τ.
+    EXPECT_NEAR(placement_cost(field, v, at, s), brute_cost(edges, field, v, at), 0.5 / kFixedPointOne / fs.truncation + 1e-12) << "trial " << trial;
+  }
+}
+
+TEST(Match, VariantPixelsFollowTheTemplateSegments) {
+  const Channels channels(60, {200, 200});
+  LineSet t;
+  t.size = {50, 80};
+  t.segments = {{{0, 0}, {40, 0}}, {{40, 0}, {40, 70}}, {{40, 70}, {0, 0}}};
+  const TemplateVariant v = make_variant(t, 0, 2.0, 1.0, 0.0, channels);
+  EXPECT_EQ(v.box, cv::Size(81, 141));
+  // Every pixel the matcher reads lies within 1.5 px of the scaled template's segments, and the
+  // pieces cover them: their step counts add up to the segments' lengths along their major axes.
+  const std::vector<std::pair<cv::Point2d, cv::Point2d>> scaled = {{{0, 0}, {80, 0}}, {{80, 0}, {80, 140}}, {{80, 140}, {0, 0}}};
+  int pixels = 0;
+  for (const PlacedSegment& seg : v.segments) {
+    cv::Point p = seg.start;
+    for (int i = 0; i <= seg.steps; ++i, ++pixels) {
+      double nearest = 1e9;
+      for (auto [a, b] : scaled) {
+        const cv::Point2d ab = b - a, ap = cv::Point2d(p) - a;
+        const double along = std::clamp(ap.dot(ab) / ab.dot(ab), 0.0, 1.0);
+        nearest = std::min(nearest, cv::norm(ap - ab * along));
+      }
+      EXPECT_LE(nearest, 1.5) << p;
+      p = channels.lines(seg.channel).advance(p, 1, 200);
+    }
+  }
+  EXPECT_EQ(pixels, v.pixels);
+  EXPECT_NEAR(pixels, 81 + 141 + 141, 3);
+}
+
+// A query made of a template's own segments, moved: the template is found there at cost 0.
+TEST(Match, FindsAPlantedTemplateExactly) {
+  LineSet t;
+  t.size = {30, 60};
+  t.segments = {{{5, 2}, {25, 2}}, {{25, 2}, {28, 58}}, {{28, 58}, {2, 58}}, {{2, 58}, {5, 2}}, {{8, 20}, {20, 30}}};
+  const TemplateSet set = one_template(t);
+  SearchSettings s;
+  s.threshold = 0.05;
+  s.step = 1;
+  const Channels probe(60, {1, 1});
+  const TemplateVariant v = make_variant(t, 0, 1.0, 1.0, 0.0, probe);
+  const cv::Point at(37, 21);
+  LineSet query;
+  query.size = {120, 100};
+  for (const LineSegment& seg : t.segments) {
+    auto move = [&](cv::Point2f p) {
+      const cv::Vec2d q = v.to_placement * cv::Vec3d(p.x, p.y, 1);
+      return cv::Point2f(static_cast<float>(q[0] + at.x), static_cast<float>(q[1] + at.y));
+    };
+    query.segments.push_back({move(seg.a), move(seg.b)});
+  }
+  const QueryEdges edges = QueryEdges::from_lines(query.segments, query.size);
+  const FieldSettings fs{60, 30.0, 0.5};
+  const DirectionalField field(edges.at_scale(1.0, Channels(60, query.size)), query.size, fs);
+  std::unique_ptr<DirectionalField> scratch;
+  const Detections found = search(field, edges, set, make_variants(set, s, field.channels()), s, scratch);
+  ASSERT_FALSE(found.detections.empty());
+  EXPECT_EQ(found.detections.front().box.tl(), at);
+  EXPECT_LT(found.detections.front().cost, 0.02) << "digital lines of channel directions, not the query's Bresenham lines";
+  ASSERT_EQ(found.per_template.size(), 1u);
+  EXPECT_EQ(found.per_template[0].detections.front().box, found.detections.front().box);
+}
+
+// The search with early termination keeps exactly the placements an exhaustive scan finds under
+// the threshold (checked through the best one at every query scale) and reports costs equal to it.
+TEST(Match, SearchAgreesWithAnExhaustiveScan) {
+  std::mt19937 rng(5);
+  const cv::Size size(110, 90);
+  const LineSet query = random_template(rng, size, 25);
+  const QueryEdges edges = QueryEdges::from_lines(query.segments, size);
+  const FieldSettings fs{30, 12.0, 0.5};
+  const DirectionalField native(edges.at_scale(1.0, Channels(30, size)), size, fs);
+  const TemplateSet set = one_template(random_template(rng, {25, 35}, 5));
+  SearchSettings s;
+  s.scale_base = 1.25;
+  s.scale_from = -2;
+  s.scale_to = 0;
+  s.aspect_from = -1;
+  s.aspect_to = 1;
+  s.step = 1;
+  s.threshold = 1.0;  // keep everything...
+  s.top_k = 1;
+  const std::vector<TemplateVariant> variants = make_variants(set, s, native.channels());
+  double best = std::numeric_limits<double>::infinity();
+  for (double sigma : query_scales(s)) {
+    const cv::Size scaled = edges.scaled_size(sigma);
+    const DirectionalField field(edges.at_scale(sigma, Channels(30, scaled)), scaled, fs);
+    for (const TemplateVariant& v : variants) {
+      for (int y = -v.reach.y; y + v.reach.y + v.reach.height <= scaled.height; ++y) {
+        for (int x = -v.reach.x; x + v.reach.x + v.reach.width <= scaled.width; ++x) best = std::min(best, placement_cost(field, v, {x, y}, s));
+      }
+    }
+  }
+  std::unique_ptr<DirectionalField> scratch;
+  const Detections all = search(native, edges, set, variants, s, scratch);
+  ASSERT_EQ(all.detections.size(), 1u);
+  EXPECT_NEAR(all.detections.front().cost, best, 1e-12);
+  s.threshold = best;  // ...and exactly at the best cost the early termination must still let it through
+  EXPECT_EQ(search(native, edges, set, variants, s, scratch).detections.size(), 1u);
+  s.threshold = best * 0.999;
+  EXPECT_TRUE(search(native, edges, set, variants, s, scratch).detections.empty());
+}
+
+TEST(Match, QueryWithoutEdgesCostsOneEverywhere) {
+  const cv::Size size(80, 80);
+  const QueryEdges edges = QueryEdges::from_lines({}, size);
+  const DirectionalField native(edges.at_scale(1.0, Channels(60, size)), size, {60, 30.0, 0.5});
+  std::mt19937 rng(3);
+  const TemplateSet set = one_template(random_template(rng, {20, 20}, 4));
+  SearchSettings s;
+  s.threshold = 0.99;
+  std::unique_ptr<DirectionalField> scratch;
+  EXPECT_TRUE(search(native, edges, set, make_variants(set, s, native.channels()), s, scratch).detections.empty());
+  s.threshold = 1.0;
+  const Detections found = search(native, edges, set, make_variants(set, s, native.channels()), s, scratch);
+  ASSERT_FALSE(found.detections.empty());
+  EXPECT_DOUBLE_EQ(found.detections.front().cost, 1.0);
+}
+
+TEST(Match, TemplateLargerThanTheQueryIsNotPlaced) {
+  const cv::Size size(40, 30);
+  std::mt19937 rng(9);
+  const LineSet query = random_template(rng, size, 5);
+  const QueryEdges edges = QueryEdges::from_lines(query.segments, size);
+  const DirectionalField native(edges.at_scale(1.0, Channels(60, size)), size, {60, 30.0, 0.5});
+  LineSet big;
+  big.size = {100, 100};
+  big.segments = {{{0, 0}, {99, 99}}};
+  const TemplateSet set = one_template(big);
+  SearchSettings s;
+  s.threshold = 1.0;
+  std::unique_ptr<DirectionalField> scratch;
+  SearchStats stats;
+  const Detections found = search(native, edges, set, make_variants(set, s, native.channels()), s, scratch, &stats);
+  EXPECT_TRUE(found.detections.empty());
+  EXPECT_EQ(stats.placements, 0u);
+}
+
+TEST(Match, SuppressionKeepsTheBestOfOverlappingPlacements) {
+  LineSet t;
+  t.size = {20, 20};
+  t.segments = {{{0, 0}, {19, 0}}, {{19, 0}, {19, 19}}, {{19, 19}, {0, 19}}, {{0, 19}, {0, 0}}};
+  LineSet query;
+  query.size = {100, 60};
+  for (cv::Point2f o : {cv::Point2f(10, 10), cv::Point2f(60, 30)}) {
+    for (const LineSegment& seg : t.segments) query.segments.push_back({seg.a + o, seg.b + o});
+  }
+  const QueryEdges edges = QueryEdges::from_lines(query.segments, query.size);
+  const DirectionalField native(edges.at_scale(1.0, Channels(60, query.size)), query.size, {60, 30.0, 0.5});
+  const TemplateSet set = one_template(t);
+  SearchSettings s;
+  s.threshold = 0.1;
+  s.step = 1;
+  std::unique_ptr<DirectionalField> scratch;
+  SearchStats stats;
+  const Detections found = search(native, edges, set, make_variants(set, s, native.channels()), s, scratch, &stats);
+  EXPECT_GT(stats.candidates, 2u);
+  ASSERT_EQ(found.detections.size(), 2u) << "one per square: every other placement under the threshold overlaps one of them";
+  EXPECT_LT(found.detections[0].cost, 0.03);
+  EXPECT_LT(found.detections[1].cost, 0.03);
+  EXPECT_GT(iou(found.detections[0].box, {10, 10, 20, 20}) + iou(found.detections[1].box, {10, 10, 20, 20}), 0.8);
+  EXPECT_GT(iou(found.detections[0].box, {60, 30, 20, 20}) + iou(found.detections[1].box, {60, 30, 20, 20}), 0.8);
+  for (std::size_t i = 0; i < found.detections.size(); ++i) {
+    for (std::size_t j = i + 1; j < found.detections.size(); ++j) EXPECT_LT(iou(found.detections[i].box, found.detections[j].box), s.nms_iou);
+  }
+}
+
+TEST(Match, ObjectSizeWeightFavoursTheLargerScale) {
+  // Two nested squares in the query; the template (a square) fits both exactly at two scales.
+  LineSet t;
+  t.size = {21, 21};
+  t.segments = {{{0, 0}, {20, 0}}, {{20, 0}, {20, 20}}, {{20, 20}, {0, 20}}, {{0, 20}, {0, 0}}};
+  LineSet query;
+  query.size = {140, 140};
+  for (float side : {20.0F, 40.0F}) {
+    const cv::Point2f o(side == 20 ? 20 : 70, side == 20 ? 20 : 70);
+    query.segments.push_back({o, o + cv::Point2f(side, 0)});
+    query.segments.push_back({o + cv::Point2f(side, 0), o + cv::Point2f(side, side)});
+    query.segments.push_back({o + cv::Point2f(side, side), o + cv::Point2f(0, side)});
+    query.segments.push_back({o + cv::Point2f(0, side), o});
+  }
+  const QueryEdges edges = QueryEdges::from_lines(query.segments, query.size);
+  const DirectionalField native(edges.at_scale(1.0, Channels(60, query.size)), query.size, {60, 30.0, 0.5});
+  const TemplateSet set = one_template(t);
+  SearchSettings s;
+  s.scale_base = 2.0;
+  s.scale_from = -1;
+  s.scale_to = 0;
+  s.step = 1;
+  s.threshold = 0.2;
+  s.object_size_weight = 0.1;
+  std::unique_ptr<DirectionalField> scratch;
+  const Detections found = search(native, edges, set, make_variants(set, s, native.channels()), s, scratch);
+  ASSERT_GE(found.detections.size(), 2u);
+  EXPECT_NEAR(found.detections[0].scale, 2.0, 1e-9) << "the square twice the template's size comes first";
+  EXPECT_NEAR(found.detections[0].cost, 0.0, 0.01);
+  EXPECT_NEAR(found.detections[1].cost, 0.05, 0.01) << "the small square pays half the weight (half the apparent length)";
+}
+
+TEST(Match, RejectsBadSettings) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  auto with = [](auto change) {
+    SearchSettings s;
+    change(s);
+    return search_settings_problem(s);
+  };
+  EXPECT_EQ(with([](SearchSettings&) {}), "");
+  EXPECT_NE(with([&](SearchSettings& s) { s.threshold = nan; }), "");
+  EXPECT_NE(with([](SearchSettings& s) { s.threshold = -1; }), "");
+  EXPECT_NE(with([&](SearchSettings& s) { s.template_scale = nan; }), "");
+  EXPECT_NE(with([](SearchSettings& s) { s.template_scale = -2; }), "");
+  EXPECT_NE(with([](SearchSettings& s) { s.step = 0; }), "");
+  EXPECT_NE(with([](SearchSettings& s) { s.scale_from = 2, s.scale_to = 1; }), "");
+  EXPECT_NE(with([&](SearchSettings& s) { s.size_bias = nan; }), "");
+  EXPECT_NE(with([](SearchSettings& s) { s.nms_iou = 0; }), "");
+  EXPECT_NE(with([](SearchSettings& s) { s.angle_step = 0; }), "");
+}
+
+}  // namespace
+}  // namespace vp::fdcm
