@@ -10,3 +10,8 @@ target_link_libraries(vp_contour_bench PRIVATE vp_edges_core vp_contour_core ope
 target_compile_definitions(vp_contour_bench PRIVATE VP_BENCH_DATA_DIR="${VP_BENCH_DATA_DIR}")
 target_include_directories(vp_contour_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 vp_set_warnings(vp_contour_bench)
+
+add_executable(vp_lines_bench lines_bench.cpp)
+target_link_libraries(vp_lines_bench PRIVATE vp_lines_core opencv_imgcodecs opencv_ximgproc)
+target_compile_definitions(vp_lines_bench PRIVATE VP_BENCH_DATA_DIR="${VP_BENCH_DATA_DIR}")
+vp_set_warnings(vp_lines_bench)

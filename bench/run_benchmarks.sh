@@ -4,12 +4,14 @@
 # through the vpipe CLI on generated images. Run from the project root.
 set -euo pipefail
 cmake -S . -B build-bench -DCMAKE_BUILD_TYPE=Release -DVP_BUILD_TESTS=ON -DVP_BUILD_BENCH=ON >/dev/null
-cmake --build build-bench -j2 --target vp_engine_bench vp_contour_bench vpipe_cli io image edges contour vp_make_shapes >/dev/null
+cmake --build build-bench -j2 --target vp_engine_bench vp_contour_bench vp_lines_bench vpipe_cli io image edges contour vp_make_shapes >/dev/null
 echo "machine: $(nproc) cores, $(lscpu | sed -n 's/^Model name: *//p')"
 echo
 build-bench/bin/vp_engine_bench
 echo
 build-bench/bin/vp_contour_bench
+echo
+build-bench/bin/vp_lines_bench
 
 images=build-bench/bench-images
 [ -d "$images" ] || build-bench/bin/vp_make_shapes "$images" --count 400 --size 640x480 >/dev/null

@@ -9,6 +9,7 @@ endfunction()
 
 vp_kernel_test(vp_edges_tests SOURCES edges_test.cpp thinning_test.cpp LIBRARIES vp_edges_core opencv_ximgproc)
 vp_kernel_test(vp_contour_tests SOURCES ray_cast_test.cpp LIBRARIES vp_contour_core opencv_imgproc)
+vp_kernel_test(vp_lines_tests SOURCES lines_test.cpp LIBRARIES vp_lines_core opencv_imgproc)
 vp_kernel_test(vp_shape_tests SOURCES shape_test.cpp LIBRARIES vp_shape_core)
 vp_kernel_test(vp_vision_type_tests SOURCES types_test.cpp LIBRARIES vpipe vp_vision_types)
 
