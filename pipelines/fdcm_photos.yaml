@@ -1,0 +1,45 @@
+vpipe: 1
+name: fdcm_photos
+doc: >
+  fdcm_demo on photos: Canny edges (the settings of edges_contours.yaml) instead of ready edge
+  maps, then the same line fitting and matching with the reference demo's parameters. On the FDCM
+  demo photos it finds every bottle the reference finds in its Pb edge maps. --set
+  template=FILE as for fdcm_demo.
+
+source:
+  type: io.ImageFolder
+  params: {dir: "${input}"}
+
+stages:
+  - id: templates
+    type: fdcm.Templates
+    params: {path: "${template}"}
+  - id: edges
+    type: edges.Canny
+    in: {image: source.image}
+    params: {sigma: 1.4, median: 3, low: 40, high: 120}
+  - id: lines
+    type: lines.Fit
+    in: {edges: edges.edges}
+    params: {min_length: 2, max_gap: 2, tolerance: 1}
+  - id: field
+    type: fdcm.Field
+    in: {lines: lines.lines}
+    params: {channels: 60, truncation: 30, direction_cost: 0.5}
+  - id: match
+    type: fdcm.Match
+    in: {field: field.field, templates: templates.templates}
+    # The reference's query scales 1.2^s, s = -7..0, and aspects 1.1^a, a = -1..1.
+    params: {template_scale: 0.6761, scale_base: 1.2, scale_from: -7, scale_to: 0,
+             aspect_base: 1.1, aspect_from: -1, aspect_to: 1, step: 2, threshold: 0.12}
+  - id: overlay
+    type: fdcm.Draw
+    in: {image: source.image, detections: match.detections, templates: templates.templates}
+
+sinks:
+  - type: io.JsonLines
+    in: {match: match.detections, stats: match.stats}
+    params: {path: "${output}/results.jsonl"}
+  - type: io.ImageWriter
+    in: {image: overlay.image}
+    params: {dir: "${output}/overlays", suffix: "_fdcm"}

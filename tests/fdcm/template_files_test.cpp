@@ -1,0 +1,144 @@
+// Template sets from files: the demo's segment format, images of line drawings, folders, and
+// metadata from manifests and sidecars; every bad file is an error naming the file and line.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <unistd.h>
+#include <vp/error.hpp>
+
+#include "template_files.hpp"
+
+namespace vp::fdcm {
+namespace {
+
+namespace fs = std::filesystem;
+
+class TemplateFiles : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("vp_fdcm_templates_" + std::to_string(::getpid()) + "_" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  fs::path write(const std::string& name, const std::string& text) {
+    std::ofstream(dir_ / name) << text;
+    return dir_ / name;
+  }
+  // The error message loading `path` gives, or "" when it loads.
+  static std::string error_of(const fs::path& path) {
+    try {
+      load_templates(path, {});
+    } catch (const Error& e) {
+      return e.what();
+    }
+    return "";
+  }
+  fs::path dir_;
+};
+
+TEST_F(TemplateFiles, ReadsTheDemoSegmentFormat) {
+  const fs::path file = write("bottle.txt", "71 181\n2\n67 172 67 115\n62 176 24 176\n");
+  const TemplateSet set = load_templates(file, {});
+  ASSERT_EQ(set.templates.size(), 1u);
+  const LineTemplate& t = set.templates[0];
+  EXPECT_EQ(t.name, "bottle");
+  EXPECT_EQ(t.lines.size, cv::Size(71, 181));
+  ASSERT_EQ(t.lines.segments.size(), 2u);
+  EXPECT_EQ(t.lines.segments[1].a, cv::Point2f(62, 176));
+  EXPECT_EQ(t.lines.segments[1].b, cv::Point2f(24, 176));
+  EXPECT_FALSE(t.viewpoint.has_value());
+}
+
+TEST_F(TemplateFiles, BadSegmentFilesNameTheFileAndLine) {
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"71 181\n2\n67 172 67 115\n", "declares 2 segments but has 1"},
+      {"71 181\n1\n67 172 67\n", ":3: expected 4 numbers, found 3"},
+      {"71 181\n1\n67 172 nan 115\n", ":3: 'nan' is not a finite number"},
+      {"71 181\n1\n67 172 x 115\n", ":3: 'x' is not a finite number"},
+      {"-5 181\n0\n", ":1: width and height must be whole numbers"},
+      {"71\n0\n", ":1: expected 2 numbers, found 1"},
+      {"71 181\n-1\n", ":2: the segment count must be a whole number"},
+      {"", "expected 'width height' and a segment count"},
+      {"71 181\n0\n", "has no line segments"},
+  };
+  for (const auto& [text, message] : cases) {
+    const fs::path file = write("bad.txt", text);
+    const std::string error = error_of(file);
+    EXPECT_NE(error.find(file.string()), std::string::npos) << error;
+    EXPECT_NE(error.find(message), std::string::npos) << "for " << text << " got: " << error;
+  }
+}
+
+TEST_F(TemplateFiles, ImageTemplatesAreFittedToLines) {
+  cv::Mat drawing(120, 80, CV_8UC1, cv::Scalar(255));  // dark lines on white, as in a manual
+  cv::rectangle(drawing, cv::Rect(10, 10, 60, 100), cv::Scalar(0), 2);
+  cv::imwrite((dir_ / "box.png").string(), drawing);
+  const TemplateSet set = load_templates(dir_ / "box.png", {});
+  ASSERT_EQ(set.templates.size(), 1u);
+  const LineSet& lines = set.templates[0].lines;
+  EXPECT_EQ(lines.size, cv::Size(80, 120));
+  ASSERT_GE(lines.segments.size(), 4u);
+  double length = 0;
+  for (const LineSegment& s : lines.segments) length += s.length();
+  EXPECT_NEAR(length, 2 * (60 + 100), 20) << "the rectangle's perimeter";
+}
+
+TEST_F(TemplateFiles, FolderWithSidecarMetadata) {
+  write("a.txt", "10 10\n1\n0 0 9 9\n");
+  write("b.txt", "10 10\n1\n0 9 9 0\n");
+  write("b.yaml", "name: leg\npart: \"07\"\ntheta: 30\nphi: 45.5\n");
+  write("notes.md", "not a template");
+  const TemplateSet set = load_templates(dir_, {});
+  ASSERT_EQ(set.templates.size(), 2u);
+  EXPECT_EQ(set.templates[0].name, "a");
+  EXPECT_EQ(set.templates[1].name, "leg");
+  EXPECT_EQ(set.templates[1].part, "07");
+  ASSERT_TRUE(set.templates[1].viewpoint.has_value());
+  EXPECT_EQ(set.templates[1].viewpoint->theta, 30);
+  EXPECT_EQ(set.templates[1].viewpoint->phi, 45.5);
+  EXPECT_EQ(set.templates[1].viewpoint->psi, 0);
+}
+
+TEST_F(TemplateFiles, ManifestListsFilesWithMetadata) {
+  write("v000.txt", "10 10\n1\n0 0 9 0\n");
+  write("v001.txt", "10 10\n1\n0 0 0 9\n");
+  const fs::path manifest = write("set.json", R"({"templates": [
+      {"file": "v000.txt", "name": "front", "part": "leg", "theta": 90, "phi": 0, "psi": 10},
+      {"file": "v001.txt", "part": "leg", "theta": 90, "phi": 30}]})");
+  const TemplateSet set = load_templates(manifest, {});
+  ASSERT_EQ(set.templates.size(), 2u);
+  EXPECT_EQ(set.templates[0].name, "front");
+  EXPECT_EQ(set.templates[0].viewpoint->psi, 10);
+  EXPECT_EQ(set.templates[1].name, "v001");
+  EXPECT_EQ(set.templates[1].viewpoint->phi, 30);
+}
+
+TEST_F(TemplateFiles, BadSetsAreErrorsNamingTheFile) {
+  write("v000.txt", "10 10\n1\n0 0 9 0\n");
+  const fs::path no_list = write("a.yaml", "templates: 3\n");
+  EXPECT_NE(error_of(no_list).find("needs a non-empty list 'templates'"), std::string::npos) << error_of(no_list);
+  const fs::path missing = write("b.yaml", "templates:\n  - file: nowhere.txt\n");
+  EXPECT_NE(error_of(missing).find("nowhere.txt: no such file"), std::string::npos) << error_of(missing);
+  const fs::path half_view = write("c.yaml", "templates:\n  - file: v000.txt\n    theta: 3\n");
+  EXPECT_NE(error_of(half_view).find("needs both theta and phi"), std::string::npos) << error_of(half_view);
+  const fs::path bad_angle = write("d.yaml", "templates:\n  - file: v000.txt\n    theta: north\n    phi: 2\n");
+  EXPECT_NE(error_of(bad_angle).find("d.yaml:3: theta must be a number"), std::string::npos) << error_of(bad_angle);
+  const fs::path broken = write("e.yaml", "templates: [\n");
+  EXPECT_NE(error_of(broken).find("e.yaml:"), std::string::npos) << error_of(broken);
+  EXPECT_NE(error_of(dir_ / "absent.txt").find("no such file or folder"), std::string::npos);
+  const fs::path corrupt = write("corrupt.png", "not a png");
+  EXPECT_NE(error_of(corrupt).find("corrupt.png: is not a readable image"), std::string::npos) << error_of(corrupt);
+  const fs::path blank = dir_ / "blank.png";
+  cv::imwrite(blank.string(), cv::Mat(20, 20, CV_8UC1, cv::Scalar(255)));
+  EXPECT_NE(error_of(blank).find("has no line segments"), std::string::npos) << error_of(blank);
+  fs::create_directories(dir_ / "empty");
+  EXPECT_NE(error_of(dir_ / "empty").find("holds no template files"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace vp::fdcm
