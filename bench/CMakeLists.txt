@@ -15,3 +15,8 @@ add_executable(vp_lines_bench lines_bench.cpp)
 target_link_libraries(vp_lines_bench PRIVATE vp_lines_core opencv_imgcodecs opencv_ximgproc)
 target_compile_definitions(vp_lines_bench PRIVATE VP_BENCH_DATA_DIR="${VP_BENCH_DATA_DIR}")
 vp_set_warnings(vp_lines_bench)
+
+add_executable(vp_fdcm_bench fdcm_bench.cpp)
+target_link_libraries(vp_fdcm_bench PRIVATE vp_fdcm_core opencv_imgcodecs)
+target_compile_definitions(vp_fdcm_bench PRIVATE VP_BENCH_DATA_DIR="${VP_BENCH_DATA_DIR}")
+vp_set_warnings(vp_fdcm_bench)
