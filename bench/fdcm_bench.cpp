@@ -79,7 +79,7 @@ SearchSettings demo_search() {
   return s;
 }
 const FieldSettings kDemoField{60, 30.0, 0.5};
-const lines::FitSettings kQueryFit{2.0, 2.0, 1.0};
+const lines::FitSettings kQueryFit{2.0, 2.0, 0.75};  // pipelines/fdcm_demo.yaml's lines.Fit
 
 struct Query {
   cv::Mat edges;  // non-zero = edge

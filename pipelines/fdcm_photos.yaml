@@ -21,7 +21,7 @@ stages:
   - id: lines
     type: lines.Fit
     in: {edges: edges.edges}
-    params: {min_length: 2, max_gap: 2, tolerance: 1}
+    params: {min_length: 2, max_gap: 2, tolerance: 0.75}   # the reference fits within half-pixel bands; 1 px loses ceazanne
   - id: field
     type: fdcm.Field
     in: {lines: lines.lines}

@@ -26,7 +26,7 @@ namespace fs = std::filesystem;
 using namespace vp::fdcm;
 
 const FieldSettings kField{60, 30.0, 0.5};
-const lines::FitSettings kQueryFit{2.0, 2.0, 1.0};  // pipelines/fdcm_demo.yaml's lines.Fit
+const lines::FitSettings kQueryFit{2.0, 2.0, 0.75};  // pipelines/fdcm_demo.yaml's lines.Fit
 
 SearchSettings demo_search() {
   SearchSettings s;
