@@ -11,3 +11,7 @@ target_compile_definitions(vp_fdcm_realdata_tests PRIVATE VP_TEST_DATA_DIR="${VP
   VP_FDCM_LABELS="${CMAKE_CURRENT_SOURCE_DIR}/data/bottle_boxes.yaml")
 vp_set_warnings(vp_fdcm_realdata_tests)
 gtest_discover_tests(vp_fdcm_realdata_tests PROPERTIES LABELS realdata DISCOVERY_TIMEOUT 30)
+
+vp_test(vp_fdcm_cli_tests SOURCES cli_test.cpp LABELS cli)
+target_include_directories(vp_fdcm_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+add_dependencies(vp_fdcm_cli_tests vpipe_cli io edges lines fdcm)
