@@ -4,7 +4,11 @@
 #include <cmath>
 #include <oneapi/tbb/blocked_range.h>
 #include <oneapi/tbb/parallel_for.h>
+#include <oneapi/tbb/parallel_invoke.h>
 #include <stdexcept>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 #include <string>
 
 namespace vp::fdcm {
@@ -167,35 +171,69 @@ VP_HOT void prefix_row(const Fixed* __restrict d, const std::uint32_t* __restric
   for (int x = 0; x < width; ++x) out[x] = static_cast<std::uint32_t>(d[x]) + above[x - shift];
 }
 
-// Prefix sums of an x-major channel for a band of rows, column by column in the lines' direction:
-// the predecessor of (x, y) is (x - sign, y - back[u]), and back[u] is the same for every row, so
-// the band's rows advance together (the row above the band is already final). Rows is a
-// compile-time count so that the band's running sums stay in registers.
+// Prefix sums of an x-major channel for a band of rows, into its transposed plane, column by
+// column in the lines' direction: the predecessor of (x, y) is (x - sign, y - back[u]), the same
+// step for every row of the column. `d` is the band's distances transposed (column x at
+// d + x * Rows); `plane` points at (0, 0).
 template <int Rows>
-void prefix_band_x_major(const ChannelLines& lines, const Fixed* d, std::ptrdiff_t d_stride, std::uint32_t* out, std::ptrdiff_t out_stride,
-                         int width) {
-  std::uint32_t acc[Rows + 1] = {};  // acc[0]: the row above the band; acc[r + 1]: row r — at the previous column
-  const std::uint32_t* above = out - out_stride;
+VP_HOT void prefix_band_x_major(const ChannelLines& lines, const Fixed* __restrict d, std::uint32_t* plane, std::ptrdiff_t column_stride,
+                                int y0, int width) {
   const int sign = lines.sign;
   const int* back = lines.back.data();
+#if defined(__SSE2__)
+  if constexpr (Rows == 16) {
+    // The previous column's 16 sums stay in registers: reading them back from memory right after
+    // storing them, one row off, defeats store forwarding and stalls every column.
+    const __m128i zero = _mm_setzero_si128();
+    __m128i p0 = zero, p1 = zero, p2 = zero, p3 = zero;  // column u - 1 (zeros outside the image)
+    for (int u = 0; u < width; ++u) {
+      const int x = sign > 0 ? u : width - 1 - u;
+      const auto top = static_cast<int>(plane[(x - sign) * column_stride + y0 - 1]);  // the row above the band, column u - 1
+      const __m128i down = _mm_set1_epi32(-back[u]);                                  // all ones where the line steps down
+      auto pick = [&](__m128i same, __m128i shifted) { return _mm_or_si128(_mm_and_si128(down, shifted), _mm_andnot_si128(down, same)); };
+      const __m128i s0 = pick(p0, _mm_or_si128(_mm_slli_si128(p0, 4), _mm_cvtsi32_si128(top)));
+      const __m128i s1 = pick(p1, _mm_or_si128(_mm_slli_si128(p1, 4), _mm_srli_si128(p0, 12)));
+      const __m128i s2 = pick(p2, _mm_or_si128(_mm_slli_si128(p2, 4), _mm_srli_si128(p1, 12)));
+      const __m128i s3 = pick(p3, _mm_or_si128(_mm_slli_si128(p3, 4), _mm_srli_si128(p2, 12)));
+      const Fixed* column = d + static_cast<std::ptrdiff_t>(x) * Rows;
+      const __m128i d0 = _mm_loadu_si128(reinterpret_cast<const __m128i*>(column));  // distances are >= 0: widen with zeros
+      const __m128i d1 = _mm_loadu_si128(reinterpret_cast<const __m128i*>(column + 8));
+      p0 = _mm_add_epi32(s0, _mm_unpacklo_epi16(d0, zero));
+      p1 = _mm_add_epi32(s1, _mm_unpackhi_epi16(d0, zero));
+      p2 = _mm_add_epi32(s2, _mm_unpacklo_epi16(d1, zero));
+      p3 = _mm_add_epi32(s3, _mm_unpackhi_epi16(d1, zero));
+      auto* to = reinterpret_cast<__m128i*>(plane + x * column_stride + y0);
+      _mm_storeu_si128(to, p0);
+      _mm_storeu_si128(to + 1, p1);
+      _mm_storeu_si128(to + 2, p2);
+      _mm_storeu_si128(to + 3, p3);
+    }
+    return;
+  }
+#endif
   for (int u = 0; u < width; ++u) {
     const int x = sign > 0 ? u : width - 1 - u;
-    acc[0] = above[x - sign];
-    if (back[u] != 0) {
-      for (int r = Rows - 1; r >= 0; --r) acc[r + 1] = static_cast<std::uint32_t>(d[r * d_stride + x]) + acc[r];
-    } else {
-      for (int r = 0; r < Rows; ++r) acc[r + 1] += static_cast<std::uint32_t>(d[r * d_stride + x]);
-    }
-    for (int r = 0; r < Rows; ++r) out[r * out_stride + x] = acc[r + 1];
+    const std::uint32_t* from = plane + (x - sign) * column_stride + (y0 - back[u]);  // row y0 - back of the column before
+    std::uint32_t* to = plane + x * column_stride + y0;
+    const Fixed* column = d + static_cast<std::ptrdiff_t>(x) * Rows;
+    for (int r = Rows - 1; r >= 0; --r) to[r] = static_cast<std::uint32_t>(column[r]) + from[r];
   }
 }
 
-void prefix_band_x_major(const ChannelLines& lines, const Fixed* d, std::ptrdiff_t d_stride, std::uint32_t* out, std::ptrdiff_t out_stride,
-                         int rows, int width) {
-  if (rows == kBandRows) return prefix_band_x_major<kBandRows>(lines, d, d_stride, out, out_stride, width);
-  for (int r = 0; r < rows; ++r) {  // the last, partial band: one row at a time
-    prefix_band_x_major<1>(lines, d + r * d_stride, d_stride, out + r * out_stride, out_stride, width);
+// The band's rows of one channel transposed into columns of `Rows`.
+template <int Rows>
+VP_HOT void transpose_band(const Fixed* __restrict rows, std::size_t row_stride, Fixed* __restrict columns, int width) {
+  for (int x = 0; x < width; ++x) {
+    for (int r = 0; r < Rows; ++r) columns[static_cast<std::ptrdiff_t>(x) * Rows + r] = rows[static_cast<std::size_t>(r) * row_stride + static_cast<std::size_t>(x)];
   }
+}
+
+template <int Rows>
+void prefix_band_x_major(const ChannelLines& lines, const Fixed* band_rows, std::size_t row_stride, std::vector<Fixed>& columns, std::uint32_t* plane,
+                         std::ptrdiff_t column_stride, int y0, int width) {
+  columns.resize(static_cast<std::size_t>(width) * Rows);
+  transpose_band<Rows>(band_rows, row_stride, columns.data(), width);
+  prefix_band_x_major<Rows>(lines, columns.data(), plane, column_stride, y0, width);
 }
 
 }  // namespace
@@ -284,14 +322,21 @@ void DirectionalField::rebuild(const ChannelPixels& edges, cv::Size size) {
   if (size != size_ || channels_.count() != settings.channels) channels_ = Channels(settings.channels, size);
   size_ = size;
   const int q = settings.channels, width = size.width, height = size.height;
-  stride_ = width + 2;
-  plane_size_ = static_cast<std::size_t>(stride_) * static_cast<std::size_t>(height + 1);
+  row_stride_ = width + 2;
+  column_stride_ = height + 1;
+  plane_size_ = static_cast<std::size_t>(width + 2) * static_cast<std::size_t>(height + 1);
   prefix_.reserve(plane_size_ * static_cast<std::size_t>(q));
   // Only the zero border is cleared: the sweep writes every other element.
   for (int c = 0; c < q; ++c) {
     std::uint32_t* plane = prefix_.data() + static_cast<std::size_t>(c) * plane_size_;
-    std::fill(plane, plane + stride_, 0u);
-    for (int y = 0; y < height; ++y) plane[(y + 1) * stride_] = plane[(y + 1) * stride_ + width + 1] = 0;
+    if (channels_.lines(c).x_major) {  // columns x = -1 and width, and row -1 of every column
+      std::fill(plane, plane + column_stride_, 0u);
+      std::fill(plane + (width + 1) * column_stride_, plane + (width + 2) * column_stride_, 0u);
+      for (int x = 0; x < width; ++x) plane[(x + 1) * column_stride_] = 0;
+    } else {  // row -1, and columns -1 and width of every row
+      std::fill(plane, plane + row_stride_, 0u);
+      for (int y = 0; y < height; ++y) plane[(y + 1) * row_stride_] = plane[(y + 1) * row_stride_ + width + 1] = 0;
+    }
   }
   edge_pixels_ = 0;
 
@@ -303,35 +348,58 @@ void DirectionalField::rebuild(const ChannelPixels& edges, cv::Size size) {
   const Disk disk(settings.truncation);
   const Fixed lambda = static_cast<Fixed>(std::min<long>(std::lround(settings.direction_cost * kFixedPointOne), disk.cap));
 
-  // Per band: distances of every channel for kBandRows rows (rows in parallel), then the prefix
-  // sums (channels in parallel; each row continues the row above it).
-  std::vector<Fixed> band(static_cast<std::size_t>(q) * kBandRows * static_cast<std::size_t>(width));
-  auto band_row = [&](int c, int r) { return band.data() + (static_cast<std::size_t>(c) * kBandRows + static_cast<std::size_t>(r)) * static_cast<std::size_t>(width); };
-
-  for (int y0 = 0; y0 < height; y0 += kBandRows) {
-    const int rows = std::min(kBandRows, height - y0);
+  // Per band of kBandRows rows: the distances of every channel (rows in parallel), then their
+  // prefix sums (channels in parallel; each row continues the rows above). Two band buffers let
+  // the next band's distances be computed while this band's sums are written.
+  const std::size_t band_size = static_cast<std::size_t>(q) * kBandRows * static_cast<std::size_t>(width);
+  band_.resize(2 * band_size);  // kept from build to build: fresh pages are slow
+  auto band_row = [&](int band, int c, int r) {
+    return band_.data() + static_cast<std::size_t>(band & 1) * band_size +
+           (static_cast<std::size_t>(c) * kBandRows + static_cast<std::size_t>(r)) * static_cast<std::size_t>(width);
+  };
+  const int bands = (height + kBandRows - 1) / kBandRows;
+  auto distances = [&](int band) {
+    const int y0 = band * kBandRows, rows = std::min(kBandRows, height - y0);
     tbb::parallel_for(tbb::blocked_range<int>(0, rows), [&](const tbb::blocked_range<int>& range) {
       std::vector<Fixed*> planes(static_cast<std::size_t>(q));
       for (int r = range.begin(); r < range.end(); ++r) {
-        for (int c = 0; c < q; ++c) planes[static_cast<std::size_t>(c)] = band_row(c, r);
+        for (int c = 0; c < q; ++c) planes[static_cast<std::size_t>(c)] = band_row(band, c, r);
         distance_row(runs, disk, y0 + r, width, lambda, planes.data());
       }
     });
+  };
+  auto prefix_sums = [&](int band) {
+    const int y0 = band * kBandRows, rows = std::min(kBandRows, height - y0);
     tbb::parallel_for(tbb::blocked_range<int>(0, q), [&](const tbb::blocked_range<int>& range) {
+      std::vector<Fixed> columns;
       for (int c = range.begin(); c < range.end(); ++c) {
         const ChannelLines& lines = channels_.lines(c);
-        std::uint32_t* band_out = prefix_.data() + static_cast<std::size_t>(c) * plane_size_ + stride_ + 1 + static_cast<std::ptrdiff_t>(y0) * stride_;
+        std::uint32_t* plane = prefix_.data() + static_cast<std::size_t>(c) * plane_size_ + origin(c);
         if (lines.x_major) {
-          prefix_band_x_major(lines, band_row(c, 0), width, band_out, stride_, rows, width);
+          if (rows == kBandRows) {
+            prefix_band_x_major<kBandRows>(lines, band_row(band, c, 0), static_cast<std::size_t>(width), columns, plane, column_stride_, y0, width);
+          } else {  // the last, partial band: one row at a time
+            for (int r = 0; r < rows; ++r) {
+              prefix_band_x_major<1>(lines, band_row(band, c, r), static_cast<std::size_t>(width), columns, plane, column_stride_, y0 + r, width);
+            }
+          }
           continue;
         }
         for (int r = 0; r < rows; ++r) {
           const int y = y0 + r;
-          std::uint32_t* out = band_out + static_cast<std::ptrdiff_t>(r) * stride_;
-          prefix_row(band_row(c, r), out - stride_, out, width, lines.sign * lines.back[static_cast<std::size_t>(y)]);
+          std::uint32_t* out = plane + static_cast<std::ptrdiff_t>(y) * row_stride_;
+          prefix_row(band_row(band, c, r), out - row_stride_, out, width, lines.sign * lines.back[static_cast<std::size_t>(y)]);
         }
       }
     });
+  };
+  distances(0);
+  for (int band = 0; band < bands; ++band) {
+    if (band + 1 < bands) {
+      tbb::parallel_invoke([&] { prefix_sums(band); }, [&] { distances(band + 1); });
+    } else {
+      prefix_sums(band);
+    }
   }
 }
 

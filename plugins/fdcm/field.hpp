@@ -14,6 +14,11 @@
 // a full distance transform per channel wastes its time on empty space), then the circular
 // min-plus pass across orientations, then the prefix sums — so only the prefix sums, 4 bytes per
 // pixel and channel, ever reach memory. Distances are fixed point (1/128 px).
+//
+// A y-major channel's prefix sums are stored row by row: a pixel continues the row above it,
+// so a whole row is one vector step. An x-major channel's are stored column by column (the
+// plane transposed): its lines step along x, and a pixel continues the column before it, so a
+// band's column is one vector step too.
 #include <cstdint>
 #include <memory>
 #include <opencv2/core.hpp>
@@ -82,23 +87,28 @@ class DirectionalField {
   // pixel must lie inside the image.
   [[nodiscard]] std::uint32_t line_sum(int c, cv::Point start, int n) const;
 
-  // Raw access for the matcher's inner loop: plane c starts at plane(c); (x, y) is at
-  // y * stride() + x of it, for x in [-1, width] and y in [-1, height).
-  [[nodiscard]] const std::uint32_t* plane(int c) const { return prefix_.data() + static_cast<std::size_t>(c) * plane_size_ + stride_ + 1; }
-  [[nodiscard]] std::ptrdiff_t stride() const { return stride_; }
+  // Raw access for the matcher's inner loop: (x, y) of channel c is at plane(c)[x * step_x(c) +
+  // y * step_y(c)], for x in [-1, width] and y in [-1, height).
+  [[nodiscard]] const std::uint32_t* plane(int c) const { return prefix_.data() + static_cast<std::size_t>(c) * plane_size_ + origin(c); }
+  [[nodiscard]] std::ptrdiff_t step_x(int c) const { return channels_.lines(c).x_major ? column_stride_ : 1; }
+  [[nodiscard]] std::ptrdiff_t step_y(int c) const { return channels_.lines(c).x_major ? 1 : row_stride_; }
 
  private:
+  [[nodiscard]] std::ptrdiff_t origin(int c) const { return step_x(c) + step_y(c); }  // (0, 0) past the zero border
   [[nodiscard]] std::size_t index(int c, int x, int y) const {
-    return static_cast<std::size_t>(c) * plane_size_ + static_cast<std::size_t>((y + 1) * stride_ + x + 1);
+    return static_cast<std::size_t>(static_cast<std::ptrdiff_t>(c) * static_cast<std::ptrdiff_t>(plane_size_) + origin(c) + x * step_x(c) +
+                                    y * step_y(c));
   }
 
   cv::Size size_;
   FieldSettings settings_;
   Channels channels_;
   std::size_t edge_pixels_ = 0;
-  std::ptrdiff_t stride_ = 0;    // width + 2: a zero column each side
-  std::size_t plane_size_ = 0;   // stride * (height + 1): a zero row on top
+  std::ptrdiff_t row_stride_ = 0;     // y-major planes: width + 2, a zero column each side
+  std::ptrdiff_t column_stride_ = 0;  // x-major planes: height + 1, a zero row on top
+  std::size_t plane_size_ = 0;        // (width + 2) * (height + 1) either way
   PageBuffer prefix_;
+  std::vector<std::int16_t> band_;  // one band of rows' distances, every channel
 };
 
 }  // namespace vp::fdcm

@@ -52,7 +52,15 @@ class FieldStage final : public Stage {
     }
     const cv::Size size = edges->size;
     if (size.width < 1 || size.height < 1) throw Error("the query image is empty");
-    auto field = std::make_shared<const DirectionalField>(edges->at_scale(1.0, Channels(settings_.channels, size)), size, settings_);
+    const ChannelPixels pixels = edges->at_scale(1.0, Channels(settings_.channels, size));
+    // The last query's field is rebuilt in place once nothing downstream holds it any more: its
+    // tens of megabytes are then touched again instead of fresh (first touches are what is slow).
+    if (last_ && last_.use_count() == 1) {
+      last_->rebuild(pixels, size);
+    } else {
+      last_ = std::make_shared<DirectionalField>(pixels, size, settings_);
+    }
+    std::shared_ptr<const DirectionalField> field = last_;
     out.edges = std::move(edges);
     if (field->edge_pixels() == 0) ctx.warn("the query has no edge pixels: every placement costs the maximum (1)");
     ctx.out("stats", Measurements{}
@@ -64,6 +72,7 @@ class FieldStage final : public Stage {
 
  private:
   FieldSettings settings_;
+  std::shared_ptr<DirectionalField> last_;
 };
 
 }  // namespace

@@ -33,7 +33,7 @@ struct SegmentReader {
   const std::uint32_t* plane;
   const int* offset;
   const int* back;
-  std::ptrdiff_t stride;
+  std::ptrdiff_t step_x, step_y;
   int start_x, start_y, steps, sign;
   bool x_major;
 
@@ -42,13 +42,13 @@ struct SegmentReader {
     if (x_major) {
       const int u = sign > 0 ? x : width - 1 - x;
       const int rise = offset[u + steps] - offset[u];
-      const std::ptrdiff_t end = static_cast<std::ptrdiff_t>(y + rise) * stride + (x + sign * steps);
-      const std::ptrdiff_t before = static_cast<std::ptrdiff_t>(y - back[u]) * stride + (x - sign);
+      const std::ptrdiff_t end = (x + sign * steps) * step_x + (y + rise) * step_y;
+      const std::ptrdiff_t before = (x - sign) * step_x + (y - back[u]) * step_y;
       return plane[end] - plane[before];
     }
     const int shift = offset[y + steps] - offset[y];
-    const std::ptrdiff_t end = static_cast<std::ptrdiff_t>(y + steps) * stride + (x + sign * shift);
-    const std::ptrdiff_t before = static_cast<std::ptrdiff_t>(y - 1) * stride + (x - sign * back[y]);
+    const std::ptrdiff_t end = (x + sign * shift) * step_x + (y + steps) * step_y;
+    const std::ptrdiff_t before = (x - sign * back[y]) * step_x + (y - 1) * step_y;
     return plane[end] - plane[before];
   }
 };
@@ -58,8 +58,8 @@ std::vector<SegmentReader> readers(const DirectionalField& field, const Template
   out.reserve(v.segments.size());
   for (const PlacedSegment& s : v.segments) {
     const ChannelLines& lines = field.channels().lines(s.channel);
-    out.push_back({field.plane(s.channel), lines.offset.data(), lines.back.data(), field.stride(), s.start.x, s.start.y, s.steps,
-                   lines.sign, lines.x_major});
+    out.push_back({field.plane(s.channel), lines.offset.data(), lines.back.data(), field.step_x(s.channel), field.step_y(s.channel), s.start.x,
+                   s.start.y, s.steps, lines.sign, lines.x_major});
   }
   return out;
 }
