@@ -198,10 +198,10 @@ void bench_field(const Query& q) {
   const double cold = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - cold_start).count();
   const double ours = median_ms([&] { field.rebuild(pixels, q.edges.size()); });
   const std::size_t bytes = field.bytes();
-  std::vector<std::uint32_t> buffer(bytes / sizeof(std::uint32_t));
+  std::vector<Prefix> buffer(bytes / sizeof(Prefix));
   const double floor = median_ms([&] {
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, buffer.size(), 1 << 16), [&](const tbb::blocked_range<std::size_t>& r) {
-      std::fill(buffer.begin() + static_cast<std::ptrdiff_t>(r.begin()), buffer.begin() + static_cast<std::ptrdiff_t>(r.end()), 7u);
+      std::fill(buffer.begin() + static_cast<std::ptrdiff_t>(r.begin()), buffer.begin() + static_cast<std::ptrdiff_t>(r.end()), Prefix{7});
     });
   });
   const double plain = median_ms([&] { PlainField f = plain_field(pixels, q.edges.size(), kDemoField); }, 1500);
@@ -231,14 +231,14 @@ void bench_demo(const Query& q) {
   const double whole = median_ms([&] {  // what fdcm_demo does per query once its field memory exists
     const QueryEdges edges = QueryEdges::from_lines(lines::fit_lines(q.edges, kQueryFit), q.edges.size());
     reused.rebuild(edges.at_scale(1.0, reused.channels()), q.edges.size());
-    found = search(reused, edges, bottle, make_variants(bottle, s, reused.channels()), s, scratch, &stats);
+    found = search(reused, edges, bottle, make_variants(bottle, s, reused), s, scratch, &stats);
   });
   const double fit = median_ms([&] { (void)lines::fit_lines(q.edges, kQueryFit); });
   const Channels channels(kDemoField.channels, q.edges.size());
   const ChannelPixels pixels = rasterize(q.lines, q.edges.size(), channels);
   const DirectionalField field(pixels, q.edges.size(), kDemoField);
   const QueryEdges edges = QueryEdges::from_lines(q.lines, q.edges.size());
-  const std::vector<TemplateVariant> variants = make_variants(bottle, s, field.channels());
+  const std::vector<TemplateVariant> variants = make_variants(bottle, s, field);
   const double match = median_ms([&] { (void)search(field, edges, bottle, variants, s, scratch); });
   const auto start = std::chrono::steady_clock::now();
   double plain_best = std::numeric_limits<double>::infinity();
@@ -258,14 +258,15 @@ void bench_demo(const Query& q) {
 }
 
 void bench_templates(const Query& q) {
+  constexpr int kMany = 32;
   const TemplateSet bottle = load_bottle();
   const SearchSettings s = demo_search();
   const Channels channels(kDemoField.channels, q.edges.size());
   const ChannelPixels pixels = rasterize(q.lines, q.edges.size(), channels);
   const DirectionalField field(pixels, q.edges.size(), kDemoField);
-  // 16 distinct templates: the bottle turned by 0, 3, 6, ... degrees.
+  // 32 distinct templates: the bottle turned by 0, 3, 6, ... degrees.
   TemplateSet many;
-  for (int i = 0; i < 16; ++i) {
+  for (int i = 0; i < kMany; ++i) {
     LineTemplate t = bottle.templates.front();
     const cv::Point2f centre(t.lines.size.width / 2.0F, t.lines.size.height / 2.0F);
     const cv::Matx23f turn = cv::getRotationMatrix2D(centre, 3.0 * i, 1.0);
@@ -280,28 +281,28 @@ void bench_templates(const Query& q) {
   one.templates.push_back(many.templates.front());
   const QueryEdges edges = QueryEdges::from_lines(q.lines, q.edges.size());
   std::unique_ptr<DirectionalField> scratch;
-  const double t1 = median_ms([&] { (void)search(field, edges, one, make_variants(one, s, field.channels()), s, scratch); });
-  const double t16 = median_ms([&] { (void)search(field, edges, many, make_variants(many, s, field.channels()), s, scratch); });
-  const double per_template = (t16 - t1) / 15.0;
+  const double t1 = median_ms([&] { (void)search(field, edges, one, make_variants(one, s, field), s, scratch); });
+  const double t_many = median_ms([&] { (void)search(field, edges, many, make_variants(many, s, field), s, scratch); }, 1500);
+  const double per_template = (t_many - t1) / (kMany - 1);
   double plain_ms = 0;  // exhaustive search of one template over the 8 scaled fields (builds not counted)
   for (double sigma : query_scales(s)) {
     const cv::Size size = edges.scaled_size(sigma);
     const Channels scaled(kDemoField.channels, size);
     const PlainField plain = plain_field(edges.at_scale(sigma, scaled), size, kDemoField);
     const auto start = std::chrono::steady_clock::now();
-    (void)plain_search(plain, make_variants(one, s, scaled), scaled, s, kDemoField.truncation);
+    (void)plain_search(plain, make_variants(one, s, field), scaled, s, kDemoField.truncation);
     plain_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   }
-  std::printf("extra templates (24 scale/aspect variants each): 1 template %.2f ms, 16 templates %.2f ms -> %.3f ms per extra template "
+  std::printf("extra templates (24 scale/aspect variants each): 1 template %.2f ms, %d templates %.2f ms -> %.3f ms per extra template "
               "| exhaustive search %.0f ms per template (%.0fx) | reference ~11 ms (%.0fx)\n",
-              t1, t16, per_template, plain_ms, plain_ms / per_template, 11.0 / per_template);
+              t1, kMany, t_many, per_template, plain_ms, plain_ms / per_template, 11.0 / per_template);
 }
 
 void bench_memory(const Query& q) {
   const Channels channels(kDemoField.channels, q.edges.size());
   const DirectionalField field(rasterize(q.lines, q.edges.size(), channels), q.edges.size(), kDemoField);
   const double per = static_cast<double>(field.bytes()) / (static_cast<double>(q.edges.total()) * kDemoField.channels);
-  std::printf("memory: field %.1f MB = %.2f bytes per pixel per channel (4-byte prefix sums + a 1-pixel zero border); "
+  std::printf("memory: field %.1f MB = %.2f bytes per pixel per channel (2-byte prefix sums + a 1-pixel zero border); "
               "the same for any number of templates (templates add only their variants' segment lists)\n",
               field.bytes() / 1e6, per);
 }

@@ -15,7 +15,7 @@ namespace vp::fdcm {
 
 namespace {
 
-using Fixed = std::int16_t;  // τ·128 + λ·128 stays below 2^15 for τ <= 127
+using Fixed = std::int16_t;  // τ·unit + λ·unit stays below 2^15 (unit() keeps τ·unit <= 4096)
 
 // The hot loops are compiled twice, for AVX2 and for the x86-64 baseline, and picked at load time.
 #if defined(__x86_64__) && defined(__linux__) && !defined(VP_NO_CLONES)
@@ -74,7 +74,7 @@ struct Disk {
   std::vector<std::vector<Fixed>> profile;
   std::vector<int> reach;
 
-  explicit Disk(double tau) : radius(static_cast<int>(std::floor(tau))), cap(static_cast<Fixed>(std::lround(tau * kFixedPointOne))) {
+  Disk(double tau, int unit) : radius(static_cast<int>(std::floor(tau))), cap(static_cast<Fixed>(std::lround(tau * unit))) {
     profile.resize(static_cast<std::size_t>(radius) + 1);
     reach.resize(static_cast<std::size_t>(radius) + 1);
     for (int dy = 0; dy <= radius; ++dy) {
@@ -84,7 +84,7 @@ struct Disk {
       auto& row = profile[static_cast<std::size_t>(dy)];
       for (int k = 0; k <= r; ++k) {
         const double d = std::sqrt(static_cast<double>(k) * k + static_cast<double>(dy) * dy);
-        row.push_back(static_cast<Fixed>(std::min<long>(std::lround(d * kFixedPointOne), cap)));
+        row.push_back(static_cast<Fixed>(std::min<long>(std::lround(d * unit), cap)));
       }
     }
   }
@@ -166,18 +166,18 @@ VP_HOT void distance_row(const std::vector<ChannelRuns>& runs, const Disk& disk,
 }
 
 // Prefix sums of a y-major channel for one row: the predecessor of (x, y) is (x - shift, y - 1).
-VP_HOT void prefix_row(const Fixed* __restrict d, const std::uint32_t* __restrict above, std::uint32_t* __restrict out, int width,
+VP_HOT void prefix_row(const Fixed* __restrict d, const Prefix* __restrict above, Prefix* __restrict out, int width,
                        std::ptrdiff_t shift) {
-  for (int x = 0; x < width; ++x) out[x] = static_cast<std::uint32_t>(d[x]) + above[x - shift];
+  for (int x = 0; x < width; ++x) out[x] = static_cast<Prefix>(d[x] + above[x - shift]);
 }
 
-// Prefix sums of an x-major channel for a band of rows, into its transposed plane, column by
-// column in the lines' direction: the predecessor of (x, y) is (x - sign, y - back[u]), the same
-// step for every row of the column. `d` is the band's distances transposed (column x at
-// d + x * Rows); `plane` points at (0, 0).
+// Prefix sums of an x-major channel for a band of rows, column by column in the lines'
+// direction: the predecessor of (x, y) is (x - sign, y - back[u]), the same step for every row
+// of the column, so the band's rows advance together. `d` is the band's distances transposed
+// (column x at d + x * Rows); `plane` points at (0, 0) of a row-major plane.
 template <int Rows>
-VP_HOT void prefix_band_x_major(const ChannelLines& lines, const Fixed* __restrict d, std::uint32_t* plane, std::ptrdiff_t column_stride,
-                                int y0, int width) {
+VP_HOT void prefix_band_x_major(const ChannelLines& lines, const Fixed* __restrict d, Prefix* plane, std::ptrdiff_t stride, int y0,
+                                int width) {
   const int sign = lines.sign;
   const int* back = lines.back.data();
 #if defined(__SSE2__)
@@ -188,7 +188,7 @@ VP_HOT void prefix_band_x_major(const ChannelLines& lines, const Fixed* __restri
     __m128i p0 = zero, p1 = zero, p2 = zero, p3 = zero;  // column u - 1 (zeros outside the image)
     for (int u = 0; u < width; ++u) {
       const int x = sign > 0 ? u : width - 1 - u;
-      const auto top = static_cast<int>(plane[(x - sign) * column_stride + y0 - 1]);  // the row above the band, column u - 1
+      const auto top = static_cast<int>(plane[(y0 - 1) * stride + x - sign]);  // the row above the band, column u - 1
       const __m128i down = _mm_set1_epi32(-back[u]);                                  // all ones where the line steps down
       auto pick = [&](__m128i same, __m128i shifted) { return _mm_or_si128(_mm_and_si128(down, shifted), _mm_andnot_si128(down, same)); };
       const __m128i s0 = pick(p0, _mm_or_si128(_mm_slli_si128(p0, 4), _mm_cvtsi32_si128(top)));
@@ -202,21 +202,23 @@ VP_HOT void prefix_band_x_major(const ChannelLines& lines, const Fixed* __restri
       p1 = _mm_add_epi32(s1, _mm_unpackhi_epi16(d0, zero));
       p2 = _mm_add_epi32(s2, _mm_unpacklo_epi16(d1, zero));
       p3 = _mm_add_epi32(s3, _mm_unpackhi_epi16(d1, zero));
-      auto* to = reinterpret_cast<__m128i*>(plane + x * column_stride + y0);
-      _mm_storeu_si128(to, p0);
-      _mm_storeu_si128(to + 1, p1);
-      _mm_storeu_si128(to + 2, p2);
-      _mm_storeu_si128(to + 3, p3);
+      alignas(16) std::uint32_t sums[16];
+      _mm_store_si128(reinterpret_cast<__m128i*>(sums), p0);
+      _mm_store_si128(reinterpret_cast<__m128i*>(sums + 4), p1);
+      _mm_store_si128(reinterpret_cast<__m128i*>(sums + 8), p2);
+      _mm_store_si128(reinterpret_cast<__m128i*>(sums + 12), p3);
+      Prefix* to = plane + static_cast<std::ptrdiff_t>(y0) * stride + x;
+      for (int r = 0; r < 16; ++r) to[r * stride] = static_cast<Prefix>(sums[r]);
     }
     return;
   }
 #endif
   for (int u = 0; u < width; ++u) {
     const int x = sign > 0 ? u : width - 1 - u;
-    const std::uint32_t* from = plane + (x - sign) * column_stride + (y0 - back[u]);  // row y0 - back of the column before
-    std::uint32_t* to = plane + x * column_stride + y0;
+    const Prefix* from = plane + static_cast<std::ptrdiff_t>(y0 - back[u]) * stride + (x - sign);  // the column before
+    Prefix* to = plane + static_cast<std::ptrdiff_t>(y0) * stride + x;
     const Fixed* column = d + static_cast<std::ptrdiff_t>(x) * Rows;
-    for (int r = Rows - 1; r >= 0; --r) to[r] = static_cast<std::uint32_t>(column[r]) + from[r];
+    for (int r = Rows - 1; r >= 0; --r) to[r * stride] = static_cast<Prefix>(column[r] + from[r * stride]);
   }
 }
 
@@ -229,11 +231,11 @@ VP_HOT void transpose_band(const Fixed* __restrict rows, std::size_t row_stride,
 }
 
 template <int Rows>
-void prefix_band_x_major(const ChannelLines& lines, const Fixed* band_rows, std::size_t row_stride, std::vector<Fixed>& columns, std::uint32_t* plane,
-                         std::ptrdiff_t column_stride, int y0, int width) {
+void prefix_band_x_major(const ChannelLines& lines, const Fixed* band_rows, std::size_t row_stride, std::vector<Fixed>& columns, Prefix* plane,
+                         std::ptrdiff_t stride, int y0, int width) {
   columns.resize(static_cast<std::size_t>(width) * Rows);
   transpose_band<Rows>(band_rows, row_stride, columns.data(), width);
-  prefix_band_x_major<Rows>(lines, columns.data(), plane, column_stride, y0, width);
+  prefix_band_x_major<Rows>(lines, columns.data(), plane, stride, y0, width);
 }
 
 }  // namespace
@@ -322,21 +324,17 @@ void DirectionalField::rebuild(const ChannelPixels& edges, cv::Size size) {
   if (size != size_ || channels_.count() != settings.channels) channels_ = Channels(settings.channels, size);
   size_ = size;
   const int q = settings.channels, width = size.width, height = size.height;
-  row_stride_ = width + 2;
-  column_stride_ = height + 1;
-  plane_size_ = static_cast<std::size_t>(width + 2) * static_cast<std::size_t>(height + 1);
+  // The finest unit (at most 1/128 px) that still lets a 16-pixel stretch of line at τ each fit 16 bits.
+  unit_ = std::clamp(static_cast<int>(65535.0 / (16.0 * settings.truncation)), 1, 128);
+  max_line_pixels_ = static_cast<int>(65535.0 / std::ceil(settings.truncation * unit_));
+  stride_ = width + 2;
+  plane_size_ = static_cast<std::size_t>(stride_) * static_cast<std::size_t>(height + 1);
   prefix_.reserve(plane_size_ * static_cast<std::size_t>(q));
-  // Only the zero border is cleared: the sweep writes every other element.
+  // Only the zero border is cleared (row -1, columns -1 and width): the sweep writes the rest.
   for (int c = 0; c < q; ++c) {
-    std::uint32_t* plane = prefix_.data() + static_cast<std::size_t>(c) * plane_size_;
-    if (channels_.lines(c).x_major) {  // columns x = -1 and width, and row -1 of every column
-      std::fill(plane, plane + column_stride_, 0u);
-      std::fill(plane + (width + 1) * column_stride_, plane + (width + 2) * column_stride_, 0u);
-      for (int x = 0; x < width; ++x) plane[(x + 1) * column_stride_] = 0;
-    } else {  // row -1, and columns -1 and width of every row
-      std::fill(plane, plane + row_stride_, 0u);
-      for (int y = 0; y < height; ++y) plane[(y + 1) * row_stride_] = plane[(y + 1) * row_stride_ + width + 1] = 0;
-    }
+    Prefix* plane = prefix_.data() + static_cast<std::size_t>(c) * plane_size_;
+    std::fill(plane, plane + stride_, Prefix{0});
+    for (int y = 0; y < height; ++y) plane[(y + 1) * stride_] = plane[(y + 1) * stride_ + width + 1] = Prefix{0};
   }
   edge_pixels_ = 0;
 
@@ -345,8 +343,8 @@ void DirectionalField::rebuild(const ChannelPixels& edges, cv::Size size) {
     edge_pixels_ += edges.pixels[static_cast<std::size_t>(c)].size();
     runs[static_cast<std::size_t>(c)] = runs_of(edges.pixels[static_cast<std::size_t>(c)], channels_.lines(c).x_major);
   }
-  const Disk disk(settings.truncation);
-  const Fixed lambda = static_cast<Fixed>(std::min<long>(std::lround(settings.direction_cost * kFixedPointOne), disk.cap));
+  const Disk disk(settings.truncation, unit_);
+  const Fixed lambda = static_cast<Fixed>(std::min<long>(std::lround(settings.direction_cost * unit_), disk.cap));
 
   // Per band of kBandRows rows: the distances of every channel (rows in parallel), then their
   // prefix sums (channels in parallel; each row continues the rows above). Two band buffers let
@@ -374,21 +372,21 @@ void DirectionalField::rebuild(const ChannelPixels& edges, cv::Size size) {
       std::vector<Fixed> columns;
       for (int c = range.begin(); c < range.end(); ++c) {
         const ChannelLines& lines = channels_.lines(c);
-        std::uint32_t* plane = prefix_.data() + static_cast<std::size_t>(c) * plane_size_ + origin(c);
+        Prefix* plane = prefix_.data() + static_cast<std::size_t>(c) * plane_size_ + stride_ + 1;
         if (lines.x_major) {
           if (rows == kBandRows) {
-            prefix_band_x_major<kBandRows>(lines, band_row(band, c, 0), static_cast<std::size_t>(width), columns, plane, column_stride_, y0, width);
+            prefix_band_x_major<kBandRows>(lines, band_row(band, c, 0), static_cast<std::size_t>(width), columns, plane, stride_, y0, width);
           } else {  // the last, partial band: one row at a time
             for (int r = 0; r < rows; ++r) {
-              prefix_band_x_major<1>(lines, band_row(band, c, r), static_cast<std::size_t>(width), columns, plane, column_stride_, y0 + r, width);
+              prefix_band_x_major<1>(lines, band_row(band, c, r), static_cast<std::size_t>(width), columns, plane, stride_, y0 + r, width);
             }
           }
           continue;
         }
         for (int r = 0; r < rows; ++r) {
           const int y = y0 + r;
-          std::uint32_t* out = plane + static_cast<std::ptrdiff_t>(y) * row_stride_;
-          prefix_row(band_row(band, c, r), out - row_stride_, out, width, lines.sign * lines.back[static_cast<std::size_t>(y)]);
+          Prefix* out = plane + static_cast<std::ptrdiff_t>(y) * stride_;
+          prefix_row(band_row(band, c, r), out - stride_, out, width, lines.sign * lines.back[static_cast<std::size_t>(y)]);
         }
       }
     });
@@ -405,14 +403,14 @@ void DirectionalField::rebuild(const ChannelPixels& edges, cv::Size size) {
 
 std::uint32_t DirectionalField::cost_at(int c, int x, int y) const {
   const cv::Point prev = channels_.lines(c).previous({x, y}, size_.width);
-  return prefix(c, x, y) - prefix(c, prev.x, prev.y);
+  return static_cast<Prefix>(prefix(c, x, y) - prefix(c, prev.x, prev.y));
 }
 
 std::uint32_t DirectionalField::line_sum(int c, cv::Point start, int n) const {
   const ChannelLines& lines = channels_.lines(c);
   const cv::Point end = lines.advance(start, n, size_.width);
   const cv::Point before = lines.previous(start, size_.width);
-  return prefix(c, end.x, end.y) - prefix(c, before.x, before.y);
+  return static_cast<Prefix>(prefix(c, end.x, end.y) - prefix(c, before.x, before.y));
 }
 
 }  // namespace vp::fdcm

@@ -13,12 +13,17 @@
 // from precomputed disk profiles around the runs of that channel's edge pixels (edges are sparse;
 // a full distance transform per channel wastes its time on empty space), then the circular
 // min-plus pass across orientations, then the prefix sums — so only the prefix sums, 4 bytes per
-// pixel and channel, ever reach memory. Distances are fixed point (1/128 px).
+// pixel and channel, ever reach memory. Distances are fixed point (unit() steps per pixel, 128
+// for τ <= 32), and the prefix sums are 16-bit, modulo 2^16: the difference of two is exact as
+// long as the true sum is below 2^16, so the matcher reads segments of at most
+// max_line_pixels() pixels (17 for τ = 30) and cuts longer ones. Half the bytes of 32-bit sums
+// is half the memory traffic of the search, which is what bounds it.
 //
-// A y-major channel's prefix sums are stored row by row: a pixel continues the row above it,
-// so a whole row is one vector step. An x-major channel's are stored column by column (the
-// plane transposed): its lines step along x, and a pixel continues the column before it, so a
-// band's column is one vector step too.
+// Every plane is stored row by row, so that the matcher, sliding a template along x, reads each
+// segment's two prefix sums from two streams of neighbouring addresses. A y-major channel's row
+// continues the row above it (one vector step); an x-major channel's pixel continues the pixel
+// before it on the same or the row above, so a band's rows are advanced together column by
+// column.
 #include <cstdint>
 #include <memory>
 #include <opencv2/core.hpp>
@@ -39,7 +44,7 @@ struct FieldSettings {
 // Why settings cannot build a field, or "".
 std::string field_settings_problem(const FieldSettings& s);
 
-inline constexpr int kFixedPointOne = 128;  // distance units per pixel
+using Prefix = std::uint16_t;
 
 // A query's edge pixels, split by orientation channel.
 struct ChannelPixels {
@@ -76,37 +81,39 @@ class DirectionalField {
   [[nodiscard]] const FieldSettings& settings() const { return settings_; }
   [[nodiscard]] const Channels& channels() const { return channels_; }
   [[nodiscard]] std::size_t edge_pixels() const { return edge_pixels_; }
-  [[nodiscard]] std::size_t bytes() const { return plane_size_ * static_cast<std::size_t>(settings_.channels) * sizeof(std::uint32_t); }
+  [[nodiscard]] std::size_t bytes() const { return plane_size_ * static_cast<std::size_t>(settings_.channels) * sizeof(Prefix); }
+  // Fixed-point distance units per pixel.
+  [[nodiscard]] int unit() const { return unit_; }
+  // The longest stretch of line (pixels) whose summed cost fits the 16-bit sums.
+  [[nodiscard]] int max_line_pixels() const { return max_line_pixels_; }
 
-  // Prefix sum of channel c at (x, y), in fixed-point units modulo 2^32; 0 just outside the image
+  // Prefix sum of channel c at (x, y), in fixed-point units modulo 2^16; 0 just outside the image
   // (x = -1 or width, y = -1), where lines start.
-  [[nodiscard]] std::uint32_t prefix(int c, int x, int y) const { return prefix_.data()[index(c, x, y)]; }
+  [[nodiscard]] Prefix prefix(int c, int x, int y) const { return prefix_.data()[index(c, x, y)]; }
   // The fixed-point DT3 value of one pixel (a difference of two prefix sums).
   [[nodiscard]] std::uint32_t cost_at(int c, int x, int y) const;
   // Summed fixed-point cost of the n + 1 pixels from `start` along channel c's line; every
-  // pixel must lie inside the image.
+  // pixel must lie inside the image and n + 1 <= max_line_pixels().
   [[nodiscard]] std::uint32_t line_sum(int c, cv::Point start, int n) const;
 
-  // Raw access for the matcher's inner loop: (x, y) of channel c is at plane(c)[x * step_x(c) +
-  // y * step_y(c)], for x in [-1, width] and y in [-1, height).
-  [[nodiscard]] const std::uint32_t* plane(int c) const { return prefix_.data() + static_cast<std::size_t>(c) * plane_size_ + origin(c); }
-  [[nodiscard]] std::ptrdiff_t step_x(int c) const { return channels_.lines(c).x_major ? column_stride_ : 1; }
-  [[nodiscard]] std::ptrdiff_t step_y(int c) const { return channels_.lines(c).x_major ? 1 : row_stride_; }
+  // Raw access for the matcher's inner loop: plane c starts at plane(c); (x, y) is at
+  // y * stride() + x of it, for x in [-1, width] and y in [-1, height).
+  [[nodiscard]] const Prefix* plane(int c) const { return prefix_.data() + static_cast<std::size_t>(c) * plane_size_ + stride_ + 1; }
+  [[nodiscard]] std::ptrdiff_t stride() const { return stride_; }
 
  private:
-  [[nodiscard]] std::ptrdiff_t origin(int c) const { return step_x(c) + step_y(c); }  // (0, 0) past the zero border
   [[nodiscard]] std::size_t index(int c, int x, int y) const {
-    return static_cast<std::size_t>(static_cast<std::ptrdiff_t>(c) * static_cast<std::ptrdiff_t>(plane_size_) + origin(c) + x * step_x(c) +
-                                    y * step_y(c));
+    return static_cast<std::size_t>(c) * plane_size_ + static_cast<std::size_t>((y + 1) * stride_ + x + 1);
   }
 
   cv::Size size_;
   FieldSettings settings_;
   Channels channels_;
   std::size_t edge_pixels_ = 0;
-  std::ptrdiff_t row_stride_ = 0;     // y-major planes: width + 2, a zero column each side
-  std::ptrdiff_t column_stride_ = 0;  // x-major planes: height + 1, a zero row on top
-  std::size_t plane_size_ = 0;        // (width + 2) * (height + 1) either way
+  int unit_ = 128;
+  int max_line_pixels_ = 1;
+  std::ptrdiff_t stride_ = 0;    // width + 2: a zero column each side
+  std::size_t plane_size_ = 0;   // stride * (height + 1): a zero row on top
   PageBuffer prefix_;
   std::vector<std::int16_t> band_;  // one band of rows' distances, every channel
 };

@@ -36,7 +36,7 @@ inline void to_image(const QueryField& f, cv::Mat& out) {
   if (!f.field) throw Error("empty directional field");
   const DirectionalField& d = *f.field;
   out.create(d.size(), CV_8UC1);
-  const double cap = d.settings().truncation * kFixedPointOne;
+  const double cap = d.settings().truncation * d.unit();
   for (int y = 0; y < out.rows; ++y) {
     for (int x = 0; x < out.cols; ++x) {
       std::uint32_t best = UINT32_MAX;

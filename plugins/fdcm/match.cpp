@@ -30,10 +30,10 @@ bool better(const Candidate& a, const Candidate& b) {
 
 // A segment as the inner loop reads it.
 struct SegmentReader {
-  const std::uint32_t* plane;
+  const Prefix* plane;
   const int* offset;
   const int* back;
-  std::ptrdiff_t step_x, step_y;
+  std::ptrdiff_t stride;
   int start_x, start_y, steps, sign;
   bool x_major;
 
@@ -42,14 +42,14 @@ struct SegmentReader {
     if (x_major) {
       const int u = sign > 0 ? x : width - 1 - x;
       const int rise = offset[u + steps] - offset[u];
-      const std::ptrdiff_t end = (x + sign * steps) * step_x + (y + rise) * step_y;
-      const std::ptrdiff_t before = (x - sign) * step_x + (y - back[u]) * step_y;
-      return plane[end] - plane[before];
+      const std::ptrdiff_t end = static_cast<std::ptrdiff_t>(y + rise) * stride + (x + sign * steps);
+      const std::ptrdiff_t before = static_cast<std::ptrdiff_t>(y - back[u]) * stride + (x - sign);
+      return static_cast<Prefix>(plane[end] - plane[before]);
     }
     const int shift = offset[y + steps] - offset[y];
-    const std::ptrdiff_t end = (x + sign * shift) * step_x + (y + steps) * step_y;
-    const std::ptrdiff_t before = (x - sign * back[y]) * step_x + (y - 1) * step_y;
-    return plane[end] - plane[before];
+    const std::ptrdiff_t end = static_cast<std::ptrdiff_t>(y + steps) * stride + (x + sign * shift);
+    const std::ptrdiff_t before = static_cast<std::ptrdiff_t>(y - 1) * stride + (x - sign * back[y]);
+    return static_cast<Prefix>(plane[end] - plane[before]);
   }
 };
 
@@ -58,8 +58,8 @@ std::vector<SegmentReader> readers(const DirectionalField& field, const Template
   out.reserve(v.segments.size());
   for (const PlacedSegment& s : v.segments) {
     const ChannelLines& lines = field.channels().lines(s.channel);
-    out.push_back({field.plane(s.channel), lines.offset.data(), lines.back.data(), field.step_x(s.channel), field.step_y(s.channel), s.start.x,
-                   s.start.y, s.steps, lines.sign, lines.x_major});
+    out.push_back({field.plane(s.channel), lines.offset.data(), lines.back.data(), field.stride(), s.start.x, s.start.y, s.steps, lines.sign,
+                   lines.x_major});
   }
   return out;
 }
@@ -73,7 +73,7 @@ cv::Rect placements(const TemplateVariant& v, cv::Size query) {
 }
 
 double normaliser(const DirectionalField& field, const TemplateVariant& v, const SearchSettings& s) {
-  return kFixedPointOne * field.settings().truncation * std::pow(static_cast<double>(std::max(v.pixels, 1)), s.size_bias);
+  return field.unit() * field.settings().truncation * std::pow(static_cast<double>(std::max(v.pixels, 1)), s.size_bias);
 }
 
 // The template's apparent length in query pixels.
@@ -133,7 +133,7 @@ std::string search_settings_problem(const SearchSettings& s) {
 }
 
 TemplateVariant make_variant(const LineSet& lines, int template_index, double scale, double aspect, double angle_degrees,
-                             const Channels& channels) {
+                             const Channels& channels, int max_piece_pixels) {
   TemplateVariant v;
   v.template_index = template_index;
   v.scale = scale;
@@ -158,12 +158,18 @@ TemplateVariant make_variant(const LineSet& lines, int template_index, double sc
   v.box = cv::Size(cvRound(max_x - min_x) + 1, cvRound(max_y - min_y) + 1);
 
   int r_x0 = std::numeric_limits<int>::max(), r_y0 = r_x0, r_x1 = std::numeric_limits<int>::min(), r_y1 = r_x1;
-  auto add_piece = [&](cv::Point2d p, cv::Point2d q, int channel) {
+  std::function<void(cv::Point2d, cv::Point2d, int)> add_piece = [&](cv::Point2d p, cv::Point2d q, int channel) {
     const ChannelLines& cl = channels.lines(channel);
     PlacedSegment ps;
     ps.channel = channel;
     ps.start = cv::Point(cvRound(p.x), cvRound(p.y));
     ps.steps = cl.x_major ? std::abs(cvRound(q.x) - ps.start.x) : std::abs(cvRound(q.y) - ps.start.y);
+    if (ps.steps + 1 > max_piece_pixels && ps.steps > 0) {  // rounding made it a pixel too long: halve it
+      const cv::Point2d mid = (p + q) * 0.5, unit_step = (q - p) * (1.0 / ps.steps);
+      add_piece(p, mid, channel);
+      add_piece(mid + unit_step, q, channel);
+      return;
+    }
     v.pixels += ps.steps + 1;
     // The end's minor coordinate moves floor(n·t) or one more, depending on where the line starts.
     const int rise_lo = static_cast<int>(std::floor(ps.steps * cl.slope)), rise_hi = rise_lo + 1;
@@ -190,8 +196,9 @@ TemplateVariant make_variant(const LineSet& lines, int template_index, double sc
     // length · sin(difference). Long segments are cut into pieces that each start on the segment
     // again, so the drift stays under a pixel.
     const double drift = cv::norm(q - p) * std::abs(std::sin(theta - channels.centre(channel)));
-    const int pieces = std::max(1, static_cast<int>(std::ceil(drift)));
     const double major = cl.x_major ? std::abs(q.x - p.x) : std::abs(q.y - p.y);
+    // ... and into pieces whose summed costs fit the field's 16-bit sums.
+    const int pieces = std::max({1, static_cast<int>(std::ceil(drift)), static_cast<int>(std::ceil((major + 1) / std::max(max_piece_pixels, 1)))});
     const int total = static_cast<int>(std::lround(major));
     int done = 0;  // major-axis steps already covered
     for (int k = 0; k < pieces && done <= total; ++k) {
@@ -207,7 +214,7 @@ TemplateVariant make_variant(const LineSet& lines, int template_index, double sc
   return v;
 }
 
-std::vector<TemplateVariant> make_variants(const TemplateSet& templates, const SearchSettings& s, const Channels& channels) {
+std::vector<TemplateVariant> make_variants(const TemplateSet& templates, const SearchSettings& s, const DirectionalField& field) {
   std::vector<TemplateVariant> out;
   for (std::size_t t = 0; t < templates.templates.size(); ++t) {
     for (int ai = s.aspect_from; ai <= s.aspect_to; ++ai) {
@@ -215,7 +222,8 @@ std::vector<TemplateVariant> make_variants(const TemplateSet& templates, const S
       for (int k = 0;; ++k) {
         const double angle = s.angle_from + k * s.angle_step;
         if (angle > s.angle_to + 1e-9) break;
-        TemplateVariant v = make_variant(templates.templates[t].lines, static_cast<int>(t), s.template_scale, aspect, angle, channels);
+        TemplateVariant v = make_variant(templates.templates[t].lines, static_cast<int>(t), s.template_scale, aspect, angle, field.channels(),
+                                         field.max_line_pixels());
         if (!v.segments.empty()) out.push_back(std::move(v));
       }
     }
@@ -240,54 +248,97 @@ std::vector<double> query_scales(const SearchSettings& s) {
 
 namespace {
 
+// Placements are pruned by a bound, not only cut short: every DT3 value is 1-Lipschitz in the
+// pixel position, and moving a placement by δ moves each of its N pixels by |δ| plus at most one
+// pixel across its digital line, so its sum changes by at most N·((|δ| + 1)·U + 1) (U fixed-point
+// units per pixel, + 1 for rounding). A placement whose sum passes the budget by more than that
+// proves every placement within |δ| over the threshold too, and those are skipped. The sums are
+// carried on until they prove kSkipRadius pixels (or end), which costs a few more segments per
+// placement and saves evaluating most of them.
+constexpr double kSkipRadius = 8.0;
+
+// One task: a band of the placement grid (rows [row_begin, row_end), columns [col_begin,
+// col_end)), searched for every variant in turn, so that the part of the field the band reads
+// may still be in the cache when the next template reads it. Whole-width bands of 24 rows
+// measured fastest (narrower tiles: up to 1.4x slower with 32 templates).
+struct Tile {
+  int row_begin, row_end, col_begin, col_end;
+};
+constexpr int kTileRows = 24, kTileColumns = 1 << 20;
+
+void search_tile(const DirectionalField& field, int variant, const TemplateVariant& v, const Tile& tile, const cv::Rect& range, int scale_index,
+                 const SearchSettings& s, double norm, double extra, std::vector<Candidate>& found, std::vector<std::uint8_t>& skipped,
+                 std::size_t& examined) {
+  if (s.threshold - extra < 0) return;
+  const int width = field.size().width, step = s.step;
+  const std::vector<SegmentReader> segs = readers(field, v);
+  const auto budget = static_cast<std::uint64_t>(std::floor((s.threshold - extra) * norm));
+  const double n = v.pixels, per_pixel = n * field.unit(), slack = n + per_pixel;  // sum change per pixel of shift, and its constant
+  const auto enough = static_cast<std::uint64_t>(std::ceil(static_cast<double>(budget) + slack + per_pixel * kSkipRadius));
+  const int rows = std::min(tile.row_end, (range.height + step - 1) / step) - tile.row_begin;
+  const int columns = std::min(tile.col_end, (range.width + step - 1) / step) - tile.col_begin;
+  if (rows <= 0 || columns <= 0) return;
+  skipped.assign(static_cast<std::size_t>(columns) * static_cast<std::size_t>(rows), 0);
+  for (int j = 0; j < rows; ++j) {
+    const int y = range.y + (tile.row_begin + j) * step;
+    std::uint8_t* skip_row = skipped.data() + static_cast<std::size_t>(j) * static_cast<std::size_t>(columns);
+    for (int i = 0; i < columns; ++i) {
+      if (skip_row[i] != 0) continue;
+      const int x = range.x + (tile.col_begin + i) * step;
+      ++examined;
+      std::uint64_t sum = 0;
+      for (const SegmentReader& seg : segs) {
+        sum += seg.sum(x, y, width);
+        if (sum > enough) break;
+      }
+      if (sum <= budget) {
+        found.push_back({static_cast<double>(sum) / norm + extra, scale_index, variant, x, y});
+        continue;
+      }
+      // Every placement closer than `radius` pixels is over the budget too: skip those still ahead.
+      const double radius = (static_cast<double>(sum - budget) - slack) / per_pixel;
+      if (radius < step) continue;
+      const int reach = static_cast<int>(std::floor(radius / step));
+      const double r2 = radius * radius;
+      for (int dj = 0; dj <= reach && j + dj < rows; ++dj) {
+        const double dy = static_cast<double>(dj) * step, room = r2 - dy * dy;
+        if (room <= 0) break;
+        const int half = static_cast<int>(std::sqrt(room) / step - 1e-9);  // strictly inside the radius
+        std::uint8_t* target = skipped.data() + static_cast<std::size_t>(j + dj) * static_cast<std::size_t>(columns);
+        const int from = dj == 0 ? i + 1 : std::max(0, i - half), to = std::min(columns - 1, i + half);
+        if (from <= to) std::fill(target + from, target + to + 1, std::uint8_t{1});
+      }
+    }
+  }
+}
+
 // Every placement of every variant in one field (the query at scale `sigma`) under the threshold.
 void search_field(const DirectionalField& field, double sigma, int scale_index, const std::vector<TemplateVariant>& variants,
                   const SearchSettings& s, double max_apparent, std::vector<std::vector<Candidate>>& by_template, SearchStats& stats) {
-  const int width = field.size().width;
-  struct Row {
-    int variant, y;
-  };
-  std::vector<Row> rows;  // one task per (variant, placement row)
   std::vector<cv::Rect> ranges(variants.size());
+  int rows = 0, columns = 0;  // the largest placement grid
   for (std::size_t i = 0; i < variants.size(); ++i) {
     ranges[i] = placements(variants[i], field.size());
-    for (int y = ranges[i].y; y < ranges[i].y + ranges[i].height; y += s.step) rows.push_back({static_cast<int>(i), y});
+    rows = std::max(rows, (ranges[i].height + s.step - 1) / s.step);
+    columns = std::max(columns, (ranges[i].width + s.step - 1) / s.step);
+  }
+  std::vector<Tile> tiles;
+  for (int r = 0; r < rows; r += kTileRows) {
+    for (int c = 0; c < columns; c += kTileColumns) tiles.push_back({r, std::min(rows, r + kTileRows), c, std::min(columns, c + kTileColumns)});
+  }
+  std::vector<double> norms, extras;
+  for (const TemplateVariant& v : variants) {
+    norms.push_back(normaliser(field, v, s));
+    extras.push_back(size_term(v, sigma, s, max_apparent));
   }
   tbb::enumerable_thread_specific<std::vector<Candidate>> found;
+  tbb::enumerable_thread_specific<std::vector<std::uint8_t>> skipped;
   tbb::enumerable_thread_specific<std::size_t> examined(0);
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, rows.size(), 16), [&](const tbb::blocked_range<std::size_t>& range) {
-    auto& mine = found.local();
-    std::size_t& count = examined.local();
-    int current = -1;
-    std::vector<SegmentReader> segs;
-    double norm = 1, extra = 0;
-    std::uint64_t budget = 0;
-    bool hopeless = false;
-    for (std::size_t r = range.begin(); r < range.end(); ++r) {
-      const Row row = rows[r];
-      if (row.variant != current) {
-        const TemplateVariant& v = variants[static_cast<std::size_t>(row.variant)];
-        current = row.variant;
-        segs = readers(field, v);
-        norm = normaliser(field, v, s);
-        extra = size_term(v, sigma, s, max_apparent);
-        hopeless = s.threshold - extra < 0;
-        budget = hopeless ? 0 : static_cast<std::uint64_t>(std::floor((s.threshold - extra) * norm));
-      }
-      if (hopeless) continue;
-      const cv::Rect& range_x = ranges[static_cast<std::size_t>(row.variant)];
-      for (int x = range_x.x; x < range_x.x + range_x.width; x += s.step) {
-        ++count;
-        std::uint64_t sum = 0;
-        bool within = true;
-        for (const SegmentReader& seg : segs) {
-          sum += seg.sum(x, row.y, width);
-          if (sum > budget) {
-            within = false;
-            break;
-          }
-        }
-        if (within) mine.push_back({static_cast<double>(sum) / norm + extra, scale_index, row.variant, x, row.y});
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, tiles.size()), [&](const tbb::blocked_range<std::size_t>& range) {
+    for (std::size_t k = range.begin(); k < range.end(); ++k) {
+      for (std::size_t i = 0; i < variants.size(); ++i) {
+        search_tile(field, static_cast<int>(i), variants[i], tiles[k], ranges[i], scale_index, s, norms[i], extras[i], found.local(), skipped.local(),
+                    examined.local());
       }
     }
   });

@@ -15,9 +15,11 @@
 // truncated directional chamfer distance over τ, in [0, 1]: the reference's cost); N/σ is the
 // template's length in query pixels, its maximum taken over everything searched. size_bias < 1
 // favours long templates over short ones, which match clutter more easily; the object-size
-// term (paper 000, section III-C) favours the largest apparent size additively. A placement is
-// abandoned as soon as its partial sum passes the threshold: the sums only grow, so no placement
-// under the threshold is lost.
+// term (paper 000, section III-C) favours the largest apparent size additively.
+//
+// No placement under the threshold is lost: a placement's sum is cut short only once it exceeds
+// the threshold (sums only grow), and a placement is skipped only when a neighbour's sum proves,
+// by a Lipschitz bound (match.cpp), that it exceeds the threshold too.
 #include <memory>
 #include <vector>
 #include <vp/vision/detections.hpp>
@@ -64,11 +66,12 @@ struct TemplateVariant {
 };
 
 // The variant of `lines` for one scale/aspect/angle; `channels` decides each segment's channel.
+// Segments are cut into pieces of at most `max_piece_pixels` (the field's max_line_pixels()).
 TemplateVariant make_variant(const LineSet& lines, int template_index, double scale, double aspect, double angle_degrees,
-                             const Channels& channels);
+                             const Channels& channels, int max_piece_pixels);
 
 // Every variant the settings ask for (aspects and angles at template_scale), for every template.
-std::vector<TemplateVariant> make_variants(const TemplateSet& templates, const SearchSettings& s, const Channels& channels);
+std::vector<TemplateVariant> make_variants(const TemplateSet& templates, const SearchSettings& s, const DirectionalField& field);
 
 // The chamfer cost (without the object-size term) of one variant at one placement (top-left at
 // `at`) in `field`, without early termination; +infinity when it does not fit inside there.
@@ -78,7 +81,7 @@ double placement_cost(const DirectionalField& field, const TemplateVariant& v, c
 std::vector<double> query_scales(const SearchSettings& s);
 
 struct SearchStats {
-  std::size_t placements = 0;  // placements examined
+  std::size_t placements = 0;  // placements evaluated (the others were proven over the threshold by a neighbour)
   std::size_t candidates = 0;  // placements under the threshold, before suppression
 };
 

@@ -75,7 +75,7 @@ class MatchStage final : public Stage {
     if (!query.field || !query.edges) throw Error("input 'field' is empty");
     const TemplateSet& templates = ctx.in<TemplateSet>("templates");
     const auto start = std::chrono::steady_clock::now();
-    const std::vector<TemplateVariant> variants = make_variants(templates, s_, query.field->channels());
+    const std::vector<TemplateVariant> variants = make_variants(templates, s_, *query.field);
     warn_about_misfits(ctx, templates, variants, *query.edges);
     SearchStats stats;
     Detections found = search(*query.field, *query.edges, templates, variants, s_, scratch_, &stats);

@@ -29,15 +29,15 @@ PageBuffer& PageBuffer::operator=(PageBuffer&& other) noexcept {
 
 void PageBuffer::reserve(std::size_t count) {
   if (count <= capacity_) return;
-  const std::size_t bytes = (count * sizeof(std::uint32_t) + kHugePage - 1) / kHugePage * kHugePage;
+  const std::size_t bytes = (count * sizeof(std::uint16_t) + kHugePage - 1) / kHugePage * kHugePage;
   void* memory = std::aligned_alloc(kHugePage, bytes);
   if (memory == nullptr) throw std::bad_alloc();
 #ifdef MADV_HUGEPAGE
   madvise(memory, bytes, MADV_HUGEPAGE);  // advice only: without huge pages it still works
 #endif
   std::free(data_);
-  data_ = static_cast<std::uint32_t*>(memory);
-  capacity_ = bytes / sizeof(std::uint32_t);
+  data_ = static_cast<std::uint16_t*>(memory);
+  capacity_ = bytes / sizeof(std::uint16_t);
 }
 
 }  // namespace vp::fdcm

@@ -33,7 +33,6 @@ double brute_dt3(const ChannelPixels& edges, const Channels& channels, const Fie
   return best;
 }
 
-constexpr double kPixelTolerance = 0.5 / kFixedPointOne + 1e-9;  // fixed-point rounding of one distance
 
 struct FieldCase {
   cv::Size size;
@@ -53,12 +52,12 @@ TEST_P(FieldMatchesDefinition, AtEveryPixelAndChannel) {
   for (int c = 0; c < channels.count(); ++c) {
     for (int y = 0; y < fc.size.height; ++y) {
       for (int x = 0; x < fc.size.width; ++x) {
-        const double got = static_cast<double>(field.cost_at(c, x, y)) / kFixedPointOne;
+        const double got = static_cast<double>(field.cost_at(c, x, y)) / field.unit();
         worst = std::max(worst, std::abs(got - brute_dt3(edges, channels, fc.settings, c, {x, y})));
       }
     }
   }
-  EXPECT_LE(worst, kPixelTolerance);
+  EXPECT_LE(worst, 0.5 / field.unit() + 1e-9) << "fixed-point rounding of one distance";
 }
 
 INSTANTIATE_TEST_SUITE_P(Settings, FieldMatchesDefinition,
@@ -73,7 +72,7 @@ TEST(Field, NoEdgesCostsTauEverywhere) {
   const DirectionalField field(ChannelPixels{std::vector<std::vector<cv::Point>>(12)}, size, s);
   for (int c = 0; c < 12; ++c) {
     for (int y = 0; y < size.height; ++y) {
-      for (int x = 0; x < size.width; ++x) ASSERT_EQ(field.cost_at(c, x, y), 7u * kFixedPointOne);
+      for (int x = 0; x < size.width; ++x) ASSERT_EQ(field.cost_at(c, x, y), 7u * static_cast<unsigned>(field.unit()));
     }
   }
 }
@@ -119,7 +118,7 @@ TEST(Field, LineSumsAreSumsOfTheirPixels) {
   const cv::Size size(80, 60);
   const Channels channels(60, size);
   const DirectionalField field(rasterize(random_segments(rng, size, 12), size, channels), size, FieldSettings{60, 30.0, 0.5});
-  std::uniform_int_distribution<int> pick_c(0, 59), pick_x(0, size.width - 1), pick_y(0, size.height - 1), pick_n(0, 58);
+  std::uniform_int_distribution<int> pick_c(0, 59), pick_x(0, size.width - 1), pick_y(0, size.height - 1), pick_n(0, field.max_line_pixels() - 1);
   int checked = 0;
   for (int trial = 0; trial < 5000; ++trial) {
     const int c = pick_c(rng), steps = pick_n(rng);

@@ -68,12 +68,13 @@ TEST(Match, PlacementCostEqualsTheDefinition) {
   SearchSettings s;
   for (int trial = 0; trial < 40; ++trial) {
     std::uniform_real_distribution<double> angle(-180, 180), scale(0.4, 1.3), aspect(0.8, 1.25);
-    const TemplateVariant v = make_variant(random_template(rng, {40, 50}, 1 + trial % 9), 0, scale(rng), aspect(rng), angle(rng), channels);
+    const TemplateVariant v = make_variant(random_template(rng, {40, 50}, 1 + trial % 9), 0, scale(rng), aspect(rng), angle(rng), channels,
+                                           field.max_line_pixels());
     std::uniform_int_distribution<int> x(-v.reach.x, query.width - v.reach.x - v.reach.width), y(-v.reach.y, query.height - v.reach.y - v.reach.height);
     if (query.width - v.reach.width < 0 || query.height - v.reach.height < 0) continue;
     const cv::Point at(x(rng), y(rng));
-    // Each pixel's distance is rounded to 1/128 px: the mean is off by at most half of that, over τ.
-    EXPECT_NEAR(placement_cost(field, v, at, s), brute_cost(edges, field, v, at), 0.5 / kFixedPointOne / fs.truncation + 1e-12) << "trial " << trial;
+    // Each pixel's distance is rounded to 1/unit px: the mean is off by at most half of that, over τ.
+    EXPECT_NEAR(placement_cost(field, v, at, s), brute_cost(edges, field, v, at), 0.5 / field.unit() / fs.truncation + 1e-12) << "trial " << trial;
   }
 }
 
@@ -82,7 +83,7 @@ TEST(Match, VariantPixelsFollowTheTemplateSegments) {
   LineSet t;
   t.size = {50, 80};
   t.segments = {{{0, 0}, {40, 0}}, {{40, 0}, {40, 70}}, {{40, 70}, {0, 0}}};
-  const TemplateVariant v = make_variant(t, 0, 2.0, 1.0, 0.0, channels);
+  const TemplateVariant v = make_variant(t, 0, 2.0, 1.0, 0.0, channels, 17);
   EXPECT_EQ(v.box, cv::Size(81, 141));
   // Every pixel the matcher reads lies within 1.5 px of the scaled template's segments, and the
   // pieces cover them: their step counts add up to the segments' lengths along their major axes.
@@ -115,7 +116,7 @@ TEST(Match, FindsAPlantedTemplateExactly) {
   s.threshold = 0.05;
   s.step = 1;
   const Channels probe(60, {1, 1});
-  const TemplateVariant v = make_variant(t, 0, 1.0, 1.0, 0.0, probe);
+  const TemplateVariant v = make_variant(t, 0, 1.0, 1.0, 0.0, probe, 17);
   const cv::Point at(37, 21);
   LineSet query;
   query.size = {120, 100};
@@ -130,7 +131,7 @@ TEST(Match, FindsAPlantedTemplateExactly) {
   const FieldSettings fs{60, 30.0, 0.5};
   const DirectionalField field(edges.at_scale(1.0, Channels(60, query.size)), query.size, fs);
   std::unique_ptr<DirectionalField> scratch;
-  const Detections found = search(field, edges, set, make_variants(set, s, field.channels()), s, scratch);
+  const Detections found = search(field, edges, set, make_variants(set, s, field), s, scratch);
   ASSERT_FALSE(found.detections.empty());
   EXPECT_EQ(found.detections.front().box.tl(), at);
   EXPECT_LT(found.detections.front().cost, 0.02) << "digital lines of channel directions, not the query's Bresenham lines";
@@ -157,7 +158,7 @@ TEST(Match, SearchAgreesWithAnExhaustiveScan) {
   s.step = 1;
   s.threshold = 1.0;  // keep everything...
   s.top_k = 1;
-  const std::vector<TemplateVariant> variants = make_variants(set, s, native.channels());
+  const std::vector<TemplateVariant> variants = make_variants(set, s, native);
   double best = std::numeric_limits<double>::infinity();
   for (double sigma : query_scales(s)) {
     const cv::Size scaled = edges.scaled_size(sigma);
@@ -187,9 +188,9 @@ TEST(Match, QueryWithoutEdgesCostsOneEverywhere) {
   SearchSettings s;
   s.threshold = 0.99;
   std::unique_ptr<DirectionalField> scratch;
-  EXPECT_TRUE(search(native, edges, set, make_variants(set, s, native.channels()), s, scratch).detections.empty());
+  EXPECT_TRUE(search(native, edges, set, make_variants(set, s, native), s, scratch).detections.empty());
   s.threshold = 1.0;
-  const Detections found = search(native, edges, set, make_variants(set, s, native.channels()), s, scratch);
+  const Detections found = search(native, edges, set, make_variants(set, s, native), s, scratch);
   ASSERT_FALSE(found.detections.empty());
   EXPECT_DOUBLE_EQ(found.detections.front().cost, 1.0);
 }
@@ -208,7 +209,7 @@ TEST(Match, TemplateLargerThanTheQueryIsNotPlaced) {
   s.threshold = 1.0;
   std::unique_ptr<DirectionalField> scratch;
   SearchStats stats;
-  const Detections found = search(native, edges, set, make_variants(set, s, native.channels()), s, scratch, &stats);
+  const Detections found = search(native, edges, set, make_variants(set, s, native), s, scratch, &stats);
   EXPECT_TRUE(found.detections.empty());
   EXPECT_EQ(stats.placements, 0u);
 }
@@ -230,7 +231,7 @@ TEST(Match, SuppressionKeepsTheBestOfOverlappingPlacements) {
   s.step = 1;
   std::unique_ptr<DirectionalField> scratch;
   SearchStats stats;
-  const Detections found = search(native, edges, set, make_variants(set, s, native.channels()), s, scratch, &stats);
+  const Detections found = search(native, edges, set, make_variants(set, s, native), s, scratch, &stats);
   EXPECT_GT(stats.candidates, 2u);
   ASSERT_EQ(found.detections.size(), 2u) << "one per square: every other placement under the threshold overlaps one of them";
   EXPECT_LT(found.detections[0].cost, 0.03);
@@ -267,7 +268,7 @@ TEST(Match, ObjectSizeWeightFavoursTheLargerScale) {
   s.threshold = 0.2;
   s.object_size_weight = 0.1;
   std::unique_ptr<DirectionalField> scratch;
-  const Detections found = search(native, edges, set, make_variants(set, s, native.channels()), s, scratch);
+  const Detections found = search(native, edges, set, make_variants(set, s, native), s, scratch);
   ASSERT_GE(found.detections.size(), 2u);
   EXPECT_NEAR(found.detections[0].scale, 2.0, 1e-9) << "the square twice the template's size comes first";
   EXPECT_NEAR(found.detections[0].cost, 0.0, 0.01);

@@ -55,7 +55,7 @@ Detections detect(const cv::Mat& edges, const TemplateSet& bottle) {
   const DirectionalField field(query.at_scale(1.0, Channels(kField.channels, edges.size())), edges.size(), kField);
   std::unique_ptr<DirectionalField> scratch;
   const SearchSettings s = demo_search();
-  return search(field, query, bottle, make_variants(bottle, s, field.channels()), s, scratch);
+  return search(field, query, bottle, make_variants(bottle, s, field), s, scratch);
 }
 
 // How many detections lie on a distinct labelled box (IoU >= 0.5), matched greedily best first.
@@ -128,7 +128,7 @@ TEST(FdcmRealData, PrefixSumCostEqualsTheDefinitionForTheRealTemplate) {
   const Channels channels(kField.channels, map.size());
   const ChannelPixels edges = rasterize(lines::fit_lines(map, kQueryFit), map.size(), channels);
   const DirectionalField field(edges, map.size(), kField);
-  const TemplateVariant v = make_variant(bottle.templates[0].lines, 0, 0.6761 * 1.2 * 1.2, 1.1, 0.0, channels);
+  const TemplateVariant v = make_variant(bottle.templates[0].lines, 0, 0.6761 * 1.2 * 1.2, 1.1, 0.0, channels, field.max_line_pixels());
   for (cv::Point at : {cv::Point(160, 80), cv::Point(5, 3), cv::Point(400, 120), cv::Point(250, 40)}) {
     double sum = 0;
     for (const PlacedSegment& seg : v.segments) {
@@ -145,7 +145,7 @@ TEST(FdcmRealData, PrefixSumCostEqualsTheDefinitionForTheRealTemplate) {
         if (i < seg.steps) p = channels.lines(seg.channel).advance(p, 1, map.cols);
       }
     }
-    EXPECT_NEAR(placement_cost(field, v, at, demo_search()), sum / (kField.truncation * v.pixels), 0.5 / kFixedPointOne / kField.truncation) << at;
+    EXPECT_NEAR(placement_cost(field, v, at, demo_search()), sum / (kField.truncation * v.pixels), 0.5 / field.unit() / kField.truncation) << at;
   }
 }
 
