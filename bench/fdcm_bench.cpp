@@ -11,7 +11,7 @@
 //   memory   — bytes of the field per pixel and channel, with 1 and 16 templates.
 // Data from VP_DATA_DIR (default ../shared/data): fdcm_liu/ray_edges.pgm and handdrawn_bottle.txt.
 // Usage: vp_fdcm_bench [field|demo|template|memory]...   (default: all). Threads: VP_BENCH_THREADS
-// (default 2).
+// (default 2). `vp_fdcm_bench costmap FILE.png` draws docs/fdcm.md's cost map picture instead.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -284,18 +284,18 @@ void bench_templates(const Query& q) {
   const double t1 = median_ms([&] { (void)search(field, edges, one, make_variants(one, s, field), s, scratch); });
   const double t_many = median_ms([&] { (void)search(field, edges, many, make_variants(many, s, field), s, scratch); }, 1500);
   const double per_template = (t_many - t1) / (kMany - 1);
-  double plain_ms = 0;  // exhaustive search of one template over the 8 scaled fields (builds not counted)
+  double plain_ms = 0, plain_best = 1e9;  // exhaustive search of one template over the 8 scaled fields (builds not counted)
   for (double sigma : query_scales(s)) {
     const cv::Size size = edges.scaled_size(sigma);
     const Channels scaled(kDemoField.channels, size);
     const PlainField plain = plain_field(edges.at_scale(sigma, scaled), size, kDemoField);
     const auto start = std::chrono::steady_clock::now();
-    (void)plain_search(plain, make_variants(one, s, field), scaled, s, kDemoField.truncation);
+    plain_best = std::min(plain_best, plain_search(plain, make_variants(one, s, field), scaled, s, kDemoField.truncation));
     plain_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   }
   std::printf("extra templates (24 scale/aspect variants each): 1 template %.2f ms, %d templates %.2f ms -> %.3f ms per extra template "
-              "| exhaustive search %.0f ms per template (%.0fx) | reference ~11 ms (%.0fx)\n",
-              t1, kMany, t_many, per_template, plain_ms, plain_ms / per_template, 11.0 / per_template);
+              "| exhaustive search %.0f ms per template (%.0fx; its best cost %.4f) | reference ~11 ms (%.1fx)\n",
+              t1, kMany, t_many, per_template, plain_ms, plain_ms / per_template, plain_best, 11.0 / per_template);
 }
 
 void bench_memory(const Query& q) {
@@ -305,6 +305,50 @@ void bench_memory(const Query& q) {
   std::printf("memory: field %.1f MB = %.2f bytes per pixel per channel (2-byte prefix sums + a 1-pixel zero border); "
               "the same for any number of templates (templates add only their variants' segment lists)\n",
               field.bytes() / 1e6, per);
+}
+
+// The picture in docs/fdcm.md: the cost of every placement of the bottle on ray's edge map at the
+// best detection's scale and aspect (the template's top-left corner at each pixel, in query
+// pixels; dark = cheap, 0 to 0.5; grey: the template does not fit), with the threshold's contour
+// in white and the best detection circled.
+void write_cost_map(const Query& q, const std::string& out) {
+  const TemplateSet bottle = load_bottle();
+  SearchSettings s = demo_search();
+  const QueryEdges edges = QueryEdges::from_lines(q.lines, q.edges.size());
+  const DirectionalField native(edges.at_scale(1.0, Channels(kDemoField.channels, q.edges.size())), q.edges.size(), kDemoField);
+  std::unique_ptr<DirectionalField> scratch;
+  const Detections found = search(native, edges, bottle, make_variants(bottle, s, native), s, scratch);
+  if (found.detections.empty()) {
+    std::fprintf(stderr, "no detection to draw\n");
+    return;
+  }
+  const Detection& best = found.detections.front();
+  const double sigma = s.template_scale / best.scale;
+  const cv::Size size = edges.scaled_size(sigma);
+  const DirectionalField field(edges.at_scale(sigma, Channels(kDemoField.channels, size)), size, kDemoField);
+  const TemplateVariant v = make_variant(bottle.templates[0].lines, 0, s.template_scale, best.aspect, best.angle, field.channels(), field.max_line_pixels());
+  cv::Mat cost(size, CV_32F, cv::Scalar(-1.0F));  // -1: the template does not fit there
+  for (int y = 0; y < size.height; ++y) {
+    for (int x = 0; x < size.width; ++x) {
+      const double c = placement_cost(field, v, {x, y}, s);
+      if (std::isfinite(c)) cost.at<float>(y, x) = static_cast<float>(c);
+    }
+  }
+  cv::Mat scaled_cost, grey, map;
+  cv::resize(cost, scaled_cost, q.edges.size(), 0, 0, cv::INTER_NEAREST);
+  scaled_cost.convertTo(grey, CV_8U, 255.0 / 0.5);  // 0 .. 0.5 over the colour scale
+  cv::applyColorMap(grey, map, cv::COLORMAP_VIRIDIS);
+  map.setTo(cv::Scalar(70, 70, 70), scaled_cost < 0);
+  cv::Mat under = (scaled_cost <= s.threshold) & (scaled_cost >= 0);
+  std::vector<std::vector<cv::Point>> contours;
+  cv::findContours(under, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
+  cv::drawContours(map, contours, -1, cv::Scalar(255, 255, 255), 1);
+  cv::circle(map, best.box.tl(), 4, cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
+  cv::imwrite(out, map);  // the cost map only: the photo is the data's, not ours to copy
+  double lowest = 0;
+  cv::minMaxLoc(cost, &lowest, nullptr, nullptr, nullptr, cost >= 0);
+  std::printf("cost map of scale %.3f, aspect %.3f written to %s: lowest cost %.4f, %d placements (every pixel) under %.2f\n", best.scale, best.aspect,
+              out.c_str(), lowest, cv::countNonZero((cost <= s.threshold) & (cost >= 0)), s.threshold);
 }
 
 }  // namespace
@@ -317,6 +361,10 @@ int main(int argc, char** argv) {
   std::printf("vp_fdcm_bench: %d thread(s)\n", threads);
   const Query q = load_query();
   std::vector<std::string> what(argv + 1, argv + argc);
+  if (what.size() == 2 && what[0] == "costmap") {
+    write_cost_map(q, what[1]);
+    return 0;
+  }
   if (what.empty()) what = {"field", "demo", "template", "memory"};
   for (const std::string& w : what) {
     if (w == "field") bench_field(q);

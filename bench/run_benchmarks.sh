@@ -4,7 +4,7 @@
 # through the vpipe CLI on generated images. Run from the project root.
 set -euo pipefail
 cmake -S . -B build-bench -DCMAKE_BUILD_TYPE=Release -DVP_BUILD_TESTS=ON -DVP_BUILD_BENCH=ON >/dev/null
-cmake --build build-bench -j2 --target vp_engine_bench vp_contour_bench vp_lines_bench vpipe_cli io image edges contour vp_make_shapes >/dev/null
+cmake --build build-bench -j2 --target vp_engine_bench vp_contour_bench vp_lines_bench vp_fdcm_bench vpipe_cli io image edges contour lines fdcm vp_make_shapes >/dev/null
 echo "machine: $(nproc) cores, $(lscpu | sed -n 's/^Model name: *//p')"
 echo
 build-bench/bin/vp_engine_bench
@@ -12,6 +12,8 @@ echo
 build-bench/bin/vp_contour_bench
 echo
 build-bench/bin/vp_lines_bench
+echo
+build-bench/bin/vp_fdcm_bench
 
 images=build-bench/bench-images
 [ -d "$images" ] || build-bench/bin/vp_make_shapes "$images" --count 400 --size 640x480 >/dev/null
@@ -45,6 +47,26 @@ awk -v t="$best" 'BEGIN { printf "  %.3f s (%.0f items/s)\n", t, 400 / t }'
 for stage in source edges contour contour_image overlay; do
   grep -o "\"$stage\":[0-9.]\+" build-bench/bench-out/results.jsonl | awk -F: -v st=$stage '{ s += $2 } END { printf "    %-13s %.3f ms/item\n", st, s / NR }'
 done
+
+# The FDCM demo on ray's edge map through the CLI: process start, plugin loading, field memory
+# touched for the first time, 8 query scales x 3 aspects (what the acceptance check times).
+data=${VP_DATA_DIR:-../shared/data}
+if [ -f "$data/fdcm_liu/ray_edges.pgm" ]; then
+  echo "cli: pipelines/fdcm_demo.yaml on ray_edges.pgm (wall time, best of 5)"
+  mkdir -p build-bench/bench-fdcm-in && cp "$data/fdcm_liu/ray_edges.pgm" build-bench/bench-fdcm-in/
+  best=999
+  for _ in 1 2 3 4 5; do
+    rm -rf build-bench/bench-out
+    t0=$(date +%s.%N)
+    build-bench/bin/vpipe run pipelines/fdcm_demo.yaml --input build-bench/bench-fdcm-in --set template="$data/fdcm_liu/handdrawn_bottle.txt" \
+      --output build-bench/bench-out --quiet
+    best=$(awk -v a="$(date +%s.%N)" -v b="$t0" -v m="$best" 'BEGIN { t = a - b; print (t < m ? t : m) }')
+  done
+  awk -v t="$best" 'BEGIN { printf "  %.3f s (reference 2.35 s: %.0fx)\n", t, 2.35 / t }'
+  for stage in source edges lines field match overlay; do
+    grep -o "\"$stage\":[0-9.]\+" build-bench/bench-out/results.jsonl | awk -F: -v st=$stage '{ s += $2 } END { printf "    %-8s %.3f ms\n", st, s / NR }'
+  done
+fi
 
 # Peak memory of a real folder run, 10,000 vs 100,000 small images (needs GNU time; ~2 minutes).
 if [ "${VP_BENCH_BIG:-0}" = 1 ]; then
