@@ -2,10 +2,12 @@
 // metadata from manifests and sidecars; every bad file is an error naming the file and line.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <random>
 #include <unistd.h>
 #include <vp/error.hpp>
 
@@ -138,6 +140,29 @@ TEST_F(TemplateFiles, BadSetsAreErrorsNamingTheFile) {
   EXPECT_NE(error_of(blank).find("has no line segments"), std::string::npos) << error_of(blank);
   fs::create_directories(dir_ / "empty");
   EXPECT_NE(error_of(dir_ / "empty").find("holds no template files"), std::string::npos);
+}
+
+// Random text in the segment format's alphabet: every file loads or is rejected with vp::Error.
+TEST_F(TemplateFiles, RandomSegmentFilesLoadOrFailCleanly) {
+  std::mt19937 rng(17);
+  const std::string alphabet = "0123456789 \n\n-.e+x";
+  int loaded = 0, rejected = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    std::string text = trial % 2 == 0 ? "20 20\n" + std::to_string(trial % 5) + "\n" : "";
+    std::uniform_int_distribution<std::size_t> length(0, 80), pick(0, alphabet.size() - 1);
+    for (std::size_t i = length(rng); i > 0; --i) text += alphabet[pick(rng)];
+    const fs::path file = write("random.txt", text);
+    try {
+      const TemplateSet set = load_templates(file, {});
+      for (const LineSegment& seg : set.templates.at(0).lines.segments) ASSERT_TRUE(std::isfinite(seg.a.x) && std::isfinite(seg.b.y));
+      ++loaded;
+    } catch (const Error& e) {
+      ASSERT_NE(std::string(e.what()).find(file.string()), std::string::npos) << e.what();
+      ++rejected;
+    }
+  }
+  EXPECT_GT(rejected, 0);
+  EXPECT_GT(loaded + rejected, 399);
 }
 
 }  // namespace
