@@ -249,7 +249,16 @@ void bench_demo(const Query& q) {
     plain_best = std::min(plain_best, plain_search(plain, variants, scaled, s, kDemoField.truncation));
   }
   const double plain_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-  std::printf("ray demo (1 template, 8 scales x %zu aspect variants, %zu placements, %zu under the threshold):\n", variants.size(), stats.placements,
+  std::size_t all_placements = 0;
+  for (double sigma : query_scales(s)) {
+    const cv::Size size = edges.scaled_size(sigma);
+    for (const TemplateVariant& v : variants) {
+      const int w = size.width - v.reach.width + 1, h = size.height - v.reach.height + 1;
+      if (w > 0 && h > 0) all_placements += static_cast<std::size_t>((w + s.step - 1) / s.step) * static_cast<std::size_t>((h + s.step - 1) / s.step);
+    }
+  }
+  std::printf("ray demo (1 template, 8 scales x %zu aspect variants, %zu placements evaluated of %zu (%.1fx fewer), %zu under the threshold):\n",
+              variants.size(), stats.placements, all_placements, static_cast<double>(all_placements) / std::max<std::size_t>(stats.placements, 1),
               stats.candidates);
   std::printf("  whole %.2f ms (fit %.2f, fields of 7 scaled queries + search %.2f) | plain builds + exhaustive search %.0f ms (%.0fx ours) | reference 2350 ms (%.0fx ours)\n",
               whole, fit, match, plain_ms, plain_ms / whole, 2350.0 / whole);

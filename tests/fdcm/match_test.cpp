@@ -179,6 +179,78 @@ TEST(Match, SearchAgreesWithAnExhaustiveScan) {
   EXPECT_TRUE(search(native, edges, set, variants, s, scratch).detections.empty());
 }
 
+// A threshold equal to a placement's cost keeps that placement: the budget of summed units must
+// not be floor(threshold * norm) alone, which rounds just below the sum for many costs.
+TEST(Match, ThresholdEqualToAPlacementCostKeepsIt) {
+  std::mt19937 rng(5);
+  const cv::Size size(90, 70);
+  const LineSet query = random_template(rng, size, 20);
+  const QueryEdges edges = QueryEdges::from_lines(query.segments, size);
+  const FieldSettings fs{30, 12.0, 0.5};
+  const DirectionalField native(edges.at_scale(1.0, Channels(30, size)), size, fs);
+  const TemplateSet set = one_template(random_template(rng, {20, 25}, 4));
+  SearchSettings s;
+  s.step = 1;
+  s.top_k = 100000;
+  const std::vector<TemplateVariant> variants = make_variants(set, s, native);
+  ASSERT_EQ(variants.size(), 1u);
+  const TemplateVariant& v = variants[0];
+  const double norm = native.unit() * fs.truncation * v.pixels;
+  int checked = 0;
+  for (int y = -v.reach.y; y + v.reach.y + v.reach.height <= size.height && checked < 10; y += 3) {
+    for (int x = -v.reach.x; x + v.reach.x + v.reach.width <= size.width && checked < 10; x += 3) {
+      s.threshold = placement_cost(native, v, {x, y}, s);
+      if (std::floor(s.threshold * norm) >= std::round(s.threshold * norm)) continue;  // only costs whose product rounds down
+      std::size_t expected = 0;
+      for (int py = -v.reach.y; py + v.reach.y + v.reach.height <= size.height; ++py) {
+        for (int px = -v.reach.x; px + v.reach.x + v.reach.width <= size.width; ++px) expected += placement_cost(native, v, {px, py}, s) <= s.threshold;
+      }
+      std::unique_ptr<DirectionalField> scratch;
+      SearchStats stats;
+      search(native, edges, set, variants, s, scratch, &stats);
+      EXPECT_EQ(stats.candidates, expected) << "threshold " << s.threshold;
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 0);
+}
+
+// The same from an edge map's own pixel orientations (fdcm.Field's `edges` input), at half the
+// query's scale too: the template, drawn twice its size, is found at query scale 1/2.
+TEST(Match, FindsATemplateInAnEdgeMapWithItsOwnOrientations) {
+  LineSet t;
+  t.size = {30, 50};
+  t.segments = {{{0, 0}, {29, 0}}, {{29, 0}, {29, 49}}, {{29, 49}, {0, 49}}, {{0, 49}, {0, 0}}, {{0, 0}, {29, 49}}};
+  cv::Mat edges = cv::Mat::zeros(160, 200, CV_8UC1), orientation = cv::Mat::zeros(160, 200, CV_32FC1);
+  const cv::Point at(70, 40);
+  for (const LineSegment& seg : t.segments) {
+    const cv::Point a = at + cv::Point(cvRound(seg.a.x * 2), cvRound(seg.a.y * 2)), b = at + cv::Point(cvRound(seg.b.x * 2), cvRound(seg.b.y * 2));
+    cv::LineIterator it(edges, a, b, 8);
+    for (int i = 0; i < it.count; ++i, ++it) {
+      edges.at<uchar>(it.pos()) = 255;
+      orientation.at<float>(it.pos()) = seg.orientation();
+    }
+  }
+  const QueryEdges query = QueryEdges::from_edge_map(edges, orientation);
+  const DirectionalField native(query.at_scale(1.0, Channels(60, edges.size())), edges.size(), {60, 30.0, 0.5});
+  const TemplateSet set = one_template(t);
+  SearchSettings s;
+  s.scale_base = 2.0;
+  s.scale_from = -1;
+  s.scale_to = 0;
+  s.step = 1;
+  s.threshold = 0.1;
+  std::unique_ptr<DirectionalField> scratch;
+  const Detections found = search(native, query, set, make_variants(set, s, native), s, scratch);
+  ASSERT_FALSE(found.detections.empty());
+  const Detection& best = found.detections.front();
+  EXPECT_NEAR(best.scale, 2.0, 1e-9);
+  EXPECT_GT(iou(best.box, {at.x, at.y, 59, 99}), 0.85) << best.box;
+  const cv::Vec2d corner = best.to_query * cv::Vec3d(29, 49, 1);
+  EXPECT_NEAR(corner[0], at.x + 58, 3);
+  EXPECT_NEAR(corner[1], at.y + 98, 3);
+}
+
 TEST(Match, QueryWithoutEdgesCostsOneEverywhere) {
   const cv::Size size(80, 80);
   const QueryEdges edges = QueryEdges::from_lines({}, size);
@@ -212,6 +284,23 @@ TEST(Match, TemplateLargerThanTheQueryIsNotPlaced) {
   const Detections found = search(native, edges, set, make_variants(set, s, native), s, scratch, &stats);
   EXPECT_TRUE(found.detections.empty());
   EXPECT_EQ(stats.placements, 0u);
+}
+
+// A template stretched beyond any image (aspect_base^a and template_scale are each within their
+// ranges) is not placed: its pixel coordinates would overflow int (reach, placements).
+TEST(Match, TemplateStretchedBeyondAnyImageIsNotPlaced) {
+  LineSet t;
+  t.size = {41, 61};
+  t.segments = {{{0, 20}, {40, 20}}, {{40, 20}, {40, 60}}, {{0, 0}, {20, 0}}};
+  const Channels channels(60, {120, 100});
+  EXPECT_TRUE(make_variant(t, 0, 1.0, std::pow(1000.0, 50), 0.0, channels, 17).segments.empty());
+  LineSet wide = t;  // coordinates at the template file's limit (100000), at template_scale 1000 and aspect 1.1^50
+  wide.segments.push_back({{0, 0}, {100000, 50}});
+  EXPECT_TRUE(make_variant(wide, 0, 1000.0, std::pow(1.1, 50), 30.0, channels, 17).segments.empty());
+  LineSet broken = t;
+  broken.segments[1].a.x = std::numeric_limits<float>::quiet_NaN();
+  EXPECT_TRUE(make_variant(broken, 0, 1.0, 1.0, 0.0, channels, 17).segments.empty());
+  EXPECT_FALSE(make_variant(t, 0, 1.0, 1.0, 0.0, channels, 17).segments.empty());
 }
 
 TEST(Match, SuppressionKeepsTheBestOfOverlappingPlacements) {
