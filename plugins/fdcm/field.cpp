@@ -326,7 +326,8 @@ void DirectionalField::rebuild(const ChannelPixels& edges, cv::Size size) {
   const int q = settings.channels, width = size.width, height = size.height;
   // The finest unit (at most 1/128 px) that still lets a 16-pixel stretch of line at τ each fit 16 bits.
   unit_ = std::clamp(static_cast<int>(65535.0 / (16.0 * settings.truncation)), 1, 128);
-  max_line_pixels_ = static_cast<int>(65535.0 / std::ceil(settings.truncation * unit_));
+  cap_ = static_cast<int>(std::lround(settings.truncation * unit_));
+  max_line_pixels_ = 65535 / cap_;
   stride_ = width + 2;
   plane_size_ = static_cast<std::size_t>(stride_) * static_cast<std::size_t>(height + 1);
   prefix_.reserve(plane_size_ * static_cast<std::size_t>(q));

@@ -12,9 +12,9 @@
 // Built in one sweep over bands of rows: each channel's truncated Euclidean distances are stamped
 // from precomputed disk profiles around the runs of that channel's edge pixels (edges are sparse;
 // a full distance transform per channel wastes its time on empty space), then the circular
-// min-plus pass across orientations, then the prefix sums — so only the prefix sums, 4 bytes per
+// min-plus pass across orientations, then the prefix sums — so only the prefix sums, 2 bytes per
 // pixel and channel, ever reach memory. Distances are fixed point (unit() steps per pixel, 128
-// for τ <= 32), and the prefix sums are 16-bit, modulo 2^16: the difference of two is exact as
+// for τ < 32; λ is rounded to the same unit), and the prefix sums are 16-bit, modulo 2^16: the difference of two is exact as
 // long as the true sum is below 2^16, so the matcher reads segments of at most
 // max_line_pixels() pixels (17 for τ = 30) and cuts longer ones. Half the bytes of 32-bit sums
 // is half the memory traffic of the search, which is what bounds it.
@@ -82,8 +82,9 @@ class DirectionalField {
   [[nodiscard]] const Channels& channels() const { return channels_; }
   [[nodiscard]] std::size_t edge_pixels() const { return edge_pixels_; }
   [[nodiscard]] std::size_t bytes() const { return plane_size_ * static_cast<std::size_t>(settings_.channels) * sizeof(Prefix); }
-  // Fixed-point distance units per pixel.
+  // Fixed-point distance units per pixel, and τ in those units (what a pixel far from every edge costs).
   [[nodiscard]] int unit() const { return unit_; }
+  [[nodiscard]] int cap() const { return cap_; }
   // The longest stretch of line (pixels) whose summed cost fits the 16-bit sums.
   [[nodiscard]] int max_line_pixels() const { return max_line_pixels_; }
 
@@ -111,6 +112,7 @@ class DirectionalField {
   Channels channels_;
   std::size_t edge_pixels_ = 0;
   int unit_ = 128;
+  int cap_ = 128;
   int max_line_pixels_ = 1;
   std::ptrdiff_t stride_ = 0;    // width + 2: a zero column each side
   std::size_t plane_size_ = 0;   // stride * (height + 1): a zero row on top

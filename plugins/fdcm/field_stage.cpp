@@ -6,6 +6,8 @@
 //
 // The query's directional distance field, built once per image and shared by every template
 // the matcher tries (Liu et al., CVPR 2010, section 3; docs/fdcm.md).
+#include <atomic>
+
 #include "stages.hpp"
 
 namespace vp::fdcm {
@@ -56,6 +58,7 @@ class FieldStage final : public Stage {
     // The last query's field is rebuilt in place once nothing downstream holds it any more: its
     // tens of megabytes are then touched again instead of fresh (first touches are what is slow).
     if (last_ && last_.use_count() == 1) {
+      std::atomic_thread_fence(std::memory_order_acquire);  // the last reader's reads happen before the rebuild
       last_->rebuild(pixels, size);
     } else {
       last_ = std::make_shared<DirectionalField>(pixels, size, settings_);

@@ -73,7 +73,7 @@ cv::Rect placements(const TemplateVariant& v, cv::Size query) {
 }
 
 double normaliser(const DirectionalField& field, const TemplateVariant& v, const SearchSettings& s) {
-  return field.unit() * field.settings().truncation * std::pow(static_cast<double>(std::max(v.pixels, 1)), s.size_bias);
+  return field.cap() * std::pow(static_cast<double>(std::max(v.pixels, 1)), s.size_bias);
 }
 
 // The template's apparent length in query pixels.
@@ -153,7 +153,13 @@ TemplateVariant make_variant(const LineSet& lines, int template_index, double sc
     max_x = std::max({max_x, p[0], q[0]});
     max_y = std::max({max_y, p[1], q[1]});
   }
-  if (ends.empty()) return v;
+  // Stretched beyond any query (aspect_base^a, template_scale), or not finite: nothing to search,
+  // and its pixel coordinates would overflow int.
+  constexpr double kMaxExtent = 1 << 24;
+  const bool finite = std::all_of(ends.begin(), ends.end(), [](const auto& e) {
+    return std::isfinite(e.first.x) && std::isfinite(e.first.y) && std::isfinite(e.second.x) && std::isfinite(e.second.y);
+  });
+  if (ends.empty() || !finite || !(max_x - min_x <= kMaxExtent && max_y - min_y <= kMaxExtent)) return v;
   v.to_placement = cv::Matx23d(linear(0, 0), linear(0, 1), -min_x, linear(1, 0), linear(1, 1), -min_y);
   v.box = cv::Size(cvRound(max_x - min_x) + 1, cvRound(max_y - min_y) + 1);
 
@@ -272,7 +278,11 @@ void search_tile(const DirectionalField& field, int variant, const TemplateVaria
   if (s.threshold - extra < 0) return;
   const int width = field.size().width, step = s.step;
   const std::vector<SegmentReader> segs = readers(field, v);
-  const auto budget = static_cast<std::uint64_t>(std::floor((s.threshold - extra) * norm));
+  // The largest sum whose reported cost (sum / norm + extra) is within the threshold: the product
+  // alone may round to just below a sum whose cost is exactly the threshold, or just above.
+  auto budget = static_cast<std::uint64_t>(std::floor((s.threshold - extra) * norm));
+  while (static_cast<double>(budget + 1) / norm + extra <= s.threshold) ++budget;
+  while (budget > 0 && static_cast<double>(budget) / norm + extra > s.threshold) --budget;
   const double n = v.pixels, per_pixel = n * field.unit(), slack = n + per_pixel;  // sum change per pixel of shift, and its constant
   const auto enough = static_cast<std::uint64_t>(std::ceil(static_cast<double>(budget) + slack + per_pixel * kSkipRadius));
   const int rows = std::min(tile.row_end, (range.height + step - 1) / step) - tile.row_begin;
@@ -355,8 +365,12 @@ Detections search(const DirectionalField& native, const QueryEdges& edges, const
                   const std::vector<TemplateVariant>& variants, const SearchSettings& s, std::unique_ptr<DirectionalField>& scratch,
                   SearchStats* stats) {
   const std::vector<double> sigmas = query_scales(s);
-  double max_apparent = 1;
-  for (const TemplateVariant& v : variants) max_apparent = std::max(max_apparent, apparent_pixels(v, sigmas.back()));
+  double max_apparent = 1;  // over the variants that fit the query at some scale
+  for (const TemplateVariant& v : variants) {
+    for (double sigma : sigmas) {
+      if (!placements(v, edges.scaled_size(sigma)).empty()) max_apparent = std::max(max_apparent, apparent_pixels(v, sigma));
+    }
+  }
 
   SearchStats counts;
   std::vector<std::vector<Candidate>> by_template(templates.templates.size());

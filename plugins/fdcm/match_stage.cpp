@@ -43,7 +43,8 @@ class MatchStage final : public Stage {
     c.param("threshold", 0.12, "Keep placements costing at most this (cost scale: mean distance / tau)").range(0.0, 100.0);
     c.param("size_bias", 1.0, "Cost divides the summed distances by tau * N^size_bias (N template pixels); < 1 favours larger "
             "templates").range(0.0, 2.0);
-    c.param("object_size_weight", 0.0, "Adds this * (1 - N / N_max): favours the variants with the most template pixels").range(0.0, 10.0);
+    c.param("object_size_weight", 0.0, "Adds this * (1 - (N/s) / max(N/s)), N template pixels at query scale s: favours the largest apparent "
+            "size").range(0.0, 10.0);
     c.param("nms_iou", 0.2, "A detection overlapping a better one by at least this IoU is suppressed").range(0.01, 1.0);
     c.param("top_k", 100, "Detections kept over all templates").range(1, 100000);
     c.param("per_template_k", 5, "Detections kept per template").range(0, 100000);
@@ -74,6 +75,10 @@ class MatchStage final : public Stage {
     const QueryField& query = ctx.in<QueryField>("field");
     if (!query.field || !query.edges) throw Error("input 'field' is empty");
     const TemplateSet& templates = ctx.in<TemplateSet>("templates");
+    for (const LineTemplate& t : templates.templates) {  // a template set may come from any plugin
+      if (std::string problem = line_set_problem(t.lines); !problem.empty()) throw Error("template " + t.file + ": " + problem);
+    }
+    check_field_memory(*query.edges, query.field->settings());
     const auto start = std::chrono::steady_clock::now();
     const std::vector<TemplateVariant> variants = make_variants(templates, s_, *query.field);
     warn_about_misfits(ctx, templates, variants, *query.edges);
@@ -107,6 +112,17 @@ class MatchStage final : public Stage {
       }
     }
   }
+
+  // The largest scaled query's field must be buildable: say so instead of running out of memory.
+  void check_field_memory(const QueryEdges& query, const FieldSettings& field) const {
+    const double sigma = query_scales(s_).front();
+    const double bytes = sigma * query.size.width * sigma * query.size.height * field.channels * sizeof(Prefix);
+    if (!(bytes <= kMaxFieldBytes)) {
+      throw Error("the query scaled by " + std::to_string(sigma) + " (scale_base^scale_to) would need a " + std::to_string(bytes / 1e9) +
+                  " GB field (limit " + std::to_string(kMaxFieldBytes / 1e9) + " GB): lower scale_to or scale_base");
+    }
+  }
+  static constexpr double kMaxFieldBytes = 4e9;
 
   SearchSettings s_;
   std::unique_ptr<DirectionalField> scratch_;  // the scaled queries' fields, reused from query to query

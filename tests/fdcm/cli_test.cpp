@@ -110,5 +110,14 @@ TEST(FdcmCli, BadParametersAreRejectedBeforeTheRun) {
   }
 }
 
+TEST(FdcmCli, QueryScalesBeyondMemoryAreAClearError) {
+  Scratch dir;
+  write_house(dir.path());
+  Result r = vpipe(demo(dir, (dir / "house.txt").string(), {"--set", "match.scale_to=40"}));
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_THAT(r.err, HasSubstr("GB field"));
+  EXPECT_THAT(r.err, HasSubstr("lower scale_to or scale_base"));
+}
+
 }  // namespace
 }  // namespace vp::test
