@@ -171,6 +171,27 @@ VP_HOT void prefix_row(const Fixed* __restrict d, const Prefix* __restrict above
   for (int x = 0; x < width; ++x) out[x] = static_cast<Prefix>(d[x] + above[x - shift]);
 }
 
+#if defined(__SSE2__)
+// The low 16 bits of each 32-bit lane of a and b, as 8 16-bit lanes (SSE2 only packs with
+// saturation: sign-extend the low half first, so that nothing saturates).
+[[gnu::always_inline]] inline __m128i truncate_pack(__m128i a, __m128i b) {
+  return _mm_packs_epi32(_mm_srai_epi32(_mm_slli_epi32(a, 16), 16), _mm_srai_epi32(_mm_slli_epi32(b, 16), 16));
+}
+
+// Stores the 8x8 block whose columns are c[0..7] (lane r = row r) as 8 rows of 8 at `to`.
+[[gnu::always_inline]] inline void store_transposed(const __m128i* c, Prefix* to, std::ptrdiff_t stride) {
+  const __m128i t0 = _mm_unpacklo_epi16(c[0], c[1]), t1 = _mm_unpackhi_epi16(c[0], c[1]);
+  const __m128i t2 = _mm_unpacklo_epi16(c[2], c[3]), t3 = _mm_unpackhi_epi16(c[2], c[3]);
+  const __m128i t4 = _mm_unpacklo_epi16(c[4], c[5]), t5 = _mm_unpackhi_epi16(c[4], c[5]);
+  const __m128i t6 = _mm_unpacklo_epi16(c[6], c[7]), t7 = _mm_unpackhi_epi16(c[6], c[7]);
+  const __m128i u0 = _mm_unpacklo_epi32(t0, t2), u1 = _mm_unpackhi_epi32(t0, t2), u2 = _mm_unpacklo_epi32(t1, t3), u3 = _mm_unpackhi_epi32(t1, t3);
+  const __m128i u4 = _mm_unpacklo_epi32(t4, t6), u5 = _mm_unpackhi_epi32(t4, t6), u6 = _mm_unpacklo_epi32(t5, t7), u7 = _mm_unpackhi_epi32(t5, t7);
+  const __m128i rows[8] = {_mm_unpacklo_epi64(u0, u4), _mm_unpackhi_epi64(u0, u4), _mm_unpacklo_epi64(u1, u5), _mm_unpackhi_epi64(u1, u5),
+                           _mm_unpacklo_epi64(u2, u6), _mm_unpackhi_epi64(u2, u6), _mm_unpacklo_epi64(u3, u7), _mm_unpackhi_epi64(u3, u7)};
+  for (int r = 0; r < 8; ++r) _mm_storeu_si128(reinterpret_cast<__m128i*>(to + r * stride), rows[r]);
+}
+#endif
+
 // Prefix sums of an x-major channel for a band of rows, column by column in the lines'
 // direction: the predecessor of (x, y) is (x - sign, y - back[u]), the same step for every row
 // of the column, so the band's rows advance together. `d` is the band's distances transposed
@@ -186,6 +207,7 @@ VP_HOT void prefix_band_x_major(const ChannelLines& lines, const Fixed* __restri
     // storing them, one row off, defeats store forwarding and stalls every column.
     const __m128i zero = _mm_setzero_si128();
     __m128i p0 = zero, p1 = zero, p2 = zero, p3 = zero;  // column u - 1 (zeros outside the image)
+    __m128i top_rows[8], bottom_rows[8];                  // rows 0-7 and 8-15 of up to 8 columns, 16-bit
     for (int u = 0; u < width; ++u) {
       const int x = sign > 0 ? u : width - 1 - u;
       const auto top = static_cast<int>(plane[(y0 - 1) * stride + x - sign]);  // the row above the band, column u - 1
@@ -202,13 +224,26 @@ VP_HOT void prefix_band_x_major(const ChannelLines& lines, const Fixed* __restri
       p1 = _mm_add_epi32(s1, _mm_unpackhi_epi16(d0, zero));
       p2 = _mm_add_epi32(s2, _mm_unpacklo_epi16(d1, zero));
       p3 = _mm_add_epi32(s3, _mm_unpackhi_epi16(d1, zero));
-      alignas(16) std::uint32_t sums[16];
-      _mm_store_si128(reinterpret_cast<__m128i*>(sums), p0);
-      _mm_store_si128(reinterpret_cast<__m128i*>(sums + 4), p1);
-      _mm_store_si128(reinterpret_cast<__m128i*>(sums + 8), p2);
-      _mm_store_si128(reinterpret_cast<__m128i*>(sums + 12), p3);
-      Prefix* to = plane + static_cast<std::ptrdiff_t>(y0) * stride + x;
-      for (int r = 0; r < 16; ++r) to[r * stride] = static_cast<Prefix>(sums[r]);
+      // Collect 8 columns' sums as 16-bit lanes, then write them as rows: 16 stores of 8 pixels
+      // instead of 128 scattered ones. Slots are filled in increasing x.
+      const int slot = sign > 0 ? u % 8 : 7 - u % 8;
+      top_rows[slot] = truncate_pack(p0, p1);
+      bottom_rows[slot] = truncate_pack(p2, p3);
+      if (u % 8 == 7) {
+        const int x_min = sign > 0 ? x - 7 : x;
+        store_transposed(top_rows, plane + static_cast<std::ptrdiff_t>(y0) * stride + x_min, stride);
+        store_transposed(bottom_rows, plane + static_cast<std::ptrdiff_t>(y0 + 8) * stride + x_min, stride);
+      } else if (u == width - 1) {  // a last, partial group: lane by lane
+        const int count = u % 8 + 1;
+        for (int k = 0; k < count; ++k) {
+          const int column_slot = sign > 0 ? k : 7 - k, column_x = sign > 0 ? x - (count - 1 - k) : x + (count - 1 - k);
+          alignas(16) Prefix upper[8], lower_half[8];
+          _mm_store_si128(reinterpret_cast<__m128i*>(upper), top_rows[column_slot]);
+          _mm_store_si128(reinterpret_cast<__m128i*>(lower_half), bottom_rows[column_slot]);
+          Prefix* to = plane + static_cast<std::ptrdiff_t>(y0) * stride + column_x;
+          for (int r = 0; r < 8; ++r) to[r * stride] = upper[r], to[(r + 8) * stride] = lower_half[r];
+        }
+      }
     }
     return;
   }
