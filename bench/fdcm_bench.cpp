@@ -32,8 +32,10 @@
 #include <vector>
 
 #include "field.hpp"
+#include "bench_support.hpp"
 #include "fit_lines.hpp"
 #include "match.hpp"
+#include "support/fdcm_demo.hpp"
 #include "template_files.hpp"
 
 namespace {
@@ -42,44 +44,12 @@ namespace fs = std::filesystem;
 using namespace vp;
 using namespace vp::fdcm;
 
-fs::path data_dir() {
-  const char* env = std::getenv("VP_DATA_DIR");
-  return env ? fs::path(env) : fs::path(VP_BENCH_DATA_DIR);
-}
+using vp::bench::data_dir;
+using vp::bench::median_ms;
 
-double median_ms(const std::function<void()>& work, double budget_ms = 400) {
-  using clock = std::chrono::steady_clock;
-  work();  // warm-up
-  auto start = clock::now();
-  work();
-  const double once = std::chrono::duration<double, std::milli>(clock::now() - start).count();
-  const int repeats = std::clamp(static_cast<int>(budget_ms / std::max(once, 1e-3)), 3, 2000);
-  std::vector<double> times(static_cast<std::size_t>(repeats));
-  for (double& t : times) {
-    start = clock::now();
-    work();
-    t = std::chrono::duration<double, std::milli>(clock::now() - start).count();
-  }
-  std::nth_element(times.begin(), times.begin() + repeats / 2, times.end());
-  return times[static_cast<std::size_t>(repeats / 2)];
-}
-
-// The reference demo's parameters (../shared/data/PROVENANCE.md).
-SearchSettings demo_search() {
-  SearchSettings s;
-  s.template_scale = 0.6761;
-  s.scale_base = 1.2;
-  s.scale_from = -7;
-  s.scale_to = 0;
-  s.aspect_base = 1.1;
-  s.aspect_from = -1;
-  s.aspect_to = 1;
-  s.step = 2;
-  s.threshold = 0.12;
-  return s;
-}
-const FieldSettings kDemoField{60, 30.0, 0.5};
-const lines::FitSettings kQueryFit{2.0, 2.0, 0.75};  // pipelines/fdcm_demo.yaml's lines.Fit
+using vp::test::demo_search;
+using vp::test::kDemoField;
+const lines::FitSettings& kQueryFit = vp::test::kDemoQueryFit;
 
 struct Query {
   cv::Mat edges;  // non-zero = edge

@@ -28,6 +28,7 @@
 #include <vector>
 
 #include "coverage.hpp"
+#include "bench_support.hpp"
 #include "fit_lines.hpp"
 
 namespace {
@@ -35,28 +36,8 @@ namespace {
 namespace fs = std::filesystem;
 using vp::LineSegment;
 
-fs::path data_dir() {
-  const char* env = std::getenv("VP_DATA_DIR");
-  return env ? fs::path(env) : fs::path(VP_BENCH_DATA_DIR);
-}
-
-// Median wall time of one call in milliseconds, over enough repetitions to fill ~0.3 s.
-double median_ms(const std::function<void()>& work) {
-  using clock = std::chrono::steady_clock;
-  work();  // warm-up
-  auto start = clock::now();
-  work();
-  const double once = std::chrono::duration<double, std::milli>(clock::now() - start).count();
-  const int repeats = std::clamp(static_cast<int>(300.0 / std::max(once, 1e-3)), 5, 2000);
-  std::vector<double> times(static_cast<std::size_t>(repeats));
-  for (double& t : times) {
-    start = clock::now();
-    work();
-    t = std::chrono::duration<double, std::milli>(clock::now() - start).count();
-  }
-  std::nth_element(times.begin(), times.begin() + repeats / 2, times.end());
-  return times[static_cast<std::size_t>(repeats / 2)];
-}
+using vp::bench::data_dir;
+using vp::bench::median_ms;
 
 std::vector<LineSegment> fld(const cv::Mat& edges, int length_threshold, bool merge) {
   static thread_local cv::Ptr<cv::ximgproc::FastLineDetector> detectors[2];

@@ -16,6 +16,7 @@
 #include "gray8.hpp"
 #include "match.hpp"
 #include "support/edge_settings.hpp"
+#include "support/fdcm_demo.hpp"
 #include "support/real_data.hpp"
 #include "template_files.hpp"
 
@@ -25,22 +26,8 @@ namespace {
 namespace fs = std::filesystem;
 using namespace vp::fdcm;
 
-const FieldSettings kField{60, 30.0, 0.5};
-const lines::FitSettings kQueryFit{2.0, 2.0, 0.75};  // pipelines/fdcm_demo.yaml's lines.Fit
-
-SearchSettings demo_search() {
-  SearchSettings s;
-  s.template_scale = 0.6761;
-  s.scale_base = 1.2;
-  s.scale_from = -7;
-  s.scale_to = 0;
-  s.aspect_base = 1.1;
-  s.aspect_from = -1;
-  s.aspect_to = 1;
-  s.step = 2;
-  s.threshold = 0.12;
-  return s;
-}
+const FieldSettings& kField = kDemoField;
+const lines::FitSettings& kQueryFit = kDemoQueryFit;
 
 std::map<std::string, std::vector<cv::Rect>> labels() {
   std::map<std::string, std::vector<cv::Rect>> out;
