@@ -66,8 +66,9 @@ ChannelRuns runs_of(const std::vector<cv::Point>& pixels, bool horizontal) {
   return out;
 }
 
-// profile[dy][k]: fixed-point min(τ, sqrt(k² + dy²)) for k = 0..reach[dy]; reach[dy] is the
-// widest k still within τ (-1 when the whole row is beyond τ).
+// profile[dy][reach[dy] + k]: fixed-point min(τ, sqrt(k² + dy²)) for k = -reach[dy]..reach[dy]
+// (both sides, so that every stretch is read forwards); reach[dy] is the widest k still within τ
+// (-1 when the whole row is beyond τ).
 struct Disk {
   int radius = 0;
   Fixed cap = 0;
@@ -82,7 +83,7 @@ struct Disk {
       const int r = span2 < 0 ? -1 : static_cast<int>(std::floor(std::sqrt(span2)));
       reach[static_cast<std::size_t>(dy)] = r;
       auto& row = profile[static_cast<std::size_t>(dy)];
-      for (int k = 0; k <= r; ++k) {
+      for (int k = -r; k <= r; ++k) {
         const double d = std::sqrt(static_cast<double>(k) * k + static_cast<double>(dy) * dy);
         row.push_back(static_cast<Fixed>(std::min<long>(std::lround(d * unit), cap)));
       }
@@ -92,9 +93,6 @@ struct Disk {
 
 inline void lower(Fixed* row, const Fixed* values, int n) {
   for (int i = 0; i < n; ++i) row[i] = std::min(row[i], values[i]);
-}
-inline void lower_reversed(Fixed* row, const Fixed* values, int n) {  // row[i] vs values[n-1-i]
-  for (int i = 0; i < n; ++i) row[i] = std::min(row[i], values[n - 1 - i]);
 }
 inline void lower_flat(Fixed* row, Fixed value, int n) {
   for (int i = 0; i < n; ++i) row[i] = std::min(row[i], value);
@@ -107,13 +105,10 @@ inline void lower_flat(Fixed* row, Fixed value, int n) {
     if (dy > disk.radius) return;
     const int r = disk.reach[static_cast<std::size_t>(dy)];
     if (r < 0) return;
-    const Fixed* p = disk.profile[static_cast<std::size_t>(dy)].data();
-    // Left ramp: x = run.from - k for k = r..1; middle: the run itself at distance dy; right ramp.
+    const Fixed* p = disk.profile[static_cast<std::size_t>(dy)].data() + r;  // p[k], k = -r..r
+    // Left ramp: x = run.from + k for k = -r..-1; middle: the run itself at distance dy; right ramp.
     const int left = std::max(0, run.from - r), right = std::min(width - 1, run.to + r);
-    if (left < run.from) {
-      const int n = run.from - left;  // x = left .. run.from-1  <->  k = n .. 1
-      lower_reversed(row + left, p + 1, n);
-    }
+    if (left < run.from) lower(row + left, p + (left - run.from), run.from - left);
     const int m0 = std::max(0, run.from), m1 = std::min(width - 1, run.to);
     if (m0 <= m1) lower_flat(row + m0, p[0], m1 - m0 + 1);
     if (right > run.to) lower(row + run.to + 1, p + 1, right - run.to);
@@ -123,12 +118,10 @@ inline void lower_flat(Fixed* row, Fixed value, int n) {
   if (dy > disk.radius) return;
   const int r = disk.reach[static_cast<std::size_t>(dy)];
   if (r < 0) return;
-  const Fixed* p = disk.profile[static_cast<std::size_t>(dy)].data();
+  const Fixed* p = disk.profile[static_cast<std::size_t>(dy)].data() + r;  // p[k], k = -r..r
   const int x = run.fixed;
   const int left = std::max(0, x - r), right = std::min(width - 1, x + r);
-  if (left < x) lower_reversed(row + left, p + 1, x - left);
-  row[x] = std::min(row[x], p[0]);
-  if (right > x) lower(row + x + 1, p + 1, right - x);
+  lower(row + left, p + (left - x), right - left + 1);
 }
 
 // Circular min-plus across channels, per pixel: D[i] = min_j D[j] + λ·steps(i, j). A value

@@ -34,8 +34,20 @@ struct SegmentReader {
   const int* offset;
   const int* back;
   std::ptrdiff_t stride;
+  std::ptrdiff_t next_row;  // stride × the placement step: where the next row of placements reads
   int start_x, start_y, steps, sign;
   bool x_major;
+
+  // A placement reads two sums per piece from as many channel planes, more streams than the
+  // hardware prefetcher follows: ask for the next cache line along the row, and for the lines
+  // the next row of placements reads, while this one is summed.
+  static constexpr std::ptrdiff_t kLineAhead = 64 / sizeof(Prefix);
+  void prefetch(std::ptrdiff_t end, std::ptrdiff_t before) const {
+    __builtin_prefetch(plane + end + kLineAhead);
+    __builtin_prefetch(plane + before + kLineAhead);
+    __builtin_prefetch(plane + end + next_row);
+    __builtin_prefetch(plane + before + next_row);
+  }
 
   [[nodiscard]] std::uint32_t sum(int tx, int ty, int width) const {
     const int x = start_x + tx, y = start_y + ty;
@@ -44,22 +56,24 @@ struct SegmentReader {
       const int rise = offset[u + steps] - offset[u];
       const std::ptrdiff_t end = static_cast<std::ptrdiff_t>(y + rise) * stride + (x + sign * steps);
       const std::ptrdiff_t before = static_cast<std::ptrdiff_t>(y - back[u]) * stride + (x - sign);
+      prefetch(end, before);
       return static_cast<Prefix>(plane[end] - plane[before]);
     }
     const int shift = offset[y + steps] - offset[y];
     const std::ptrdiff_t end = static_cast<std::ptrdiff_t>(y + steps) * stride + (x + sign * shift);
     const std::ptrdiff_t before = static_cast<std::ptrdiff_t>(y - 1) * stride + (x - sign * back[y]);
+    prefetch(end, before);
     return static_cast<Prefix>(plane[end] - plane[before]);
   }
 };
 
-std::vector<SegmentReader> readers(const DirectionalField& field, const TemplateVariant& v) {
+std::vector<SegmentReader> readers(const DirectionalField& field, const TemplateVariant& v, int step) {
   std::vector<SegmentReader> out;
   out.reserve(v.segments.size());
   for (const PlacedSegment& s : v.segments) {
     const ChannelLines& lines = field.channels().lines(s.channel);
-    out.push_back({field.plane(s.channel), lines.offset.data(), lines.back.data(), field.stride(), s.start.x, s.start.y, s.steps, lines.sign,
-                   lines.x_major});
+    out.push_back({field.plane(s.channel), lines.offset.data(), lines.back.data(), field.stride(), field.stride() * step, s.start.x, s.start.y,
+                   s.steps, lines.sign, lines.x_major});
   }
   return out;
 }
@@ -277,7 +291,7 @@ void search_tile(const DirectionalField& field, int variant, const TemplateVaria
                  std::size_t& examined) {
   if (s.threshold - extra < 0) return;
   const int width = field.size().width, step = s.step;
-  const std::vector<SegmentReader> segs = readers(field, v);
+  const std::vector<SegmentReader> segs = readers(field, v, step);
   // The largest sum whose reported cost (sum / norm + extra) is within the threshold: the product
   // alone may round to just below a sum whose cost is exactly the threshold, or just above.
   auto budget = static_cast<std::uint64_t>(std::floor((s.threshold - extra) * norm));
