@@ -197,7 +197,7 @@ void bench_demo(const Query& q) {
   Detections found;
   SearchStats stats;
   DirectionalField reused(ChannelPixels{std::vector<std::vector<cv::Point>>(60)}, q.edges.size(), kDemoField);
-  std::unique_ptr<DirectionalField> scratch;
+  SearchScratch scratch;
   const double whole = median_ms([&] {  // what fdcm_demo does per query once its field memory exists
     const QueryEdges edges = QueryEdges::from_lines(lines::fit_lines(q.edges, kQueryFit), q.edges.size());
     reused.rebuild(edges.at_scale(1.0, reused.channels()), q.edges.size());
@@ -259,7 +259,7 @@ void bench_templates(const Query& q) {
   TemplateSet one;
   one.templates.push_back(many.templates.front());
   const QueryEdges edges = QueryEdges::from_lines(q.lines, q.edges.size());
-  std::unique_ptr<DirectionalField> scratch;
+  SearchScratch scratch;
   const double t1 = median_ms([&] { (void)search(field, edges, one, make_variants(one, s, field), s, scratch); });
   const double t_many = median_ms([&] { (void)search(field, edges, many, make_variants(many, s, field), s, scratch); }, 1500);
   const double per_template = (t_many - t1) / (kMany - 1);
@@ -295,7 +295,7 @@ void write_cost_map(const Query& q, const std::string& out) {
   SearchSettings s = demo_search();
   const QueryEdges edges = QueryEdges::from_lines(q.lines, q.edges.size());
   const DirectionalField native(edges.at_scale(1.0, Channels(kDemoField.channels, q.edges.size())), q.edges.size(), kDemoField);
-  std::unique_ptr<DirectionalField> scratch;
+  SearchScratch scratch;
   const Detections found = search(native, edges, bottle, make_variants(bottle, s, native), s, scratch);
   if (found.detections.empty()) {
     std::fprintf(stderr, "no detection to draw\n");

@@ -8,6 +8,7 @@
 #include <numbers>
 #include <oneapi/tbb/enumerable_thread_specific.h>
 #include <oneapi/tbb/parallel_for.h>
+#include <oneapi/tbb/parallel_invoke.h>
 #include <string>
 
 namespace vp::fdcm {
@@ -376,8 +377,7 @@ void search_field(const DirectionalField& field, double sigma, int scale_index, 
 }  // namespace
 
 Detections search(const DirectionalField& native, const QueryEdges& edges, const TemplateSet& templates,
-                  const std::vector<TemplateVariant>& variants, const SearchSettings& s, std::unique_ptr<DirectionalField>& scratch,
-                  SearchStats* stats) {
+                  const std::vector<TemplateVariant>& variants, const SearchSettings& s, SearchScratch& scratch, SearchStats* stats) {
   const std::vector<double> sigmas = query_scales(s);
   double max_apparent = 1;  // over the variants that fit the query at some scale
   for (const TemplateVariant& v : variants) {
@@ -388,21 +388,31 @@ Detections search(const DirectionalField& native, const QueryEdges& edges, const
 
   SearchStats counts;
   std::vector<std::vector<Candidate>> by_template(templates.templates.size());
-  for (std::size_t k = 0; k < sigmas.size(); ++k) {
+  auto build = [&](std::size_t k) -> const DirectionalField* {
     const double sigma = sigmas[k];
-    const DirectionalField* field = &native;
-    if (std::abs(sigma - 1.0) > 1e-12) {
-      const cv::Size size = edges.scaled_size(sigma);
-      if (!scratch || scratch->settings().channels != native.settings().channels ||
-          scratch->settings().truncation != native.settings().truncation ||
-          scratch->settings().direction_cost != native.settings().direction_cost) {
-        scratch = std::make_unique<DirectionalField>(edges.at_scale(sigma, Channels(native.settings().channels, size)), size, native.settings());
-      } else {
-        scratch->rebuild(edges.at_scale(sigma, Channels(native.settings().channels, size)), size);
-      }
-      field = scratch.get();
+    if (std::abs(sigma - 1.0) <= 1e-12) return &native;
+    std::unique_ptr<DirectionalField>& into = scratch.fields[k & 1];
+    const cv::Size size = edges.scaled_size(sigma);
+    const ChannelPixels pixels = edges.at_scale(sigma, Channels(native.settings().channels, size));
+    const FieldSettings& want = native.settings(), *have = into ? &into->settings() : nullptr;
+    if (have != nullptr && have->channels == want.channels && have->truncation == want.truncation && have->direction_cost == want.direction_cost) {
+      into->rebuild(pixels, size);
+    } else {
+      into = std::make_unique<DirectionalField>(pixels, size, want);
     }
-    search_field(*field, sigma, static_cast<int>(k), variants, s, max_apparent, by_template, counts);
+    return into.get();
+  };
+  // One field build does not keep both cores busy: the next scale's is built while this one is searched.
+  const DirectionalField* current = build(0);
+  for (std::size_t k = 0; k < sigmas.size(); ++k) {
+    const DirectionalField* next = nullptr;
+    auto search_this = [&] { search_field(*current, sigmas[k], static_cast<int>(k), variants, s, max_apparent, by_template, counts); };
+    if (k + 1 < sigmas.size()) {
+      tbb::parallel_invoke(search_this, [&] { next = build(k + 1); });
+    } else {
+      search_this();
+    }
+    current = next;
   }
   if (stats != nullptr) *stats = counts;
 

@@ -85,11 +85,16 @@ struct SearchStats {
   std::size_t candidates = 0;  // placements under the threshold, before suppression
 };
 
+// The fields of the scaled queries, kept from query to query so that their memory is reused:
+// two, so that the next scale's field is built while the current one is searched.
+struct SearchScratch {
+  std::unique_ptr<DirectionalField> fields[2];
+};
+
 // Searches the query at every scale: `native` is its field at scale 1 (used as is), the other
-// scales are built into `scratch` one after the other (created or reused; keep it across queries).
+// scales are built into `scratch`.
 Detections search(const DirectionalField& native, const QueryEdges& edges, const TemplateSet& templates,
-                  const std::vector<TemplateVariant>& variants, const SearchSettings& s, std::unique_ptr<DirectionalField>& scratch,
-                  SearchStats* stats = nullptr);
+                  const std::vector<TemplateVariant>& variants, const SearchSettings& s, SearchScratch& scratch, SearchStats* stats = nullptr);
 
 double iou(const cv::Rect& a, const cv::Rect& b);
 

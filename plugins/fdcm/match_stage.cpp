@@ -125,7 +125,7 @@ class MatchStage final : public Stage {
   static constexpr double kMaxFieldBytes = 4e9;
 
   SearchSettings s_;
-  std::unique_ptr<DirectionalField> scratch_;  // the scaled queries' fields, reused from query to query
+  SearchScratch scratch_;  // the scaled queries' fields, reused from query to query
 };
 
 }  // namespace

@@ -130,7 +130,7 @@ TEST(Match, FindsAPlantedTemplateExactly) {
   const QueryEdges edges = QueryEdges::from_lines(query.segments, query.size);
   const FieldSettings fs{60, 30.0, 0.5};
   const DirectionalField field(edges.at_scale(1.0, Channels(60, query.size)), query.size, fs);
-  std::unique_ptr<DirectionalField> scratch;
+  SearchScratch scratch;
   const Detections found = search(field, edges, set, make_variants(set, s, field), s, scratch);
   ASSERT_FALSE(found.detections.empty());
   EXPECT_EQ(found.detections.front().box.tl(), at);
@@ -169,7 +169,7 @@ TEST(Match, SearchAgreesWithAnExhaustiveScan) {
       }
     }
   }
-  std::unique_ptr<DirectionalField> scratch;
+  SearchScratch scratch;
   const Detections all = search(native, edges, set, variants, s, scratch);
   ASSERT_EQ(all.detections.size(), 1u);
   EXPECT_NEAR(all.detections.front().cost, best, 1e-12);
@@ -205,7 +205,7 @@ TEST(Match, ThresholdEqualToAPlacementCostKeepsIt) {
       for (int py = -v.reach.y; py + v.reach.y + v.reach.height <= size.height; ++py) {
         for (int px = -v.reach.x; px + v.reach.x + v.reach.width <= size.width; ++px) expected += placement_cost(native, v, {px, py}, s) <= s.threshold;
       }
-      std::unique_ptr<DirectionalField> scratch;
+      SearchScratch scratch;
       SearchStats stats;
       search(native, edges, set, variants, s, scratch, &stats);
       EXPECT_EQ(stats.candidates, expected) << "threshold " << s.threshold;
@@ -240,7 +240,7 @@ TEST(Match, FindsATemplateInAnEdgeMapWithItsOwnOrientations) {
   s.scale_to = 0;
   s.step = 1;
   s.threshold = 0.1;
-  std::unique_ptr<DirectionalField> scratch;
+  SearchScratch scratch;
   const Detections found = search(native, query, set, make_variants(set, s, native), s, scratch);
   ASSERT_FALSE(found.detections.empty());
   const Detection& best = found.detections.front();
@@ -259,7 +259,7 @@ TEST(Match, QueryWithoutEdgesCostsOneEverywhere) {
   const TemplateSet set = one_template(random_template(rng, {20, 20}, 4));
   SearchSettings s;
   s.threshold = 0.99;
-  std::unique_ptr<DirectionalField> scratch;
+  SearchScratch scratch;
   EXPECT_TRUE(search(native, edges, set, make_variants(set, s, native), s, scratch).detections.empty());
   s.threshold = 1.0;
   const Detections found = search(native, edges, set, make_variants(set, s, native), s, scratch);
@@ -279,7 +279,7 @@ TEST(Match, TemplateLargerThanTheQueryIsNotPlaced) {
   const TemplateSet set = one_template(big);
   SearchSettings s;
   s.threshold = 1.0;
-  std::unique_ptr<DirectionalField> scratch;
+  SearchScratch scratch;
   SearchStats stats;
   const Detections found = search(native, edges, set, make_variants(set, s, native), s, scratch, &stats);
   EXPECT_TRUE(found.detections.empty());
@@ -318,7 +318,7 @@ TEST(Match, SuppressionKeepsTheBestOfOverlappingPlacements) {
   SearchSettings s;
   s.threshold = 0.1;
   s.step = 1;
-  std::unique_ptr<DirectionalField> scratch;
+  SearchScratch scratch;
   SearchStats stats;
   const Detections found = search(native, edges, set, make_variants(set, s, native), s, scratch, &stats);
   EXPECT_GT(stats.candidates, 2u);
@@ -356,7 +356,7 @@ TEST(Match, ObjectSizeWeightFavoursTheLargerScale) {
   s.step = 1;
   s.threshold = 0.2;
   s.object_size_weight = 0.1;
-  std::unique_ptr<DirectionalField> scratch;
+  SearchScratch scratch;
   const Detections found = search(native, edges, set, make_variants(set, s, native), s, scratch);
   ASSERT_GE(found.detections.size(), 2u);
   EXPECT_NEAR(found.detections[0].scale, 2.0, 1e-9) << "the square twice the template's size comes first";

@@ -40,7 +40,7 @@ std::map<std::string, std::vector<cv::Rect>> labels() {
 Detections detect(const cv::Mat& edges, const TemplateSet& bottle) {
   const QueryEdges query = QueryEdges::from_lines(lines::fit_lines(edges, kQueryFit), edges.size());
   const DirectionalField field(query.at_scale(1.0, Channels(kField.channels, edges.size())), edges.size(), kField);
-  std::unique_ptr<DirectionalField> scratch;
+  SearchScratch scratch;
   const SearchSettings s = demo_search();
   return search(field, query, bottle, make_variants(bottle, s, field), s, scratch);
 }
