@@ -278,38 +278,56 @@ namespace {
 // placement and saves evaluating most of them.
 constexpr double kSkipRadius = 8.0;
 
-// One task: a band of the placement grid (rows [row_begin, row_end), columns [col_begin,
-// col_end)), searched for every variant in turn, so that the part of the field the band reads
-// may still be in the cache when the next template reads it. Whole-width bands of 24 rows
-// measured fastest (narrower tiles: up to 1.4x slower with 32 templates).
-struct Tile {
-  int row_begin, row_end, col_begin, col_end;
-};
-constexpr int kTileRows = 24, kTileColumns = 1 << 20;
+// What searching one variant in one field needs, worked out once for all its bands.
+struct VariantSearch {
+  std::vector<SegmentReader> segs;
+  cv::Rect range;          // placements' top-left corners that keep it inside the field
+  double norm = 1, extra = 0;
+  bool hopeless = false;   // the object-size term alone passes the threshold
+  std::uint64_t budget = 0;  // the largest sum whose cost (sum / norm + extra) is within the threshold
+  std::uint64_t enough = 0;  // a sum that proves kSkipRadius pixels around over the threshold
+  double per_pixel = 1, slack = 0;  // the bound's change per pixel of shift, and its constant
 
-void search_tile(const DirectionalField& field, int variant, const TemplateVariant& v, const Tile& tile, const cv::Rect& range, int scale_index,
-                 const SearchSettings& s, double norm, double extra, std::vector<Candidate>& found, std::vector<std::uint8_t>& skipped,
-                 std::size_t& examined) {
-  if (s.threshold - extra < 0) return;
+  VariantSearch(const DirectionalField& field, const TemplateVariant& v, const SearchSettings& s, double sigma, double max_apparent)
+      : segs(readers(field, v, s.step)), range(placements(v, field.size())), norm(normaliser(field, v, s)),
+        extra(size_term(v, sigma, s, max_apparent)), hopeless(s.threshold - extra < 0) {
+    if (hopeless) return;
+    // floor(threshold * norm) alone may round to just below a sum whose cost is exactly the threshold.
+    budget = static_cast<std::uint64_t>(std::floor((s.threshold - extra) * norm));
+    while (static_cast<double>(budget + 1) / norm + extra <= s.threshold) ++budget;
+    while (budget > 0 && static_cast<double>(budget) / norm + extra > s.threshold) --budget;
+    per_pixel = static_cast<double>(v.pixels) * field.unit();
+    slack = v.pixels + per_pixel;
+    enough = static_cast<std::uint64_t>(std::ceil(static_cast<double>(budget) + slack + per_pixel * kSkipRadius));
+  }
+};
+
+// One task: a band of placement rows [row_begin, row_end), searched for every variant in turn,
+// so that the part of the field the band reads may still be in the cache when the next template
+// reads it. Whole-width bands of 24 rows measured fastest (narrower tiles were slower).
+struct Band {
+  int row_begin, row_end;
+};
+constexpr int kBandRows = 24;
+
+void search_band(const DirectionalField& field, int variant, const VariantSearch& vs, const Band& band, int scale_index, const SearchSettings& s,
+                 std::vector<Candidate>& found, std::vector<std::uint8_t>& skipped, std::size_t& examined) {
+  if (vs.hopeless) return;
   const int width = field.size().width, step = s.step;
-  const std::vector<SegmentReader> segs = readers(field, v, step);
-  // The largest sum whose reported cost (sum / norm + extra) is within the threshold: the product
-  // alone may round to just below a sum whose cost is exactly the threshold, or just above.
-  auto budget = static_cast<std::uint64_t>(std::floor((s.threshold - extra) * norm));
-  while (static_cast<double>(budget + 1) / norm + extra <= s.threshold) ++budget;
-  while (budget > 0 && static_cast<double>(budget) / norm + extra > s.threshold) --budget;
-  const double n = v.pixels, per_pixel = n * field.unit(), slack = n + per_pixel;  // sum change per pixel of shift, and its constant
-  const auto enough = static_cast<std::uint64_t>(std::ceil(static_cast<double>(budget) + slack + per_pixel * kSkipRadius));
-  const int rows = std::min(tile.row_end, (range.height + step - 1) / step) - tile.row_begin;
-  const int columns = std::min(tile.col_end, (range.width + step - 1) / step) - tile.col_begin;
+  const cv::Rect& range = vs.range;
+  const std::vector<SegmentReader>& segs = vs.segs;
+  const std::uint64_t budget = vs.budget, enough = vs.enough;
+  const double norm = vs.norm, extra = vs.extra, per_pixel = vs.per_pixel, slack = vs.slack;
+  const int rows = std::min(band.row_end, (range.height + step - 1) / step) - band.row_begin;
+  const int columns = (range.width + step - 1) / step;
   if (rows <= 0 || columns <= 0) return;
   skipped.assign(static_cast<std::size_t>(columns) * static_cast<std::size_t>(rows), 0);
   for (int j = 0; j < rows; ++j) {
-    const int y = range.y + (tile.row_begin + j) * step;
+    const int y = range.y + (band.row_begin + j) * step;
     std::uint8_t* skip_row = skipped.data() + static_cast<std::size_t>(j) * static_cast<std::size_t>(columns);
     for (int i = 0; i < columns; ++i) {
       if (skip_row[i] != 0) continue;
-      const int x = range.x + (tile.col_begin + i) * step;
+      const int x = range.x + i * step;
       ++examined;
       std::uint64_t sum = 0;
       for (const SegmentReader& seg : segs) {
@@ -340,30 +358,21 @@ void search_tile(const DirectionalField& field, int variant, const TemplateVaria
 // Every placement of every variant in one field (the query at scale `sigma`) under the threshold.
 void search_field(const DirectionalField& field, double sigma, int scale_index, const std::vector<TemplateVariant>& variants,
                   const SearchSettings& s, double max_apparent, std::vector<std::vector<Candidate>>& by_template, SearchStats& stats) {
-  std::vector<cv::Rect> ranges(variants.size());
-  int rows = 0, columns = 0;  // the largest placement grid
-  for (std::size_t i = 0; i < variants.size(); ++i) {
-    ranges[i] = placements(variants[i], field.size());
-    rows = std::max(rows, (ranges[i].height + s.step - 1) / s.step);
-    columns = std::max(columns, (ranges[i].width + s.step - 1) / s.step);
-  }
-  std::vector<Tile> tiles;
-  for (int r = 0; r < rows; r += kTileRows) {
-    for (int c = 0; c < columns; c += kTileColumns) tiles.push_back({r, std::min(rows, r + kTileRows), c, std::min(columns, c + kTileColumns)});
-  }
-  std::vector<double> norms, extras;
+  std::vector<VariantSearch> searches;
+  int rows = 0;  // the tallest placement grid
   for (const TemplateVariant& v : variants) {
-    norms.push_back(normaliser(field, v, s));
-    extras.push_back(size_term(v, sigma, s, max_apparent));
+    searches.emplace_back(field, v, s, sigma, max_apparent);
+    rows = std::max(rows, (searches.back().range.height + s.step - 1) / s.step);
   }
+  std::vector<Band> bands;
+  for (int r = 0; r < rows; r += kBandRows) bands.push_back({r, std::min(rows, r + kBandRows)});
   tbb::enumerable_thread_specific<std::vector<Candidate>> found;
   tbb::enumerable_thread_specific<std::vector<std::uint8_t>> skipped;
   tbb::enumerable_thread_specific<std::size_t> examined(0);
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, tiles.size()), [&](const tbb::blocked_range<std::size_t>& range) {
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, bands.size()), [&](const tbb::blocked_range<std::size_t>& range) {
     for (std::size_t k = range.begin(); k < range.end(); ++k) {
-      for (std::size_t i = 0; i < variants.size(); ++i) {
-        search_tile(field, static_cast<int>(i), variants[i], tiles[k], ranges[i], scale_index, s, norms[i], extras[i], found.local(), skipped.local(),
-                    examined.local());
+      for (std::size_t i = 0; i < searches.size(); ++i) {
+        search_band(field, static_cast<int>(i), searches[i], bands[k], scale_index, s, found.local(), skipped.local(), examined.local());
       }
     }
   });

@@ -146,7 +146,7 @@ TEST_F(TemplateFiles, BadSetsAreErrorsNamingTheFile) {
 TEST_F(TemplateFiles, RandomSegmentFilesLoadOrFailCleanly) {
   std::mt19937 rng(17);
   const std::string alphabet = "0123456789 \n\n-.e+x";
-  int loaded = 0, rejected = 0;
+  int rejected = 0;
   for (int trial = 0; trial < 400; ++trial) {
     std::string text = trial % 2 == 0 ? "20 20\n" + std::to_string(trial % 5) + "\n" : "";
     std::uniform_int_distribution<std::size_t> length(0, 80), pick(0, alphabet.size() - 1);
@@ -155,14 +155,12 @@ TEST_F(TemplateFiles, RandomSegmentFilesLoadOrFailCleanly) {
     try {
       const TemplateSet set = load_templates(file, {});
       for (const LineSegment& seg : set.templates.at(0).lines.segments) ASSERT_TRUE(std::isfinite(seg.a.x) && std::isfinite(seg.b.y));
-      ++loaded;
     } catch (const Error& e) {
       ASSERT_NE(std::string(e.what()).find(file.string()), std::string::npos) << e.what();
       ++rejected;
     }
   }
   EXPECT_GT(rejected, 0);
-  EXPECT_GT(loaded + rejected, 399);
 }
 
 }  // namespace
