@@ -4,7 +4,7 @@
 #include <cmath>
 #include <oneapi/tbb/blocked_range.h>
 #include <oneapi/tbb/parallel_for.h>
-#include <oneapi/tbb/parallel_invoke.h>
+#include <oneapi/tbb/partitioner.h>
 #include <stdexcept>
 #if defined(__SSE2__)
 #include <emmintrin.h>
@@ -24,7 +24,8 @@ using Fixed = std::int16_t;  // τ·unit + λ·unit stays below 2^15 (unit() kee
 #define VP_HOT
 #endif
 
-constexpr int kBandRows = 16;
+constexpr int kBandRows = 32;
+constexpr int kXMajorRows = 16;  // rows an x-major channel's sums advance together
 
 // A run of consecutive edge pixels of one channel along its major axis: a row stretch
 // (x0..x1 at y) for x-major channels, a column stretch (y0..y1 at x) for y-major ones.
@@ -66,62 +67,68 @@ ChannelRuns runs_of(const std::vector<cv::Point>& pixels, bool horizontal) {
   return out;
 }
 
-// profile[dy][reach[dy] + k]: fixed-point min(τ, sqrt(k² + dy²)) for k = -reach[dy]..reach[dy]
-// (both sides, so that every stretch is read forwards); reach[dy] is the widest k still within τ
-// (-1 when the whole row is beyond τ).
+// Stamps are written in whole windows of 16-pixel chunks, never clipped: band rows carry
+// Disk::pad pixels of slack each side of the image, and a window's lanes beyond the disk hold τ.
+// Lanes of a window may also cover pixels another part of the same run is nearer to: each lane
+// still holds the distance to a real edge pixel, so the minimum over stamps stays exact.
+constexpr int kLanes = 16;
+
+// window[dy]: fixed-point min(τ, sqrt(k² + dy²)) for k = from[dy] .. -from[dy] - 1, τ outside
+// the disk, in the narrowest window of whole chunks centred on the pixel that holds the disk's row;
+// flat[dy]: 16 lanes of the row distance dy then 16 of τ, for a run's last partial chunk.
 struct Disk {
   int radius = 0;
+  int pad = 0;  // the widest window's half
   Fixed cap = 0;
-  std::vector<std::vector<Fixed>> profile;
-  std::vector<int> reach;
+  std::vector<std::vector<Fixed>> window, flat;
+  std::vector<int> from;
 
   Disk(double tau, int unit) : radius(static_cast<int>(std::floor(tau))), cap(static_cast<Fixed>(std::lround(tau * unit))) {
-    profile.resize(static_cast<std::size_t>(radius) + 1);
-    reach.resize(static_cast<std::size_t>(radius) + 1);
     for (int dy = 0; dy <= radius; ++dy) {
       const double span2 = tau * tau - static_cast<double>(dy) * dy;
-      const int r = span2 < 0 ? -1 : static_cast<int>(std::floor(std::sqrt(span2)));
-      reach[static_cast<std::size_t>(dy)] = r;
-      auto& row = profile[static_cast<std::size_t>(dy)];
-      for (int k = -r; k <= r; ++k) {
+      const int reach = span2 < 0 ? -1 : static_cast<int>(std::floor(std::sqrt(span2)));
+      auto value = [&](int k) {
+        if (std::abs(k) > reach) return cap;
         const double d = std::sqrt(static_cast<double>(k) * k + static_cast<double>(dy) * dy);
-        row.push_back(static_cast<Fixed>(std::min<long>(std::lround(d * unit), cap)));
-      }
+        return static_cast<Fixed>(std::min<long>(std::lround(d * unit), cap));
+      };
+      const int half = kLanes / 2 * ((reach + 1 + kLanes / 2 - 1) / (kLanes / 2));  // k = -half .. half - 1 covers -reach .. reach
+      pad = std::max(pad, half);
+      from.push_back(-half);
+      auto& w = window.emplace_back();
+      for (int k = -half; k < half; ++k) w.push_back(value(k));
+      auto& f = flat.emplace_back(2 * kLanes, cap);
+      std::fill(f.begin(), f.begin() + kLanes, value(0));
     }
   }
 };
 
-inline void lower(Fixed* row, const Fixed* values, int n) {
-  for (int i = 0; i < n; ++i) row[i] = std::min(row[i], values[i]);
+[[gnu::always_inline]] inline void lower_lanes(Fixed* row, const Fixed* values) {
+  for (int i = 0; i < kLanes; ++i) row[i] = std::min(row[i], values[i]);
 }
-inline void lower_flat(Fixed* row, Fixed value, int n) {
-  for (int i = 0; i < n; ++i) row[i] = std::min(row[i], value);
+[[gnu::always_inline]] inline void lower_window(Fixed* row, const std::vector<Fixed>& window) {
+  for (std::size_t i = 0; i < window.size(); i += kLanes) lower_lanes(row + i, window.data() + i);
 }
 
-// Stamps one run's truncated distances onto image row y (buffer `row` of `width`).
-[[gnu::always_inline]] inline void stamp(const Run& run, bool horizontal, int y, const Disk& disk, Fixed* row, int width) {
+// Stamps one run's truncated distances onto image row y (`row` has disk.pad pixels of slack each side).
+[[gnu::always_inline]] inline void stamp(const Run& run, bool horizontal, int y, const Disk& disk, Fixed* row) {
   if (horizontal) {
     const int dy = std::abs(y - run.fixed);
     if (dy > disk.radius) return;
-    const int r = disk.reach[static_cast<std::size_t>(dy)];
-    if (r < 0) return;
-    const Fixed* p = disk.profile[static_cast<std::size_t>(dy)].data() + r;  // p[k], k = -r..r
-    // Left ramp: x = run.from + k for k = -r..-1; middle: the run itself at distance dy; right ramp.
-    const int left = std::max(0, run.from - r), right = std::min(width - 1, run.to + r);
-    if (left < run.from) lower(row + left, p + (left - run.from), run.from - left);
-    const int m0 = std::max(0, run.from), m1 = std::min(width - 1, run.to);
-    if (m0 <= m1) lower_flat(row + m0, p[0], m1 - m0 + 1);
-    if (right > run.to) lower(row + run.to + 1, p + 1, right - run.to);
+    const auto d = static_cast<std::size_t>(dy);
+    // Disk rows around both ends, and the row distance itself along the run.
+    lower_window(row + run.from + disk.from[d], disk.window[d]);
+    if (run.to == run.from) return;
+    lower_window(row + run.to + disk.from[d], disk.window[d]);
+    int x = run.from;
+    for (; x + kLanes <= run.to + 1; x += kLanes) lower_lanes(row + x, disk.flat[d].data());
+    if (x <= run.to) lower_lanes(row + x, disk.flat[d].data() + kLanes - (run.to + 1 - x));
     return;
   }
   const int dy = y < run.from ? run.from - y : (y > run.to ? y - run.to : 0);
   if (dy > disk.radius) return;
-  const int r = disk.reach[static_cast<std::size_t>(dy)];
-  if (r < 0) return;
-  const Fixed* p = disk.profile[static_cast<std::size_t>(dy)].data() + r;  // p[k], k = -r..r
-  const int x = run.fixed;
-  const int left = std::max(0, x - r), right = std::min(width - 1, x + r);
-  lower(row + left, p + (left - x), right - left + 1);
+  const auto d = static_cast<std::size_t>(dy);
+  lower_window(row + run.fixed + disk.from[d], disk.window[d]);
 }
 
 // Circular min-plus across channels, per pixel: D[i] = min_j D[j] + λ·steps(i, j). A value
@@ -130,15 +137,20 @@ inline void lower_flat(Fixed* row, Fixed value, int n) {
 [[gnu::always_inline]] inline void cross_orientation(Fixed* const* planes, int q, int width, Fixed lambda, Fixed cap) {
   if (q < 2) return;
   const int reach = lambda > 0 ? std::min(q / 2, (cap + lambda - 1) / lambda) : q / 2;
-  for (int k = 1; k < q + reach; ++k) {
-    const Fixed* __restrict prev = planes[(k - 1) % q];
-    Fixed* __restrict cur = planes[k % q];
-    for (int x = 0; x < width; ++x) cur[x] = std::min<Fixed>(cur[x], static_cast<Fixed>(prev[x] + lambda));
-  }
-  for (int k = q + reach - 2; k >= 0; --k) {
-    const Fixed* __restrict next = planes[(k + 1) % q];
-    Fixed* __restrict cur = planes[k % q];
-    for (int x = 0; x < width; ++x) cur[x] = std::min<Fixed>(cur[x], static_cast<Fixed>(next[x] + lambda));
+  // A chunk of columns at a time, so that its q rows stay in the L1 cache over the ~3q passes.
+  constexpr int kChunk = 128;
+  for (int x0 = 0; x0 < width; x0 += kChunk) {
+    const int n = std::min(kChunk, width - x0);
+    for (int k = 1; k < q + reach; ++k) {
+      const Fixed* __restrict prev = planes[(k - 1) % q] + x0;
+      Fixed* __restrict cur = planes[k % q] + x0;
+      for (int x = 0; x < n; ++x) cur[x] = std::min<Fixed>(cur[x], static_cast<Fixed>(prev[x] + lambda));
+    }
+    for (int k = q + reach - 2; k >= 0; --k) {
+      const Fixed* __restrict next = planes[(k + 1) % q] + x0;
+      Fixed* __restrict cur = planes[k % q] + x0;
+      for (int x = 0; x < n; ++x) cur[x] = std::min<Fixed>(cur[x], static_cast<Fixed>(next[x] + lambda));
+    }
   }
 }
 
@@ -147,13 +159,13 @@ VP_HOT void distance_row(const std::vector<ChannelRuns>& runs, const Disk& disk,
   const int q = static_cast<int>(runs.size());
   for (int c = 0; c < q; ++c) {
     Fixed* row = planes[c];
-    std::fill(row, row + width, disk.cap);
+    std::fill(row, row + width, disk.cap);  // the slack either side is only ever written
     const ChannelRuns& cr = runs[static_cast<std::size_t>(c)];
     // Runs that can reach row y start at most radius + tallest run rows above it.
     const int first_row = y - disk.radius - (cr.horizontal ? 0 : cr.max_rows - 1);
     auto it = std::lower_bound(cr.runs.begin(), cr.runs.end(), first_row,
                                [&](const Run& run, int v) { return (cr.horizontal ? run.fixed : run.from) < v; });
-    for (; it != cr.runs.end() && (cr.horizontal ? it->fixed : it->from) <= y + disk.radius; ++it) stamp(*it, cr.horizontal, y, disk, row, width);
+    for (; it != cr.runs.end() && (cr.horizontal ? it->fixed : it->from) <= y + disk.radius; ++it) stamp(*it, cr.horizontal, y, disk, row);
   }
   cross_orientation(planes, q, width, lambda, disk.cap);
 }
@@ -164,107 +176,78 @@ VP_HOT void prefix_row(const Fixed* __restrict d, const Prefix* __restrict above
   for (int x = 0; x < width; ++x) out[x] = static_cast<Prefix>(d[x] + above[x - shift]);
 }
 
-#if defined(__SSE2__)
-// The low 16 bits of each 32-bit lane of a and b, as 8 16-bit lanes (SSE2 only packs with
-// saturation: sign-extend the low half first, so that nothing saturates).
-[[gnu::always_inline]] inline __m128i truncate_pack(__m128i a, __m128i b) {
-  return _mm_packs_epi32(_mm_srai_epi32(_mm_slli_epi32(a, 16), 16), _mm_srai_epi32(_mm_slli_epi32(b, 16), 16));
-}
-
-// Stores the 8x8 block whose columns are c[0..7] (lane r = row r) as 8 rows of 8 at `to`.
-[[gnu::always_inline]] inline void store_transposed(const __m128i* c, Prefix* to, std::ptrdiff_t stride) {
-  const __m128i t0 = _mm_unpacklo_epi16(c[0], c[1]), t1 = _mm_unpackhi_epi16(c[0], c[1]);
-  const __m128i t2 = _mm_unpacklo_epi16(c[2], c[3]), t3 = _mm_unpackhi_epi16(c[2], c[3]);
-  const __m128i t4 = _mm_unpacklo_epi16(c[4], c[5]), t5 = _mm_unpackhi_epi16(c[4], c[5]);
-  const __m128i t6 = _mm_unpacklo_epi16(c[6], c[7]), t7 = _mm_unpackhi_epi16(c[6], c[7]);
-  const __m128i u0 = _mm_unpacklo_epi32(t0, t2), u1 = _mm_unpackhi_epi32(t0, t2), u2 = _mm_unpacklo_epi32(t1, t3), u3 = _mm_unpackhi_epi32(t1, t3);
-  const __m128i u4 = _mm_unpacklo_epi32(t4, t6), u5 = _mm_unpackhi_epi32(t4, t6), u6 = _mm_unpacklo_epi32(t5, t7), u7 = _mm_unpackhi_epi32(t5, t7);
-  const __m128i rows[8] = {_mm_unpacklo_epi64(u0, u4), _mm_unpackhi_epi64(u0, u4), _mm_unpacklo_epi64(u1, u5), _mm_unpackhi_epi64(u1, u5),
-                           _mm_unpacklo_epi64(u2, u6), _mm_unpackhi_epi64(u2, u6), _mm_unpacklo_epi64(u3, u7), _mm_unpackhi_epi64(u3, u7)};
-  for (int r = 0; r < 8; ++r) _mm_storeu_si128(reinterpret_cast<__m128i*>(to + r * stride), rows[r]);
-}
-#endif
-
-// Prefix sums of an x-major channel for a band of rows, column by column in the lines'
-// direction: the predecessor of (x, y) is (x - sign, y - back[u]), the same step for every row
-// of the column, so the band's rows advance together. `d` is the band's distances transposed
-// (column x at d + x * Rows); `plane` points at (0, 0) of a row-major plane.
-template <int Rows>
-VP_HOT void prefix_band_x_major(const ChannelLines& lines, const Fixed* __restrict d, Prefix* plane, std::ptrdiff_t stride, int y0,
-                                int width) {
+// Prefix sums of an x-major channel, row by row: the predecessor of (x, y) is (x - sign, y - back[u])
+// (the same row or the one above, already summed). For the rows of a partial band, and without SSE2.
+VP_HOT void prefix_rows_x_major(const ChannelLines& lines, const Fixed* __restrict d, std::size_t row_stride, int rows, Prefix* plane,
+                                std::ptrdiff_t stride, int y0, int width) {
   const int sign = lines.sign;
-  const int* back = lines.back.data();
-#if defined(__SSE2__)
-  if constexpr (Rows == 16) {
-    // The previous column's 16 sums stay in registers: reading them back from memory right after
-    // storing them, one row off, defeats store forwarding and stalls every column.
-    const __m128i zero = _mm_setzero_si128();
-    __m128i p0 = zero, p1 = zero, p2 = zero, p3 = zero;  // column u - 1 (zeros outside the image)
-    __m128i top_rows[8], bottom_rows[8];                  // rows 0-7 and 8-15 of up to 8 columns, 16-bit
+  for (int r = 0; r < rows; ++r) {
+    const Fixed* row = d + static_cast<std::size_t>(r) * row_stride;
+    Prefix* out = plane + static_cast<std::ptrdiff_t>(y0 + r) * stride;
     for (int u = 0; u < width; ++u) {
       const int x = sign > 0 ? u : width - 1 - u;
-      const auto top = static_cast<int>(plane[(y0 - 1) * stride + x - sign]);  // the row above the band, column u - 1
-      const __m128i down = _mm_set1_epi32(-back[u]);                                  // all ones where the line steps down
-      auto pick = [&](__m128i same, __m128i shifted) { return _mm_or_si128(_mm_and_si128(down, shifted), _mm_andnot_si128(down, same)); };
-      const __m128i s0 = pick(p0, _mm_or_si128(_mm_slli_si128(p0, 4), _mm_cvtsi32_si128(top)));
-      const __m128i s1 = pick(p1, _mm_or_si128(_mm_slli_si128(p1, 4), _mm_srli_si128(p0, 12)));
-      const __m128i s2 = pick(p2, _mm_or_si128(_mm_slli_si128(p2, 4), _mm_srli_si128(p1, 12)));
-      const __m128i s3 = pick(p3, _mm_or_si128(_mm_slli_si128(p3, 4), _mm_srli_si128(p2, 12)));
-      const Fixed* column = d + static_cast<std::ptrdiff_t>(x) * Rows;
-      const __m128i d0 = _mm_loadu_si128(reinterpret_cast<const __m128i*>(column));  // distances are >= 0: widen with zeros
-      const __m128i d1 = _mm_loadu_si128(reinterpret_cast<const __m128i*>(column + 8));
-      p0 = _mm_add_epi32(s0, _mm_unpacklo_epi16(d0, zero));
-      p1 = _mm_add_epi32(s1, _mm_unpackhi_epi16(d0, zero));
-      p2 = _mm_add_epi32(s2, _mm_unpacklo_epi16(d1, zero));
-      p3 = _mm_add_epi32(s3, _mm_unpackhi_epi16(d1, zero));
-      // Collect 8 columns' sums as 16-bit lanes, then write them as rows: 16 stores of 8 pixels
-      // instead of 128 scattered ones. Slots are filled in increasing x.
-      const int slot = sign > 0 ? u % 8 : 7 - u % 8;
-      top_rows[slot] = truncate_pack(p0, p1);
-      bottom_rows[slot] = truncate_pack(p2, p3);
-      if (u % 8 == 7) {
-        const int x_min = sign > 0 ? x - 7 : x;
-        store_transposed(top_rows, plane + static_cast<std::ptrdiff_t>(y0) * stride + x_min, stride);
-        store_transposed(bottom_rows, plane + static_cast<std::ptrdiff_t>(y0 + 8) * stride + x_min, stride);
-      } else if (u == width - 1) {  // a last, partial group: lane by lane
-        const int count = u % 8 + 1;
-        for (int k = 0; k < count; ++k) {
-          const int column_slot = sign > 0 ? k : 7 - k, column_x = sign > 0 ? x - (count - 1 - k) : x + (count - 1 - k);
-          alignas(16) Prefix upper[8], lower_half[8];
-          _mm_store_si128(reinterpret_cast<__m128i*>(upper), top_rows[column_slot]);
-          _mm_store_si128(reinterpret_cast<__m128i*>(lower_half), bottom_rows[column_slot]);
-          Prefix* to = plane + static_cast<std::ptrdiff_t>(y0) * stride + column_x;
-          for (int r = 0; r < 8; ++r) to[r * stride] = upper[r], to[(r + 8) * stride] = lower_half[r];
-        }
-      }
+      out[x] = static_cast<Prefix>(row[x] + out[x - sign - lines.back[static_cast<std::size_t>(u)] * stride]);
     }
-    return;
   }
-#endif
-  for (int u = 0; u < width; ++u) {
+}
+
+#if defined(__SSE2__)
+// The 8x8 block of 16-bit lanes whose rows are in[0..7], as its columns (out[c] lane r = in[r] lane c).
+[[gnu::always_inline]] inline void transpose8(const __m128i* in, __m128i* out) {
+  const __m128i t0 = _mm_unpacklo_epi16(in[0], in[1]), t1 = _mm_unpackhi_epi16(in[0], in[1]);
+  const __m128i t2 = _mm_unpacklo_epi16(in[2], in[3]), t3 = _mm_unpackhi_epi16(in[2], in[3]);
+  const __m128i t4 = _mm_unpacklo_epi16(in[4], in[5]), t5 = _mm_unpackhi_epi16(in[4], in[5]);
+  const __m128i t6 = _mm_unpacklo_epi16(in[6], in[7]), t7 = _mm_unpackhi_epi16(in[6], in[7]);
+  const __m128i u0 = _mm_unpacklo_epi32(t0, t2), u1 = _mm_unpackhi_epi32(t0, t2), u2 = _mm_unpacklo_epi32(t1, t3), u3 = _mm_unpackhi_epi32(t1, t3);
+  const __m128i u4 = _mm_unpacklo_epi32(t4, t6), u5 = _mm_unpackhi_epi32(t4, t6), u6 = _mm_unpacklo_epi32(t5, t7), u7 = _mm_unpackhi_epi32(t5, t7);
+  out[0] = _mm_unpacklo_epi64(u0, u4), out[1] = _mm_unpackhi_epi64(u0, u4), out[2] = _mm_unpacklo_epi64(u1, u5), out[3] = _mm_unpackhi_epi64(u1, u5);
+  out[4] = _mm_unpacklo_epi64(u2, u6), out[5] = _mm_unpackhi_epi64(u2, u6), out[6] = _mm_unpacklo_epi64(u3, u7), out[7] = _mm_unpackhi_epi64(u3, u7);
+}
+
+// Prefix sums of an x-major channel for a whole band of 16 rows, column by column in the lines'
+// direction: the predecessor of (x, y) is (x - sign, y - back[u]), the same step for every row of
+// the column, so the 16 rows advance together, as two registers of 8 16-bit lanes (sums are
+// modulo 2^16 anyway). The previous column stays in registers: reading it back from memory right
+// after storing it, one row off, defeats store forwarding. Groups of 8 columns are transposed in
+// from the band's rows and back out to the plane's rows; the columns left over go row by row.
+VP_HOT void prefix_band_x_major(const ChannelLines& lines, const Fixed* __restrict d, std::size_t row_stride, Prefix* plane, std::ptrdiff_t stride,
+                                int y0, int width) {
+  constexpr int kRows = kXMajorRows;
+  const int sign = lines.sign;
+  const int* back = lines.back.data();
+  const int groups = width / 8;
+  const Prefix* above = plane + static_cast<std::ptrdiff_t>(y0 - 1) * stride;  // the row above the band
+  __m128i p0 = _mm_setzero_si128(), p1 = p0;  // column u - 1, rows 0-7 and 8-15 (zeros outside the image)
+  for (int g = 0; g < groups; ++g) {
+    const int x_min = sign > 0 ? g * 8 : width - 8 - g * 8;
+    __m128i rows[8], top[8], bottom[8];
+    for (int r = 0; r < 8; ++r) rows[r] = _mm_loadu_si128(reinterpret_cast<const __m128i*>(d + static_cast<std::size_t>(r) * row_stride + x_min));
+    transpose8(rows, top);
+    for (int r = 0; r < 8; ++r) rows[r] = _mm_loadu_si128(reinterpret_cast<const __m128i*>(d + static_cast<std::size_t>(r + 8) * row_stride + x_min));
+    transpose8(rows, bottom);
+    for (int k = 0; k < 8; ++k) {
+      const int u = g * 8 + k, i = sign > 0 ? k : 7 - k, x = x_min + i;
+      const __m128i down = _mm_set1_epi16(static_cast<short>(-back[u]));  // all ones where the line steps down
+      const __m128i s0 = _mm_or_si128(_mm_slli_si128(p0, 2), _mm_cvtsi32_si128(above[x - sign]));
+      const __m128i s1 = _mm_or_si128(_mm_slli_si128(p1, 2), _mm_srli_si128(p0, 14));
+      p0 = _mm_add_epi16(_mm_or_si128(_mm_and_si128(down, s0), _mm_andnot_si128(down, p0)), top[i]);
+      p1 = _mm_add_epi16(_mm_or_si128(_mm_and_si128(down, s1), _mm_andnot_si128(down, p1)), bottom[i]);
+      top[i] = p0, bottom[i] = p1;
+    }
+    transpose8(top, rows);
+    for (int r = 0; r < 8; ++r) _mm_storeu_si128(reinterpret_cast<__m128i*>(plane + static_cast<std::ptrdiff_t>(y0 + r) * stride + x_min), rows[r]);
+    transpose8(bottom, rows);
+    for (int r = 0; r < 8; ++r) _mm_storeu_si128(reinterpret_cast<__m128i*>(plane + static_cast<std::ptrdiff_t>(y0 + 8 + r) * stride + x_min), rows[r]);
+  }
+  for (int u = groups * 8; u < width; ++u) {
     const int x = sign > 0 ? u : width - 1 - u;
-    const Prefix* from = plane + static_cast<std::ptrdiff_t>(y0 - back[u]) * stride + (x - sign);  // the column before
-    Prefix* to = plane + static_cast<std::ptrdiff_t>(y0) * stride + x;
-    const Fixed* column = d + static_cast<std::ptrdiff_t>(x) * Rows;
-    for (int r = Rows - 1; r >= 0; --r) to[r * stride] = static_cast<Prefix>(column[r] + from[r * stride]);
+    for (int r = 0; r < kRows; ++r) {
+      Prefix* out = plane + static_cast<std::ptrdiff_t>(y0 + r) * stride + x;
+      *out = static_cast<Prefix>(d[static_cast<std::size_t>(r) * row_stride + static_cast<std::size_t>(x)] + out[-sign - back[u] * stride]);
+    }
   }
 }
-
-// The band's rows of one channel transposed into columns of `Rows`.
-template <int Rows>
-VP_HOT void transpose_band(const Fixed* __restrict rows, std::size_t row_stride, Fixed* __restrict columns, int width) {
-  for (int x = 0; x < width; ++x) {
-    for (int r = 0; r < Rows; ++r) columns[static_cast<std::ptrdiff_t>(x) * Rows + r] = rows[static_cast<std::size_t>(r) * row_stride + static_cast<std::size_t>(x)];
-  }
-}
-
-template <int Rows>
-void prefix_band_x_major(const ChannelLines& lines, const Fixed* band_rows, std::size_t row_stride, std::vector<Fixed>& columns, Prefix* plane,
-                         std::ptrdiff_t stride, int y0, int width) {
-  columns.resize(static_cast<std::size_t>(width) * Rows);
-  transpose_band<Rows>(band_rows, row_stride, columns.data(), width);
-  prefix_band_x_major<Rows>(lines, columns.data(), plane, stride, y0, width);
-}
+#endif
 
 }  // namespace
 
@@ -376,13 +359,13 @@ void DirectionalField::rebuild(const ChannelPixels& edges, cv::Size size) {
   const Fixed lambda = static_cast<Fixed>(std::min<long>(std::lround(settings.direction_cost * unit_), disk.cap));
 
   // Per band of kBandRows rows: the distances of every channel (rows in parallel), then their
-  // prefix sums (channels in parallel; each row continues the rows above). Two band buffers let
-  // the next band's distances be computed while this band's sums are written.
-  const std::size_t band_size = static_cast<std::size_t>(q) * kBandRows * static_cast<std::size_t>(width);
-  band_.resize(2 * band_size);  // kept from build to build: fresh pages are slow
-  auto band_row = [&](int band, int c, int r) {
-    return band_.data() + static_cast<std::size_t>(band & 1) * band_size +
-           (static_cast<std::size_t>(c) * kBandRows + static_cast<std::size_t>(r)) * static_cast<std::size_t>(width);
+  // prefix sums (channels in parallel; each row continues the rows above). Measured faster than
+  // overlapping the next band's distances with this band's sums, which mixes both phases' data
+  // in each core's cache. The static partition keeps each channel's plane on one core.
+  const std::size_t row_stride = static_cast<std::size_t>(width + 2 * disk.pad);
+  band_.resize(static_cast<std::size_t>(q) * kBandRows * row_stride);  // kept from build to build: fresh pages are slow
+  auto band_row = [&](int c, int r) {
+    return band_.data() + (static_cast<std::size_t>(c) * kBandRows + static_cast<std::size_t>(r)) * row_stride + static_cast<std::size_t>(disk.pad);
   };
   const int bands = (height + kBandRows - 1) / kBandRows;
   auto distances = [&](int band) {
@@ -390,43 +373,36 @@ void DirectionalField::rebuild(const ChannelPixels& edges, cv::Size size) {
     tbb::parallel_for(tbb::blocked_range<int>(0, rows), [&](const tbb::blocked_range<int>& range) {
       std::vector<Fixed*> planes(static_cast<std::size_t>(q));
       for (int r = range.begin(); r < range.end(); ++r) {
-        for (int c = 0; c < q; ++c) planes[static_cast<std::size_t>(c)] = band_row(band, c, r);
+        for (int c = 0; c < q; ++c) planes[static_cast<std::size_t>(c)] = band_row(c, r);
         distance_row(runs, disk, y0 + r, width, lambda, planes.data());
       }
-    });
+    }, tbb::static_partitioner());
   };
   auto prefix_sums = [&](int band) {
     const int y0 = band * kBandRows, rows = std::min(kBandRows, height - y0);
     tbb::parallel_for(tbb::blocked_range<int>(0, q), [&](const tbb::blocked_range<int>& range) {
-      std::vector<Fixed> columns;
       for (int c = range.begin(); c < range.end(); ++c) {
         const ChannelLines& lines = channels_.lines(c);
         Prefix* plane = prefix_.data() + static_cast<std::size_t>(c) * plane_size_ + stride_ + 1;
         if (lines.x_major) {
-          if (rows == kBandRows) {
-            prefix_band_x_major<kBandRows>(lines, band_row(band, c, 0), static_cast<std::size_t>(width), columns, plane, stride_, y0, width);
-          } else {  // the last, partial band: one row at a time
-            for (int r = 0; r < rows; ++r) {
-              prefix_band_x_major<1>(lines, band_row(band, c, r), static_cast<std::size_t>(width), columns, plane, stride_, y0 + r, width);
-            }
-          }
+          int done = 0;
+#if defined(__SSE2__)
+          for (; done + kXMajorRows <= rows; done += kXMajorRows) prefix_band_x_major(lines, band_row(c, done), row_stride, plane, stride_, y0 + done, width);
+#endif
+          prefix_rows_x_major(lines, band_row(c, done), row_stride, rows - done, plane, stride_, y0 + done, width);
           continue;
         }
         for (int r = 0; r < rows; ++r) {
           const int y = y0 + r;
           Prefix* out = plane + static_cast<std::ptrdiff_t>(y) * stride_;
-          prefix_row(band_row(band, c, r), out - stride_, out, width, lines.sign * lines.back[static_cast<std::size_t>(y)]);
+          prefix_row(band_row(c, r), out - stride_, out, width, lines.sign * lines.back[static_cast<std::size_t>(y)]);
         }
       }
-    });
+    }, tbb::static_partitioner());
   };
-  distances(0);
   for (int band = 0; band < bands; ++band) {
-    if (band + 1 < bands) {
-      tbb::parallel_invoke([&] { prefix_sums(band); }, [&] { distances(band + 1); });
-    } else {
-      prefix_sums(band);
-    }
+    distances(band);
+    prefix_sums(band);
   }
 }
 

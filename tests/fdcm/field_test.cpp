@@ -64,7 +64,9 @@ INSTANTIATE_TEST_SUITE_P(Settings, FieldMatchesDefinition,
                          ::testing::Values(FieldCase{{37, 29}, {8, 6.0, 0.5}, 6}, FieldCase{{64, 48}, {60, 30.0, 0.5}, 10},
                                            FieldCase{{50, 70}, {13, 9.5, 2.0}, 8}, FieldCase{{41, 33}, {4, 12.0, 0.0}, 5},
                                            FieldCase{{1, 1}, {60, 30.0, 0.5}, 2}, FieldCase{{90, 3}, {30, 4.25, 1.0}, 4},
-                                           FieldCase{{3, 90}, {30, 4.25, 1.0}, 4}, FieldCase{{45, 45}, {1, 20.0, 0.5}, 3}));
+                                           FieldCase{{3, 90}, {30, 4.25, 1.0}, 4}, FieldCase{{45, 45}, {1, 20.0, 0.5}, 3},
+                                           // stamp windows wider than the image; a last band holding one block of x-major rows and more
+                                           FieldCase{{83, 52}, {20, 100.0, 3.0}, 6}));
 
 TEST(Field, NoEdgesCostsTauEverywhere) {
   const cv::Size size(23, 17);
