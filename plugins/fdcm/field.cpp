@@ -341,7 +341,9 @@ void DirectionalField::rebuild(const ChannelPixels& edges, cv::Size size) {
   max_line_pixels_ = 65535 / cap_;
   stride_ = width + 2;
   plane_size_ = static_cast<std::size_t>(stride_) * static_cast<std::size_t>(height + 1);
-  prefix_.reserve(plane_size_ * static_cast<std::size_t>(q));
+  // Slack past the last plane: the vector search (row_sums.hpp) reads whole vectors, and both
+  // rows an x-major piece may end on, a row and a vector beyond the image at most.
+  prefix_.reserve(plane_size_ * static_cast<std::size_t>(q) + 2 * static_cast<std::size_t>(stride_) + 64);
   // Only the zero border is cleared (row -1, columns -1 and width): the sweep writes the rest.
   for (int c = 0; c < q; ++c) {
     Prefix* plane = prefix_.data() + static_cast<std::size_t>(c) * plane_size_;

@@ -1,5 +1,7 @@
 #include "match.hpp"
 
+#include "row_sums.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <functional>
@@ -10,6 +12,7 @@
 #include <oneapi/tbb/parallel_for.h>
 #include <oneapi/tbb/parallel_invoke.h>
 #include <string>
+#include <tuple>
 
 namespace vp::fdcm {
 
@@ -36,8 +39,9 @@ struct SegmentReader {
   const int* back;
   std::ptrdiff_t stride;
   std::ptrdiff_t next_row;  // stride × the placement step: where the next row of placements reads
-  int start_x, start_y, steps, sign;
+  int channel, start_x, start_y, steps, sign;
   bool x_major;
+  double slope;
 
   // A placement reads two sums per piece from as many channel planes, more streams than the
   // hardware prefetcher follows: ask for the next cache line along the row, and for the lines
@@ -73,8 +77,8 @@ std::vector<SegmentReader> readers(const DirectionalField& field, const Template
   out.reserve(v.segments.size());
   for (const PlacedSegment& s : v.segments) {
     const ChannelLines& lines = field.channels().lines(s.channel);
-    out.push_back({field.plane(s.channel), lines.offset.data(), lines.back.data(), field.stride(), field.stride() * step, s.start.x, s.start.y,
-                   s.steps, lines.sign, lines.x_major});
+    out.push_back({field.plane(s.channel), lines.offset.data(), lines.back.data(), field.stride(), field.stride() * step, s.channel, s.start.x,
+                   s.start.y, s.steps, lines.sign, lines.x_major, lines.slope});
   }
   return out;
 }
@@ -287,8 +291,12 @@ struct VariantSearch {
   std::uint64_t budget = 0;  // the largest sum whose cost (sum / norm + extra) is within the threshold
   std::uint64_t enough = 0;  // a sum that proves kSkipRadius pixels around over the threshold
   double per_pixel = 1, slack = 0;  // the bound's change per pixel of shift, and its constant
+  // The vector search (row_sums.hpp), when it runs here: each x-major piece's two masks.
+  bool by_rows = false;
+  std::vector<std::pair<const std::int16_t*, const std::int16_t*>> masks;
 
-  VariantSearch(const DirectionalField& field, const TemplateVariant& v, const SearchSettings& s, double sigma, double max_apparent)
+  VariantSearch(const DirectionalField& field, const TemplateVariant& v, const SearchSettings& s, double sigma, double max_apparent,
+                RowMasks& row_masks)
       : segs(readers(field, v, s.step)), range(placements(v, field.size())), norm(normaliser(field, v, s)),
         extra(size_term(v, sigma, s, max_apparent)), hopeless(s.threshold - extra < 0) {
     if (hopeless) return;
@@ -299,6 +307,16 @@ struct VariantSearch {
     per_pixel = static_cast<double>(v.pixels) * field.unit();
     slack = v.pixels + per_pixel;
     enough = static_cast<std::uint64_t>(std::ceil(static_cast<double>(budget) + slack + per_pixel * kSkipRadius));
+    // Its 32-bit lanes hold any sum plus the budget (a variant summing more is searched by the scalar loop).
+    constexpr std::uint64_t kLaneLimit = (std::uint64_t{1} << 31) - 2;
+    const std::uint64_t most = static_cast<std::uint64_t>(v.pixels) * static_cast<std::uint64_t>(field.cap());
+    by_rows = row_sums_available(s.step) && most + std::min(budget, most) < kLaneLimit;
+    if (!by_rows) return;
+    budget = std::min(budget, most);  // a budget above every possible sum keeps every placement either way
+    for (const SegmentReader& seg : segs) {
+      masks.emplace_back(seg.x_major ? row_masks.end(seg.channel, seg.steps) + seg.start_x : nullptr,
+                         seg.x_major ? row_masks.before(seg.channel) + seg.start_x : nullptr);
+    }
   }
 };
 
@@ -310,9 +328,48 @@ struct Band {
 };
 constexpr int kBandRows = 24;
 
+// The vector search of one band: every placement, 16 of a row at a time.
+void search_band_by_rows(const DirectionalField& field, int variant, const VariantSearch& vs, const Band& band, int scale_index,
+                         const SearchSettings& s, std::vector<Candidate>& found, std::size_t& examined) {
+  const int step = s.step;
+  const cv::Rect& range = vs.range;
+  const int rows = std::min(band.row_end, (range.height + step - 1) / step) - band.row_begin;
+  const int columns = (range.width + step - 1) / step;
+  if (rows <= 0 || columns <= 0) return;
+  const std::ptrdiff_t stride = field.stride();
+  thread_local std::vector<RowRead> reads;
+  thread_local std::vector<std::pair<int, std::uint32_t>> under;
+  reads.resize(vs.segs.size());
+  for (int j = 0; j < rows; ++j) {
+    const int y = range.y + (band.row_begin + j) * step;
+    for (std::size_t k = 0; k < vs.segs.size(); ++k) {
+      const SegmentReader& seg = vs.segs[k];
+      RowRead& r = reads[k];
+      const int row = y + seg.start_y;
+      if (seg.x_major) {  // rows: the shortest rise and one more; the predecessor's own row and the one above
+        const int lowest = static_cast<int>(std::floor(seg.steps * seg.slope));
+        r.end = seg.plane + static_cast<std::ptrdiff_t>(row + lowest) * stride + seg.start_x + seg.sign * seg.steps;
+        r.before = seg.plane + static_cast<std::ptrdiff_t>(row) * stride + seg.start_x - seg.sign;
+        r.end_other = stride, r.before_other = -stride;
+        std::tie(r.end_mask, r.before_mask) = vs.masks[k];
+      } else {
+        const int shift = seg.offset[row + seg.steps] - seg.offset[row];
+        r.end = seg.plane + static_cast<std::ptrdiff_t>(row + seg.steps) * stride + seg.start_x + seg.sign * shift;
+        r.before = seg.plane + static_cast<std::ptrdiff_t>(row - 1) * stride + seg.start_x - seg.sign * seg.back[row];
+        r.end_mask = r.before_mask = nullptr;
+      }
+    }
+    under.clear();
+    row_sums(reads, range.x, columns, static_cast<std::uint32_t>(vs.budget), under);
+    examined += static_cast<std::size_t>(columns);
+    for (const auto& [i, sum] : under) found.push_back({static_cast<double>(sum) / vs.norm + vs.extra, scale_index, variant, range.x + i * step, y});
+  }
+}
+
 void search_band(const DirectionalField& field, int variant, const VariantSearch& vs, const Band& band, int scale_index, const SearchSettings& s,
                  std::vector<Candidate>& found, std::vector<std::uint8_t>& skipped, std::size_t& examined) {
   if (vs.hopeless) return;
+  if (vs.by_rows) return search_band_by_rows(field, variant, vs, band, scale_index, s, found, examined);
   const int width = field.size().width, step = s.step;
   const cv::Rect& range = vs.range;
   const std::vector<SegmentReader>& segs = vs.segs;
@@ -359,9 +416,10 @@ void search_band(const DirectionalField& field, int variant, const VariantSearch
 void search_field(const DirectionalField& field, double sigma, int scale_index, const std::vector<TemplateVariant>& variants,
                   const SearchSettings& s, double max_apparent, std::vector<std::vector<Candidate>>& by_template, SearchStats& stats) {
   std::vector<VariantSearch> searches;
+  RowMasks row_masks(field);
   int rows = 0;  // the tallest placement grid
   for (const TemplateVariant& v : variants) {
-    searches.emplace_back(field, v, s, sigma, max_apparent);
+    searches.emplace_back(field, v, s, sigma, max_apparent, row_masks);
     rows = std::max(rows, (searches.back().range.height + s.step - 1) / s.step);
   }
   std::vector<Band> bands;

@@ -1,0 +1,58 @@
+#pragma once
+// The matcher's inner loop for the placement step of 2 pixels (the reference's): a template's
+// summed costs at 16 neighbouring placements of one row at once, with AVX2.
+//
+// Along a row of placements each template piece reads its two prefix sums from two rows of its
+// channel plane at consecutive addresses, so 32 pixels of both rows are loaded in two vectors
+// each and subtracted in 16-bit lanes (the sums are modulo 2^16, their differences exact); the
+// even lanes are the placements, widened to 32 bits and added up. An x-major piece's ends sit on
+// one of two rows depending on the column it starts in (its digital line steps down or not
+// before it): both rows are loaded and blended with a per-column mask of the channel
+// (RowMasks). No placement is skipped; the row's 16 stop together once every one is over the
+// budget. The scalar search with its Lipschitz skip (match.cpp) serves other steps and machines
+// without AVX2.
+#include <cstdint>
+#include <vector>
+
+#include "field.hpp"
+
+namespace vp::fdcm {
+
+// One template piece at one row of placements: its sums for the placement at x are
+// end[x] - before[x], where for an x-major piece end[x] is read end_other further instead
+// wherever end_mask[x] is all ones (and before[x] likewise); y-major pieces have no masks.
+struct RowRead {
+  const Prefix* end = nullptr;
+  const Prefix* before = nullptr;
+  const std::int16_t* end_mask = nullptr;
+  const std::int16_t* before_mask = nullptr;
+  std::ptrdiff_t end_other = 0, before_other = 0;
+};
+
+// Per x-major channel and piece length, which start columns put a piece's ends on the other row,
+// for one field; built on first use. Masks run `kRowSlack` columns past the image for the lanes
+// of a row's last, partial group of 16 placements.
+class RowMasks {
+ public:
+  static constexpr int kRowSlack = 64;
+  explicit RowMasks(const DirectionalField& field);
+  // All ones at start column X where the piece of `steps` steps from X ends one row below its
+  // shortest rise, floor(steps · slope).
+  const std::int16_t* end(int channel, int steps);
+  // All ones at start column X whose predecessor lies on the row above.
+  const std::int16_t* before(int channel);
+
+ private:
+  const DirectionalField& field_;
+  std::vector<std::vector<std::int16_t>> end_, before_;  // end_ by channel * (max steps + 1) + steps
+};
+
+// Whether this machine runs the vector search for placement step `step`.
+bool row_sums_available(int step);
+
+// The placements x = x0 + 2i, i in [0, count), of one row: appends (i, sum) for each whose sum
+// of every piece is at most `budget`. The sums must fit 31 bits.
+void row_sums(const std::vector<RowRead>& reads, int x0, int count, std::uint32_t budget,
+              std::vector<std::pair<int, std::uint32_t>>& under);
+
+}  // namespace vp::fdcm
