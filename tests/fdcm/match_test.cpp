@@ -179,6 +179,56 @@ TEST(Match, SearchAgreesWithAnExhaustiveScan) {
   EXPECT_TRUE(search(native, edges, set, variants, s, scratch).detections.empty());
 }
 
+// Every placement of the step grid under the threshold is a candidate, with its exact cost, at
+// every step: step 2 runs the vector search (row_sums.hpp) where the machine has it, the others
+// the scalar search with its Lipschitz skip. Queries of odd sizes leave partial groups of 16.
+class SearchAtStep : public ::testing::TestWithParam<int> {};
+
+TEST_P(SearchAtStep, FindsEveryPlacementUnderTheThreshold) {
+  const int step = GetParam();
+  std::mt19937 rng(11);
+  const cv::Size size(157, 83);
+  const LineSet query = random_template(rng, size, 40);
+  const QueryEdges edges = QueryEdges::from_lines(query.segments, size);
+  const FieldSettings fs{60, 30.0, 0.5};
+  const DirectionalField native(edges.at_scale(1.0, Channels(60, size)), size, fs);
+  const TemplateSet set = one_template(random_template(rng, {31, 47}, 7));
+  SearchSettings s;
+  s.scale_base = 1.3;
+  s.scale_from = -1;
+  s.scale_to = 0;
+  s.aspect_from = -1;
+  s.aspect_to = 1;
+  s.step = step;
+  s.threshold = 0.3;
+  s.top_k = 1;
+  const std::vector<TemplateVariant> variants = make_variants(set, s, native);
+  std::size_t under = 0;
+  double best = std::numeric_limits<double>::infinity();
+  for (double sigma : query_scales(s)) {
+    const cv::Size scaled = edges.scaled_size(sigma);
+    const DirectionalField field(edges.at_scale(sigma, Channels(60, scaled)), scaled, fs);
+    for (const TemplateVariant& v : variants) {
+      for (int y = -v.reach.y; y + v.reach.y + v.reach.height <= scaled.height; y += step) {
+        for (int x = -v.reach.x; x + v.reach.x + v.reach.width <= scaled.width; x += step) {
+          const double cost = placement_cost(field, v, {x, y}, s);
+          under += cost <= s.threshold ? 1 : 0;
+          best = std::min(best, cost);
+        }
+      }
+    }
+  }
+  ASSERT_GT(under, 10u) << "the threshold should keep some placements";
+  SearchScratch scratch;
+  SearchStats stats;
+  const Detections found = search(native, edges, set, variants, s, scratch, &stats);
+  EXPECT_EQ(stats.candidates, under);
+  ASSERT_EQ(found.detections.size(), 1u);
+  EXPECT_NEAR(found.detections.front().cost, best, 1e-12);
+}
+
+INSTANTIATE_TEST_SUITE_P(Steps, SearchAtStep, ::testing::Values(1, 2, 3));
+
 // A threshold equal to a placement's cost keeps that placement: the budget of summed units must
 // not be floor(threshold * norm) alone, which rounds just below the sum for many costs.
 TEST(Match, ThresholdEqualToAPlacementCostKeepsIt) {
