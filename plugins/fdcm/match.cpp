@@ -41,7 +41,7 @@ struct SegmentReader {
   std::ptrdiff_t next_row;  // stride × the placement step: where the next row of placements reads
   int channel, start_x, start_y, steps, sign;
   bool x_major;
-  double slope;
+  int lowest_rise;  // x-major: floor(steps · slope), the rise of the line's end over `steps` or one less
 
   // A placement reads two sums per piece from as many channel planes, more streams than the
   // hardware prefetcher follows: ask for the next cache line along the row, and for the lines
@@ -78,7 +78,7 @@ std::vector<SegmentReader> readers(const DirectionalField& field, const Template
   for (const PlacedSegment& s : v.segments) {
     const ChannelLines& lines = field.channels().lines(s.channel);
     out.push_back({field.plane(s.channel), lines.offset.data(), lines.back.data(), field.stride(), field.stride() * step, s.channel, s.start.x,
-                   s.start.y, s.steps, lines.sign, lines.x_major, lines.slope});
+                   s.start.y, s.steps, lines.sign, lines.x_major, static_cast<int>(std::floor(s.steps * lines.slope))});
   }
   return out;
 }
@@ -347,8 +347,7 @@ void search_band_by_rows(const DirectionalField& field, int variant, const Varia
       RowRead& r = reads[k];
       const int row = y + seg.start_y;
       if (seg.x_major) {  // rows: the shortest rise and one more; the predecessor's own row and the one above
-        const int lowest = static_cast<int>(std::floor(seg.steps * seg.slope));
-        r.end = seg.plane + static_cast<std::ptrdiff_t>(row + lowest) * stride + seg.start_x + seg.sign * seg.steps;
+        r.end = seg.plane + static_cast<std::ptrdiff_t>(row + seg.lowest_rise) * stride + seg.start_x + seg.sign * seg.steps;
         r.before = seg.plane + static_cast<std::ptrdiff_t>(row) * stride + seg.start_x - seg.sign;
         r.end_other = stride, r.before_other = -stride;
         std::tie(r.end_mask, r.before_mask) = vs.masks[k];

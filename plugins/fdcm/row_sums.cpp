@@ -52,14 +52,20 @@ namespace {
 
 [[gnu::target("avx2"), gnu::always_inline]] inline __m256i load(const void* p) { return _mm256_loadu_si256(static_cast<const __m256i*>(p)); }
 
+// Each piece's rows are read as streams along the row, more streams than the hardware prefetcher
+// follows: ask for the cache line four groups of placements ahead (measured best of 1 to 8).
+constexpr int kAhead = 128;
+
 // 32 pixels' prefix sums from `at`, or from `at + other` where the mask is all ones.
 [[gnu::target("avx2"), gnu::always_inline]] inline void read32(const Prefix* at, const std::int16_t* mask, std::ptrdiff_t other, __m256i& lo,
                                                                 __m256i& hi) {
   lo = load(at);
   hi = load(at + 16);
+  _mm_prefetch(reinterpret_cast<const char*>(at + kAhead), _MM_HINT_T0);
   if (mask != nullptr) {
     lo = _mm256_blendv_epi8(lo, load(at + other), load(mask));
     hi = _mm256_blendv_epi8(hi, load(at + other + 16), load(mask + 16));
+    _mm_prefetch(reinterpret_cast<const char*>(at + other + kAhead), _MM_HINT_T0);
   }
 }
 
@@ -79,8 +85,8 @@ namespace {
     __m256i sums1 = _mm256_and_si256(over, _mm256_cmpgt_epi32(lane, _mm256_set1_epi32(count - i - 9)));
     std::size_t k = 0;
     while (k < n) {
-      // Four pieces between checks: checking after every one costs more than it stops.
-      const std::size_t stop = std::min(n, k + 4);
+      // Two pieces between checks: measured faster than checking after every one, or after 3 to 6.
+      const std::size_t stop = std::min(n, k + 2);
       for (; k < stop; ++k) {
         const RowRead& r = reads[k];
         __m256i e0, e1, b0, b1;
