@@ -3,6 +3,7 @@
 #include "row_sums.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -10,7 +11,7 @@
 #include <numbers>
 #include <oneapi/tbb/enumerable_thread_specific.h>
 #include <oneapi/tbb/parallel_for.h>
-#include <oneapi/tbb/parallel_invoke.h>
+#include <oneapi/tbb/task_arena.h>
 #include <string>
 #include <tuple>
 
@@ -452,12 +453,16 @@ Detections search(const DirectionalField& native, const QueryEdges& edges, const
     }
   }
 
-  SearchStats counts;
-  std::vector<std::vector<Candidate>> by_template(templates.templates.size());
-  auto build = [&](std::size_t k) -> const DirectionalField* {
+  // Scales are shared out to workers, largest first, each building its scale's field in a
+  // scratch field of its own and searching it: building several small fields side by side keeps
+  // both cores busier than building each with both (the field's phases scale poorly on 2 cores).
+  const std::size_t workers = std::max<std::size_t>(1, std::min<std::size_t>(sigmas.size(), tbb::this_task_arena::max_concurrency()));
+  if (scratch.fields.size() < workers) scratch.fields.resize(workers);
+  std::vector<std::vector<std::vector<Candidate>>> by_scale(sigmas.size(), std::vector<std::vector<Candidate>>(templates.templates.size()));
+  std::vector<SearchStats> scale_counts(sigmas.size());
+  auto build = [&](std::size_t k, std::unique_ptr<DirectionalField>& into) -> const DirectionalField* {
     const double sigma = sigmas[k];
     if (std::abs(sigma - 1.0) <= 1e-12) return &native;
-    std::unique_ptr<DirectionalField>& into = scratch.fields[k & 1];
     const cv::Size size = edges.scaled_size(sigma);
     const ChannelPixels pixels = edges.at_scale(sigma, Channels(native.settings().channels, size));
     const FieldSettings& want = native.settings(), *have = into ? &into->settings() : nullptr;
@@ -468,17 +473,18 @@ Detections search(const DirectionalField& native, const QueryEdges& edges, const
     }
     return into.get();
   };
-  // One field build does not keep both cores busy: the next scale's is built while this one is searched.
-  const DirectionalField* current = build(0);
-  for (std::size_t k = 0; k < sigmas.size(); ++k) {
-    const DirectionalField* next = nullptr;
-    auto search_this = [&] { search_field(*current, sigmas[k], static_cast<int>(k), variants, s, max_apparent, by_template, counts); };
-    if (k + 1 < sigmas.size()) {
-      tbb::parallel_invoke(search_this, [&] { next = build(k + 1); });
-    } else {
-      search_this();
+  std::atomic<std::size_t> next{0};
+  tbb::parallel_for(std::size_t{0}, workers, [&](std::size_t w) {
+    for (std::size_t k = next++; k < sigmas.size(); k = next++) {
+      search_field(*build(k, scratch.fields[w]), sigmas[k], static_cast<int>(k), variants, s, max_apparent, by_scale[k], scale_counts[k]);
     }
-    current = next;
+  });
+  SearchStats counts;
+  std::vector<std::vector<Candidate>> by_template(templates.templates.size());
+  for (std::size_t k = 0; k < sigmas.size(); ++k) {
+    counts.placements += scale_counts[k].placements;
+    counts.candidates += scale_counts[k].candidates;
+    for (std::size_t t = 0; t < by_template.size(); ++t) by_template[t].insert(by_template[t].end(), by_scale[k][t].begin(), by_scale[k][t].end());
   }
   if (stats != nullptr) *stats = counts;
 

@@ -86,9 +86,9 @@ struct SearchStats {
 };
 
 // The fields of the scaled queries, kept from query to query so that their memory is reused:
-// two, so that the next scale's field is built while the current one is searched.
+// one per worker of the search (one per core).
 struct SearchScratch {
-  std::unique_ptr<DirectionalField> fields[2];
+  std::vector<std::unique_ptr<DirectionalField>> fields;
 };
 
 // Searches the query at every scale: `native` is its field at scale 1 (used as is), the other
