@@ -177,7 +177,7 @@ VP_HOT void prefix_row(const Fixed* __restrict d, const Prefix* __restrict above
 }
 
 // Prefix sums of an x-major channel, row by row: the predecessor of (x, y) is (x - sign, y - back[u])
-// (the same row or the one above, already summed). For the rows of a partial band, and without SSE2.
+// (the same row or the one above, already summed). For rows left below the blocks of 16, and without SSE2.
 VP_HOT void prefix_rows_x_major(const ChannelLines& lines, const Fixed* __restrict d, std::size_t row_stride, int rows, Prefix* plane,
                                 std::ptrdiff_t stride, int y0, int width) {
   const int sign = lines.sign;
@@ -204,7 +204,7 @@ VP_HOT void prefix_rows_x_major(const ChannelLines& lines, const Fixed* __restri
   out[4] = _mm_unpacklo_epi64(u2, u6), out[5] = _mm_unpackhi_epi64(u2, u6), out[6] = _mm_unpacklo_epi64(u3, u7), out[7] = _mm_unpackhi_epi64(u3, u7);
 }
 
-// Prefix sums of an x-major channel for a whole band of 16 rows, column by column in the lines'
+// Prefix sums of an x-major channel for a block of 16 rows, column by column in the lines'
 // direction: the predecessor of (x, y) is (x - sign, y - back[u]), the same step for every row of
 // the column, so the 16 rows advance together, as two registers of 8 16-bit lanes (sums are
 // modulo 2^16 anyway). The previous column stays in registers: reading it back from memory right
