@@ -67,8 +67,9 @@ ChannelRuns runs_of(const std::vector<cv::Point>& pixels, bool horizontal) {
   return out;
 }
 
-// Stamps are written in whole windows of 16-pixel chunks, never clipped: band rows carry
-// Disk::pad pixels of slack each side of the image, and a window's lanes beyond the disk hold τ.
+// Stamps are written in whole 16-pixel chunks, never clipped: band rows carry Disk::pad pixels
+// of slack each side of the image (a window's half, and at least a chunk: a row run's last chunk
+// may start at its last pixel), and a window's lanes beyond the disk hold τ.
 // Lanes of a window may also cover pixels another part of the same run is nearer to: each lane
 // still holds the distance to a real edge pixel, so the minimum over stamps stays exact.
 constexpr int kLanes = 16;
@@ -78,7 +79,7 @@ constexpr int kLanes = 16;
 // flat[dy]: 16 lanes of the row distance dy then 16 of τ, for a run's last partial chunk.
 struct Disk {
   int radius = 0;
-  int pad = 0;  // the widest window's half
+  int pad = kLanes;  // slack either side: the widest window's half, at least one chunk
   Fixed cap = 0;
   std::vector<std::vector<Fixed>> window, flat;
   std::vector<int> from;
@@ -332,6 +333,12 @@ void DirectionalField::rebuild(const ChannelPixels& edges, cv::Size size) {
   const FieldSettings& settings = settings_;
   if (size.width < 1 || size.height < 1) throw std::invalid_argument("directional field: empty query image");
   if (static_cast<int>(edges.pixels.size()) != settings.channels) throw std::invalid_argument("directional field: edge pixels for another channel count");
+  const cv::Rect image({0, 0}, size);  // stamps are not clipped: a pixel outside would write outside the rows' slack
+  for (const auto& list : edges.pixels) {
+    if (!std::all_of(list.begin(), list.end(), [&](cv::Point p) { return image.contains(p); })) {
+      throw std::invalid_argument("directional field: an edge pixel lies outside the image");
+    }
+  }
   if (size != size_ || channels_.count() != settings.channels) channels_ = Channels(settings.channels, size);
   size_ = size;
   const int q = settings.channels, width = size.width, height = size.height;
@@ -343,7 +350,9 @@ void DirectionalField::rebuild(const ChannelPixels& edges, cv::Size size) {
   plane_size_ = static_cast<std::size_t>(stride_) * static_cast<std::size_t>(height + 1);
   // Slack past the last plane: the vector search (row_sums.hpp) reads whole vectors, and both
   // rows an x-major piece may end on, a row and a vector beyond the image at most.
-  prefix_.reserve(plane_size_ * static_cast<std::size_t>(q) + 2 * static_cast<std::size_t>(stride_) + 64);
+  const std::size_t volume = plane_size_ * static_cast<std::size_t>(q), slack = 2 * static_cast<std::size_t>(stride_) + 64;
+  prefix_.reserve(volume + slack);
+  std::fill(prefix_.data() + volume, prefix_.data() + volume + slack, Prefix{0});  // read, never used: defined all the same
   // Only the zero border is cleared (row -1, columns -1 and width): the sweep writes the rest.
   for (int c = 0; c < q; ++c) {
     Prefix* plane = prefix_.data() + static_cast<std::size_t>(c) * plane_size_;

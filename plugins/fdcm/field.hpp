@@ -22,7 +22,7 @@
 // Every plane is stored row by row, so that the matcher, sliding a template along x, reads each
 // segment's two prefix sums from two streams of neighbouring addresses. A y-major channel's row
 // continues the row above it (one vector step); an x-major channel's pixel continues the pixel
-// before it on the same or the row above, so a band's rows are advanced together column by
+// before it on the same or the row above, so blocks of 16 rows are advanced together column by
 // column.
 #include <cstdint>
 #include <memory>
@@ -73,6 +73,7 @@ struct QueryEdges {
 
 class DirectionalField {
  public:
+  // Every edge pixel must lie inside `size` (std::invalid_argument otherwise).
   DirectionalField(const ChannelPixels& edges, cv::Size size, const FieldSettings& settings);
   // Rebuilds for another query with the same settings, reusing the memory where it suffices.
   void rebuild(const ChannelPixels& edges, cv::Size size);

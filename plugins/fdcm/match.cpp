@@ -453,9 +453,10 @@ Detections search(const DirectionalField& native, const QueryEdges& edges, const
     }
   }
 
-  // Scales are shared out to workers, largest first, each building its scale's field in a
-  // scratch field of its own and searching it: building several small fields side by side keeps
-  // both cores busier than building each with both (the field's phases scale poorly on 2 cores).
+  // Scales are shared out to one worker per core, largest first, each building its scale's field
+  // in a scratch field of its own and searching it: builds side by side keep the cores busier
+  // than each build spread over all of them (the field's phases scale poorly). Scratch fields
+  // only grow, and each worker's first is its largest, so they hold at most the largest scales.
   const std::size_t workers = std::max<std::size_t>(1, std::min<std::size_t>(sigmas.size(), tbb::this_task_arena::max_concurrency()));
   if (scratch.fields.size() < workers) scratch.fields.resize(workers);
   std::vector<std::vector<std::vector<Candidate>>> by_scale(sigmas.size(), std::vector<std::vector<Candidate>>(templates.templates.size()));

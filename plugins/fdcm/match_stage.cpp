@@ -2,7 +2,7 @@
 //   - id: match
 //     type: fdcm.Match
 //     in: {field: field.field, templates: templates.templates}
-//     params: {template_scale: 0.6761, scale_from: 0, scale_to: 7, aspect_from: -1, aspect_to: 1,
+//     params: {template_scale: 0.6761, scale_from: -7, scale_to: 0, aspect_from: -1, aspect_to: 1,
 //              step: 2, threshold: 0.12}
 //
 // Fast directional chamfer matching: every template over the scale, aspect and angle series at
@@ -11,6 +11,7 @@
 #include <chrono>
 #include <limits>
 #include <memory>
+#include <oneapi/tbb/task_arena.h>
 
 #include "match.hpp"
 #include "stages.hpp"
@@ -114,12 +115,19 @@ class MatchStage final : public Stage {
   }
 
   // The largest scaled query's field must be buildable: say so instead of running out of memory.
+  // The scaled queries' fields alive at once: one per worker of the search (one per core), each
+  // as large as the largest scale it builds (the largest first).
   void check_field_memory(const QueryEdges& query, const FieldSettings& field) const {
-    const double sigma = query_scales(s_).front();
-    const double bytes = sigma * query.size.width * sigma * query.size.height * field.channels * sizeof(Prefix);
+    const std::vector<double> sigmas = query_scales(s_);
+    const auto workers = static_cast<std::size_t>(std::max(1, tbb::this_task_arena::max_concurrency()));
+    double bytes = 0;
+    for (std::size_t k = 0; k < sigmas.size() && k < workers; ++k) {
+      bytes += sigmas[k] * query.size.width * sigmas[k] * query.size.height * field.channels * sizeof(Prefix);
+    }
     if (!(bytes <= kMaxFieldBytes)) {
-      throw Error("the query scaled by " + std::to_string(sigma) + " (scale_base^scale_to) would need a " + std::to_string(bytes / 1e9) +
-                  " GB field (limit " + std::to_string(kMaxFieldBytes / 1e9) + " GB): lower scale_to or scale_base");
+      throw Error("the query scaled by " + std::to_string(sigmas.front()) + " (scale_base^scale_to) and the next scales would need " +
+                  std::to_string(bytes / 1e9) + " GB of fields (limit " + std::to_string(kMaxFieldBytes / 1e9) +
+                  " GB): lower scale_to or scale_base");
     }
   }
   static constexpr double kMaxFieldBytes = 4e9;

@@ -9,14 +9,10 @@
 
 namespace vp::fdcm {
 
-RowMasks::RowMasks(const DirectionalField& field) : field_(field) {
-  const auto q = static_cast<std::size_t>(field.channels().count());
-  end_.resize(q * static_cast<std::size_t>(field.max_line_pixels() + 1));
-  before_.resize(q);
-}
+RowMasks::RowMasks(const DirectionalField& field) : field_(field) {}
 
 const std::int16_t* RowMasks::end(int channel, int steps) {
-  auto& mask = end_[static_cast<std::size_t>(channel) * static_cast<std::size_t>(field_.max_line_pixels() + 1) + static_cast<std::size_t>(steps)];
+  auto& mask = end_[{channel, steps}];
   if (!mask.empty()) return mask.data();
   const int width = field_.size().width;
   const ChannelLines& lines = field_.channels().lines(channel);
@@ -33,7 +29,7 @@ const std::int16_t* RowMasks::end(int channel, int steps) {
 }
 
 const std::int16_t* RowMasks::before(int channel) {
-  auto& mask = before_[static_cast<std::size_t>(channel)];
+  auto& mask = before_[channel];
   if (!mask.empty()) return mask.data();
   const int width = field_.size().width;
   const ChannelLines& lines = field_.channels().lines(channel);

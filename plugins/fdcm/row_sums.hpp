@@ -12,6 +12,8 @@
 // budget. The scalar search with its Lipschitz skip (match.cpp) serves other steps and machines
 // without AVX2.
 #include <cstdint>
+#include <map>
+#include <utility>
 #include <vector>
 
 #include "field.hpp"
@@ -30,8 +32,9 @@ struct RowRead {
 };
 
 // Per x-major channel and piece length, which start columns put a piece's ends on the other row,
-// for one field; built on first use. Masks run `kRowSlack` columns past the image for the lanes
-// of a row's last, partial group of 16 placements.
+// for one field; each mask is built on first use, so not thread-safe: the matcher asks for every
+// mask it needs before it searches in parallel. Masks run `kRowSlack` columns past the image for
+// the lanes of a row's last, partial group of 16 placements.
 class RowMasks {
  public:
   static constexpr int kRowSlack = 64;
@@ -44,7 +47,8 @@ class RowMasks {
 
  private:
   const DirectionalField& field_;
-  std::vector<std::vector<std::int16_t>> end_, before_;  // end_ by channel * (max steps + 1) + steps
+  std::map<std::pair<int, int>, std::vector<std::int16_t>> end_;  // by (channel, steps)
+  std::map<int, std::vector<std::int16_t>> before_;                // by channel
 };
 
 // Whether this machine runs the vector search for placement step `step`.

@@ -115,7 +115,7 @@ TEST(FdcmCli, QueryScalesBeyondMemoryAreAClearError) {
   write_house(dir.path());
   Result r = vpipe(demo(dir, (dir / "house.txt").string(), {"--set", "match.scale_to=40"}));
   EXPECT_NE(r.exit_code, 0);
-  EXPECT_THAT(r.err, HasSubstr("GB field"));
+  EXPECT_THAT(r.err, HasSubstr("GB of fields"));
   EXPECT_THAT(r.err, HasSubstr("lower scale_to or scale_base"));
 }
 

@@ -68,6 +68,33 @@ INSTANTIATE_TEST_SUITE_P(Settings, FieldMatchesDefinition,
                                            // stamp windows wider than the image; a last band holding one block of x-major rows and more
                                            FieldCase{{83, 52}, {20, 100.0, 3.0}, 6}));
 
+// A row run ending at the right border, on the last row of a full band, in the last channel,
+// with τ under one 16-pixel chunk: its last chunk of the run's own distance reaches furthest past
+// the image (AddressSanitizer would see a write past the rows' slack).
+TEST(Field, RowRunAtTheImageCornerWithSmallTau) {
+  const cv::Size size(20, 32);
+  const FieldSettings s{4, 5.0, 0.5};
+  const Channels channels(4, size);
+  ASSERT_TRUE(channels.lines(3).x_major);
+  ChannelPixels edges{std::vector<std::vector<cv::Point>>(4)};
+  edges.pixels[3] = {{17, 31}, {18, 31}, {19, 31}};
+  const DirectionalField field(edges, size, s);
+  for (int c = 0; c < 4; ++c) {
+    for (int y = 0; y < size.height; ++y) {
+      for (int x = 0; x < size.width; ++x) {
+        ASSERT_NEAR(static_cast<double>(field.cost_at(c, x, y)) / field.unit(), brute_dt3(edges, channels, s, c, {x, y}), 0.5 / field.unit() + 1e-9)
+            << c << " " << x << "," << y;
+      }
+    }
+  }
+}
+
+TEST(Field, EdgePixelOutsideTheImageIsAnError) {
+  ChannelPixels edges{std::vector<std::vector<cv::Point>>(4)};
+  edges.pixels[1] = {{3, 3}, {20, 3}};
+  EXPECT_THROW(DirectionalField(edges, {20, 10}, FieldSettings{4, 5.0, 0.5}), std::invalid_argument);
+}
+
 TEST(Field, NoEdgesCostsTauEverywhere) {
   const cv::Size size(23, 17);
   const FieldSettings s{12, 7.0, 0.5};

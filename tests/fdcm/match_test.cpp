@@ -3,11 +3,15 @@
 // scan finds; planted templates are found where they were put.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <limits>
 #include <random>
+#include <tuple>
 
 #include "match.hpp"
+#include "row_sums.hpp"
 
 namespace vp::fdcm {
 namespace {
@@ -179,55 +183,70 @@ TEST(Match, SearchAgreesWithAnExhaustiveScan) {
   EXPECT_TRUE(search(native, edges, set, variants, s, scratch).detections.empty());
 }
 
-// Every placement of the step grid under the threshold is a candidate, with its exact cost, at
-// every step: step 2 runs the vector search (row_sums.hpp) where the machine has it, the others
-// the scalar search with its Lipschitz skip. Queries of odd sizes leave partial groups of 16.
-class SearchAtStep : public ::testing::TestWithParam<int> {};
+// Every placement of the step grid under the threshold is a detection, with its exact cost, at
+// every step: step 2 runs the vector search (row_sums.hpp) where the machine has it — then every
+// placement is evaluated — the others the scalar search with its Lipschitz skip. The query's odd
+// width leaves partial groups of 16 placements; suppression is off (only identical boxes).
+class SearchAtStep : public ::testing::TestWithParam<std::tuple<int, double>> {};
 
 TEST_P(SearchAtStep, FindsEveryPlacementUnderTheThreshold) {
-  const int step = GetParam();
+  const auto [step, tau] = GetParam();
   std::mt19937 rng(11);
   const cv::Size size(157, 83);
   const LineSet query = random_template(rng, size, 40);
   const QueryEdges edges = QueryEdges::from_lines(query.segments, size);
-  const FieldSettings fs{60, 30.0, 0.5};
-  const DirectionalField native(edges.at_scale(1.0, Channels(60, size)), size, fs);
+  const FieldSettings fs{60, tau, 0.5};
+  const DirectionalField field(edges.at_scale(1.0, Channels(60, size)), size, fs);
   const TemplateSet set = one_template(random_template(rng, {31, 47}, 7));
   SearchSettings s;
-  s.scale_base = 1.3;
-  s.scale_from = -1;
-  s.scale_to = 0;
   s.aspect_from = -1;
   s.aspect_to = 1;
   s.step = step;
-  s.threshold = 0.3;
-  s.top_k = 1;
-  const std::vector<TemplateVariant> variants = make_variants(set, s, native);
-  std::size_t under = 0;
-  double best = std::numeric_limits<double>::infinity();
-  for (double sigma : query_scales(s)) {
-    const cv::Size scaled = edges.scaled_size(sigma);
-    const DirectionalField field(edges.at_scale(sigma, Channels(60, scaled)), scaled, fs);
-    for (const TemplateVariant& v : variants) {
-      for (int y = -v.reach.y; y + v.reach.y + v.reach.height <= scaled.height; y += step) {
-        for (int x = -v.reach.x; x + v.reach.x + v.reach.width <= scaled.width; x += step) {
-          const double cost = placement_cost(field, v, {x, y}, s);
-          under += cost <= s.threshold ? 1 : 0;
-          best = std::min(best, cost);
-        }
-      }
+  s.nms_iou = 1.0;
+  s.top_k = s.per_template_k = 1000000;
+  const std::vector<TemplateVariant> variants = make_variants(set, s, field);
+  struct Found {
+    cv::Rect box;
+    double cost;
+  };
+  std::vector<Found> all;
+  for (const TemplateVariant& v : variants) {
+    for (int y = -v.reach.y; y + v.reach.y + v.reach.height <= size.height; y += step) {
+      for (int x = -v.reach.x; x + v.reach.x + v.reach.width <= size.width; x += step) all.push_back({{x, y, v.box.width, v.box.height}, placement_cost(field, v, {x, y}, s)});
     }
   }
-  ASSERT_GT(under, 10u) << "the threshold should keep some placements";
+  // The threshold at the 60th cheapest placement's cost, exactly: placements costing it are kept.
+  std::vector<double> costs;
+  for (const Found& f : all) costs.push_back(f.cost);
+  ASSERT_GT(costs.size(), 1000u);
+  std::nth_element(costs.begin(), costs.begin() + 59, costs.end());
+  s.threshold = costs[59];
+  std::vector<Found> want;
+  std::copy_if(all.begin(), all.end(), std::back_inserter(want), [&](const Found& f) { return f.cost <= s.threshold; });
+  const std::size_t placements = all.size();
   SearchScratch scratch;
   SearchStats stats;
-  const Detections found = search(native, edges, set, variants, s, scratch, &stats);
-  EXPECT_EQ(stats.candidates, under);
-  ASSERT_EQ(found.detections.size(), 1u);
-  EXPECT_NEAR(found.detections.front().cost, best, 1e-12);
+  const Detections found = search(field, edges, set, variants, s, scratch, &stats);
+  if (step == 2 && row_sums_available(2)) {
+    EXPECT_EQ(stats.placements, placements) << "the vector search evaluates every placement";
+  } else {
+    EXPECT_LE(stats.placements, placements);
+  }
+  std::vector<Found> got;
+  for (const Detection& d : found.detections) got.push_back({d.box, d.cost});
+  auto order = [](const Found& a, const Found& b) {
+    return std::make_tuple(a.cost, a.box.x, a.box.y, a.box.width) < std::make_tuple(b.cost, b.box.x, b.box.y, b.box.width);
+  };
+  std::sort(want.begin(), want.end(), order);
+  std::sort(got.begin(), got.end(), order);
+  ASSERT_EQ(got.size(), want.size());
+  for (std::size_t i = 0; i < want.size(); ++i) {
+    EXPECT_EQ(got[i].box, want[i].box) << i;
+    EXPECT_NEAR(got[i].cost, want[i].cost, 1e-12) << i;
+  }
 }
 
-INSTANTIATE_TEST_SUITE_P(Steps, SearchAtStep, ::testing::Values(1, 2, 3));
+INSTANTIATE_TEST_SUITE_P(StepsAndTruncations, SearchAtStep, ::testing::Combine(::testing::Values(1, 2, 3), ::testing::Values(30.0, 6.5)));
 
 // A threshold equal to a placement's cost keeps that placement: the budget of summed units must
 // not be floor(threshold * norm) alone, which rounds just below the sum for many costs.
