@@ -49,7 +49,7 @@ namespace {
 [[gnu::target("avx2"), gnu::always_inline]] inline __m256i load(const void* p) { return _mm256_loadu_si256(static_cast<const __m256i*>(p)); }
 
 // Each piece's rows are read as streams along the row, more streams than the hardware prefetcher
-// follows: ask for the cache line four groups of placements ahead (measured best of 1 to 8).
+// follows: ask for the cache line four groups of placements ahead (measured best of 2, 4 and 8).
 constexpr int kAhead = 128;
 
 // 32 pixels' prefix sums from `at`, or from `at + other` where the mask is all ones.
