@@ -272,6 +272,10 @@ std::vector<double> query_scales(const SearchSettings& s) {
   return out;
 }
 
+std::size_t search_workers(std::size_t scales) {
+  return std::max<std::size_t>(1, std::min<std::size_t>(scales, static_cast<std::size_t>(std::max(1, tbb::this_task_arena::max_concurrency()))));
+}
+
 namespace {
 
 // Placements are pruned by a bound, not only cut short: every DT3 value is 1-Lipschitz in the
@@ -314,9 +318,9 @@ struct VariantSearch {
     by_rows = row_sums_available(s.step) && most + std::min(budget, most) < kLaneLimit;
     if (!by_rows) return;
     budget = std::min(budget, most);  // a budget above every possible sum keeps every placement either way
-    // Most pixels per cache line read first: an x-major piece reads two rows per end, so it goes
-    // ahead of a y-major one only if it is twice as long (on 32 turned bottles, 14 % fewer lines
-    // read before a group of placements is over the budget than longest first).
+    // Most pixels per row read first: an x-major piece reads two rows per end, so it goes ahead of
+    // a y-major one only if it is twice as long (fewer cache lines read before a group of
+    // placements is over the budget than longest first).
     auto pixels_per_row = [](const SegmentReader& seg) { return (seg.steps + 1) / (seg.x_major ? 2.0 : 1.0); };
     std::stable_sort(segs.begin(), segs.end(), [&](const SegmentReader& a, const SegmentReader& b) { return pixels_per_row(a) > pixels_per_row(b); });
     for (const SegmentReader& seg : segs) {
@@ -462,7 +466,7 @@ Detections search(const DirectionalField& native, const QueryEdges& edges, const
   // in a scratch field of its own and searching it: builds side by side keep the cores busier
   // than each build spread over all of them (the field's phases scale poorly). Scratch fields
   // only grow, and each worker's first is its largest, so they hold at most the largest scales.
-  const std::size_t workers = std::max<std::size_t>(1, std::min<std::size_t>(sigmas.size(), tbb::this_task_arena::max_concurrency()));
+  const std::size_t workers = search_workers(sigmas.size());
   if (scratch.fields.size() < workers) scratch.fields.resize(workers);
   std::vector<std::vector<std::vector<Candidate>>> by_scale(sigmas.size(), std::vector<std::vector<Candidate>>(templates.templates.size()));
   std::vector<SearchStats> scale_counts(sigmas.size());

@@ -81,6 +81,10 @@ double placement_cost(const DirectionalField& field, const TemplateVariant& v, c
 // The query scales searched, largest first.
 std::vector<double> query_scales(const SearchSettings& s);
 
+// How many scales search() builds and searches side by side (one per core, at most one per
+// scale): each holds a scratch field, as large as the largest scale it builds.
+std::size_t search_workers(std::size_t scales);
+
 struct SearchStats {
   std::size_t placements = 0;  // placements evaluated (the others were proven over the threshold by a neighbour)
   std::size_t candidates = 0;  // placements under the threshold, before suppression

@@ -11,7 +11,6 @@
 #include <chrono>
 #include <limits>
 #include <memory>
-#include <oneapi/tbb/task_arena.h>
 
 #include "match.hpp"
 #include "stages.hpp"
@@ -114,14 +113,13 @@ class MatchStage final : public Stage {
     }
   }
 
-  // The largest scaled query's field must be buildable: say so instead of running out of memory.
-  // The scaled queries' fields alive at once: one per worker of the search (one per core), each
-  // as large as the largest scale it builds (the largest first).
+  // The scaled queries' fields alive at once must be buildable: say so instead of running out of
+  // memory. One per worker of the search, the largest scales (each worker's first is its largest).
   void check_field_memory(const QueryEdges& query, const FieldSettings& field) const {
     const std::vector<double> sigmas = query_scales(s_);
-    const auto workers = static_cast<std::size_t>(std::max(1, tbb::this_task_arena::max_concurrency()));
+    const std::size_t workers = search_workers(sigmas.size());
     double bytes = 0;
-    for (std::size_t k = 0; k < sigmas.size() && k < workers; ++k) {
+    for (std::size_t k = 0; k < workers; ++k) {
       bytes += sigmas[k] * query.size.width * sigmas[k] * query.size.height * field.channels * sizeof(Prefix);
     }
     if (!(bytes <= kMaxFieldBytes)) {
