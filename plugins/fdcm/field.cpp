@@ -15,7 +15,7 @@ namespace vp::fdcm {
 
 namespace {
 
-using Fixed = std::int16_t;  // τ·unit + λ·unit stays below 2^15 (unit() keeps τ·unit <= 4096)
+using Fixed = std::int16_t;  // τ·unit + λ·unit stays below 2^15 (unit() keeps τ·unit <= 2048)
 
 // The hot loops are compiled twice, for AVX2 and for the x86-64 baseline, and picked at load time.
 #if defined(__x86_64__) && defined(__linux__) && !defined(VP_NO_CLONES)
@@ -342,8 +342,9 @@ void DirectionalField::rebuild(const ChannelPixels& edges, cv::Size size) {
   if (size != size_ || channels_.count() != settings.channels) channels_ = Channels(settings.channels, size);
   size_ = size;
   const int q = settings.channels, width = size.width, height = size.height;
-  // The finest unit (at most 1/128 px) that still lets a 16-pixel stretch of line at τ each fit 16 bits.
-  unit_ = std::clamp(static_cast<int>(65535.0 / (16.0 * settings.truncation)), 1, 128);
+  // The finest unit (at most 1/128 px) that still lets a 32-pixel stretch of line at τ fit 16 bits:
+  // the longer the pieces the matcher may read, the fewer reads per placement (1/68 px at τ = 30).
+  unit_ = std::clamp(static_cast<int>(65535.0 / (32.0 * settings.truncation)), 1, 128);
   cap_ = static_cast<int>(std::lround(settings.truncation * unit_));
   max_line_pixels_ = 65535 / cap_;
   stride_ = width + 2;

@@ -13,11 +13,12 @@
 // from precomputed disk profiles around the runs of that channel's edge pixels (edges are sparse;
 // a full distance transform per channel wastes its time on empty space), then the circular
 // min-plus pass across orientations, then the prefix sums — so only the prefix sums, 2 bytes per
-// pixel and channel, ever reach memory. Distances are fixed point (unit() steps per pixel, 128
-// for τ < 32; λ is rounded to the same unit), and the prefix sums are 16-bit, modulo 2^16: the difference of two is exact as
-// long as the true sum is below 2^16, so the matcher reads segments of at most
-// max_line_pixels() pixels (17 for τ = 30) and cuts longer ones. Half the bytes of 32-bit sums
-// is half the memory traffic of the search, which is what bounds it.
+// pixel and channel, ever reach memory. Distances are fixed point (unit() steps per pixel, 68
+// for τ = 30, 128 for τ <= 16; λ is rounded to the same unit), and the prefix sums are 16-bit,
+// modulo 2^16: the difference of two is exact as long as the true sum is below 2^16, so the
+// matcher reads segments of at most max_line_pixels() pixels (32 for τ = 30) and cuts longer
+// ones. Half the bytes of 32-bit sums is half the memory traffic of the search, which is what
+// bounds it.
 //
 // Every plane is stored row by row, so that the matcher, sliding a template along x, reads each
 // segment's two prefix sums from two streams of neighbouring addresses. A y-major channel's row
