@@ -35,6 +35,7 @@
 #include "bench_support.hpp"
 #include "fit_lines.hpp"
 #include "match.hpp"
+#include "row_sums.hpp"
 #include "support/fdcm_demo.hpp"
 #include "template_files.hpp"
 
@@ -260,9 +261,19 @@ void bench_templates(const Query& q) {
   one.templates.push_back(many.templates.front());
   const QueryEdges edges = QueryEdges::from_lines(q.lines, q.edges.size());
   SearchScratch scratch;
-  const double t1 = median_ms([&] { (void)search(field, edges, one, make_variants(one, s, field), s, scratch); });
-  const double t_many = median_ms([&] { (void)search(field, edges, many, make_variants(many, s, field), s, scratch); }, 1500);
-  const double per_template = (t_many - t1) / (kMany - 1);
+  auto extra_template_ms = [&](double& t1, double& t_many) {
+    t1 = median_ms([&] { (void)search(field, edges, one, make_variants(one, s, field), s, scratch); });
+    t_many = median_ms([&] { (void)search(field, edges, many, make_variants(many, s, field), s, scratch); }, 1500);
+    return (t_many - t1) / (kMany - 1);
+  };
+  double t1 = 0, t_many = 0;
+  const RowKernel kernel = row_kernel(s.step);
+  if (kernel == RowKernel::avx512) {  // the AVX2 kernel too, in the same run
+    limit_row_kernel(RowKernel::avx2);
+    std::printf("extra templates, AVX2 kernel: %.3f ms per extra template\n", extra_template_ms(t1, t_many));
+    limit_row_kernel(RowKernel::avx512);
+  }
+  const double per_template = extra_template_ms(t1, t_many);
   double plain_ms = 0, plain_best = 1e9;  // exhaustive search of one template over the 8 scaled fields (builds not counted)
   for (double sigma : query_scales(s)) {
     const cv::Size size = edges.scaled_size(sigma);
@@ -272,9 +283,10 @@ void bench_templates(const Query& q) {
     plain_best = std::min(plain_best, plain_search(plain, make_variants(one, s, field), scaled, s, kDemoField.truncation));
     plain_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   }
-  std::printf("extra templates (24 scale/aspect variants each): 1 template %.2f ms, %d templates %.2f ms -> %.3f ms per extra template "
+  const char* kernel_name = kernel == RowKernel::avx512 ? "AVX-512" : kernel == RowKernel::avx2 ? "AVX2" : "scalar";
+  std::printf("extra templates (24 scale/aspect variants each, %s kernel): 1 template %.2f ms, %d templates %.2f ms -> %.3f ms per extra template "
               "| exhaustive search %.0f ms per template (%.0fx; its best cost %.4f) | reference ~11 ms (%.1fx)\n",
-              t1, kMany, t_many, per_template, plain_ms, plain_ms / per_template, plain_best, 11.0 / per_template);
+              kernel_name, t1, kMany, t_many, per_template, plain_ms, plain_ms / per_template, plain_best, 11.0 / per_template);
 }
 
 void bench_memory(const Query& q) {

@@ -296,7 +296,8 @@ struct VariantSearch {
   std::uint64_t budget = 0;  // the largest sum whose cost (sum / norm + extra) is within the threshold
   std::uint64_t enough = 0;  // a sum that proves kSkipRadius pixels around over the threshold
   double per_pixel = 1, slack = 0;  // the bound's change per pixel of shift, and its constant
-  // The vector search (row_sums.hpp), when it runs here: each x-major piece's two masks.
+  // The vector search (row_sums.hpp), when it runs here: its kernel, each x-major piece's two masks.
+  RowKernel kernel = RowKernel::none;
   bool by_rows = false;
   std::vector<std::pair<const std::int16_t*, const std::int16_t*>> masks;
 
@@ -315,7 +316,8 @@ struct VariantSearch {
     // Its 32-bit lanes hold any sum plus the budget (a variant summing more is searched by the scalar loop).
     constexpr std::uint64_t kLaneLimit = (std::uint64_t{1} << 31) - 2;
     const std::uint64_t most = static_cast<std::uint64_t>(v.pixels) * static_cast<std::uint64_t>(field.cap());
-    by_rows = row_sums_available(s.step) && most + std::min(budget, most) < kLaneLimit;
+    kernel = row_kernel(s.step);
+    by_rows = kernel != RowKernel::none && most + std::min(budget, most) < kLaneLimit;
     if (!by_rows) return;
     budget = std::min(budget, most);  // a budget above every possible sum keeps every placement either way
     // Most pixels per row read first: an x-major piece reads two rows per end, so it goes ahead of
@@ -369,7 +371,7 @@ void search_band_by_rows(const DirectionalField& field, int variant, const Varia
       }
     }
     under.clear();
-    row_sums(reads, range.x, columns, static_cast<std::uint32_t>(vs.budget), under);
+    row_sums(vs.kernel, reads, range.x, columns, static_cast<std::uint32_t>(vs.budget), under);
     examined += static_cast<std::size_t>(columns);
     for (const auto& [i, sum] : under) found.push_back({static_cast<double>(sum) / vs.norm + vs.extra, scale_index, variant, range.x + i * step, y});
   }

@@ -9,8 +9,8 @@
 // one of two rows depending on the column it starts in (its digital line steps down or not
 // before it): both rows are loaded and blended with a per-column mask of the channel
 // (RowMasks). No placement is skipped; the row's 16 stop together once every one is over the
-// budget. The scalar search with its Lipschitz skip (match.cpp) serves other steps and machines
-// without AVX2.
+// budget. With AVX-512 the same runs in one vector of 32 lanes. The scalar search with its
+// Lipschitz skip (match.cpp) serves other steps and machines without AVX2.
 #include <cstdint>
 #include <map>
 #include <utility>
@@ -51,12 +51,20 @@ class RowMasks {
   std::map<int, std::vector<std::int16_t>> before_;                // by channel
 };
 
-// Whether this machine runs the vector search for placement step `step`.
-bool row_sums_available(int step);
+// The vector kernels, narrowest first: 16 placements in two AVX2 vectors, or in one AVX-512
+// vector (fewer instructions per piece: measured 9 % faster per extra template where the CPU has
+// both). none: the scalar search (match.cpp).
+enum class RowKernel { none, avx2, avx512 };
+
+// The widest kernel this machine runs for placement step `step` (only step 2 has any), and at
+// most the limit below.
+RowKernel row_kernel(int step);
+// For tests and benchmarks: from now on row_kernel() returns at most `widest`.
+void limit_row_kernel(RowKernel widest);
 
 // The placements x = x0 + 2i, i in [0, count), of one row: appends (i, sum) for each whose sum
-// of every piece is at most `budget`. The sums must fit 31 bits.
-void row_sums(const std::vector<RowRead>& reads, int x0, int count, std::uint32_t budget,
+// of every piece is at most `budget`. The sums must fit 31 bits; `kernel` must run here.
+void row_sums(RowKernel kernel, const std::vector<RowRead>& reads, int x0, int count, std::uint32_t budget,
               std::vector<std::pair<int, std::uint32_t>>& under);
 
 }  // namespace vp::fdcm

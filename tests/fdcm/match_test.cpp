@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <iterator>
 #include <limits>
 #include <random>
@@ -184,9 +185,10 @@ TEST(Match, SearchAgreesWithAnExhaustiveScan) {
 }
 
 // Every placement of the step grid under the threshold is a detection, with its exact cost, at
-// every step: step 2 runs the vector search (row_sums.hpp) where the machine has it — then every
-// placement is evaluated — the others the scalar search with its Lipschitz skip. The query's odd
-// width leaves partial groups of 16 placements; suppression is off (only identical boxes).
+// every step: step 2 with each vector kernel (row_sums.hpp) the machine has — then every
+// placement is evaluated — and with the scalar search, which the other steps run, with its
+// Lipschitz skip. The query's odd width leaves partial groups of 16 placements; suppression is
+// off (only identical boxes).
 class SearchAtStep : public ::testing::TestWithParam<std::tuple<int, double>> {};
 
 TEST_P(SearchAtStep, FindsEveryPlacementUnderTheThreshold) {
@@ -215,34 +217,55 @@ TEST_P(SearchAtStep, FindsEveryPlacementUnderTheThreshold) {
       for (int x = -v.reach.x; x + v.reach.x + v.reach.width <= size.width; x += step) all.push_back({{x, y, v.box.width, v.box.height}, placement_cost(field, v, {x, y}, s)});
     }
   }
-  // The threshold at the 60th cheapest placement's cost, exactly: placements costing it are kept.
+  // Thresholds at the 60th cheapest placement's cost, exactly (placements costing it are kept), and
+  // at step 2 also at the dearest: every cost the kernels sum is compared (too slow at step 1,
+  // whose suppression is quadratic in the detections).
   std::vector<double> costs;
   for (const Found& f : all) costs.push_back(f.cost);
   ASSERT_GT(costs.size(), 1000u);
   std::nth_element(costs.begin(), costs.begin() + 59, costs.end());
-  s.threshold = costs[59];
-  std::vector<Found> want;
-  std::copy_if(all.begin(), all.end(), std::back_inserter(want), [&](const Found& f) { return f.cost <= s.threshold; });
-  const std::size_t placements = all.size();
-  SearchScratch scratch;
-  SearchStats stats;
-  const Detections found = search(field, edges, set, variants, s, scratch, &stats);
-  if (step == 2 && row_sums_available(2)) {
-    EXPECT_EQ(stats.placements, placements) << "the vector search evaluates every placement";
-  } else {
-    EXPECT_LE(stats.placements, placements);
-  }
-  std::vector<Found> got;
-  for (const Detection& d : found.detections) got.push_back({d.box, d.cost});
-  auto order = [](const Found& a, const Found& b) {
-    return std::make_tuple(a.cost, a.box.x, a.box.y, a.box.width) < std::make_tuple(b.cost, b.box.x, b.box.y, b.box.width);
-  };
-  std::sort(want.begin(), want.end(), order);
-  std::sort(got.begin(), got.end(), order);
-  ASSERT_EQ(got.size(), want.size());
-  for (std::size_t i = 0; i < want.size(); ++i) {
-    EXPECT_EQ(got[i].box, want[i].box) << i;
-    EXPECT_NEAR(got[i].cost, want[i].cost, 1e-12) << i;
+  struct AllKernelsAgain {
+    ~AllKernelsAgain() { limit_row_kernel(RowKernel::avx512); }
+  } restore;  // also when an assertion returns early
+  std::vector<double> thresholds{costs[59]};
+  if (step == 2) thresholds.push_back(*std::max_element(costs.begin(), costs.end()));
+  for (const double threshold : thresholds) {
+    SCOPED_TRACE("threshold " + std::to_string(threshold));
+    s.threshold = threshold;
+    std::vector<Found> want;
+    std::copy_if(all.begin(), all.end(), std::back_inserter(want), [&](const Found& f) { return f.cost <= s.threshold; });
+    const std::size_t placements = all.size();
+    auto order = [](const Found& a, const Found& b) {
+      return std::make_tuple(a.cost, a.box.x, a.box.y, a.box.width) < std::make_tuple(b.cost, b.box.x, b.box.y, b.box.width);
+    };
+    std::sort(want.begin(), want.end(), order);
+    // At step 2 every kernel this machine has, and the scalar search; at other steps the scalar search.
+    const std::vector<RowKernel> kernels = step == 2 ? std::vector{RowKernel::none, RowKernel::avx2, RowKernel::avx512} : std::vector{RowKernel::avx512};
+    for (RowKernel kernel : kernels) {
+      limit_row_kernel(kernel);
+      const RowKernel used = row_kernel(step);
+      if (step == 2 && used != kernel) {
+        std::printf("(kernel %d does not run on this machine: not tested)\n", static_cast<int>(kernel));
+        continue;
+      }
+      SCOPED_TRACE("kernel " + std::to_string(static_cast<int>(used)));
+      SearchScratch scratch;
+      SearchStats stats;
+      const Detections found = search(field, edges, set, variants, s, scratch, &stats);
+      if (used != RowKernel::none) {
+        EXPECT_EQ(stats.placements, placements) << "the vector search evaluates every placement";
+      } else {
+        EXPECT_LE(stats.placements, placements);
+      }
+      std::vector<Found> got;
+      for (const Detection& d : found.detections) got.push_back({d.box, d.cost});
+      std::sort(got.begin(), got.end(), order);
+      ASSERT_EQ(got.size(), want.size());
+      for (std::size_t i = 0; i < want.size(); ++i) {
+        EXPECT_EQ(got[i].box, want[i].box) << i;
+        EXPECT_NEAR(got[i].cost, want[i].cost, 1e-12) << i;
+      }
+    }
   }
 }
 
