@@ -349,9 +349,9 @@ void DirectionalField::rebuild(const ChannelPixels& edges, cv::Size size) {
   max_line_pixels_ = 65535 / cap_;
   stride_ = width + 2;
   plane_size_ = static_cast<std::size_t>(stride_) * static_cast<std::size_t>(height + 1);
-  // Slack past the last plane: the vector search (row_sums.hpp) reads whole vectors, and both
-  // rows an x-major piece may end on, a row and a vector beyond the image at most.
-  const std::size_t volume = plane_size_ * static_cast<std::size_t>(q), slack = 2 * static_cast<std::size_t>(stride_) + 64;
+  // Slack past the last plane: the vector search (row_sums.hpp) reads both rows an x-major piece
+  // may end on, and whole groups of placements past a row's end.
+  const std::size_t volume = plane_size_ * static_cast<std::size_t>(q), slack = 2 * static_cast<std::size_t>(stride_) + 2 * kReadPastRow;
   prefix_.reserve(volume + slack);
   std::fill(prefix_.data() + volume, prefix_.data() + volume + slack, Prefix{0});  // read, never used: defined all the same
   // Only the zero border is cleared (row -1, columns -1 and width): the sweep writes the rest.

@@ -103,6 +103,9 @@ class DirectionalField {
   // y * stride() + x of it, for x in [-1, width] and y in [-1, height).
   [[nodiscard]] const Prefix* plane(int c) const { return prefix_.data() + static_cast<std::size_t>(c) * plane_size_ + stride_ + 1; }
   [[nodiscard]] std::ptrdiff_t stride() const { return stride_; }
+  // How far (pixels) the vector search may read past the end of a row, for the placements past
+  // the row's last one in its last group of 64: the planes are followed by that much, and two rows.
+  static constexpr int kReadPastRow = 128;
 
  private:
   [[nodiscard]] std::size_t index(int c, int x, int y) const {

@@ -9,8 +9,9 @@
 // one of two rows depending on the column it starts in (its digital line steps down or not
 // before it): both rows are loaded and blended with a per-column mask of the channel
 // (RowMasks). No placement is skipped; the row's 16 stop together once every one is over the
-// budget. With AVX-512 the same runs in one vector of 32 lanes. The scalar search with its
-// Lipschitz skip (match.cpp) serves other steps and machines without AVX2.
+// budget. Four such groups, 64 placements, are summed together, so that each piece is set up
+// once for all of them. With AVX-512 a group's 32 pixels are one vector. The scalar search with
+// its Lipschitz skip (match.cpp) serves other steps and machines without AVX2.
 #include <cstdint>
 #include <map>
 #include <utility>
@@ -34,10 +35,10 @@ struct RowRead {
 // Per x-major channel and piece length, which start columns put a piece's ends on the other row,
 // for one field; each mask is built on first use, so not thread-safe: the matcher asks for every
 // mask it needs before it searches in parallel. Masks run `kRowSlack` columns past the image for
-// the lanes of a row's last, partial group of 16 placements.
+// the lanes of a row's last, partial step of 64 placements.
 class RowMasks {
  public:
-  static constexpr int kRowSlack = 64;
+  static constexpr int kRowSlack = DirectionalField::kReadPastRow;
   explicit RowMasks(const DirectionalField& field);
   // All ones at start column X where the piece of `steps` steps from X ends one row below its
   // shortest rise, floor(steps · slope).
@@ -51,9 +52,8 @@ class RowMasks {
   std::map<int, std::vector<std::int16_t>> before_;                // by channel
 };
 
-// The vector kernels, narrowest first: 16 placements in two AVX2 vectors, or in one AVX-512
-// vector (fewer instructions per piece: measured 9 % faster per extra template where the CPU has
-// both). none: the scalar search (match.cpp).
+// The vector kernels, narrowest first: a group of 16 placements in two AVX2 vectors, or in one
+// AVX-512 vector (fewer instructions per piece). none: the scalar search (match.cpp).
 enum class RowKernel { none, avx2, avx512 };
 
 // The widest kernel this machine runs for placement step `step` (only step 2 has any), and at
