@@ -13,7 +13,6 @@
 #include <oneapi/tbb/parallel_for.h>
 #include <oneapi/tbb/task_arena.h>
 #include <string>
-#include <tuple>
 
 namespace vp::fdcm {
 
@@ -296,10 +295,11 @@ struct VariantSearch {
   std::uint64_t budget = 0;  // the largest sum whose cost (sum / norm + extra) is within the threshold
   std::uint64_t enough = 0;  // a sum that proves kSkipRadius pixels around over the threshold
   double per_pixel = 1, slack = 0;  // the bound's change per pixel of shift, and its constant
-  // The vector search (row_sums.hpp), when it runs here: its kernel, each x-major piece's two masks.
+  // The vector search (row_sums.hpp), when it runs here: its kernel, and each piece's reads for
+  // the placements at y = 0.
   RowKernel kernel = RowKernel::none;
   bool by_rows = false;
-  std::vector<std::pair<const std::int16_t*, const std::int16_t*>> masks;
+  std::vector<RowRead> first_row;
 
   VariantSearch(const DirectionalField& field, const TemplateVariant& v, const SearchSettings& s, double sigma, double max_apparent,
                 RowMasks& row_masks)
@@ -325,9 +325,22 @@ struct VariantSearch {
     // placements is over the budget than longest first).
     auto pixels_per_row = [](const SegmentReader& seg) { return (seg.steps + 1) / (seg.x_major ? 2.0 : 1.0); };
     std::stable_sort(segs.begin(), segs.end(), [&](const SegmentReader& a, const SegmentReader& b) { return pixels_per_row(a) > pixels_per_row(b); });
+    // Each piece's reads for placements at y = 0, less a y-major piece's sideways shift, which
+    // depends on the row: a row of placements at y adds y rows to them (and that shift).
+    const std::ptrdiff_t stride = field.stride();
     for (const SegmentReader& seg : segs) {
-      masks.emplace_back(seg.x_major ? row_masks.end(seg.channel, seg.steps) + seg.start_x : nullptr,
-                         seg.x_major ? row_masks.before(seg.channel) + seg.start_x : nullptr);
+      RowRead r;
+      if (seg.x_major) {  // rows: the shortest rise and one more; the predecessor's own row and the one above
+        r.end = seg.plane + static_cast<std::ptrdiff_t>(seg.start_y + seg.lowest_rise) * stride + seg.start_x + seg.sign * seg.steps;
+        r.before = seg.plane + static_cast<std::ptrdiff_t>(seg.start_y) * stride + seg.start_x - seg.sign;
+        r.end_other = stride, r.before_other = -stride;
+        r.end_mask = row_masks.end(seg.channel, seg.steps) + seg.start_x;
+        r.before_mask = row_masks.before(seg.channel) + seg.start_x;
+      } else {
+        r.end = seg.plane + static_cast<std::ptrdiff_t>(seg.start_y + seg.steps) * stride + seg.start_x;
+        r.before = seg.plane + static_cast<std::ptrdiff_t>(seg.start_y - 1) * stride + seg.start_x;
+      }
+      first_row.push_back(r);
     }
   }
 };
@@ -351,23 +364,19 @@ void search_band_by_rows(const DirectionalField& field, int variant, const Varia
   const std::ptrdiff_t stride = field.stride();
   thread_local std::vector<RowRead> reads;
   thread_local std::vector<std::pair<int, std::uint32_t>> under;
-  reads.resize(vs.segs.size());
+  reads = vs.first_row;
   for (int j = 0; j < rows; ++j) {
     const int y = range.y + (band.row_begin + j) * step;
-    for (std::size_t k = 0; k < vs.segs.size(); ++k) {
-      const SegmentReader& seg = vs.segs[k];
+    const std::ptrdiff_t down = static_cast<std::ptrdiff_t>(y) * stride;
+    for (std::size_t k = 0; k < reads.size(); ++k) {
+      const RowRead& first = vs.first_row[k];
       RowRead& r = reads[k];
-      const int row = y + seg.start_y;
-      if (seg.x_major) {  // rows: the shortest rise and one more; the predecessor's own row and the one above
-        r.end = seg.plane + static_cast<std::ptrdiff_t>(row + seg.lowest_rise) * stride + seg.start_x + seg.sign * seg.steps;
-        r.before = seg.plane + static_cast<std::ptrdiff_t>(row) * stride + seg.start_x - seg.sign;
-        r.end_other = stride, r.before_other = -stride;
-        std::tie(r.end_mask, r.before_mask) = vs.masks[k];
-      } else {
-        const int shift = seg.offset[row + seg.steps] - seg.offset[row];
-        r.end = seg.plane + static_cast<std::ptrdiff_t>(row + seg.steps) * stride + seg.start_x + seg.sign * shift;
-        r.before = seg.plane + static_cast<std::ptrdiff_t>(row - 1) * stride + seg.start_x - seg.sign * seg.back[row];
-        r.end_mask = r.before_mask = nullptr;
+      r.end = first.end + down;
+      r.before = first.before + down;
+      if (const SegmentReader& seg = vs.segs[k]; !seg.x_major) {  // its line's sideways steps from this row
+        const int row = y + seg.start_y;
+        r.end += seg.sign * (seg.offset[row + seg.steps] - seg.offset[row]);
+        r.before -= seg.sign * seg.back[row];
       }
     }
     under.clear();
