@@ -19,12 +19,18 @@ const std::int16_t* RowMasks::end(int channel, int steps) {
   const ChannelLines& lines = field_.channels().lines(channel);
   const int lowest = static_cast<int>(std::floor(steps * lines.slope));
   mask.assign(static_cast<std::size_t>(width + kRowSlack), 0);
-  for (int x = 0; x < width; ++x) {
-    const int u = lines.sign > 0 ? x : width - 1 - x;
-    if (u + steps >= static_cast<int>(lines.offset.size())) continue;  // no piece starting here fits the image
-    const int rise = lines.offset[static_cast<std::size_t>(u + steps)] - lines.offset[static_cast<std::size_t>(u)] - lowest;
-    if (rise != 0 && rise != 1) throw std::logic_error("fdcm: a digital line rose other than floor(n t) or one more");
-    mask[static_cast<std::size_t>(x)] = static_cast<std::int16_t>(-rise);
+  // Along the line u = x (or width - 1 - x); from u >= fits no piece fits the image. Loops without
+  // branches: a template search asks for thousands of these.
+  const int fits = std::clamp(static_cast<int>(lines.offset.size()) - steps, 0, width);
+  const int* offset = lines.offset.data();
+  std::int16_t* out = mask.data();
+  if (lines.sign > 0) {
+    for (int u = 0; u < fits; ++u) out[u] = static_cast<std::int16_t>(lowest - (offset[u + steps] - offset[u]));
+  } else {
+    for (int u = 0; u < fits; ++u) out[width - 1 - u] = static_cast<std::int16_t>(lowest - (offset[u + steps] - offset[u]));
+  }
+  if (std::any_of(out, out + width, [](std::int16_t v) { return v != 0 && v != -1; })) {
+    throw std::logic_error("fdcm: a digital line rose other than floor(n t) or one more");
   }
   return mask.data();
 }
