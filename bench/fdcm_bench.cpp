@@ -269,9 +269,9 @@ void bench_templates(const Query& q) {
   double t1 = 0, t_many = 0;
   const RowKernel kernel = row_kernel(s.step);
   if (kernel == RowKernel::avx512) {  // the AVX2 kernel too, in the same run
-    limit_row_kernel(RowKernel::avx2);
+    const RowKernel before = limit_row_kernel(RowKernel::avx2);
     std::printf("extra templates, AVX2 kernel: %.3f ms per extra template\n", extra_template_ms(t1, t_many));
-    limit_row_kernel(RowKernel::avx512);
+    limit_row_kernel(before);
   }
   const double per_template = extra_template_ms(t1, t_many);
   double plain_ms = 0, plain_best = 1e9;  // exhaustive search of one template over the 8 scaled fields (builds not counted)

@@ -349,8 +349,8 @@ void DirectionalField::rebuild(const ChannelPixels& edges, cv::Size size) {
   max_line_pixels_ = 65535 / cap_;
   stride_ = width + 2;
   plane_size_ = static_cast<std::size_t>(stride_) * static_cast<std::size_t>(height + 1);
-  // Slack past the last plane: the vector search (row_sums.hpp) reads both rows an x-major piece
-  // may end on, and whole groups of placements past a row's end.
+  // Slack past the last plane: the vector search (row_sums.hpp) reads whole steps of placements,
+  // up to kReadPastRow pixels past a row's last one (two rows more as a margin).
   const std::size_t volume = plane_size_ * static_cast<std::size_t>(q), slack = 2 * static_cast<std::size_t>(stride_) + 2 * kReadPastRow;
   prefix_.reserve(volume + slack);
   std::fill(prefix_.data() + volume, prefix_.data() + volume + slack, Prefix{0});  // read, never used: defined all the same

@@ -14,7 +14,7 @@
 // a full distance transform per channel wastes its time on empty space), then the circular
 // min-plus pass across orientations, then the prefix sums — so only the prefix sums, 2 bytes per
 // pixel and channel, ever reach memory. Distances are fixed point (unit() steps per pixel, 68
-// for τ = 30, 128 for τ <= 16; λ is rounded to the same unit), and the prefix sums are 16-bit,
+// for τ = 30, 128 for τ < 16; λ is rounded to the same unit), and the prefix sums are 16-bit,
 // modulo 2^16: the difference of two is exact as long as the true sum is below 2^16, so the
 // matcher reads segments of at most max_line_pixels() pixels (32 for τ = 30) and cuts longer
 // ones. Half the bytes of 32-bit sums is half the memory traffic of the search, which is what
@@ -103,8 +103,9 @@ class DirectionalField {
   // y * stride() + x of it, for x in [-1, width] and y in [-1, height).
   [[nodiscard]] const Prefix* plane(int c) const { return prefix_.data() + static_cast<std::size_t>(c) * plane_size_ + stride_ + 1; }
   [[nodiscard]] std::ptrdiff_t stride() const { return stride_; }
-  // How far (pixels) the vector search may read past the end of a row, for the placements past
-  // the row's last one in its last group of 64: the planes are followed by that much, and two rows.
+  // How far (pixels) the vector search may read past a row's last placement, for the lanes past
+  // it in the row's last step of 64 placements; the planes are followed by twice that, and two
+  // rows more as a margin.
   static constexpr int kReadPastRow = 128;
 
  private:

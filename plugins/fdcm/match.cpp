@@ -313,7 +313,9 @@ struct VariantSearch {
     per_pixel = static_cast<double>(v.pixels) * field.unit();
     slack = v.pixels + per_pixel;
     enough = static_cast<std::uint64_t>(std::ceil(static_cast<double>(budget) + slack + per_pixel * kSkipRadius));
-    // Its 32-bit lanes hold any sum plus the budget (a variant summing more is searched by the scalar loop).
+    // Its 32-bit lanes hold any sum plus the budget (a variant summing more is searched by the
+    // scalar loop). Lanes past a row's end start over the budget and then add meaningless
+    // differences: they are never reported, and only delay their step's stop if they wrap.
     constexpr std::uint64_t kLaneLimit = (std::uint64_t{1} << 31) - 2;
     const std::uint64_t most = static_cast<std::uint64_t>(v.pixels) * static_cast<std::uint64_t>(field.cap());
     kernel = row_kernel(s.step);
@@ -353,7 +355,7 @@ struct Band {
 };
 constexpr int kBandRows = 24;
 
-// The vector search of one band: every placement, 16 of a row at a time.
+// The vector search of one band: every placement, 64 of a row at a time.
 void search_band_by_rows(const DirectionalField& field, int variant, const VariantSearch& vs, const Band& band, int scale_index,
                          const SearchSettings& s, std::vector<Candidate>& found, std::size_t& examined) {
   const int step = s.step;
@@ -441,6 +443,7 @@ void search_field(const DirectionalField& field, double sigma, int scale_index, 
   for (const TemplateVariant& v : variants) {
     searches.emplace_back(field, v, s, sigma, max_apparent, row_masks);
     rows = std::max(rows, (searches.back().range.height + s.step - 1) / s.step);
+    if (searches.back().by_rows) stats.kernel = std::max(stats.kernel, searches.back().kernel);
   }
   std::vector<Band> bands;
   for (int r = 0; r < rows; r += kBandRows) bands.push_back({r, std::min(rows, r + kBandRows)});
@@ -505,6 +508,7 @@ Detections search(const DirectionalField& native, const QueryEdges& edges, const
   for (std::size_t k = 0; k < sigmas.size(); ++k) {
     counts.placements += scale_counts[k].placements;
     counts.candidates += scale_counts[k].candidates;
+    counts.kernel = std::max(counts.kernel, scale_counts[k].kernel);
     for (std::size_t t = 0; t < by_template.size(); ++t) by_template[t].insert(by_template[t].end(), by_scale[k][t].begin(), by_scale[k][t].end());
   }
   if (stats != nullptr) *stats = counts;

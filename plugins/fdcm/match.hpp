@@ -27,6 +27,7 @@
 #include <vp/vision/template_set.hpp>
 
 #include "field.hpp"
+#include "row_sums.hpp"
 
 namespace vp::fdcm {
 
@@ -88,6 +89,7 @@ std::size_t search_workers(std::size_t scales);
 struct SearchStats {
   std::size_t placements = 0;  // placements evaluated (the others were proven over the threshold by a neighbour)
   std::size_t candidates = 0;  // placements under the threshold, before suppression
+  RowKernel kernel = RowKernel::none;  // the vector kernel that summed them, if any (row_sums.hpp)
 };
 
 // The fields of the scaled queries, kept from query to query so that their memory is reused:

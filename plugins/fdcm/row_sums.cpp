@@ -24,14 +24,13 @@ const std::int16_t* RowMasks::end(int channel, int steps) {
   const int fits = std::clamp(static_cast<int>(lines.offset.size()) - steps, 0, width);
   const int* offset = lines.offset.data();
   std::int16_t* out = mask.data();
-  if (lines.sign > 0) {
-    for (int u = 0; u < fits; ++u) out[u] = static_cast<std::int16_t>(lowest - (offset[u + steps] - offset[u]));
-  } else {
-    for (int u = 0; u < fits; ++u) out[width - 1 - u] = static_cast<std::int16_t>(lowest - (offset[u + steps] - offset[u]));
+  int other = 0;  // non-zero if a rise was neither 0 nor 1
+  for (int u = 0; u < fits; ++u) {
+    const int rise = offset[u + steps] - offset[u] - lowest;
+    other |= rise & ~1;
+    out[lines.sign > 0 ? u : width - 1 - u] = static_cast<std::int16_t>(-rise);
   }
-  if (std::any_of(out, out + width, [](std::int16_t v) { return v != 0 && v != -1; })) {
-    throw std::logic_error("fdcm: a digital line rose other than floor(n t) or one more");
-  }
+  if (other != 0) throw std::logic_error("fdcm: a digital line rose other than floor(n t) or one more");
   return mask.data();
 }
 
@@ -51,7 +50,7 @@ namespace {
 std::atomic<RowKernel> widest_allowed{RowKernel::avx512};
 }  // namespace
 
-void limit_row_kernel(RowKernel widest) { widest_allowed = widest; }
+RowKernel limit_row_kernel(RowKernel widest) { return widest_allowed.exchange(widest); }
 
 #if defined(__x86_64__) && defined(__GNUC__)
 
@@ -90,6 +89,8 @@ constexpr std::size_t kCheckEvery = 2;
 // all 64 (measured 12-15 % faster per extra template than 16 at a time), with a prefetch for each
 // cache line they read.
 constexpr int kGroups = 4;
+static_assert(DirectionalField::kReadPastRow >= 32 * kGroups && RowMasks::kRowSlack >= 32 * kGroups,
+              "the field's and the masks' slack cover a step's reads past a row");
 
 [[gnu::target("avx2")]] void row_sums_avx2(const std::vector<RowRead>& reads, int x0, int count, std::uint32_t budget,
                                            std::vector<std::pair<int, std::uint32_t>>& under) {

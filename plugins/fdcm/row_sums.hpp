@@ -1,6 +1,6 @@
 #pragma once
 // The matcher's inner loop for the placement step of 2 pixels (the reference's): a template's
-// summed costs at 16 neighbouring placements of one row at once, with AVX2.
+// summed costs at 64 neighbouring placements of one row at once, with AVX2 or AVX-512.
 //
 // Along a row of placements each template piece reads its two prefix sums from two rows of its
 // channel plane at consecutive addresses, so 32 pixels of both rows are loaded in two vectors
@@ -8,9 +8,8 @@
 // even lanes are the placements, widened to 32 bits and added up. An x-major piece's ends sit on
 // one of two rows depending on the column it starts in (its digital line steps down or not
 // before it): both rows are loaded and blended with a per-column mask of the channel
-// (RowMasks). No placement is skipped; the row's 16 stop together once every one is over the
-// budget. Four such groups, 64 placements, are summed together, so that each piece is set up
-// once for all of them. With AVX-512 a group's 32 pixels are one vector. The scalar search with
+// (RowMasks). No placement is skipped. Groups of 16 placements are summed four at a time, so
+// that each piece is set up once for 64; the 64 stop together once every one is over the budget. With AVX-512 a group's 32 pixels are one vector. The scalar search with
 // its Lipschitz skip (match.cpp) serves other steps and machines without AVX2.
 #include <cstdint>
 #include <map>
@@ -59,8 +58,9 @@ enum class RowKernel { none, avx2, avx512 };
 // The widest kernel this machine runs for placement step `step` (only step 2 has any), and at
 // most the limit below.
 RowKernel row_kernel(int step);
-// For tests and benchmarks: from now on row_kernel() returns at most `widest`.
-void limit_row_kernel(RowKernel widest);
+// For tests and benchmarks: from now on row_kernel() returns at most `widest`; returns the limit
+// it replaces.
+RowKernel limit_row_kernel(RowKernel widest);
 
 // The placements x = x0 + 2i, i in [0, count), of one row: appends (i, sum) for each whose sum
 // of every piece is at most `budget`. The sums must fit 31 bits; `kernel` must run here.

@@ -187,7 +187,7 @@ TEST(Match, SearchAgreesWithAnExhaustiveScan) {
 // Every placement of the step grid under the threshold is a detection, with its exact cost, at
 // every step: step 2 with each vector kernel (row_sums.hpp) the machine has — then every
 // placement is evaluated — and with the scalar search, which the other steps run, with its
-// Lipschitz skip. The query's odd width leaves partial groups of 16 placements; suppression is
+// Lipschitz skip. The query's odd width leaves partial steps of 64 placements; suppression is
 // off (only identical boxes).
 class SearchAtStep : public ::testing::TestWithParam<std::tuple<int, double>> {};
 
@@ -224,8 +224,9 @@ TEST_P(SearchAtStep, FindsEveryPlacementUnderTheThreshold) {
   for (const Found& f : all) costs.push_back(f.cost);
   ASSERT_GT(costs.size(), 1000u);
   std::nth_element(costs.begin(), costs.begin() + 59, costs.end());
-  struct AllKernelsAgain {
-    ~AllKernelsAgain() { limit_row_kernel(RowKernel::avx512); }
+  struct KernelLimitAgain {
+    RowKernel limit = limit_row_kernel(RowKernel::avx512);
+    ~KernelLimitAgain() { limit_row_kernel(limit); }
   } restore;  // also when an assertion returns early
   std::vector<double> thresholds{costs[59]};
   if (step == 2) thresholds.push_back(*std::max_element(costs.begin(), costs.end()));
@@ -252,6 +253,7 @@ TEST_P(SearchAtStep, FindsEveryPlacementUnderTheThreshold) {
       SearchScratch scratch;
       SearchStats stats;
       const Detections found = search(field, edges, set, variants, s, scratch, &stats);
+      EXPECT_EQ(stats.kernel, used) << "the kernel that ran";
       if (used != RowKernel::none) {
         EXPECT_EQ(stats.placements, placements) << "the vector search evaluates every placement";
       } else {
@@ -270,6 +272,51 @@ TEST_P(SearchAtStep, FindsEveryPlacementUnderTheThreshold) {
 }
 
 INSTANTIATE_TEST_SUITE_P(StepsAndTruncations, SearchAtStep, ::testing::Combine(::testing::Values(1, 2, 3), ::testing::Values(30.0, 6.5)));
+
+// Narrow queries leave rows of placements shorter than a step of 64 and end in every partial
+// step: each vector kernel must find what the scalar search finds, every cost compared.
+TEST(Match, VectorKernelsAgreeWithTheScalarSearchOnNarrowQueries) {
+  std::mt19937 rng(23);
+  const LineSet shape = random_template(rng, {11, 15}, 4);
+  SearchSettings s;
+  s.aspect_from = -1;
+  s.aspect_to = 1;
+  s.threshold = 1.0;  // everything
+  s.nms_iou = 1.0;
+  s.top_k = s.per_template_k = 1000000;
+  struct KernelLimitAgain {
+    RowKernel limit = limit_row_kernel(RowKernel::avx512);
+    ~KernelLimitAgain() { limit_row_kernel(limit); }
+  } restore;
+  for (const int width : {13, 17, 40, 64, 65, 97, 129, 131, 160}) {
+    SCOPED_TRACE("width " + std::to_string(width));
+    const cv::Size size(width, 37);
+    const QueryEdges edges = QueryEdges::from_lines(random_template(rng, size, 12).segments, size);
+    const DirectionalField field(edges.at_scale(1.0, Channels(60, size)), size, FieldSettings{60, 30.0, 0.5});
+    const TemplateSet set = one_template(shape);
+    const std::vector<TemplateVariant> variants = make_variants(set, s, field);
+    std::vector<std::vector<std::tuple<int, int, int, double>>> found;  // per kernel: x, y, width, cost
+    for (RowKernel kernel : {RowKernel::none, RowKernel::avx2, RowKernel::avx512}) {
+      limit_row_kernel(kernel);
+      if (row_kernel(2) != kernel) continue;  // not on this machine
+      SearchScratch scratch;
+      std::vector<std::tuple<int, int, int, double>> list;
+      for (const Detection& d : search(field, edges, set, variants, s, scratch).detections) list.emplace_back(d.box.x, d.box.y, d.box.width, d.cost);
+      std::sort(list.begin(), list.end());
+      found.push_back(std::move(list));
+    }
+    ASSERT_FALSE(found.empty());
+    EXPECT_FALSE(found.front().empty()) << "the template fits";
+    for (std::size_t k = 1; k < found.size(); ++k) {
+      ASSERT_EQ(found[k].size(), found[0].size()) << "kernel " << k;
+      for (std::size_t i = 0; i < found[0].size(); ++i) {
+        EXPECT_EQ(std::get<0>(found[k][i]), std::get<0>(found[0][i]));
+        EXPECT_EQ(std::get<1>(found[k][i]), std::get<1>(found[0][i]));
+        EXPECT_NEAR(std::get<3>(found[k][i]), std::get<3>(found[0][i]), 1e-12);
+      }
+    }
+  }
+}
 
 // A threshold equal to a placement's cost keeps that placement: the budget of summed units must
 // not be floor(threshold * norm) alone, which rounds just below the sum for many costs.
