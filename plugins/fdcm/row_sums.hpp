@@ -9,8 +9,9 @@
 // one of two rows depending on the column it starts in (its digital line steps down or not
 // before it): both rows are loaded and blended with a per-column mask of the channel
 // (RowMasks). No placement is skipped. Groups of 16 placements are summed four at a time, so
-// that each piece is set up once for 64; the 64 stop together once every one is over the budget. With AVX-512 a group's 32 pixels are one vector. The scalar search with
-// its Lipschitz skip (match.cpp) serves other steps and machines without AVX2.
+// that each piece is set up once for 64; the 64 stop together once every one is over the
+// budget. With AVX-512 a group's 32 pixels are one vector. The scalar search with its Lipschitz
+// skip (match.cpp) serves other steps and machines without AVX2.
 #include <cstdint>
 #include <map>
 #include <utility>
