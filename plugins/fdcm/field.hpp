@@ -17,8 +17,7 @@
 // for τ = 30, 128 for τ < 16; λ is rounded to the same unit), and the prefix sums are 16-bit,
 // modulo 2^16: the difference of two is exact as long as the true sum is below 2^16, so the
 // matcher reads segments of at most max_line_pixels() pixels (32 for τ = 30) and cuts longer
-// ones. Half the bytes of 32-bit sums is half the memory traffic of the search, which is what
-// bounds it.
+// ones. Half the bytes of 32-bit sums: half the field's memory, and of what the search reads.
 //
 // Every plane is stored row by row, so that the matcher, sliding a template along x, reads each
 // segment's two prefix sums from two streams of neighbouring addresses. A y-major channel's row

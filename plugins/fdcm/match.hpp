@@ -18,7 +18,7 @@
 // term (paper 000, section III-C) favours the largest apparent size additively.
 //
 // No placement under the threshold is lost: a placement's sum is cut short only once it exceeds
-// the threshold (sums only grow). At the placement step of 2 on machines with AVX2, 16
+// the threshold (sums only grow). At the placement step of 2 on machines with AVX2, 64
 // placements of a row are summed at once (row_sums.hpp); otherwise a placement is also skipped
 // when a neighbour's sum proves, by a Lipschitz bound (match.cpp), that it exceeds the threshold.
 #include <memory>
