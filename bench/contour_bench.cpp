@@ -42,7 +42,8 @@ cv::Mat synthetic_outlines(cv::Size size) {
   std::mt19937 rng(42);
   std::uniform_int_distribution<int> x(0, size.width - 1), y(0, size.height - 1), r(10, size.width / 5);
   cv::Mat edges = cv::Mat::zeros(size, CV_8U);
-  for (int i = 0; i < 40; ++i) cv::ellipse(edges, cv::Point(x(rng), y(rng)), cv::Size(r(rng), r(rng)), i * 17.0, 0, 360, 255);
+  for (int i = 0; i < 40; ++i)
+    cv::ellipse(edges, cv::Point(x(rng), y(rng)), cv::Size(r(rng), r(rng)), i * 17.0, 0, 360, 255);
   return edges;
 }
 
@@ -57,12 +58,15 @@ std::vector<EdgeInput> ray_cast_inputs() {
   const cv::Mat shipped = cv::imread((dir / "ray_edges.pgm").string(), cv::IMREAD_GRAYSCALE);
   if (photo.empty() || shipped.empty()) {
     std::printf("(real data not found in %s: synthetic outlines instead)\n", dir.c_str());
-    return {{"400x400 synthetic", synthetic_outlines({400, 400})}, {"600x450 synthetic", synthetic_outlines({600, 450})}};
+    return {{"400x400 synthetic", synthetic_outlines({400, 400})},
+            {"600x450 synthetic", synthetic_outlines({600, 450})}};
   }
   cv::Mat small;
   cv::resize(photo, small, {400, 400}, 0, 0, cv::INTER_AREA);
-  return {{"400x400 Canny of ray.jpg", edges::canny_edges(edges::to_gray8(small), test::shipped_canny_settings()).map.edges},
-          {"600x450 Canny of ray.jpg", edges::canny_edges(edges::to_gray8(photo), test::shipped_canny_settings()).map.edges},
+  return {{"400x400 Canny of ray.jpg",
+           edges::canny_edges(edges::to_gray8(small), test::shipped_canny_settings()).map.edges},
+          {"600x450 Canny of ray.jpg",
+           edges::canny_edges(edges::to_gray8(photo), test::shipped_canny_settings()).map.edges},
           {"600x450 ray_edges.pgm", shipped}};
 }
 
@@ -82,7 +86,8 @@ void bench_ray_cast() {
 
 void bench_edges() {
   const cv::Mat photo = cv::imread((data_dir() / "fdcm_liu/ray.jpg").string(), cv::IMREAD_COLOR);
-  const cv::Mat page = cv::imread((data_dir() / "ikea/Chair/stefan/manual_pages/page_4_96dpi.png").string(), cv::IMREAD_COLOR);
+  const cv::Mat page =
+      cv::imread((data_dir() / "ikea/Chair/stefan/manual_pages/page_4_96dpi.png").string(), cv::IMREAD_COLOR);
   if (photo.empty() || page.empty()) {
     std::printf("edges: real data not found in %s, skipped\n", data_dir().c_str());
     return;
@@ -90,18 +95,25 @@ void bench_edges() {
   std::printf("edges: whole edge kernels vs bare cv::Canny(gray, 50, 150, L2) on the same image (median ms)\n");
   for (const auto& [name, image] : {std::pair{"ray.jpg 600x450", photo}, std::pair{"manual page_4 794x1123", page}}) {
     const cv::Mat gray = edges::to_gray8(image);
-    const double bare = median_ms([&] { cv::Mat e; cv::Canny(gray, e, 50, 150, 3, true); });
-    const double canny = median_ms([&] { auto r = edges::canny_edges(edges::to_gray8(image), test::shipped_canny_settings()); });
+    const double bare = median_ms([&] {
+      cv::Mat e;
+      cv::Canny(gray, e, 50, 150, 3, true);
+    });
+    const double canny =
+        median_ms([&] { auto r = edges::canny_edges(edges::to_gray8(image), test::shipped_canny_settings()); });
     const double lines = median_ms([&] { auto r = edges::line_art_edges(edges::to_gray8(image), {}); });
-    std::printf("  %-22s cv::Canny %6.3f ms   edges.Canny %6.3f ms (%4.1fx)   edges.FromLineArt %6.3f ms (%4.1fx)\n", name, bare,
-                canny, canny / bare, lines, lines / bare);
+    std::printf("  %-22s cv::Canny %6.3f ms   edges.Canny %6.3f ms (%4.1fx)   edges.FromLineArt %6.3f ms (%4.1fx)\n",
+                name, bare, canny, canny / bare, lines, lines / bare);
   }
   cv::Mat ink;
   cv::threshold(edges::to_gray8(page), ink, 128, 255, cv::THRESH_BINARY_INV);
-  const double opencv = median_ms([&] { cv::Mat t; cv::ximgproc::thinning(ink, t, cv::ximgproc::THINNING_ZHANGSUEN); });
+  const double opencv = median_ms([&] {
+    cv::Mat t;
+    cv::ximgproc::thinning(ink, t, cv::ximgproc::THINNING_ZHANGSUEN);
+  });
   const double sparse = median_ms([&] { cv::Mat t = edges::zhang_suen_thinning(ink); });
-  std::printf("  thinning the manual page's ink: cv::ximgproc::thinning %.3f ms   sparse Zhang-Suen %.3f ms => %.1fx\n", opencv, sparse,
-              opencv / sparse);
+  std::printf("  thinning the manual page's ink: cv::ximgproc::thinning %.3f ms   sparse Zhang-Suen %.3f ms => %.1fx\n",
+              opencv, sparse, opencv / sparse);
 }
 
 }  // namespace
@@ -113,8 +125,10 @@ int main(int argc, char** argv) {
   std::vector<std::string> which(argv + 1, argv + argc);
   if (which.empty()) which = {"raycast", "edges"};
   for (const std::string& w : which) {
-    if (w == "raycast") bench_ray_cast();
-    else if (w == "edges") bench_edges();
+    if (w == "raycast")
+      bench_ray_cast();
+    else if (w == "edges")
+      bench_edges();
     else {
       std::fprintf(stderr, "unknown benchmark '%s' (raycast, edges)\n", w.c_str());
       return 2;

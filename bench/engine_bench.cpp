@@ -82,13 +82,15 @@ void overhead() {
     double t = best_of(5, plan, 1);
     if (n == 0) base = t;
     double per_stage = n == 0 ? 0 : (t - base) / n / kItems * 1e6;
-    std::printf("  %-8d %-12.2f %-14.3f %s\n", n, t * 1e3, t / kItems * 1e6, n == 0 ? "(baseline: source only)" : std::to_string(per_stage).c_str());
+    std::printf("  %-8d %-12.2f %-14.3f %s\n", n, t * 1e3, t / kItems * 1e6,
+                n == 0 ? "(baseline: source only)" : std::to_string(per_stage).c_str());
     if (n == depths[3]) {
       slope_stages = n;
       slope_time = t - base;
     }
   }
-  std::printf("  => engine overhead per stage per item: %.3f us (target < 2 us)\n\n", slope_time / slope_stages / kItems * 1e6);
+  std::printf("  => engine overhead per stage per item: %.3f us (target < 2 us)\n\n",
+              slope_time / slope_stages / kItems * 1e6);
 }
 
 void scaling() {
@@ -113,7 +115,8 @@ void memory() {
   seconds_to_run(plan_of(chain(100000, 4)), 2);
   long after_100k = peak_rss_kb();
   std::printf("memory: peak RSS, 4 no-op stages, --jobs 2\n");
-  std::printf("  before: %ld KiB, after 10,000 items: %ld KiB, after 100,000 items: %ld KiB\n", start, after_10k, after_100k);
+  std::printf("  before: %ld KiB, after 10,000 items: %ld KiB, after 100,000 items: %ld KiB\n", start, after_10k,
+              after_100k);
   std::printf("  => growth from 10k to 100k items: %.1f MiB (the item list itself; items in flight are bounded)\n\n",
               static_cast<double>(after_100k - after_10k) / 1024.0);
 }

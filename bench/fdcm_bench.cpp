@@ -12,6 +12,8 @@
 // Data from VP_DATA_DIR (default ../shared/data): fdcm_liu/ray_edges.pgm and handdrawn_bottle.txt.
 // Usage: vp_fdcm_bench [field|demo|template|memory]...   (default: all). Threads: VP_BENCH_THREADS
 // (default 2). `vp_fdcm_bench costmap FILE.png` draws docs/fdcm.md's cost map picture instead.
+#include <oneapi/tbb/global_control.h>
+#include <oneapi/tbb/parallel_for.h>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -23,16 +25,14 @@
 #include <limits>
 #include <memory>
 #include <numbers>
-#include <oneapi/tbb/global_control.h>
-#include <oneapi/tbb/parallel_for.h>
 #include <opencv2/core/utility.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <string>
 #include <vector>
 
-#include "field.hpp"
 #include "bench_support.hpp"
+#include "field.hpp"
 #include "fit_lines.hpp"
 #include "match.hpp"
 #include "row_sums.hpp"
@@ -64,7 +64,8 @@ Query load_query() {
   if (map.empty()) {
     std::printf("(%s not found: a synthetic 600x450 query instead)\n", file.c_str());
     map = cv::Mat::zeros(450, 600, CV_8U);
-    for (int i = 0; i < 60; ++i) cv::ellipse(map, {(i * 97) % 600, (i * 61) % 450}, {20 + i % 50, 10 + i % 70}, i * 13.0, 0, 360, 255);
+    for (int i = 0; i < 60; ++i)
+      cv::ellipse(map, {(i * 97) % 600, (i * 61) % 450}, {20 + i % 50, 10 + i % 70}, i * 13.0, 0, 360, 255);
   }
   q.edges = map > 0;
   q.lines = lines::fit_lines(q.edges, kQueryFit);
@@ -110,8 +111,12 @@ PlainField plain_field(const ChannelPixels& pixels, cv::Size size, const FieldSe
     for (int x = 0; x < size.width; ++x) {
       for (int c = 0; c < q; ++c) v[static_cast<std::size_t>(c)] = dt[static_cast<std::size_t>(c)].at<float>(y, x);
       for (int round = 0; round < 2; ++round) {
-        for (int c = 0; c < q; ++c) v[static_cast<std::size_t>(c)] = std::min(v[static_cast<std::size_t>(c)], v[static_cast<std::size_t>((c + q - 1) % q)] + lambda);
-        for (int c = q - 1; c >= 0; --c) v[static_cast<std::size_t>(c)] = std::min(v[static_cast<std::size_t>(c)], v[static_cast<std::size_t>((c + 1) % q)] + lambda);
+        for (int c = 0; c < q; ++c)
+          v[static_cast<std::size_t>(c)] =
+              std::min(v[static_cast<std::size_t>(c)], v[static_cast<std::size_t>((c + q - 1) % q)] + lambda);
+        for (int c = q - 1; c >= 0; --c)
+          v[static_cast<std::size_t>(c)] =
+              std::min(v[static_cast<std::size_t>(c)], v[static_cast<std::size_t>((c + 1) % q)] + lambda);
       }
       for (int c = 0; c < q; ++c) dt[static_cast<std::size_t>(c)].at<float>(y, x) = v[static_cast<std::size_t>(c)];
     }
@@ -124,7 +129,8 @@ PlainField plain_field(const ChannelPixels& pixels, cv::Size size, const FieldSe
     for (int y = 0; y < size.height; ++y) {
       auto visit = [&](int x) {
         const cv::Point prev = lines.previous({x, y}, size.width);
-        p.at<float>(y + 1, x + 1) = dt[static_cast<std::size_t>(c)].at<float>(y, x) + p.at<float>(prev.y + 1, prev.x + 1);
+        p.at<float>(y + 1, x + 1) =
+            dt[static_cast<std::size_t>(c)].at<float>(y, x) + p.at<float>(prev.y + 1, prev.x + 1);
       };
       if (lines.x_major && lines.sign < 0) {
         for (int x = size.width - 1; x >= 0; --x) visit(x);
@@ -138,8 +144,8 @@ PlainField plain_field(const ChannelPixels& pixels, cv::Size size, const FieldSe
 }
 
 // Exhaustive search over the same variants and grid, no early termination: the best cost.
-double plain_search(const PlainField& f, const std::vector<TemplateVariant>& variants, const Channels& channels, const SearchSettings& s,
-                    double truncation) {
+double plain_search(const PlainField& f, const std::vector<TemplateVariant>& variants, const Channels& channels,
+                    const SearchSettings& s, double truncation) {
   double best = std::numeric_limits<double>::infinity();
   for (const TemplateVariant& v : variants) {
     for (int y = -v.reach.y; y + v.reach.y + v.reach.height <= f.size.height; y += s.step) {
@@ -148,7 +154,8 @@ double plain_search(const PlainField& f, const std::vector<TemplateVariant>& var
         for (const PlacedSegment& seg : v.segments) {
           const ChannelLines& lines = channels.lines(seg.channel);
           const cv::Point start = seg.start + cv::Point(x, y);
-          const cv::Point end = lines.advance(start, seg.steps, f.size.width), before = lines.previous(start, f.size.width);
+          const cv::Point end = lines.advance(start, seg.steps, f.size.width),
+                          before = lines.previous(start, f.size.width);
           const cv::Mat& p = f.prefix[static_cast<std::size_t>(seg.channel)];
           sum += p.at<float>(end.y + 1, end.x + 1) - p.at<float>(before.y + 1, before.x + 1);
         }
@@ -171,23 +178,27 @@ void bench_field(const Query& q) {
   const std::size_t bytes = field.bytes();
   std::vector<Prefix> buffer(bytes / sizeof(Prefix));
   const double floor = median_ms([&] {
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, buffer.size(), 1 << 16), [&](const tbb::blocked_range<std::size_t>& r) {
-      std::fill(buffer.begin() + static_cast<std::ptrdiff_t>(r.begin()), buffer.begin() + static_cast<std::ptrdiff_t>(r.end()), Prefix{7});
-    });
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, buffer.size(), 1 << 16),
+                      [&](const tbb::blocked_range<std::size_t>& r) {
+                        std::fill(buffer.begin() + static_cast<std::ptrdiff_t>(r.begin()),
+                                  buffer.begin() + static_cast<std::ptrdiff_t>(r.end()), Prefix{7});
+                      });
   });
   const double plain = median_ms([&] { PlainField f = plain_field(pixels, q.edges.size(), kDemoField); }, 1500);
-  std::printf("field %dx%d, %d channels, %zu query segments, %zu channel pixels, %.1f MB:\n", q.edges.cols, q.edges.rows, kDemoField.channels,
-              q.lines.size(), edge_pixels, bytes / 1e6);
-  std::printf("  ours %.2f ms (first build into fresh memory %.1f ms) | write floor %.2f ms (ours = %.1fx floor) | plain "
-              "cv::distanceTransform build %.1f ms (%.0fx ours)\n",
-              ours, cold, floor, ours / floor, plain, plain / ours);
+  std::printf("field %dx%d, %d channels, %zu query segments, %zu channel pixels, %.1f MB:\n", q.edges.cols,
+              q.edges.rows, kDemoField.channels, q.lines.size(), edge_pixels, bytes / 1e6);
+  std::printf(
+      "  ours %.2f ms (first build into fresh memory %.1f ms) | write floor %.2f ms (ours = %.1fx floor) | plain "
+      "cv::distanceTransform build %.1f ms (%.0fx ours)\n",
+      ours, cold, floor, ours / floor, plain, plain / ours);
 }
 
 void print_detections(const char* label, const Detections& found) {
   std::printf("  %s: %zu detections", label, found.detections.size());
   for (std::size_t i = 0; i < std::min<std::size_t>(found.detections.size(), 4); ++i) {
     const Detection& d = found.detections[i];
-    std::printf("%s (%d,%d,%d,%d) cost %.4f s %.3f a %.3f", i ? ";" : " —", d.box.x, d.box.y, d.box.width, d.box.height, d.cost, d.scale, d.aspect);
+    std::printf("%s (%d,%d,%d,%d) cost %.4f s %.3f a %.3f", i ? ";" : " —", d.box.x, d.box.y, d.box.width, d.box.height,
+                d.cost, d.scale, d.aspect);
   }
   std::printf("\n");
 }
@@ -225,15 +236,22 @@ void bench_demo(const Query& q) {
     const cv::Size size = edges.scaled_size(sigma);
     for (const TemplateVariant& v : variants) {
       const int w = size.width - v.reach.width + 1, h = size.height - v.reach.height + 1;
-      if (w > 0 && h > 0) all_placements += static_cast<std::size_t>((w + s.step - 1) / s.step) * static_cast<std::size_t>((h + s.step - 1) / s.step);
+      if (w > 0 && h > 0)
+        all_placements +=
+            static_cast<std::size_t>((w + s.step - 1) / s.step) * static_cast<std::size_t>((h + s.step - 1) / s.step);
     }
   }
-  std::printf("ray demo (1 template, 8 scales x %zu aspect variants, %zu placements evaluated of %zu (%.1fx fewer), %zu under the threshold):\n",
-              variants.size(), stats.placements, all_placements, static_cast<double>(all_placements) / std::max<std::size_t>(stats.placements, 1),
-              stats.candidates);
-  std::printf("  whole %.2f ms (fit %.2f, fields of 7 scaled queries + search %.2f) | plain builds + exhaustive search %.0f ms (%.0fx ours) | reference 2350 ms (%.0fx ours)\n",
-              whole, fit, match, plain_ms, plain_ms / whole, 2350.0 / whole);
-  std::printf("  best cost ours %.5f, plain %.5f\n", found.detections.empty() ? -1.0 : found.detections.front().cost, plain_best);
+  std::printf(
+      "ray demo (1 template, 8 scales x %zu aspect variants, %zu placements evaluated of %zu (%.1fx fewer), %zu under "
+      "the threshold):\n",
+      variants.size(), stats.placements, all_placements,
+      static_cast<double>(all_placements) / std::max<std::size_t>(stats.placements, 1), stats.candidates);
+  std::printf(
+      "  whole %.2f ms (fit %.2f, fields of 7 scaled queries + search %.2f) | plain builds + exhaustive search %.0f ms "
+      "(%.0fx ours) | reference 2350 ms (%.0fx ours)\n",
+      whole, fit, match, plain_ms, plain_ms / whole, 2350.0 / whole);
+  std::printf("  best cost ours %.5f, plain %.5f\n", found.detections.empty() ? -1.0 : found.detections.front().cost,
+              plain_best);
   print_detections("ours", found);
 }
 
@@ -251,7 +269,10 @@ void bench_templates(const Query& q) {
     const cv::Point2f centre(t.lines.size.width / 2.0F, t.lines.size.height / 2.0F);
     const cv::Matx23f turn = cv::getRotationMatrix2D(centre, 3.0 * i, 1.0);
     for (LineSegment& seg : t.lines.segments) {
-      auto move = [&](cv::Point2f p) { return cv::Point2f(turn(0, 0) * p.x + turn(0, 1) * p.y + turn(0, 2), turn(1, 0) * p.x + turn(1, 1) * p.y + turn(1, 2)); };
+      auto move = [&](cv::Point2f p) {
+        return cv::Point2f(turn(0, 0) * p.x + turn(0, 1) * p.y + turn(0, 2),
+                           turn(1, 0) * p.x + turn(1, 1) * p.y + turn(1, 2));
+      };
       seg = {move(seg.a), move(seg.b)};
     }
     t.name = "bottle_" + std::to_string(3 * i);
@@ -274,28 +295,33 @@ void bench_templates(const Query& q) {
     limit_row_kernel(before);
   }
   const double per_template = extra_template_ms(t1, t_many);
-  double plain_ms = 0, plain_best = 1e9;  // exhaustive search of one template over the 8 scaled fields (builds not counted)
+  double plain_ms = 0,
+         plain_best = 1e9;  // exhaustive search of one template over the 8 scaled fields (builds not counted)
   for (double sigma : query_scales(s)) {
     const cv::Size size = edges.scaled_size(sigma);
     const Channels scaled(kDemoField.channels, size);
     const PlainField plain = plain_field(edges.at_scale(sigma, scaled), size, kDemoField);
     const auto start = std::chrono::steady_clock::now();
-    plain_best = std::min(plain_best, plain_search(plain, make_variants(one, s, field), scaled, s, kDemoField.truncation));
+    plain_best =
+        std::min(plain_best, plain_search(plain, make_variants(one, s, field), scaled, s, kDemoField.truncation));
     plain_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   }
   const char* kernel_name = kernel == RowKernel::avx512 ? "AVX-512" : kernel == RowKernel::avx2 ? "AVX2" : "scalar";
-  std::printf("extra templates (24 scale/aspect variants each, %s kernel): 1 template %.2f ms, %d templates %.2f ms -> %.3f ms per extra template "
-              "| exhaustive search %.0f ms per template (%.0fx; its best cost %.4f) | reference ~11 ms (%.1fx)\n",
-              kernel_name, t1, kMany, t_many, per_template, plain_ms, plain_ms / per_template, plain_best, 11.0 / per_template);
+  std::printf(
+      "extra templates (24 scale/aspect variants each, %s kernel): 1 template %.2f ms, %d templates %.2f ms -> %.3f ms "
+      "per extra template "
+      "| exhaustive search %.0f ms per template (%.0fx; its best cost %.4f) | reference ~11 ms (%.1fx)\n",
+      kernel_name, t1, kMany, t_many, per_template, plain_ms, plain_ms / per_template, plain_best, 11.0 / per_template);
 }
 
 void bench_memory(const Query& q) {
   const Channels channels(kDemoField.channels, q.edges.size());
   const DirectionalField field(rasterize(q.lines, q.edges.size(), channels), q.edges.size(), kDemoField);
   const double per = static_cast<double>(field.bytes()) / (static_cast<double>(q.edges.total()) * kDemoField.channels);
-  std::printf("memory: field %.1f MB = %.2f bytes per pixel per channel (2-byte prefix sums + a 1-pixel zero border); "
-              "the same for any number of templates (templates add only their variants' segment lists)\n",
-              field.bytes() / 1e6, per);
+  std::printf(
+      "memory: field %.1f MB = %.2f bytes per pixel per channel (2-byte prefix sums + a 1-pixel zero border); "
+      "the same for any number of templates (templates add only their variants' segment lists)\n",
+      field.bytes() / 1e6, per);
 }
 
 // The picture in docs/fdcm.md: the cost of every placement of the bottle on ray's edge map at the
@@ -306,7 +332,8 @@ void write_cost_map(const Query& q, const std::string& out) {
   const TemplateSet bottle = load_bottle();
   SearchSettings s = demo_search();
   const QueryEdges edges = QueryEdges::from_lines(q.lines, q.edges.size());
-  const DirectionalField native(edges.at_scale(1.0, Channels(kDemoField.channels, q.edges.size())), q.edges.size(), kDemoField);
+  const DirectionalField native(edges.at_scale(1.0, Channels(kDemoField.channels, q.edges.size())), q.edges.size(),
+                                kDemoField);
   SearchScratch scratch;
   const Detections found = search(native, edges, bottle, make_variants(bottle, s, native), s, scratch);
   if (found.detections.empty()) {
@@ -317,7 +344,8 @@ void write_cost_map(const Query& q, const std::string& out) {
   const double sigma = s.template_scale / best.scale;
   const cv::Size size = edges.scaled_size(sigma);
   const DirectionalField field(edges.at_scale(sigma, Channels(kDemoField.channels, size)), size, kDemoField);
-  const TemplateVariant v = make_variant(bottle.templates[0].lines, 0, s.template_scale, best.aspect, best.angle, field.channels(), field.max_line_pixels());
+  const TemplateVariant v = make_variant(bottle.templates[0].lines, 0, s.template_scale, best.aspect, best.angle,
+                                         field.channels(), field.max_line_pixels());
   cv::Mat cost(size, CV_32F, cv::Scalar(-1.0F));  // -1: the template does not fit there
   for (int y = 0; y < size.height; ++y) {
     for (int x = 0; x < size.width; ++x) {
@@ -338,8 +366,9 @@ void write_cost_map(const Query& q, const std::string& out) {
   cv::imwrite(out, map);  // the cost map only: the photo is the data's, not ours to copy
   double lowest = 0;
   cv::minMaxLoc(cost, &lowest, nullptr, nullptr, nullptr, cost >= 0);
-  std::printf("cost map of scale %.3f, aspect %.3f written to %s: lowest cost %.4f, %d placements (every pixel) under %.2f\n", best.scale, best.aspect,
-              out.c_str(), lowest, cv::countNonZero((cost <= s.threshold) & (cost >= 0)), s.threshold);
+  std::printf(
+      "cost map of scale %.3f, aspect %.3f written to %s: lowest cost %.4f, %d placements (every pixel) under %.2f\n",
+      best.scale, best.aspect, out.c_str(), lowest, cv::countNonZero((cost <= s.threshold) & (cost >= 0)), s.threshold);
 }
 
 }  // namespace
@@ -358,10 +387,14 @@ int main(int argc, char** argv) {
   }
   if (what.empty()) what = {"field", "demo", "template", "memory"};
   for (const std::string& w : what) {
-    if (w == "field") bench_field(q);
-    else if (w == "demo") bench_demo(q);
-    else if (w == "template") bench_templates(q);
-    else if (w == "memory") bench_memory(q);
+    if (w == "field")
+      bench_field(q);
+    else if (w == "demo")
+      bench_demo(q);
+    else if (w == "template")
+      bench_templates(q);
+    else if (w == "memory")
+      bench_memory(q);
     else {
       std::fprintf(stderr, "unknown benchmark '%s' (field, demo, template, memory)\n", w.c_str());
       return 2;

@@ -27,8 +27,8 @@
 #include <string>
 #include <vector>
 
-#include "coverage.hpp"
 #include "bench_support.hpp"
+#include "coverage.hpp"
 #include "fit_lines.hpp"
 
 namespace {
@@ -95,13 +95,14 @@ std::vector<Input> inputs() {
   return {{"cv::Canny(ray.jpg, 50, 150), no blur", canny}, {"ray_edges.pgm > 0", shipped}};
 }
 
-void row(const char* name, const cv::Mat& edges, const std::function<std::vector<LineSegment>()>& fit, double reference_ms) {
+void row(const char* name, const cv::Mat& edges, const std::function<std::vector<LineSegment>()>& fit,
+         double reference_ms) {
   const std::vector<LineSegment> segments = fit();
   const double ms = median_ms([&] { auto r = fit(); });
   double length = 0;
   for (const LineSegment& s : segments) length += s.length();
-  std::printf("    %-34s %8.3f ms %6.2fx %7zu %9.0f   %6.1f %%\n", name, ms, reference_ms > 0 ? ms / reference_ms : 1.0, segments.size(), length,
-              100 * vp::lines::covered_fraction(edges, segments, 1.0));
+  std::printf("    %-34s %8.3f ms %6.2fx %7zu %9.0f   %6.1f %%\n", name, ms, reference_ms > 0 ? ms / reference_ms : 1.0,
+              segments.size(), length, 100 * vp::lines::covered_fraction(edges, segments, 1.0));
 }
 
 }  // namespace
@@ -110,7 +111,9 @@ int main() {
   const char* threads = std::getenv("VP_BENCH_THREADS");
   cv::setNumThreads(threads ? std::atoi(threads) : 1);
   std::printf("OpenCV threads: %d\n", cv::getNumThreads());
-  std::printf("lines: segments fitted to an edge map (median ms per call; ratio to fit_lines with defaults; coverage = edge pixels within 1 px of a segment)\n");
+  std::printf(
+      "lines: segments fitted to an edge map (median ms per call; ratio to fit_lines with defaults; coverage = edge "
+      "pixels within 1 px of a segment)\n");
   for (const Input& input : inputs()) {
     const int count = cv::countNonZero(input.edges);
     std::printf("  %s: %dx%d, %d edge pixels (%.1f%%)\n", input.name.c_str(), input.edges.cols, input.edges.rows, count,
@@ -119,13 +122,19 @@ int main() {
     const vp::lines::FitSettings defaults;
     const double ours = median_ms([&] { auto r = vp::lines::fit_lines(input.edges, defaults); });
     const int min_length = static_cast<int>(defaults.min_length);
-    row("fit_lines (5, 2, 1: defaults)", input.edges, [&] { return vp::lines::fit_lines(input.edges, defaults); }, ours);
+    row(
+        "fit_lines (5, 2, 1: defaults)", input.edges, [&] { return vp::lines::fit_lines(input.edges, defaults); },
+        ours);
     vp::lines::FitSettings loose = defaults;
     loose.tolerance = 1.414;
-    row("fit_lines, tolerance 1.414", input.edges, [&] { return vp::lines::fit_lines(input.edges, loose); }, ours);
-    row("FLD, length 5, no merge", input.edges, [&] { return fld(input.edges, min_length, false); }, ours);
-    row("FLD, length 5, do_merge", input.edges, [&] { return fld(input.edges, min_length, true); }, ours);
-    row("findContours + approxPolyDP(1)", input.edges, [&] { return contours_and_dp(input.edges, defaults); }, ours);
+    row(
+        "fit_lines, tolerance 1.414", input.edges, [&] { return vp::lines::fit_lines(input.edges, loose); }, ours);
+    row(
+        "FLD, length 5, no merge", input.edges, [&] { return fld(input.edges, min_length, false); }, ours);
+    row(
+        "FLD, length 5, do_merge", input.edges, [&] { return fld(input.edges, min_length, true); }, ours);
+    row(
+        "findContours + approxPolyDP(1)", input.edges, [&] { return contours_and_dp(input.edges, defaults); }, ours);
   }
   return 0;
 }

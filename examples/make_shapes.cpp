@@ -26,7 +26,9 @@ struct Options {
 };
 
 [[noreturn]] void usage(const char* why) {
-  std::fprintf(stderr, "vp_make_shapes: %s\nusage: vp_make_shapes OUTDIR [--count N] [--views K] [--size WxH] [--seed S]\n", why);
+  std::fprintf(stderr,
+               "vp_make_shapes: %s\nusage: vp_make_shapes OUTDIR [--count N] [--views K] [--size WxH] [--seed S]\n",
+               why);
   std::exit(2);
 }
 
@@ -54,7 +56,8 @@ Options parse(int argc, char** argv) {
     }
   }
   if (o.out.empty()) usage("no output folder given");
-  if (o.count < 1 || o.views < 1 || o.size.width < 32 || o.size.height < 32) usage("count and views must be >= 1, size >= 32x32");
+  if (o.count < 1 || o.views < 1 || o.size.width < 32 || o.size.height < 32)
+    usage("count and views must be >= 1, size >= 32x32");
   return o;
 }
 
@@ -67,9 +70,11 @@ struct Part {
 Part make_part(int kind) {
   switch (kind % 4) {
     case 0:  // panel with two holes
-      return {{{-0.5f, -0.3f}, {0.5f, -0.3f}, {0.5f, 0.3f}, {-0.5f, 0.3f}}, {{{-0.3f, 0.f}, 0.07f}, {{0.3f, 0.f}, 0.07f}}};
+      return {{{-0.5f, -0.3f}, {0.5f, -0.3f}, {0.5f, 0.3f}, {-0.5f, 0.3f}},
+              {{{-0.3f, 0.f}, 0.07f}, {{0.3f, 0.f}, 0.07f}}};
     case 1:  // L-bracket with a hole
-      return {{{-0.5f, -0.5f}, {-0.2f, -0.5f}, {-0.2f, 0.2f}, {0.5f, 0.2f}, {0.5f, 0.5f}, {-0.5f, 0.5f}}, {{{-0.35f, 0.35f}, 0.06f}}};
+      return {{{-0.5f, -0.5f}, {-0.2f, -0.5f}, {-0.2f, 0.2f}, {0.5f, 0.2f}, {0.5f, 0.5f}, {-0.5f, 0.5f}},
+              {{{-0.35f, 0.35f}, 0.06f}}};
     case 2: {  // disc with a centre hole
       Part p;
       for (int k = 0; k < 48; ++k) {
@@ -91,12 +96,14 @@ cv::Mat shoot(const Part& part, const cv::Size& size, cv::RNG& rng) {
     auto* row = img.ptr<cv::Vec3b>(y);
     for (int x = 0; x < size.width; ++x) {
       int base = 190 + 40 * x / size.width - 20 * y / size.height;
-      row[x] = cv::Vec3b(cv::saturate_cast<uchar>(base), cv::saturate_cast<uchar>(base + 5), cv::saturate_cast<uchar>(base + 10));
+      row[x] = cv::Vec3b(cv::saturate_cast<uchar>(base), cv::saturate_cast<uchar>(base + 5),
+                         cv::saturate_cast<uchar>(base + 10));
     }
   }
   float scale = static_cast<float>(std::min(size.width, size.height)) * rng.uniform(0.45f, 0.75f);
   float angle = rng.uniform(0.f, static_cast<float>(CV_2PI));
-  cv::Point2f centre(static_cast<float>(size.width) * rng.uniform(0.4f, 0.6f), static_cast<float>(size.height) * rng.uniform(0.4f, 0.6f));
+  cv::Point2f centre(static_cast<float>(size.width) * rng.uniform(0.4f, 0.6f),
+                     static_cast<float>(size.height) * rng.uniform(0.4f, 0.6f));
   auto place = [&](cv::Point2f p) {
     float c = std::cos(angle), s = std::sin(angle);
     return cv::Point(cvRound(centre.x + scale * (c * p.x - s * p.y)), cvRound(centre.y + scale * (s * p.x + c * p.y)));
@@ -105,7 +112,8 @@ cv::Mat shoot(const Part& part, const cv::Size& size, cv::RNG& rng) {
   for (const cv::Point2f& p : part.outline) outline.push_back(place(p));
   cv::Scalar wood(40 + rng.uniform(0, 30), 60 + rng.uniform(0, 30), 90 + rng.uniform(0, 30));
   cv::fillPoly(img, std::vector<std::vector<cv::Point>>{outline}, wood, cv::LINE_AA);
-  for (const auto& [c, r] : part.holes) cv::circle(img, place(c), cvRound(r * scale), cv::Scalar(200, 205, 210), cv::FILLED, cv::LINE_AA);
+  for (const auto& [c, r] : part.holes)
+    cv::circle(img, place(c), cvRound(r * scale), cv::Scalar(200, 205, 210), cv::FILLED, cv::LINE_AA);
   cv::Mat noise(size, CV_16SC3);
   rng.fill(noise, cv::RNG::NORMAL, 0, 6);
   cv::Mat noisy;
@@ -133,7 +141,8 @@ int main(int argc, char** argv) {
         }
         std::vector<uchar> png;
         cv::imencode(".png", shoot(part, o.size, rng), png);
-        vp::write_file_atomically(std::filesystem::path(o.out) / name, std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
+        vp::write_file_atomically(std::filesystem::path(o.out) / name,
+                                  std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
       }
     }
   } catch (const vp::Error& e) {

@@ -26,10 +26,12 @@ class NccMatch final : public vp::Stage {
   void process(vp::Context& ctx) override {
     const cv::Mat& image = ctx.in<vp::Image>("image").pixels;
     const cv::Mat& tpl = ctx.in<vp::Image>("template").pixels;
-    if (image.type() != CV_8UC1 || tpl.type() != CV_8UC1) throw vp::Error("image and template must be single-channel 8-bit");
+    if (image.type() != CV_8UC1 || tpl.type() != CV_8UC1)
+      throw vp::Error("image and template must be single-channel 8-bit");
     if (tpl.cols > image.cols || tpl.rows > image.rows) {
-      throw vp::Error("the template (" + std::to_string(tpl.cols) + "x" + std::to_string(tpl.rows) + ") is larger than the image (" +
-                      std::to_string(image.cols) + "x" + std::to_string(image.rows) + ")");
+      throw vp::Error("the template (" + std::to_string(tpl.cols) + "x" + std::to_string(tpl.rows) +
+                      ") is larger than the image (" + std::to_string(image.cols) + "x" + std::to_string(image.rows) +
+                      ")");
     }
     cv::Mat scores;
     cv::matchTemplate(image, tpl, scores, cv::TM_CCOEFF_NORMED);
@@ -37,7 +39,8 @@ class NccMatch final : public vp::Stage {
     cv::Point at;
     cv::minMaxLoc(scores, nullptr, &best, nullptr, &at);
     if (best < min_score_) ctx.warn("best score " + std::to_string(best) + " is below min_score");
-    ctx.out("match", vp::Measurements{}.add("score", best).add("x", at.x).add("y", at.y).add("w", tpl.cols).add("h", tpl.rows));
+    ctx.out("match",
+            vp::Measurements{}.add("score", best).add("x", at.x).add("y", at.y).add("w", tpl.cols).add("h", tpl.rows));
   }
 
  private:

@@ -15,8 +15,8 @@ struct RunArgs {
   bool resume = false;
   bool quiet = false;
   std::string trace;
-  std::vector<std::string> taps;          // "stage.port"
-  std::optional<std::string> tap_dir;     // default: <output>/taps
+  std::vector<std::string> taps;       // "stage.port"
+  std::optional<std::string> tap_dir;  // default: <output>/taps
 };
 
 int run_command(const RunArgs& args);

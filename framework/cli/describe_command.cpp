@@ -15,7 +15,9 @@ namespace {
 std::string value_text(const ParamSpec& p) { return p.default_value ? to_string(*p.default_value) : "(required)"; }
 
 // Choices or numeric bounds, for the parameter table.
-std::string allowed_text(const ParamSpec& p) { return p.choices.empty() ? engine::range_text(p) : engine::join(p.choices, "|"); }
+std::string allowed_text(const ParamSpec& p) {
+  return p.choices.empty() ? engine::range_text(p) : engine::join(p.choices, "|");
+}
 
 nlohmann::json port_json(const PortSpec& p) {
   return {{"name", p.name}, {"type", p.type}, {"doc", p.doc}, {"required", p.required}};
@@ -43,9 +45,15 @@ void print_ports(const char* title, const std::vector<PortSpec>& ports) {
 int describe_stage(const engine::StageEntry& e, bool json) {
   const Contract& c = e.contract;
   if (json) {
-    nlohmann::json j = {{"type", e.type},         {"kind", engine::to_string(e.kind)}, {"plugin", e.plugin},
-                        {"file", e.file},         {"doc", c.doc()},                   {"execution", to_string(c.execution())},
-                        {"inputs", nlohmann::json::array()}, {"outputs", nlohmann::json::array()}, {"params", nlohmann::json::array()}};
+    nlohmann::json j = {{"type", e.type},
+                        {"kind", engine::to_string(e.kind)},
+                        {"plugin", e.plugin},
+                        {"file", e.file},
+                        {"doc", c.doc()},
+                        {"execution", to_string(c.execution())},
+                        {"inputs", nlohmann::json::array()},
+                        {"outputs", nlohmann::json::array()},
+                        {"params", nlohmann::json::array()}};
     for (const PortSpec& p : c.inputs()) j["inputs"].push_back(port_json(p));
     for (const PortSpec& p : c.outputs()) j["outputs"].push_back(port_json(p));
     for (const ParamSpec& p : c.params()) j["params"].push_back(param_json(p));
@@ -75,18 +83,24 @@ int describe_command(const std::string& type, bool json) {
   if (const engine::TypeEntry* t = registry->find_type(type)) {
     bool drawable = t->draw != nullptr;
     if (json) {
-      std::printf("%s\n", nlohmann::json{{"type", t->info.name}, {"kind", "payload"}, {"doc", t->info.doc}, {"file", t->file}, {"drawable", drawable}}
+      std::printf("%s\n", nlohmann::json{{"type", t->info.name},
+                                         {"kind", "payload"},
+                                         {"doc", t->info.doc},
+                                         {"file", t->file},
+                                         {"drawable", drawable}}
                               .dump(2)
                               .c_str());
     } else {
       std::printf("%s  (payload type, from %s)\n\n  %s\n\n  drawable: %s\n", t->info.name, t->file.c_str(), t->info.doc,
-                  drawable ? "yes (vpipe run --tap STAGE.PORT writes it as images)" : "no (it has no to_image, so --tap cannot show it)");
+                  drawable ? "yes (vpipe run --tap STAGE.PORT writes it as images)"
+                           : "no (it has no to_image, so --tap cannot show it)");
     }
     return kOk;
   }
   std::vector<std::string> names = registry->stage_types();
   for (const auto& [name, entry] : registry->types()) names.push_back(name);
-  engine::log_error("unknown type '" + type + "'" + engine::did_you_mean(type, names) + " (`vpipe plugins` lists them)");
+  engine::log_error("unknown type '" + type + "'" + engine::did_you_mean(type, names) +
+                    " (`vpipe plugins` lists them)");
   return kInvalid;
 }
 

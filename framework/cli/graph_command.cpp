@@ -32,7 +32,8 @@ std::string dot_of(const engine::Plan& plan) {
   }
   std::ostringstream dot;
   dot << "digraph " << quoted(plan.name.empty() ? "pipeline" : plan.name) << " {\n"
-      << "  rankdir=LR;\n  node [shape=box, style=rounded, fontname=\"Helvetica\"];\n  edge [fontname=\"Helvetica\", fontsize=10];\n";
+      << "  rankdir=LR;\n  node [shape=box, style=rounded, fontname=\"Helvetica\"];\n  edge [fontname=\"Helvetica\", "
+         "fontsize=10];\n";
   auto node_line = [&](const engine::PlanNode& n, const char* extra) {
     std::string label = escaped(n.id) + "\\n" + escaped(n.entry->type);
     if (n.execution() == Execution::serial) label += "\\n(serial)";
@@ -44,7 +45,8 @@ std::string dot_of(const engine::Plan& plan) {
   auto edges = [&](const engine::PlanNode& n) {
     for (const engine::PortBinding& in : n.inputs) {
       const auto& [from, port] = producer.at(in.slot);
-      std::string label = escaped(port) + " → " + escaped(in.port) + "\\n" + escaped(plan.slot_types[static_cast<std::size_t>(in.slot)]);
+      std::string label = escaped(port) + " → " + escaped(in.port) + "\\n" +
+                          escaped(plan.slot_types[static_cast<std::size_t>(in.slot)]);
       dot << "  " << quoted(from) << " -> " << quoted(n.id) << " [label=\"" << label << "\"];\n";
     }
   };

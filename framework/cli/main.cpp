@@ -12,7 +12,8 @@ void add_pipeline_options(CLI::App* cmd, vp::cli::PipelineArgs& args) {
   cmd->add_option("pipeline", args.path, "Pipeline YAML file")->required();
   cmd->add_option("--input,-i", args.input, "Sets ${input} (usually the folder of images)");
   cmd->add_option("--output,-o", args.output, "Sets ${output} (usually the folder results go to)");
-  cmd->add_option("--set,-s", args.sets, "key=value: sets variable ${key}, or parameter `param` of stage `id` with id.param=value")
+  cmd->add_option("--set,-s", args.sets,
+                  "key=value: sets variable ${key}, or parameter `param` of stage `id` with id.param=value")
       ->allow_extra_args(false);
 }
 
@@ -27,29 +28,37 @@ int main(int argc, char** argv) {
   RunArgs run;
   CLI::App* run_cmd = app.add_subcommand("run", "Run a pipeline over its source's items");
   add_pipeline_options(run_cmd, run.pipeline);
-  run_cmd->add_option("--jobs,-j", run.jobs, "Items processed in parallel (default: one per core)")->check(CLI::Range(1, 1024));
+  run_cmd->add_option("--jobs,-j", run.jobs, "Items processed in parallel (default: one per core)")
+      ->check(CLI::Range(1, 1024));
   run_cmd->add_flag("--fail-fast", run.fail_fast, "Stop at the first item that fails");
   run_cmd->add_flag("--resume", run.resume, "Skip items the results of an earlier, interrupted run already hold");
   run_cmd->add_option("--trace", run.trace, "Write per-stage timings as Chrome trace JSON to this file");
-  run_cmd->add_option("--tap", run.taps, "STAGE.PORT: draw what this output carries for every item, as <tap dir>/STAGE.PORT/<item>.png (repeatable)")
+  run_cmd
+      ->add_option(
+          "--tap", run.taps,
+          "STAGE.PORT: draw what this output carries for every item, as <tap dir>/STAGE.PORT/<item>.png (repeatable)")
       ->allow_extra_args(false);
   run_cmd->add_option("--tap-dir", run.tap_dir, "Folder for --tap images (default: <output>/taps)");
   run_cmd->add_flag("--quiet,-q", run.quiet, "No progress or information, only warnings and errors");
 
   PipelineArgs validate;
   bool validate_json = false;
-  CLI::App* validate_cmd = app.add_subcommand("validate", "Check a pipeline without reading any image; report every error");
+  CLI::App* validate_cmd =
+      app.add_subcommand("validate", "Check a pipeline without reading any image; report every error");
   add_pipeline_options(validate_cmd, validate);
   validate_cmd->add_flag("--json", validate_json, "Machine-readable output");
 
   bool plugins_json = false;
-  CLI::App* plugins_cmd = app.add_subcommand("plugins", "List loaded and rejected plugins with their versions and files");
+  CLI::App* plugins_cmd =
+      app.add_subcommand("plugins", "List loaded and rejected plugins with their versions and files");
   plugins_cmd->add_flag("--json", plugins_json, "Machine-readable output");
 
   std::string describe_type;
   bool describe_json = false;
-  CLI::App* describe_cmd = app.add_subcommand("describe", "Show a stage type's ports, parameters and docs (or a payload type)");
-  describe_cmd->add_option("type", describe_type, "Stage type, e.g. image.GaussianBlur, or payload type, e.g. vp.Image")->required();
+  CLI::App* describe_cmd =
+      app.add_subcommand("describe", "Show a stage type's ports, parameters and docs (or a payload type)");
+  describe_cmd->add_option("type", describe_type, "Stage type, e.g. image.GaussianBlur, or payload type, e.g. vp.Image")
+      ->required();
   describe_cmd->add_flag("--json", describe_json, "Machine-readable output");
 
   PipelineArgs graph;
@@ -59,7 +68,8 @@ int main(int argc, char** argv) {
   graph_cmd->add_option("--out", graph_out, "Write the DOT text to this file instead of stdout");
 
   std::string plugin_name, plugin_dir = ".";
-  CLI::App* new_cmd = app.add_subcommand("new-plugin", "Create a plugin project that builds out of tree against this vpipe");
+  CLI::App* new_cmd =
+      app.add_subcommand("new-plugin", "Create a plugin project that builds out of tree against this vpipe");
   new_cmd->add_option("name", plugin_name, "Plugin name (lower case letters, digits, '_')")->required();
   new_cmd->add_option("--dir", plugin_dir, "Folder to create the project in (default: the current one)");
 

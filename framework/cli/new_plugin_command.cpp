@@ -110,8 +110,8 @@ int new_plugin_command(const std::string& name, const std::string& parent_dir) {
   write_file_atomically(root / "src" / (name + ".cpp"), fill(kSource, name));
   write_file_atomically(root / "pipeline.yaml", fill(kPipeline, name));
   write_file_atomically(root / "README.md", fill(kReadme, name));
-  std::printf("created %s: build it with\n  cmake -S %s -B %s/build && cmake --build %s/build\n", root.c_str(), root.c_str(),
-              root.c_str(), root.c_str());
+  std::printf("created %s: build it with\n  cmake -S %s -B %s/build && cmake --build %s/build\n", root.c_str(),
+              root.c_str(), root.c_str(), root.c_str());
   return kOk;
 }
 

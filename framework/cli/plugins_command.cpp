@@ -7,7 +7,9 @@
 namespace vp::cli {
 
 namespace {
-std::string abi(const engine::PluginRecord& p) { return std::to_string(p.abi_major) + "." + std::to_string(p.abi_minor); }
+std::string abi(const engine::PluginRecord& p) {
+  return std::to_string(p.abi_major) + "." + std::to_string(p.abi_minor);
+}
 
 // Payload type names, those --tap can draw marked.
 std::string types_text(const engine::Registry& registry, const std::vector<std::string>& names) {
@@ -27,7 +29,8 @@ int plugins_command(bool json) {
   if (json) {
     nlohmann::json loaded = nlohmann::json::array(), rejected = nlohmann::json::array();
     for (const engine::PluginRecord& p : plugins) {
-      nlohmann::json j = {{"file", p.file}, {"name", p.name}, {"version", p.version}, {"abi", abi(p)}, {"build_tag", p.build_tag}};
+      nlohmann::json j = {
+          {"file", p.file}, {"name", p.name}, {"version", p.version}, {"abi", abi(p)}, {"build_tag", p.build_tag}};
       if (p.loaded) {
         j["description"] = p.description;
         j["stages"] = p.stage_types;
@@ -62,7 +65,8 @@ int plugins_command(bool json) {
     if (!p.stage_types.empty()) std::printf("    stages: %s\n", engine::join(p.stage_types).c_str());
     if (!p.payload_types.empty()) std::printf("    types:  %s\n", types_text(*registry, p.payload_types).c_str());
   }
-  if (n_loaded == 0) std::printf("no plugins loaded (search path: $VP_PLUGIN_PATH, then the installation's plugin folder)\n");
+  if (n_loaded == 0)
+    std::printf("no plugins loaded (search path: $VP_PLUGIN_PATH, then the installation's plugin folder)\n");
   bool header = false;
   for (const engine::PluginRecord& p : plugins) {
     if (p.loaded) continue;

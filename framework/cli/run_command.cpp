@@ -27,19 +27,23 @@ void install_stop_handlers() {
 }
 
 // The --tap outputs, checked against the plan; nullopt, after printing why, if any is wrong.
-std::optional<std::vector<engine::Tap>> taps_for(const engine::Registry& registry, const engine::Plan& plan, const RunArgs& args) {
+std::optional<std::vector<engine::Tap>> taps_for(const engine::Registry& registry, const engine::Plan& plan,
+                                                 const RunArgs& args) {
   if (args.taps.empty()) return std::vector<engine::Tap>{};
   engine::Diagnostics diagnostics;
   std::vector<engine::Tap> taps;
   if (!args.tap_dir && !args.pipeline.output) {
-    diagnostics.error({plan.file, 0, 0}, "", "--tap needs a folder for its images: pass --tap-dir DIR, or --output DIR to use DIR/taps");
+    diagnostics.error({plan.file, 0, 0}, "",
+                      "--tap needs a folder for its images: pass --tap-dir DIR, or --output DIR to use DIR/taps");
   } else {
-    std::filesystem::path dir = args.tap_dir ? std::filesystem::path(*args.tap_dir) : std::filesystem::path(*args.pipeline.output) / "taps";
+    std::filesystem::path dir =
+        args.tap_dir ? std::filesystem::path(*args.tap_dir) : std::filesystem::path(*args.pipeline.output) / "taps";
     taps = engine::resolve_taps(plan, registry, args.taps, dir, diagnostics);
   }
   for (const engine::Diagnostic& d : diagnostics.all()) std::fprintf(stderr, "%s\n", d.format().c_str());
   if (diagnostics.has_errors()) {
-    engine::log_error(args.pipeline.path + ": " + std::to_string(diagnostics.error_count()) + " error(s) in --tap; nothing was run");
+    engine::log_error(args.pipeline.path + ": " + std::to_string(diagnostics.error_count()) +
+                      " error(s) in --tap; nothing was run");
     return std::nullopt;
   }
   return taps;
@@ -53,7 +57,8 @@ int run_command(const RunArgs& args) {
   engine::Diagnostics diagnostics;
   std::optional<engine::Plan> plan = load_plan(*registry, args.pipeline, false, diagnostics, true);
   if (!plan) {
-    engine::log_error(args.pipeline.path + ": " + std::to_string(diagnostics.error_count()) + " error(s); nothing was run");
+    engine::log_error(args.pipeline.path + ": " + std::to_string(diagnostics.error_count()) +
+                      " error(s); nothing was run");
     return kInvalid;
   }
   std::optional<std::vector<engine::Tap>> taps = taps_for(*registry, *plan, args);
@@ -84,7 +89,8 @@ int run_command(const RunArgs& args) {
 
   std::string already = s.resumed > 0 ? ", " + std::to_string(s.resumed) + " already done" : "";
   char line[256];
-  std::snprintf(line, sizeof line, "%zu items: %zu ok, %zu failed%s in %.2f s", s.items, s.ok, s.failed, already.c_str(), s.seconds);
+  std::snprintf(line, sizeof line, "%zu items: %zu ok, %zu failed%s in %.2f s", s.items, s.ok, s.failed,
+                already.c_str(), s.seconds);
   if (s.interrupted) {
     log_warning("interrupted after " + std::to_string(s.ok + s.failed + s.resumed) + " of " + std::to_string(s.items) +
                 " items; partial results are kept as *.partial: rerun with --resume to finish");

@@ -12,13 +12,14 @@ int validate_command(const PipelineArgs& args, bool json) {
   if (json) {
     nlohmann::json out = {{"file", args.path}, {"valid", plan.has_value()}, {"diagnostics", nlohmann::json::array()}};
     for (const engine::Diagnostic& d : diagnostics.all()) {
-      out["diagnostics"].push_back({{"severity", d.severity == engine::Diagnostic::Severity::error ? "error" : "warning"},
-                                    {"file", d.where.file},
-                                    {"line", d.where.line},
-                                    {"column", d.where.column},
-                                    {"stage", d.stage},
-                                    {"message", d.message},
-                                    {"text", d.format()}});
+      out["diagnostics"].push_back(
+          {{"severity", d.severity == engine::Diagnostic::Severity::error ? "error" : "warning"},
+           {"file", d.where.file},
+           {"line", d.where.line},
+           {"column", d.where.column},
+           {"stage", d.stage},
+           {"message", d.message},
+           {"text", d.format()}});
     }
     std::printf("%s\n", out.dump(2).c_str());
   } else if (plan) {

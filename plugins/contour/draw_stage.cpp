@@ -19,7 +19,8 @@ class DrawStage final : public Stage {
     c.doc("Draws a contour (coloured by orientation) over its edge map (grey) and, if given, the dimmed image.");
     c.input<Contour>("contour", "The contour to draw");
     c.optional_input<EdgeMap>("edges", "All edges, drawn in grey under the contour");
-    c.optional_input<Image>("image", "Background (the contour's size; 1, 3 or 4 channels of 8U, 16U or 32F 0..1), dimmed");
+    c.optional_input<Image>("image",
+                            "Background (the contour's size; 1, 3 or 4 channels of 8U, 16U or 32F 0..1), dimmed");
     c.output<Image>("image", "8-bit BGR drawing, the contour's size");
     c.param("dim", 0.35, "Brightness kept of the background image").range(0.0, 1.0);
   }
@@ -32,13 +33,15 @@ class DrawStage final : public Stage {
     cv::Mat canvas = cv::Mat::zeros(contour.size, CV_8UC3);
     if (ctx.has("image")) {
       const cv::Mat& background = ctx.in<Image>("image").pixels;
-      if (background.size() != contour.size) throw Error("input 'image' is " + size_text(background.size()) + ", the contour " + size_text(contour.size));
+      if (background.size() != contour.size)
+        throw Error("input 'image' is " + size_text(background.size()) + ", the contour " + size_text(contour.size));
       canvas = dimmed_bgr(background, dim_);
     }
     if (ctx.has("edges")) {
       const EdgeMap& edges = ctx.in<EdgeMap>("edges");
       if (std::string problem = edge_map_problem(edges); !problem.empty()) throw Error(problem);
-      if (edges.edges.size() != contour.size) throw Error("input 'edges' is " + size_text(edges.edges.size()) + ", the contour " + size_text(contour.size));
+      if (edges.edges.size() != contour.size)
+        throw Error("input 'edges' is " + size_text(edges.edges.size()) + ", the contour " + size_text(contour.size));
       canvas.setTo(cv::Scalar(110, 110, 110), edges.edges);
     }
     for (std::size_t i = 0; i < contour.points.size(); ++i) {
@@ -51,7 +54,8 @@ class DrawStage final : public Stage {
   // The background as 8-bit BGR at `dim` of its brightness.
   static cv::Mat dimmed_bgr(const cv::Mat& image, double dim) {
     const int channels = image.channels();
-    if (channels != 1 && channels != 3 && channels != 4) throw Error("input 'image' has " + std::to_string(channels) + " channels (1, 3 or 4)");
+    if (channels != 1 && channels != 3 && channels != 4)
+      throw Error("input 'image' has " + std::to_string(channels) + " channels (1, 3 or 4)");
     double scale = dim;
     switch (image.depth()) {
       case CV_8U: break;

@@ -39,7 +39,8 @@ Grouped nonzero_by_row(const cv::Mat& edges, std::vector<cv::Point>& points) {
       points.emplace_back(x, y);
       unsigned bits = 0;
       if (x > 0) bits |= (above[x - 1] != 0 ? diagonal_bit(-1, -1) : 0) | (below[x - 1] != 0 ? diagonal_bit(-1, 1) : 0);
-      if (x + 1 < edges.cols) bits |= (above[x + 1] != 0 ? diagonal_bit(1, -1) : 0) | (below[x + 1] != 0 ? diagonal_bit(1, 1) : 0);
+      if (x + 1 < edges.cols)
+        bits |= (above[x + 1] != 0 ? diagonal_bit(1, -1) : 0) | (below[x + 1] != 0 ? diagonal_bit(1, 1) : 0);
       g.diagonal.push_back(static_cast<std::uint8_t>(bits));
     };
     int x = 0;

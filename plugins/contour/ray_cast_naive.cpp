@@ -21,7 +21,8 @@ cv::Mat outer_contour_naive(const cv::Mat& edges, const RayCastSettings& setting
           if (m < 0 || m >= major_extent) break;
           const int u = line + offset[static_cast<std::size_t>(m)];
           if (u < 0 || u >= minor_extent) break;
-          const bool through_corner = settings.close_diagonal_gaps && u != previous_u && edge(previous_m, u) && edge(m, previous_u);
+          const bool through_corner =
+              settings.close_diagonal_gaps && u != previous_u && edge(previous_m, u) && edge(m, previous_u);
           if (edge(m, u) || through_corner) {
             free = false;
             break;

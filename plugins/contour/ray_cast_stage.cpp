@@ -16,8 +16,10 @@ namespace {
 class RayCastStage final : public Stage {
  public:
   static void declare(Contract& c) {
-    c.doc("Outer contour by ray casting: an edge pixel is on it if at least one of k evenly spread rays from it meets no other "
-          "edge pixel. Exact digital rays, one sweep per pair of opposite directions (see docs/stages.md).");
+    c.doc(
+        "Outer contour by ray casting: an edge pixel is on it if at least one of k evenly spread rays from it meets no "
+        "other "
+        "edge pixel. Exact digital rays, one sweep per pair of opposite directions (see docs/stages.md).");
     c.input<EdgeMap>("edges", "Edge map with orientations");
     c.output<Contour>("contour", "The outer-contour pixels, with their orientations");
     c.output<Measurements>("stats", "edge_pixels, contour_pixels");
@@ -44,7 +46,9 @@ class RayCastStage final : public Stage {
     contour.view = edges.view;
     const int edge_pixels = edges.edges.empty() ? 0 : cv::countNonZero(edges.edges);
     if (edge_pixels == 0) ctx.warn("the edge map has no edge pixels: the contour is empty");
-    ctx.out("stats", Measurements{}.add("edge_pixels", edge_pixels).add("contour_pixels", static_cast<double>(contour.points.size())));
+    ctx.out("stats", Measurements{}
+                         .add("edge_pixels", edge_pixels)
+                         .add("contour_pixels", static_cast<double>(contour.points.size())));
     ctx.out("contour", std::move(contour));
   }
 

@@ -26,7 +26,8 @@ CannyResult canny_edges(const cv::Mat& gray, const CannySettings& s) {
   cv::Mat smooth = gray;
   if (s.sigma > 0) {
     cv::Mat blurred;
-    cv::GaussianBlur(smooth, blurred, cv::Size(s.gaussian_ksize, s.gaussian_ksize), s.sigma, s.sigma, cv::BORDER_REPLICATE);
+    cv::GaussianBlur(smooth, blurred, cv::Size(s.gaussian_ksize, s.gaussian_ksize), s.sigma, s.sigma,
+                     cv::BORDER_REPLICATE);
     smooth = blurred;
   }
   if (s.median_ksize > 0) {

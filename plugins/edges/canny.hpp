@@ -7,18 +7,18 @@
 namespace vp::edges {
 
 struct CannySettings {
-  double sigma = 1.0;          // Gaussian standard deviation; 0 = no Gaussian
-  int gaussian_ksize = 0;      // odd; 0 = derived from sigma
-  int median_ksize = 0;        // odd; 0 = no median filter (against salt-and-pepper noise)
+  double sigma = 1.0;           // Gaussian standard deviation; 0 = no Gaussian
+  int gaussian_ksize = 0;       // odd; 0 = derived from sigma
+  int median_ksize = 0;         // odd; 0 = no median filter (against salt-and-pepper noise)
   double low = 50, high = 150;  // hysteresis thresholds on the gradient magnitude
-  bool l2_gradient = true;     // sqrt(gx² + gy²) instead of |gx| + |gy|
+  bool l2_gradient = true;      // sqrt(gx² + gy²) instead of |gx| + |gy|
   bool auto_threshold = false;  // low/high from the smoothed image's median m: (1 ∓ spread)·m
   double auto_spread = 0.33;
 };
 
 struct CannyResult {
-  EdgeMap map;                  // path and view left empty
-  double low = 0, high = 0;     // the thresholds used
+  EdgeMap map;               // path and view left empty
+  double low = 0, high = 0;  // the thresholds used
 };
 
 // `gray` is 8-bit single-channel.

@@ -19,8 +19,9 @@ namespace {
 class CannyStage final : public Stage {
  public:
   static void declare(Contract& c) {
-    c.doc("Canny edges of a photo, after Gaussian and optional median smoothing, with each edge pixel's orientation "
-          "(from the same Sobel gradient, turned along the edge, in [0, pi)).");
+    c.doc(
+        "Canny edges of a photo, after Gaussian and optional median smoothing, with each edge pixel's orientation "
+        "(from the same Sobel gradient, turned along the edge, in [0, pi)).");
     c.input<Image>("image", "1, 3 or 4 channels of 8U, 16U (scaled to 8 bits) or 32F (0..1)");
     c.output<EdgeMap>("edges", "The edge map with orientations");
     c.output<Measurements>("stats", "low and high thresholds used, edge_pixels");
@@ -43,10 +44,13 @@ class CannyStage final : public Stage {
     s_.l2_gradient = p.get<bool>("l2_gradient");
     s_.auto_threshold = p.get<bool>("auto_threshold");
     s_.auto_spread = p.get<double>("auto_spread");
-    if (s_.gaussian_ksize % 2 == 0 && s_.gaussian_ksize != 0) throw Error("parameter 'ksize' must be odd or 0, got " + std::to_string(s_.gaussian_ksize));
+    if (s_.gaussian_ksize % 2 == 0 && s_.gaussian_ksize != 0)
+      throw Error("parameter 'ksize' must be odd or 0, got " + std::to_string(s_.gaussian_ksize));
     if (s_.gaussian_ksize != 0 && s_.sigma == 0) throw Error("parameter 'ksize' is set but 'sigma' is 0 (no Gaussian)");
-    if (s_.median_ksize % 2 == 0 && s_.median_ksize != 0) throw Error("parameter 'median' must be odd or 0, got " + std::to_string(s_.median_ksize));
-    if (!s_.auto_threshold && s_.low > s_.high) throw Error("parameter 'low' (" + std::to_string(s_.low) + ") is above 'high' (" + std::to_string(s_.high) + ")");
+    if (s_.median_ksize % 2 == 0 && s_.median_ksize != 0)
+      throw Error("parameter 'median' must be odd or 0, got " + std::to_string(s_.median_ksize));
+    if (!s_.auto_threshold && s_.low > s_.high)
+      throw Error("parameter 'low' (" + std::to_string(s_.low) + ") is above 'high' (" + std::to_string(s_.high) + ")");
   }
 
   void process(Context& ctx) override {
@@ -57,7 +61,8 @@ class CannyStage final : public Stage {
     const int count = cv::countNonZero(result.map.edges);
     if (count == 0) {
       char thresholds[96];
-      std::snprintf(thresholds, sizeof thresholds, "low %g, high %g%s", result.low, result.high, s_.auto_threshold ? ", from the median level" : "");
+      std::snprintf(thresholds, sizeof thresholds, "low %g, high %g%s", result.low, result.high,
+                    s_.auto_threshold ? ", from the median level" : "");
       ctx.warn(std::string("no edges found: a uniform image, or thresholds (") + thresholds + ") above every gradient");
     }
     ctx.out("stats", Measurements{}.add("low", result.low).add("high", result.high).add("edge_pixels", count));

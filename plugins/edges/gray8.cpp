@@ -18,7 +18,9 @@ cv::Mat to_gray8(const cv::Mat& image) {
     case CV_8U: depth8 = image; break;
     case CV_16U: image.convertTo(depth8, CV_8U, 1.0 / 257.0); break;
     case CV_32F: image.convertTo(depth8, CV_8U, 255.0); break;  // saturate_cast clamps to 0..255
-    default: throw Error(std::string("cannot find edges in an image of depth ") + depth_name(image.depth()) + " (8U, 16U or 32F)");
+    default:
+      throw Error(std::string("cannot find edges in an image of depth ") + depth_name(image.depth()) +
+                  " (8U, 16U or 32F)");
   }
   if (channels == 1) return depth8;
   cv::Mat gray;

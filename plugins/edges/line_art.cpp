@@ -43,7 +43,8 @@ LineArtResult line_art_edges(const cv::Mat& gray, const LineArtSettings& s) {
   // Ink is strictly darker (v <= threshold - 1, what THRESH_BINARY_INV keeps) or strictly brighter.
   const bool dark = result.polarity == Polarity::dark_lines;
   cv::Mat mask;
-  cv::threshold(gray, mask, dark ? s.threshold - 1 : s.threshold, 255, dark ? cv::THRESH_BINARY_INV : cv::THRESH_BINARY);
+  cv::threshold(gray, mask, dark ? s.threshold - 1 : s.threshold, 255,
+                dark ? cv::THRESH_BINARY_INV : cv::THRESH_BINARY);
   EdgeMap& map = result.map;
   map.edges = s.thin ? zhang_suen_thinning(mask) : mask;
   map.orientation = line_orientation(map.edges, s.orientation_radius);

@@ -22,7 +22,8 @@ std::array<std::uint8_t, 256> removable_table(int pass) {
     }
     const int m1 = pass == 0 ? p(2) * p(4) * p(6) : p(2) * p(4) * p(8);
     const int m2 = pass == 0 ? p(4) * p(6) * p(8) : p(2) * p(6) * p(8);
-    table[static_cast<std::size_t>(bits)] = transitions == 1 && neighbours >= 2 && neighbours <= 6 && m1 == 0 && m2 == 0;
+    table[static_cast<std::size_t>(bits)] =
+        transitions == 1 && neighbours >= 2 && neighbours <= 6 && m1 == 0 && m2 == 0;
   }
   return table;
 }
@@ -47,10 +48,12 @@ cv::Mat zhang_suen_thinning(const cv::Mat& binary) {
       doomed.clear();
       std::size_t kept = 0;
       for (uchar* p : alive) {
-        const unsigned bits = p[-step] | p[-step + 1] << 1 | p[1] << 2 | p[step + 1] << 3 | p[step] << 4 | p[step - 1] << 5 |
-                              p[-1] << 6 | p[-step - 1] << 7;
-        if (removable[static_cast<std::size_t>(pass)][bits] != 0) doomed.push_back(p);
-        else alive[kept++] = p;
+        const unsigned bits = p[-step] | p[-step + 1] << 1 | p[1] << 2 | p[step + 1] << 3 | p[step] << 4 |
+                              p[step - 1] << 5 | p[-1] << 6 | p[-step - 1] << 7;
+        if (removable[static_cast<std::size_t>(pass)][bits] != 0)
+          doomed.push_back(p);
+        else
+          alive[kept++] = p;
       }
       alive.resize(kept);
       for (uchar* p : doomed) *p = 0;  // all at once, after the whole pass has looked

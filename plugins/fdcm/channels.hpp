@@ -17,10 +17,10 @@ namespace vp::fdcm {
 
 struct ChannelLines {
   bool x_major = true;
-  int sign = 1;              // direction of x along the line: +1 right, -1 left
-  double slope = 0;          // t: minor steps per major step, in [0, 1]
-  std::vector<int> offset;   // off[u] for u = 0 .. major extent (inclusive)
-  std::vector<int> back;     // off[u] - off[u - 1], 0 for u = 0: the minor step to the predecessor
+  int sign = 1;             // direction of x along the line: +1 right, -1 left
+  double slope = 0;         // t: minor steps per major step, in [0, 1]
+  std::vector<int> offset;  // off[u] for u = 0 .. major extent (inclusive)
+  std::vector<int> back;    // off[u] - off[u - 1], 0 for u = 0: the minor step to the predecessor
 
   // The major coordinate's step count from the border the lines start at.
   [[nodiscard]] int u_of(int x, int y, int width) const { return x_major ? (sign > 0 ? x : width - 1 - x) : y; }

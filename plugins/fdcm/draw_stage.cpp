@@ -17,7 +17,9 @@ namespace {
 class DrawStage final : public Stage {
  public:
   static void declare(Contract& c) {
-    c.doc("Draws the matched templates over the dimmed query: the best in green, the others in orange, with box and cost.");
+    c.doc(
+        "Draws the matched templates over the dimmed query: the best in green, the others in orange, with box and "
+        "cost.");
     c.input<Image>("image", "The query image (any layout edges.Canny accepts)");
     c.input<Detections>("detections", "What fdcm.Match found");
     c.input<TemplateSet>("templates", "The templates the detections refer to");
@@ -50,7 +52,8 @@ class DrawStage final : public Stage {
       for (const LineSegment& s : templates.templates[static_cast<std::size_t>(d.template_index)].lines.segments) {
         const cv::Vec3d a = {s.a.x, s.a.y, 1}, b = {s.b.x, s.b.y, 1};
         const cv::Vec2d pa = d.to_query * a, pb = d.to_query * b;
-        cv::line(canvas, cv::Point(cvRound(pa[0]), cvRound(pa[1])), cv::Point(cvRound(pb[0]), cvRound(pb[1])), colour, 2, cv::LINE_AA);
+        cv::line(canvas, cv::Point(cvRound(pa[0]), cvRound(pa[1])), cv::Point(cvRound(pb[0]), cvRound(pb[1])), colour,
+                 2, cv::LINE_AA);
       }
       char label[64];
       std::snprintf(label, sizeof label, "%.3f", d.cost);

@@ -1,10 +1,10 @@
 #include "field.hpp"
 
-#include <algorithm>
-#include <cmath>
 #include <oneapi/tbb/blocked_range.h>
 #include <oneapi/tbb/parallel_for.h>
 #include <oneapi/tbb/partitioner.h>
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #if defined(__SSE2__)
 #include <emmintrin.h>
@@ -30,8 +30,8 @@ constexpr int kXMajorRows = 16;  // rows an x-major channel's sums advance toget
 // A run of consecutive edge pixels of one channel along its major axis: a row stretch
 // (x0..x1 at y) for x-major channels, a column stretch (y0..y1 at x) for y-major ones.
 struct Run {
-  int fixed;      // the row (horizontal run) or column (vertical run)
-  int from, to;   // inclusive
+  int fixed;     // the row (horizontal run) or column (vertical run)
+  int from, to;  // inclusive
 };
 
 struct ChannelRuns {
@@ -54,7 +54,8 @@ ChannelRuns runs_of(const std::vector<cv::Point>& pixels, bool horizontal) {
     return out;
   }
   std::vector<cv::Point> by_column(pixels);
-  std::sort(by_column.begin(), by_column.end(), [](cv::Point a, cv::Point b) { return a.x != b.x ? a.x < b.x : a.y < b.y; });
+  std::sort(by_column.begin(), by_column.end(),
+            [](cv::Point a, cv::Point b) { return a.x != b.x ? a.x < b.x : a.y < b.y; });
   for (const cv::Point& p : by_column) {
     if (!out.runs.empty() && out.runs.back().fixed == p.x && out.runs.back().to == p.y - 1) {
       out.runs.back().to = p.y;
@@ -84,7 +85,8 @@ struct Disk {
   std::vector<std::vector<Fixed>> window, flat;
   std::vector<int> from;
 
-  Disk(double tau, int unit) : radius(static_cast<int>(std::floor(tau))), cap(static_cast<Fixed>(std::lround(tau * unit))) {
+  Disk(double tau, int unit)
+      : radius(static_cast<int>(std::floor(tau))), cap(static_cast<Fixed>(std::lround(tau * unit))) {
     for (int dy = 0; dy <= radius; ++dy) {
       const double span2 = tau * tau - static_cast<double>(dy) * dy;
       const int reach = span2 < 0 ? -1 : static_cast<int>(std::floor(std::sqrt(span2)));
@@ -93,7 +95,8 @@ struct Disk {
         const double d = std::sqrt(static_cast<double>(k) * k + static_cast<double>(dy) * dy);
         return static_cast<Fixed>(std::min<long>(std::lround(d * unit), cap));
       };
-      const int half = kLanes / 2 * ((reach + 1 + kLanes / 2 - 1) / (kLanes / 2));  // k = -half .. half - 1 covers -reach .. reach
+      const int half =
+          kLanes / 2 * ((reach + 1 + kLanes / 2 - 1) / (kLanes / 2));  // k = -half .. half - 1 covers -reach .. reach
       pad = std::max(pad, half);
       from.push_back(-half);
       auto& w = window.emplace_back();
@@ -156,7 +159,8 @@ struct Disk {
 }
 
 // One row of every channel's distances, then the cross-orientation pass over them.
-VP_HOT void distance_row(const std::vector<ChannelRuns>& runs, const Disk& disk, int y, int width, Fixed lambda, Fixed* const* planes) {
+VP_HOT void distance_row(const std::vector<ChannelRuns>& runs, const Disk& disk, int y, int width, Fixed lambda,
+                         Fixed* const* planes) {
   const int q = static_cast<int>(runs.size());
   for (int c = 0; c < q; ++c) {
     Fixed* row = planes[c];
@@ -166,7 +170,8 @@ VP_HOT void distance_row(const std::vector<ChannelRuns>& runs, const Disk& disk,
     const int first_row = y - disk.radius - (cr.horizontal ? 0 : cr.max_rows - 1);
     auto it = std::lower_bound(cr.runs.begin(), cr.runs.end(), first_row,
                                [&](const Run& run, int v) { return (cr.horizontal ? run.fixed : run.from) < v; });
-    for (; it != cr.runs.end() && (cr.horizontal ? it->fixed : it->from) <= y + disk.radius; ++it) stamp(*it, cr.horizontal, y, disk, row);
+    for (; it != cr.runs.end() && (cr.horizontal ? it->fixed : it->from) <= y + disk.radius; ++it)
+      stamp(*it, cr.horizontal, y, disk, row);
   }
   cross_orientation(planes, q, width, lambda, disk.cap);
 }
@@ -179,8 +184,8 @@ VP_HOT void prefix_row(const Fixed* __restrict d, const Prefix* __restrict above
 
 // Prefix sums of an x-major channel, row by row: the predecessor of (x, y) is (x - sign, y - back[u])
 // (the same row or the one above, already summed). For rows left below the blocks of 16, and without SSE2.
-VP_HOT void prefix_rows_x_major(const ChannelLines& lines, const Fixed* __restrict d, std::size_t row_stride, int rows, Prefix* plane,
-                                std::ptrdiff_t stride, int y0, int width) {
+VP_HOT void prefix_rows_x_major(const ChannelLines& lines, const Fixed* __restrict d, std::size_t row_stride, int rows,
+                                Prefix* plane, std::ptrdiff_t stride, int y0, int width) {
   const int sign = lines.sign;
   for (int r = 0; r < rows; ++r) {
     const Fixed* row = d + static_cast<std::size_t>(r) * row_stride;
@@ -199,10 +204,14 @@ VP_HOT void prefix_rows_x_major(const ChannelLines& lines, const Fixed* __restri
   const __m128i t2 = _mm_unpacklo_epi16(in[2], in[3]), t3 = _mm_unpackhi_epi16(in[2], in[3]);
   const __m128i t4 = _mm_unpacklo_epi16(in[4], in[5]), t5 = _mm_unpackhi_epi16(in[4], in[5]);
   const __m128i t6 = _mm_unpacklo_epi16(in[6], in[7]), t7 = _mm_unpackhi_epi16(in[6], in[7]);
-  const __m128i u0 = _mm_unpacklo_epi32(t0, t2), u1 = _mm_unpackhi_epi32(t0, t2), u2 = _mm_unpacklo_epi32(t1, t3), u3 = _mm_unpackhi_epi32(t1, t3);
-  const __m128i u4 = _mm_unpacklo_epi32(t4, t6), u5 = _mm_unpackhi_epi32(t4, t6), u6 = _mm_unpacklo_epi32(t5, t7), u7 = _mm_unpackhi_epi32(t5, t7);
-  out[0] = _mm_unpacklo_epi64(u0, u4), out[1] = _mm_unpackhi_epi64(u0, u4), out[2] = _mm_unpacklo_epi64(u1, u5), out[3] = _mm_unpackhi_epi64(u1, u5);
-  out[4] = _mm_unpacklo_epi64(u2, u6), out[5] = _mm_unpackhi_epi64(u2, u6), out[6] = _mm_unpacklo_epi64(u3, u7), out[7] = _mm_unpackhi_epi64(u3, u7);
+  const __m128i u0 = _mm_unpacklo_epi32(t0, t2), u1 = _mm_unpackhi_epi32(t0, t2), u2 = _mm_unpacklo_epi32(t1, t3),
+                u3 = _mm_unpackhi_epi32(t1, t3);
+  const __m128i u4 = _mm_unpacklo_epi32(t4, t6), u5 = _mm_unpackhi_epi32(t4, t6), u6 = _mm_unpacklo_epi32(t5, t7),
+                u7 = _mm_unpackhi_epi32(t5, t7);
+  out[0] = _mm_unpacklo_epi64(u0, u4), out[1] = _mm_unpackhi_epi64(u0, u4), out[2] = _mm_unpacklo_epi64(u1, u5),
+  out[3] = _mm_unpackhi_epi64(u1, u5);
+  out[4] = _mm_unpacklo_epi64(u2, u6), out[5] = _mm_unpackhi_epi64(u2, u6), out[6] = _mm_unpacklo_epi64(u3, u7),
+  out[7] = _mm_unpackhi_epi64(u3, u7);
 }
 
 // Prefix sums of an x-major channel for a block of 16 rows, column by column in the lines'
@@ -211,8 +220,8 @@ VP_HOT void prefix_rows_x_major(const ChannelLines& lines, const Fixed* __restri
 // modulo 2^16 anyway). The previous column stays in registers: reading it back from memory right
 // after storing it, one row off, defeats store forwarding. Groups of 8 columns are transposed in
 // from the band's rows and back out to the plane's rows; the columns left over go row by row.
-VP_HOT void prefix_band_x_major(const ChannelLines& lines, const Fixed* __restrict d, std::size_t row_stride, Prefix* plane, std::ptrdiff_t stride,
-                                int y0, int width) {
+VP_HOT void prefix_band_x_major(const ChannelLines& lines, const Fixed* __restrict d, std::size_t row_stride,
+                                Prefix* plane, std::ptrdiff_t stride, int y0, int width) {
   constexpr int kRows = kXMajorRows;
   const int sign = lines.sign;
   const int* back = lines.back.data();
@@ -222,9 +231,12 @@ VP_HOT void prefix_band_x_major(const ChannelLines& lines, const Fixed* __restri
   for (int g = 0; g < groups; ++g) {
     const int x_min = sign > 0 ? g * 8 : width - 8 - g * 8;
     __m128i rows[8], top[8], bottom[8];
-    for (int r = 0; r < 8; ++r) rows[r] = _mm_loadu_si128(reinterpret_cast<const __m128i*>(d + static_cast<std::size_t>(r) * row_stride + x_min));
+    for (int r = 0; r < 8; ++r)
+      rows[r] = _mm_loadu_si128(reinterpret_cast<const __m128i*>(d + static_cast<std::size_t>(r) * row_stride + x_min));
     transpose8(rows, top);
-    for (int r = 0; r < 8; ++r) rows[r] = _mm_loadu_si128(reinterpret_cast<const __m128i*>(d + static_cast<std::size_t>(r + 8) * row_stride + x_min));
+    for (int r = 0; r < 8; ++r)
+      rows[r] =
+          _mm_loadu_si128(reinterpret_cast<const __m128i*>(d + static_cast<std::size_t>(r + 8) * row_stride + x_min));
     transpose8(rows, bottom);
     for (int k = 0; k < 8; ++k) {
       const int u = g * 8 + k, i = sign > 0 ? k : 7 - k, x = x_min + i;
@@ -236,15 +248,20 @@ VP_HOT void prefix_band_x_major(const ChannelLines& lines, const Fixed* __restri
       top[i] = p0, bottom[i] = p1;
     }
     transpose8(top, rows);
-    for (int r = 0; r < 8; ++r) _mm_storeu_si128(reinterpret_cast<__m128i*>(plane + static_cast<std::ptrdiff_t>(y0 + r) * stride + x_min), rows[r]);
+    for (int r = 0; r < 8; ++r)
+      _mm_storeu_si128(reinterpret_cast<__m128i*>(plane + static_cast<std::ptrdiff_t>(y0 + r) * stride + x_min),
+                       rows[r]);
     transpose8(bottom, rows);
-    for (int r = 0; r < 8; ++r) _mm_storeu_si128(reinterpret_cast<__m128i*>(plane + static_cast<std::ptrdiff_t>(y0 + 8 + r) * stride + x_min), rows[r]);
+    for (int r = 0; r < 8; ++r)
+      _mm_storeu_si128(reinterpret_cast<__m128i*>(plane + static_cast<std::ptrdiff_t>(y0 + 8 + r) * stride + x_min),
+                       rows[r]);
   }
   for (int u = groups * 8; u < width; ++u) {
     const int x = sign > 0 ? u : width - 1 - u;
     for (int r = 0; r < kRows; ++r) {
       Prefix* out = plane + static_cast<std::ptrdiff_t>(y0 + r) * stride + x;
-      *out = static_cast<Prefix>(d[static_cast<std::size_t>(r) * row_stride + static_cast<std::size_t>(x)] + out[-sign - back[u] * stride]);
+      *out = static_cast<Prefix>(d[static_cast<std::size_t>(r) * row_stride + static_cast<std::size_t>(x)] +
+                                 out[-sign - back[u] * stride]);
     }
   }
 }
@@ -299,7 +316,8 @@ QueryEdges QueryEdges::from_edge_map(const cv::Mat& edges, const cv::Mat& orient
 }
 
 cv::Size QueryEdges::scaled_size(double sigma) const {
-  return {std::max(1, static_cast<int>(std::lround(size.width * sigma))), std::max(1, static_cast<int>(std::lround(size.height * sigma)))};
+  return {std::max(1, static_cast<int>(std::lround(size.width * sigma))),
+          std::max(1, static_cast<int>(std::lround(size.height * sigma)))};
 }
 
 ChannelPixels QueryEdges::at_scale(double sigma, const Channels& channels) const {
@@ -313,7 +331,8 @@ ChannelPixels QueryEdges::at_scale(double sigma, const Channels& channels) const
   out.pixels.resize(static_cast<std::size_t>(channels.count()));
   const cv::Rect bounds({0, 0}, scaled);
   for (std::size_t i = 0; i < pixels.size(); ++i) {
-    const cv::Point p(static_cast<int>(std::lround(pixels[i].x * sigma)), static_cast<int>(std::lround(pixels[i].y * sigma)));
+    const cv::Point p(static_cast<int>(std::lround(pixels[i].x * sigma)),
+                      static_cast<int>(std::lround(pixels[i].y * sigma)));
     if (bounds.contains(p)) out.pixels[static_cast<std::size_t>(channels.channel_of(orientations[i]))].push_back(p);
   }
   for (auto& list : out.pixels) {
@@ -332,7 +351,8 @@ DirectionalField::DirectionalField(const ChannelPixels& edges, cv::Size size, co
 void DirectionalField::rebuild(const ChannelPixels& edges, cv::Size size) {
   const FieldSettings& settings = settings_;
   if (size.width < 1 || size.height < 1) throw std::invalid_argument("directional field: empty query image");
-  if (static_cast<int>(edges.pixels.size()) != settings.channels) throw std::invalid_argument("directional field: edge pixels for another channel count");
+  if (static_cast<int>(edges.pixels.size()) != settings.channels)
+    throw std::invalid_argument("directional field: edge pixels for another channel count");
   const cv::Rect image({0, 0}, size);  // stamps are not clipped: a pixel outside would write outside the rows' slack
   for (const auto& list : edges.pixels) {
     if (!std::all_of(list.begin(), list.end(), [&](cv::Point p) { return image.contains(p); })) {
@@ -351,9 +371,11 @@ void DirectionalField::rebuild(const ChannelPixels& edges, cv::Size size) {
   plane_size_ = static_cast<std::size_t>(stride_) * static_cast<std::size_t>(height + 1);
   // Slack past the last plane: the vector search (row_sums.hpp) reads whole steps of placements,
   // up to kReadPastRow pixels past a row's last one (two rows more as a margin).
-  const std::size_t volume = plane_size_ * static_cast<std::size_t>(q), slack = 2 * static_cast<std::size_t>(stride_) + 2 * kReadPastRow;
+  const std::size_t volume = plane_size_ * static_cast<std::size_t>(q),
+                    slack = 2 * static_cast<std::size_t>(stride_) + 2 * kReadPastRow;
   prefix_.reserve(volume + slack);
-  std::fill(prefix_.data() + volume, prefix_.data() + volume + slack, Prefix{0});  // read, never used: defined all the same
+  std::fill(prefix_.data() + volume, prefix_.data() + volume + slack,
+            Prefix{0});  // read, never used: defined all the same
   // Only the zero border is cleared (row -1, columns -1 and width): the sweep writes the rest.
   for (int c = 0; c < q; ++c) {
     Prefix* plane = prefix_.data() + static_cast<std::size_t>(c) * plane_size_;
@@ -377,40 +399,49 @@ void DirectionalField::rebuild(const ChannelPixels& edges, cv::Size size) {
   const std::size_t row_stride = static_cast<std::size_t>(width + 2 * disk.pad);
   band_.resize(static_cast<std::size_t>(q) * kBandRows * row_stride);  // kept from build to build: fresh pages are slow
   auto band_row = [&](int c, int r) {
-    return band_.data() + (static_cast<std::size_t>(c) * kBandRows + static_cast<std::size_t>(r)) * row_stride + static_cast<std::size_t>(disk.pad);
+    return band_.data() + (static_cast<std::size_t>(c) * kBandRows + static_cast<std::size_t>(r)) * row_stride +
+           static_cast<std::size_t>(disk.pad);
   };
   const int bands = (height + kBandRows - 1) / kBandRows;
   auto distances = [&](int band) {
     const int y0 = band * kBandRows, rows = std::min(kBandRows, height - y0);
-    tbb::parallel_for(tbb::blocked_range<int>(0, rows), [&](const tbb::blocked_range<int>& range) {
-      std::vector<Fixed*> planes(static_cast<std::size_t>(q));
-      for (int r = range.begin(); r < range.end(); ++r) {
-        for (int c = 0; c < q; ++c) planes[static_cast<std::size_t>(c)] = band_row(c, r);
-        distance_row(runs, disk, y0 + r, width, lambda, planes.data());
-      }
-    }, tbb::static_partitioner());
+    tbb::parallel_for(
+        tbb::blocked_range<int>(0, rows),
+        [&](const tbb::blocked_range<int>& range) {
+          std::vector<Fixed*> planes(static_cast<std::size_t>(q));
+          for (int r = range.begin(); r < range.end(); ++r) {
+            for (int c = 0; c < q; ++c) planes[static_cast<std::size_t>(c)] = band_row(c, r);
+            distance_row(runs, disk, y0 + r, width, lambda, planes.data());
+          }
+        },
+        tbb::static_partitioner());
   };
   auto prefix_sums = [&](int band) {
     const int y0 = band * kBandRows, rows = std::min(kBandRows, height - y0);
-    tbb::parallel_for(tbb::blocked_range<int>(0, q), [&](const tbb::blocked_range<int>& range) {
-      for (int c = range.begin(); c < range.end(); ++c) {
-        const ChannelLines& lines = channels_.lines(c);
-        Prefix* plane = prefix_.data() + static_cast<std::size_t>(c) * plane_size_ + stride_ + 1;
-        if (lines.x_major) {
-          int done = 0;
+    tbb::parallel_for(
+        tbb::blocked_range<int>(0, q),
+        [&](const tbb::blocked_range<int>& range) {
+          for (int c = range.begin(); c < range.end(); ++c) {
+            const ChannelLines& lines = channels_.lines(c);
+            Prefix* plane = prefix_.data() + static_cast<std::size_t>(c) * plane_size_ + stride_ + 1;
+            if (lines.x_major) {
+              int done = 0;
 #if defined(__SSE2__)
-          for (; done + kXMajorRows <= rows; done += kXMajorRows) prefix_band_x_major(lines, band_row(c, done), row_stride, plane, stride_, y0 + done, width);
+              for (; done + kXMajorRows <= rows; done += kXMajorRows)
+                prefix_band_x_major(lines, band_row(c, done), row_stride, plane, stride_, y0 + done, width);
 #endif
-          prefix_rows_x_major(lines, band_row(c, done), row_stride, rows - done, plane, stride_, y0 + done, width);
-          continue;
-        }
-        for (int r = 0; r < rows; ++r) {
-          const int y = y0 + r;
-          Prefix* out = plane + static_cast<std::ptrdiff_t>(y) * stride_;
-          prefix_row(band_row(c, r), out - stride_, out, width, lines.sign * lines.back[static_cast<std::size_t>(y)]);
-        }
-      }
-    }, tbb::static_partitioner());
+              prefix_rows_x_major(lines, band_row(c, done), row_stride, rows - done, plane, stride_, y0 + done, width);
+              continue;
+            }
+            for (int r = 0; r < rows; ++r) {
+              const int y = y0 + r;
+              Prefix* out = plane + static_cast<std::ptrdiff_t>(y) * stride_;
+              prefix_row(band_row(c, r), out - stride_, out, width,
+                         lines.sign * lines.back[static_cast<std::size_t>(y)]);
+            }
+          }
+        },
+        tbb::static_partitioner());
   };
   for (int band = 0; band < bands; ++band) {
     distances(band);

@@ -82,7 +82,9 @@ class DirectionalField {
   [[nodiscard]] const FieldSettings& settings() const { return settings_; }
   [[nodiscard]] const Channels& channels() const { return channels_; }
   [[nodiscard]] std::size_t edge_pixels() const { return edge_pixels_; }
-  [[nodiscard]] std::size_t bytes() const { return plane_size_ * static_cast<std::size_t>(settings_.channels) * sizeof(Prefix); }
+  [[nodiscard]] std::size_t bytes() const {
+    return plane_size_ * static_cast<std::size_t>(settings_.channels) * sizeof(Prefix);
+  }
   // Fixed-point distance units per pixel, and τ in those units (what a pixel far from every edge costs).
   [[nodiscard]] int unit() const { return unit_; }
   [[nodiscard]] int cap() const { return cap_; }
@@ -100,7 +102,9 @@ class DirectionalField {
 
   // Raw access for the matcher's inner loop: plane c starts at plane(c); (x, y) is at
   // y * stride() + x of it, for x in [-1, width] and y in [-1, height).
-  [[nodiscard]] const Prefix* plane(int c) const { return prefix_.data() + static_cast<std::size_t>(c) * plane_size_ + stride_ + 1; }
+  [[nodiscard]] const Prefix* plane(int c) const {
+    return prefix_.data() + static_cast<std::size_t>(c) * plane_size_ + stride_ + 1;
+  }
   [[nodiscard]] std::ptrdiff_t stride() const { return stride_; }
   // How far (pixels) the vector search may read past a row's last placement, for the lanes past
   // it in the row's last step of 64 placements; the planes are followed by twice that, and two
@@ -119,8 +123,8 @@ class DirectionalField {
   int unit_ = 128;
   int cap_ = 128;
   int max_line_pixels_ = 1;
-  std::ptrdiff_t stride_ = 0;    // width + 2: a zero column each side
-  std::size_t plane_size_ = 0;   // stride * (height + 1): a zero row on top
+  std::ptrdiff_t stride_ = 0;   // width + 2: a zero column each side
+  std::size_t plane_size_ = 0;  // stride * (height + 1): a zero row on top
   PageBuffer prefix_;
   std::vector<std::int16_t> band_;  // one band of rows' distances, every channel
 };

@@ -49,4 +49,5 @@ inline void to_image(const QueryField& f, cv::Mat& out) {
 }  // namespace vp::fdcm
 
 VP_PAYLOAD_TYPE(vp::fdcm::QueryField, "fdcm.Field",
-                "A query's directional distance field (orientation channels, truncated distances, prefix sums along each channel's lines)");
+                "A query's directional distance field (orientation channels, truncated distances, prefix sums along "
+                "each channel's lines)");

@@ -17,16 +17,20 @@ namespace {
 class FieldStage final : public Stage {
  public:
   static void declare(Contract& c) {
-    c.doc("Directional distance field of a query: q orientation channels, truncated distance per channel, circular min-plus "
-          "across orientations, prefix sums along each channel's lines. From fitted lines (as the reference) or from an edge "
-          "map's own pixel orientations.");
+    c.doc(
+        "Directional distance field of a query: q orientation channels, truncated distance per channel, circular "
+        "min-plus "
+        "across orientations, prefix sums along each channel's lines. From fitted lines (as the reference) or from an "
+        "edge "
+        "map's own pixel orientations.");
     c.optional_input<LineSet>("lines", "Query line segments (each rasterised into the channel of its orientation)");
     c.optional_input<EdgeMap>("edges", "Or: query edge pixels, each in the channel of its own orientation");
     c.output<QueryField>("field", "The directional distance field");
     c.output<Measurements>("stats", "edge_pixels, megabytes");
     c.param("channels", 60, "Orientation channels q over [0, pi)").range(1, 360);
     c.param("truncation", 30.0, "tau: distances are capped at this many pixels").range(0.5, 127.0);
-    c.param("direction_cost", 0.5, "lambda: cost in pixels of one channel step of orientation difference").range(0.0, 1000.0);
+    c.param("direction_cost", 0.5, "lambda: cost in pixels of one channel step of orientation difference")
+        .range(0.0, 1000.0);
   }
 
   void open(const Params& p) override {

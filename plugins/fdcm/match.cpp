@@ -2,6 +2,9 @@
 
 #include "row_sums.hpp"
 
+#include <oneapi/tbb/enumerable_thread_specific.h>
+#include <oneapi/tbb/parallel_for.h>
+#include <oneapi/tbb/task_arena.h>
 #include <algorithm>
 #include <atomic>
 #include <cmath>
@@ -9,9 +12,6 @@
 #include <limits>
 #include <memory>
 #include <numbers>
-#include <oneapi/tbb/enumerable_thread_specific.h>
-#include <oneapi/tbb/parallel_for.h>
-#include <oneapi/tbb/task_arena.h>
 #include <string>
 
 namespace vp::fdcm {
@@ -20,9 +20,9 @@ namespace {
 
 struct Candidate {
   double cost;
-  int scale;    // index into query_scales()
+  int scale;  // index into query_scales()
   int variant;
-  int x, y;     // placement top-left in the scaled query
+  int x, y;  // placement top-left in the scaled query
 };
 
 bool better(const Candidate& a, const Candidate& b) {
@@ -77,8 +77,9 @@ std::vector<SegmentReader> readers(const DirectionalField& field, const Template
   out.reserve(v.segments.size());
   for (const PlacedSegment& s : v.segments) {
     const ChannelLines& lines = field.channels().lines(s.channel);
-    out.push_back({field.plane(s.channel), lines.offset.data(), lines.back.data(), field.stride(), field.stride() * step, s.channel, s.start.x,
-                   s.start.y, s.steps, lines.sign, lines.x_major, static_cast<int>(std::floor(s.steps * lines.slope))});
+    out.push_back({field.plane(s.channel), lines.offset.data(), lines.back.data(), field.stride(),
+                   field.stride() * step, s.channel, s.start.x, s.start.y, s.steps, lines.sign, lines.x_major,
+                   static_cast<int>(std::floor(s.steps * lines.slope))});
   }
   return out;
 }
@@ -104,8 +105,9 @@ double size_term(const TemplateVariant& v, double sigma, const SearchSettings& s
 
 Detection to_detection(const Candidate& c, const TemplateVariant& v, double sigma, const TemplateSet& templates) {
   Detection d;
-  d.box = cv::Rect(static_cast<int>(std::lround(c.x / sigma)), static_cast<int>(std::lround(c.y / sigma)),
-                   static_cast<int>(std::lround(v.box.width / sigma)), static_cast<int>(std::lround(v.box.height / sigma)));
+  d.box =
+      cv::Rect(static_cast<int>(std::lround(c.x / sigma)), static_cast<int>(std::lround(c.y / sigma)),
+               static_cast<int>(std::lround(v.box.width / sigma)), static_cast<int>(std::lround(v.box.height / sigma)));
   d.cost = c.cost;
   d.template_index = v.template_index;
   d.template_name = templates.templates[static_cast<std::size_t>(v.template_index)].name;
@@ -125,7 +127,8 @@ std::vector<Detection> suppress(const std::vector<Detection>& sorted, double nms
   std::vector<Detection> kept;
   for (const Detection& d : sorted) {
     if (kept.size() >= keep) break;
-    const bool overlaps = std::any_of(kept.begin(), kept.end(), [&](const Detection& k) { return iou(k.box, d.box) >= nms_iou; });
+    const bool overlaps =
+        std::any_of(kept.begin(), kept.end(), [&](const Detection& k) { return iou(k.box, d.box) >= nms_iou; });
     if (!overlaps) kept.push_back(d);
   }
   return kept;
@@ -140,7 +143,8 @@ std::string search_settings_problem(const SearchSettings& s) {
   if (!finite(s.aspect_base) || s.aspect_base <= 0) return "aspect_base must be a number > 0";
   if (s.scale_from > s.scale_to) return "scale_from must not exceed scale_to";
   if (s.aspect_from > s.aspect_to) return "aspect_from must not exceed aspect_to";
-  if (!finite(s.angle_from) || !finite(s.angle_to) || s.angle_from > s.angle_to) return "angle_from must be a number not above angle_to";
+  if (!finite(s.angle_from) || !finite(s.angle_to) || s.angle_from > s.angle_to)
+    return "angle_from must be a number not above angle_to";
   if (!finite(s.angle_step) || s.angle_step <= 0) return "angle_step must be a number > 0";
   if (s.step < 1) return "step must be at least 1 pixel";
   if (!finite(s.threshold) || s.threshold < 0) return "threshold must be a number >= 0";
@@ -151,8 +155,8 @@ std::string search_settings_problem(const SearchSettings& s) {
   return "";
 }
 
-TemplateVariant make_variant(const LineSet& lines, int template_index, double scale, double aspect, double angle_degrees,
-                             const Channels& channels, int max_piece_pixels) {
+TemplateVariant make_variant(const LineSet& lines, int template_index, double scale, double aspect,
+                             double angle_degrees, const Channels& channels, int max_piece_pixels) {
   TemplateVariant v;
   v.template_index = template_index;
   v.scale = scale;
@@ -176,7 +180,8 @@ TemplateVariant make_variant(const LineSet& lines, int template_index, double sc
   // and its pixel coordinates would overflow int.
   constexpr double kMaxExtent = 1 << 24;
   const bool finite = std::all_of(ends.begin(), ends.end(), [](const auto& e) {
-    return std::isfinite(e.first.x) && std::isfinite(e.first.y) && std::isfinite(e.second.x) && std::isfinite(e.second.y);
+    return std::isfinite(e.first.x) && std::isfinite(e.first.y) && std::isfinite(e.second.x) &&
+           std::isfinite(e.second.y);
   });
   if (ends.empty() || !finite || !(max_x - min_x <= kMaxExtent && max_y - min_y <= kMaxExtent)) return v;
   v.to_placement = cv::Matx23d(linear(0, 0), linear(0, 1), -min_x, linear(1, 0), linear(1, 1), -min_y);
@@ -200,7 +205,8 @@ TemplateVariant make_variant(const LineSet& lines, int template_index, double sc
     const int rise_lo = static_cast<int>(std::floor(ps.steps * cl.slope)), rise_hi = rise_lo + 1;
     const cv::Point e_lo = cl.x_major ? cv::Point(ps.start.x + cl.sign * ps.steps, ps.start.y + rise_lo)
                                       : cv::Point(ps.start.x + cl.sign * rise_lo, ps.start.y + ps.steps);
-    const cv::Point e_hi = cl.x_major ? cv::Point(e_lo.x, ps.start.y + rise_hi) : cv::Point(ps.start.x + cl.sign * rise_hi, e_lo.y);
+    const cv::Point e_hi =
+        cl.x_major ? cv::Point(e_lo.x, ps.start.y + rise_hi) : cv::Point(ps.start.x + cl.sign * rise_hi, e_lo.y);
     for (cv::Point e : {ps.start, e_lo, e_hi}) {
       r_x0 = std::min(r_x0, e.x);
       r_y0 = std::min(r_y0, e.y);
@@ -223,23 +229,27 @@ TemplateVariant make_variant(const LineSet& lines, int template_index, double sc
     const double drift = cv::norm(q - p) * std::abs(std::sin(theta - channels.centre(channel)));
     const double major = cl.x_major ? std::abs(q.x - p.x) : std::abs(q.y - p.y);
     // ... and into pieces whose summed costs fit the field's 16-bit sums.
-    const int pieces = std::max({1, static_cast<int>(std::ceil(drift)), static_cast<int>(std::ceil((major + 1) / std::max(max_piece_pixels, 1)))});
+    const int pieces = std::max({1, static_cast<int>(std::ceil(drift)),
+                                 static_cast<int>(std::ceil((major + 1) / std::max(max_piece_pixels, 1)))});
     const int total = static_cast<int>(std::lround(major));
     int done = 0;  // major-axis steps already covered
     for (int k = 0; k < pieces && done <= total; ++k) {
       const int last = k + 1 == pieces ? total : static_cast<int>(std::lround(total * (k + 1.0) / pieces));
       if (last < done) continue;
-      const double f0 = total > 0 ? static_cast<double>(done) / total : 0.0, f1 = total > 0 ? static_cast<double>(last) / total : 1.0;
+      const double f0 = total > 0 ? static_cast<double>(done) / total : 0.0,
+                   f1 = total > 0 ? static_cast<double>(last) / total : 1.0;
       add_piece(p + (q - p) * f0, p + (q - p) * f1, channel);
       done = last + 1;
     }
   }
   v.reach = cv::Rect(r_x0, r_y0, r_x1 - r_x0 + 1, r_y1 - r_y0 + 1);
-  std::stable_sort(v.segments.begin(), v.segments.end(), [](const PlacedSegment& x, const PlacedSegment& y) { return x.steps > y.steps; });
+  std::stable_sort(v.segments.begin(), v.segments.end(),
+                   [](const PlacedSegment& x, const PlacedSegment& y) { return x.steps > y.steps; });
   return v;
 }
 
-std::vector<TemplateVariant> make_variants(const TemplateSet& templates, const SearchSettings& s, const DirectionalField& field) {
+std::vector<TemplateVariant> make_variants(const TemplateSet& templates, const SearchSettings& s,
+                                           const DirectionalField& field) {
   std::vector<TemplateVariant> out;
   for (std::size_t t = 0; t < templates.templates.size(); ++t) {
     for (int ai = s.aspect_from; ai <= s.aspect_to; ++ai) {
@@ -247,8 +257,8 @@ std::vector<TemplateVariant> make_variants(const TemplateSet& templates, const S
       for (int k = 0;; ++k) {
         const double angle = s.angle_from + k * s.angle_step;
         if (angle > s.angle_to + 1e-9) break;
-        TemplateVariant v = make_variant(templates.templates[t].lines, static_cast<int>(t), s.template_scale, aspect, angle, field.channels(),
-                                         field.max_line_pixels());
+        TemplateVariant v = make_variant(templates.templates[t].lines, static_cast<int>(t), s.template_scale, aspect,
+                                         angle, field.channels(), field.max_line_pixels());
         if (!v.segments.empty()) out.push_back(std::move(v));
       }
     }
@@ -258,7 +268,8 @@ std::vector<TemplateVariant> make_variants(const TemplateSet& templates, const S
 
 double placement_cost(const DirectionalField& field, const TemplateVariant& v, cv::Point at, const SearchSettings& s) {
   const cv::Rect reach = v.reach + at;
-  if (v.segments.empty() || (reach & cv::Rect({0, 0}, field.size())) != reach) return std::numeric_limits<double>::infinity();
+  if (v.segments.empty() || (reach & cv::Rect({0, 0}, field.size())) != reach)
+    return std::numeric_limits<double>::infinity();
   std::uint64_t sum = 0;
   for (const PlacedSegment& seg : v.segments) sum += field.line_sum(seg.channel, seg.start + at, seg.steps);
   return static_cast<double>(sum) / normaliser(field, v, s);
@@ -272,7 +283,8 @@ std::vector<double> query_scales(const SearchSettings& s) {
 }
 
 std::size_t search_workers(std::size_t scales) {
-  return std::max<std::size_t>(1, std::min<std::size_t>(scales, static_cast<std::size_t>(std::max(1, tbb::this_task_arena::max_concurrency()))));
+  return std::max<std::size_t>(
+      1, std::min<std::size_t>(scales, static_cast<std::size_t>(std::max(1, tbb::this_task_arena::max_concurrency()))));
 }
 
 namespace {
@@ -289,11 +301,11 @@ constexpr double kSkipRadius = 8.0;
 // What searching one variant in one field needs, worked out once for all its bands.
 struct VariantSearch {
   std::vector<SegmentReader> segs;
-  cv::Rect range;          // placements' top-left corners that keep it inside the field
+  cv::Rect range;  // placements' top-left corners that keep it inside the field
   double norm = 1, extra = 0;
-  bool hopeless = false;   // the object-size term alone passes the threshold
-  std::uint64_t budget = 0;  // the largest sum whose cost (sum / norm + extra) is within the threshold
-  std::uint64_t enough = 0;  // a sum that proves kSkipRadius pixels around over the threshold
+  bool hopeless = false;            // the object-size term alone passes the threshold
+  std::uint64_t budget = 0;         // the largest sum whose cost (sum / norm + extra) is within the threshold
+  std::uint64_t enough = 0;         // a sum that proves kSkipRadius pixels around over the threshold
   double per_pixel = 1, slack = 0;  // the bound's change per pixel of shift, and its constant
   // The vector search (row_sums.hpp), when it runs here: its kernel, and each piece's reads for
   // the placements at y = 0.
@@ -301,10 +313,13 @@ struct VariantSearch {
   bool by_rows = false;
   std::vector<RowRead> first_row;
 
-  VariantSearch(const DirectionalField& field, const TemplateVariant& v, const SearchSettings& s, double sigma, double max_apparent,
-                RowMasks& row_masks)
-      : segs(readers(field, v, s.step)), range(placements(v, field.size())), norm(normaliser(field, v, s)),
-        extra(size_term(v, sigma, s, max_apparent)), hopeless(s.threshold - extra < 0) {
+  VariantSearch(const DirectionalField& field, const TemplateVariant& v, const SearchSettings& s, double sigma,
+                double max_apparent, RowMasks& row_masks)
+      : segs(readers(field, v, s.step)),
+        range(placements(v, field.size())),
+        norm(normaliser(field, v, s)),
+        extra(size_term(v, sigma, s, max_apparent)),
+        hopeless(s.threshold - extra < 0) {
     if (hopeless) return;
     // floor(threshold * norm) alone may round to just below a sum whose cost is exactly the threshold.
     budget = static_cast<std::uint64_t>(std::floor((s.threshold - extra) * norm));
@@ -326,14 +341,17 @@ struct VariantSearch {
     // a y-major one only if it is twice as long (fewer cache lines read before a group of
     // placements is over the budget than longest first).
     auto pixels_per_row = [](const SegmentReader& seg) { return (seg.steps + 1) / (seg.x_major ? 2.0 : 1.0); };
-    std::stable_sort(segs.begin(), segs.end(), [&](const SegmentReader& a, const SegmentReader& b) { return pixels_per_row(a) > pixels_per_row(b); });
+    std::stable_sort(segs.begin(), segs.end(), [&](const SegmentReader& a, const SegmentReader& b) {
+      return pixels_per_row(a) > pixels_per_row(b);
+    });
     // Each piece's reads for placements at y = 0, less a y-major piece's sideways shift, which
     // depends on the row: a row of placements at y adds y rows to them (and that shift).
     const std::ptrdiff_t stride = field.stride();
     for (const SegmentReader& seg : segs) {
       RowRead r;
       if (seg.x_major) {  // rows: the shortest rise and one more; the predecessor's own row and the one above
-        r.end = seg.plane + static_cast<std::ptrdiff_t>(seg.start_y + seg.lowest_rise) * stride + seg.start_x + seg.sign * seg.steps;
+        r.end = seg.plane + static_cast<std::ptrdiff_t>(seg.start_y + seg.lowest_rise) * stride + seg.start_x +
+                seg.sign * seg.steps;
         r.before = seg.plane + static_cast<std::ptrdiff_t>(seg.start_y) * stride + seg.start_x - seg.sign;
         r.end_other = stride, r.before_other = -stride;
         r.end_mask = row_masks.end(seg.channel, seg.steps) + seg.start_x;
@@ -356,8 +374,9 @@ struct Band {
 constexpr int kBandRows = 24;
 
 // The vector search of one band: every placement, 64 of a row at a time.
-void search_band_by_rows(const DirectionalField& field, int variant, const VariantSearch& vs, const Band& band, int scale_index,
-                         const SearchSettings& s, std::vector<Candidate>& found, std::size_t& examined) {
+void search_band_by_rows(const DirectionalField& field, int variant, const VariantSearch& vs, const Band& band,
+                         int scale_index, const SearchSettings& s, std::vector<Candidate>& found,
+                         std::size_t& examined) {
   const int step = s.step;
   const cv::Rect& range = vs.range;
   const int rows = std::min(band.row_end, (range.height + step - 1) / step) - band.row_begin;
@@ -384,12 +403,14 @@ void search_band_by_rows(const DirectionalField& field, int variant, const Varia
     under.clear();
     row_sums(vs.kernel, reads, range.x, columns, static_cast<std::uint32_t>(vs.budget), under);
     examined += static_cast<std::size_t>(columns);
-    for (const auto& [i, sum] : under) found.push_back({static_cast<double>(sum) / vs.norm + vs.extra, scale_index, variant, range.x + i * step, y});
+    for (const auto& [i, sum] : under)
+      found.push_back({static_cast<double>(sum) / vs.norm + vs.extra, scale_index, variant, range.x + i * step, y});
   }
 }
 
-void search_band(const DirectionalField& field, int variant, const VariantSearch& vs, const Band& band, int scale_index, const SearchSettings& s,
-                 std::vector<Candidate>& found, std::vector<std::uint8_t>& skipped, std::size_t& examined) {
+void search_band(const DirectionalField& field, int variant, const VariantSearch& vs, const Band& band, int scale_index,
+                 const SearchSettings& s, std::vector<Candidate>& found, std::vector<std::uint8_t>& skipped,
+                 std::size_t& examined) {
   if (vs.hopeless) return;
   if (vs.by_rows) return search_band_by_rows(field, variant, vs, band, scale_index, s, found, examined);
   const int width = field.size().width, step = s.step;
@@ -435,8 +456,9 @@ void search_band(const DirectionalField& field, int variant, const VariantSearch
 }
 
 // Every placement of every variant in one field (the query at scale `sigma`) under the threshold.
-void search_field(const DirectionalField& field, double sigma, int scale_index, const std::vector<TemplateVariant>& variants,
-                  const SearchSettings& s, double max_apparent, std::vector<std::vector<Candidate>>& by_template, SearchStats& stats) {
+void search_field(const DirectionalField& field, double sigma, int scale_index,
+                  const std::vector<TemplateVariant>& variants, const SearchSettings& s, double max_apparent,
+                  std::vector<std::vector<Candidate>>& by_template, SearchStats& stats) {
   std::vector<VariantSearch> searches;
   RowMasks row_masks(field);
   int rows = 0;  // the tallest placement grid
@@ -450,15 +472,18 @@ void search_field(const DirectionalField& field, double sigma, int scale_index, 
   tbb::enumerable_thread_specific<std::vector<Candidate>> found;
   tbb::enumerable_thread_specific<std::vector<std::uint8_t>> skipped;
   tbb::enumerable_thread_specific<std::size_t> examined(0);
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, bands.size()), [&](const tbb::blocked_range<std::size_t>& range) {
-    for (std::size_t k = range.begin(); k < range.end(); ++k) {
-      for (std::size_t i = 0; i < searches.size(); ++i) {
-        search_band(field, static_cast<int>(i), searches[i], bands[k], scale_index, s, found.local(), skipped.local(), examined.local());
-      }
-    }
-  });
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, bands.size()),
+                    [&](const tbb::blocked_range<std::size_t>& range) {
+                      for (std::size_t k = range.begin(); k < range.end(); ++k) {
+                        for (std::size_t i = 0; i < searches.size(); ++i) {
+                          search_band(field, static_cast<int>(i), searches[i], bands[k], scale_index, s, found.local(),
+                                      skipped.local(), examined.local());
+                        }
+                      }
+                    });
   for (const auto& list : found) {
-    for (const Candidate& c : list) by_template[static_cast<std::size_t>(variants[static_cast<std::size_t>(c.variant)].template_index)].push_back(c);
+    for (const Candidate& c : list)
+      by_template[static_cast<std::size_t>(variants[static_cast<std::size_t>(c.variant)].template_index)].push_back(c);
     stats.candidates += list.size();
   }
   for (std::size_t n : examined) stats.placements += n;
@@ -467,12 +492,14 @@ void search_field(const DirectionalField& field, double sigma, int scale_index, 
 }  // namespace
 
 Detections search(const DirectionalField& native, const QueryEdges& edges, const TemplateSet& templates,
-                  const std::vector<TemplateVariant>& variants, const SearchSettings& s, SearchScratch& scratch, SearchStats* stats) {
+                  const std::vector<TemplateVariant>& variants, const SearchSettings& s, SearchScratch& scratch,
+                  SearchStats* stats) {
   const std::vector<double> sigmas = query_scales(s);
   double max_apparent = 1;  // over the variants that fit the query at some scale
   for (const TemplateVariant& v : variants) {
     for (double sigma : sigmas) {
-      if (!placements(v, edges.scaled_size(sigma)).empty()) max_apparent = std::max(max_apparent, apparent_pixels(v, sigma));
+      if (!placements(v, edges.scaled_size(sigma)).empty())
+        max_apparent = std::max(max_apparent, apparent_pixels(v, sigma));
     }
   }
 
@@ -482,15 +509,17 @@ Detections search(const DirectionalField& native, const QueryEdges& edges, const
   // only grow, and each worker's first is its largest, so they hold at most the largest scales.
   const std::size_t workers = search_workers(sigmas.size());
   if (scratch.fields.size() < workers) scratch.fields.resize(workers);
-  std::vector<std::vector<std::vector<Candidate>>> by_scale(sigmas.size(), std::vector<std::vector<Candidate>>(templates.templates.size()));
+  std::vector<std::vector<std::vector<Candidate>>> by_scale(
+      sigmas.size(), std::vector<std::vector<Candidate>>(templates.templates.size()));
   std::vector<SearchStats> scale_counts(sigmas.size());
   auto build = [&](std::size_t k, std::unique_ptr<DirectionalField>& into) -> const DirectionalField* {
     const double sigma = sigmas[k];
     if (std::abs(sigma - 1.0) <= 1e-12) return &native;
     const cv::Size size = edges.scaled_size(sigma);
     const ChannelPixels pixels = edges.at_scale(sigma, Channels(native.settings().channels, size));
-    const FieldSettings& want = native.settings(), *have = into ? &into->settings() : nullptr;
-    if (have != nullptr && have->channels == want.channels && have->truncation == want.truncation && have->direction_cost == want.direction_cost) {
+    const FieldSettings &want = native.settings(), *have = into ? &into->settings() : nullptr;
+    if (have != nullptr && have->channels == want.channels && have->truncation == want.truncation &&
+        have->direction_cost == want.direction_cost) {
       into->rebuild(pixels, size);
     } else {
       into = std::make_unique<DirectionalField>(pixels, size, want);
@@ -500,7 +529,8 @@ Detections search(const DirectionalField& native, const QueryEdges& edges, const
   std::atomic<std::size_t> next{0};
   tbb::parallel_for(std::size_t{0}, workers, [&](std::size_t w) {
     for (std::size_t k = next++; k < sigmas.size(); k = next++) {
-      search_field(*build(k, scratch.fields[w]), sigmas[k], static_cast<int>(k), variants, s, max_apparent, by_scale[k], scale_counts[k]);
+      search_field(*build(k, scratch.fields[w]), sigmas[k], static_cast<int>(k), variants, s, max_apparent, by_scale[k],
+                   scale_counts[k]);
     }
   });
   SearchStats counts;
@@ -509,7 +539,8 @@ Detections search(const DirectionalField& native, const QueryEdges& edges, const
     counts.placements += scale_counts[k].placements;
     counts.candidates += scale_counts[k].candidates;
     counts.kernel = std::max(counts.kernel, scale_counts[k].kernel);
-    for (std::size_t t = 0; t < by_template.size(); ++t) by_template[t].insert(by_template[t].end(), by_scale[k][t].begin(), by_scale[k][t].end());
+    for (std::size_t t = 0; t < by_template.size(); ++t)
+      by_template[t].insert(by_template[t].end(), by_scale[k][t].begin(), by_scale[k][t].end());
   }
   if (stats != nullptr) *stats = counts;
 
@@ -523,15 +554,18 @@ Detections search(const DirectionalField& native, const QueryEdges& edges, const
     std::vector<Detection> sorted;
     sorted.reserve(list.size());
     for (const Candidate& c : list) {
-      sorted.push_back(to_detection(c, variants[static_cast<std::size_t>(c.variant)], sigmas[static_cast<std::size_t>(c.scale)], templates));
+      sorted.push_back(to_detection(c, variants[static_cast<std::size_t>(c.variant)],
+                                    sigmas[static_cast<std::size_t>(c.scale)], templates));
     }
     std::vector<Detection> kept = suppress(sorted, s.nms_iou, keep);
     TemplateDetections own{static_cast<int>(t), templates.templates[t].name, {}};
-    own.detections.assign(kept.begin(), kept.begin() + static_cast<std::ptrdiff_t>(std::min(kept.size(), static_cast<std::size_t>(s.per_template_k))));
+    own.detections.assign(kept.begin(), kept.begin() + static_cast<std::ptrdiff_t>(std::min(
+                                                           kept.size(), static_cast<std::size_t>(s.per_template_k))));
     out.per_template.push_back(std::move(own));
     pooled.insert(pooled.end(), kept.begin(), kept.end());
   }
-  std::stable_sort(pooled.begin(), pooled.end(), [](const Detection& a, const Detection& b) { return a.cost < b.cost; });
+  std::stable_sort(pooled.begin(), pooled.end(),
+                   [](const Detection& a, const Detection& b) { return a.cost < b.cost; });
   out.detections = suppress(pooled, s.nms_iou, static_cast<std::size_t>(s.top_k));
   return out;
 }

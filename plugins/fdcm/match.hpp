@@ -35,16 +35,16 @@ struct SearchSettings {
   double template_scale = 1.0;  // applied to every template first
   double scale_base = 1.2;      // the query is searched scaled by scale_base^s, s = scale_from..scale_to
   int scale_from = 0, scale_to = 0;
-  double aspect_base = 1.1;     // width stretched by aspect_base^a, a = aspect_from..aspect_to
+  double aspect_base = 1.1;  // width stretched by aspect_base^a, a = aspect_from..aspect_to
   int aspect_from = 0, aspect_to = 0;
   double angle_from = 0, angle_to = 0, angle_step = 10;  // in-plane turns, degrees
-  int step = 2;                 // translation grid, pixels
-  double threshold = 0.12;      // keep placements costing at most this
+  int step = 2;                                          // translation grid, pixels
+  double threshold = 0.12;                               // keep placements costing at most this
   double size_bias = 1.0;
   double object_size_weight = 0.0;
-  double nms_iou = 0.2;         // suppress a detection overlapping a better one by at least this IoU
-  int top_k = 100;              // detections kept over all templates
-  int per_template_k = 5;       // detections kept per template
+  double nms_iou = 0.2;    // suppress a detection overlapping a better one by at least this IoU
+  int top_k = 100;         // detections kept over all templates
+  int per_template_k = 5;  // detections kept per template
 };
 
 std::string search_settings_problem(const SearchSettings& s);
@@ -69,11 +69,12 @@ struct TemplateVariant {
 
 // The variant of `lines` for one scale/aspect/angle; `channels` decides each segment's channel.
 // Segments are cut into pieces of at most `max_piece_pixels` (the field's max_line_pixels()).
-TemplateVariant make_variant(const LineSet& lines, int template_index, double scale, double aspect, double angle_degrees,
-                             const Channels& channels, int max_piece_pixels);
+TemplateVariant make_variant(const LineSet& lines, int template_index, double scale, double aspect,
+                             double angle_degrees, const Channels& channels, int max_piece_pixels);
 
 // Every variant the settings ask for (aspects and angles at template_scale), for every template.
-std::vector<TemplateVariant> make_variants(const TemplateSet& templates, const SearchSettings& s, const DirectionalField& field);
+std::vector<TemplateVariant> make_variants(const TemplateSet& templates, const SearchSettings& s,
+                                           const DirectionalField& field);
 
 // The chamfer cost (without the object-size term) of one variant at one placement (top-left at
 // `at`) in `field`, without early termination; +infinity when it does not fit inside there.
@@ -101,7 +102,8 @@ struct SearchScratch {
 // Searches the query at every scale: `native` is its field at scale 1 (used as is), the other
 // scales are built into `scratch`.
 Detections search(const DirectionalField& native, const QueryEdges& edges, const TemplateSet& templates,
-                  const std::vector<TemplateVariant>& variants, const SearchSettings& s, SearchScratch& scratch, SearchStats* stats = nullptr);
+                  const std::vector<TemplateVariant>& variants, const SearchSettings& s, SearchScratch& scratch,
+                  SearchStats* stats = nullptr);
 
 double iou(const cv::Rect& a, const cv::Rect& b);
 

@@ -22,15 +22,21 @@ namespace {
 class MatchStage final : public Stage {
  public:
   static void declare(Contract& c) {
-    c.doc("Directional chamfer matching of every template (at template_scale, width stretched by aspect_base^a, turned by "
-          "in-plane angles) at every step-grid translation of the query scaled by scale_base^s; cost = mean truncated directional "
-          "distance / tau (size_bias 1), plus the object-size term; early termination at the threshold; IoU suppression.");
+    c.doc(
+        "Directional chamfer matching of every template (at template_scale, width stretched by aspect_base^a, turned "
+        "by "
+        "in-plane angles) at every step-grid translation of the query scaled by scale_base^s; cost = mean truncated "
+        "directional "
+        "distance / tau (size_bias 1), plus the object-size term; early termination at the threshold; IoU "
+        "suppression.");
     c.input<QueryField>("field", "The query's directional distance field");
     c.input<TemplateSet>("templates", "The templates");
     c.output<Detections>("detections", "Detections under the threshold, best first, and each template's own best");
     c.output<Measurements>("stats", "variants, placements, candidates, detections, best_cost, search_ms");
     c.param("template_scale", 1.0, "Scale applied to every template first").range(1e-3, 1e3);
-    c.param("scale_base", 1.2, "The query is searched scaled by scale_base^s (s < 0 shrinks it: the template looks larger)").range(1.001, 1e3);
+    c.param("scale_base", 1.2,
+            "The query is searched scaled by scale_base^s (s < 0 shrinks it: the template looks larger)")
+        .range(1.001, 1e3);
     c.param("scale_from", 0, "First exponent s").range(-50, 50);
     c.param("scale_to", 0, "Last exponent s").range(-50, 50);
     c.param("aspect_base", 1.1, "Ratio between successive width stretches").range(1e-3, 1e3);
@@ -40,11 +46,16 @@ class MatchStage final : public Stage {
     c.param("angle_to", 0.0, "Last in-plane turn, degrees").range(-360.0, 360.0);
     c.param("angle_step", 10.0, "Turn between successive angles, degrees").range(0.01, 360.0);
     c.param("step", 2, "Translation grid step, pixels").range(1, 1000);
-    c.param("threshold", 0.12, "Keep placements costing at most this (cost scale: mean distance / tau)").range(0.0, 100.0);
-    c.param("size_bias", 1.0, "Cost divides the summed distances by tau * N^size_bias (N template pixels); < 1 favours larger "
-            "templates").range(0.0, 2.0);
-    c.param("object_size_weight", 0.0, "Adds this * (1 - (N/s) / max(N/s)), N template pixels at query scale s: favours the largest apparent "
-            "size").range(0.0, 10.0);
+    c.param("threshold", 0.12, "Keep placements costing at most this (cost scale: mean distance / tau)")
+        .range(0.0, 100.0);
+    c.param("size_bias", 1.0,
+            "Cost divides the summed distances by tau * N^size_bias (N template pixels); < 1 favours larger "
+            "templates")
+        .range(0.0, 2.0);
+    c.param("object_size_weight", 0.0,
+            "Adds this * (1 - (N/s) / max(N/s)), N template pixels at query scale s: favours the largest apparent "
+            "size")
+        .range(0.0, 10.0);
     c.param("nms_iou", 0.2, "A detection overlapping a better one by at least this IoU is suppressed").range(0.01, 1.0);
     c.param("top_k", 100, "Detections kept over all templates").range(1, 100000);
     c.param("per_template_k", 5, "Detections kept per template").range(0, 100000);
@@ -76,7 +87,8 @@ class MatchStage final : public Stage {
     if (!query.field || !query.edges) throw Error("input 'field' is empty");
     const TemplateSet& templates = ctx.in<TemplateSet>("templates");
     for (const LineTemplate& t : templates.templates) {  // a template set may come from any plugin
-      if (std::string problem = line_set_problem(t.lines); !problem.empty()) throw Error("template " + t.file + ": " + problem);
+      if (std::string problem = line_set_problem(t.lines); !problem.empty())
+        throw Error("template " + t.file + ": " + problem);
     }
     check_field_memory(*query.edges, query.field->settings());
     const auto start = std::chrono::steady_clock::now();
@@ -92,23 +104,27 @@ class MatchStage final : public Stage {
                          .add("placements", static_cast<double>(stats.placements))
                          .add("candidates", static_cast<double>(stats.candidates))
                          .add("detections", static_cast<double>(found.detections.size()))
-                         .add("best_cost", found.detections.empty() ? std::numeric_limits<double>::quiet_NaN() : found.detections.front().cost)
+                         .add("best_cost", found.detections.empty() ? std::numeric_limits<double>::quiet_NaN()
+                                                                    : found.detections.front().cost)
                          .add("search_ms", ms));
     ctx.out("detections", std::move(found));
   }
 
  private:
   // A template that fits the query at none of its scales is searched nowhere: say so, by file.
-  void warn_about_misfits(Context& ctx, const TemplateSet& templates, const std::vector<TemplateVariant>& variants, const QueryEdges& query) const {
+  void warn_about_misfits(Context& ctx, const TemplateSet& templates, const std::vector<TemplateVariant>& variants,
+                          const QueryEdges& query) const {
     std::vector<bool> fits(templates.templates.size(), false);
     const cv::Size largest = query.scaled_size(query_scales(s_).front());
     for (const TemplateVariant& v : variants) {
-      if (v.reach.width <= largest.width && v.reach.height <= largest.height) fits[static_cast<std::size_t>(v.template_index)] = true;
+      if (v.reach.width <= largest.width && v.reach.height <= largest.height)
+        fits[static_cast<std::size_t>(v.template_index)] = true;
     }
     for (std::size_t t = 0; t < fits.size(); ++t) {
       if (!fits[t]) {
-        ctx.warn("template " + templates.templates[t].file + " is larger than the query (" + std::to_string(query.size.width) + "x" +
-                 std::to_string(query.size.height) + ") at every searched scale: not searched");
+        ctx.warn("template " + templates.templates[t].file + " is larger than the query (" +
+                 std::to_string(query.size.width) + "x" + std::to_string(query.size.height) +
+                 ") at every searched scale: not searched");
       }
     }
   }
@@ -123,8 +139,9 @@ class MatchStage final : public Stage {
       bytes += sigmas[k] * query.size.width * sigmas[k] * query.size.height * field.channels * sizeof(Prefix);
     }
     if (!(bytes <= kMaxFieldBytes)) {
-      throw Error("the query scaled by " + std::to_string(sigmas.front()) + " (scale_base^scale_to) and the next scales would need " +
-                  std::to_string(bytes / 1e9) + " GB of fields (limit " + std::to_string(kMaxFieldBytes / 1e9) +
+      throw Error("the query scaled by " + std::to_string(sigmas.front()) +
+                  " (scale_base^scale_to) and the next scales would need " + std::to_string(bytes / 1e9) +
+                  " GB of fields (limit " + std::to_string(kMaxFieldBytes / 1e9) +
                   " GB): lower scale_to or scale_base");
     }
   }

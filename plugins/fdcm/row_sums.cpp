@@ -41,7 +41,8 @@ const std::int16_t* RowMasks::before(int channel) {
   const ChannelLines& lines = field_.channels().lines(channel);
   mask.assign(static_cast<std::size_t>(width + kRowSlack), 0);
   for (int x = 0; x < width; ++x) {
-    mask[static_cast<std::size_t>(x)] = static_cast<std::int16_t>(-lines.back[static_cast<std::size_t>(lines.sign > 0 ? x : width - 1 - x)]);
+    mask[static_cast<std::size_t>(x)] =
+        static_cast<std::int16_t>(-lines.back[static_cast<std::size_t>(lines.sign > 0 ? x : width - 1 - x)]);
   }
   return mask.data();
 }
@@ -56,7 +57,9 @@ RowKernel limit_row_kernel(RowKernel widest) { return widest_allowed.exchange(wi
 
 RowKernel row_kernel(int step) {
   if (step != 2) return RowKernel::none;
-  const RowKernel here = __builtin_cpu_supports("avx512bw") ? RowKernel::avx512 : __builtin_cpu_supports("avx2") ? RowKernel::avx2 : RowKernel::none;
+  const RowKernel here = __builtin_cpu_supports("avx512bw") ? RowKernel::avx512
+                         : __builtin_cpu_supports("avx2")   ? RowKernel::avx2
+                                                            : RowKernel::none;
   return std::min(here, widest_allowed.load());
 }
 
@@ -67,11 +70,13 @@ namespace {
 // than 256; with 16 placements a step, 2 and 8 steps ahead had measured worse than 4.
 constexpr int kAhead = 128;
 
-[[gnu::target("avx2"), gnu::always_inline]] inline __m256i load(const void* p) { return _mm256_loadu_si256(static_cast<const __m256i*>(p)); }
+[[gnu::target("avx2"), gnu::always_inline]] inline __m256i load(const void* p) {
+  return _mm256_loadu_si256(static_cast<const __m256i*>(p));
+}
 
 // 32 pixels' prefix sums from `at`, or from `at + other` where the mask is all ones.
-[[gnu::target("avx2"), gnu::always_inline]] inline void read32(const Prefix* at, const std::int16_t* mask, std::ptrdiff_t other, __m256i& lo,
-                                                                __m256i& hi) {
+[[gnu::target("avx2"), gnu::always_inline]] inline void read32(const Prefix* at, const std::int16_t* mask,
+                                                               std::ptrdiff_t other, __m256i& lo, __m256i& hi) {
   lo = load(at);
   hi = load(at + 16);
   _mm_prefetch(reinterpret_cast<const char*>(at + kAhead), _MM_HINT_T0);
@@ -104,7 +109,8 @@ static_assert(DirectionalField::kReadPastRow >= 32 * kGroups && RowMasks::kRowSl
     // sums[2g] and sums[2g + 1]: placements 16g .. 16g + 7 and 16g + 8 .. 16g + 15. Those past the
     // row's end start over the budget, so they never hold the others back.
     __m256i sums[2 * kGroups];
-    for (int h = 0; h < 2 * kGroups; ++h) sums[h] = _mm256_and_si256(over, _mm256_cmpgt_epi32(lane, _mm256_set1_epi32(count - i - 8 * h - 1)));
+    for (int h = 0; h < 2 * kGroups; ++h)
+      sums[h] = _mm256_and_si256(over, _mm256_cmpgt_epi32(lane, _mm256_set1_epi32(count - i - 8 * h - 1)));
     std::size_t k = 0;
     while (k < n) {
       const std::size_t stop = std::min(n, k + kCheckEvery);
@@ -113,7 +119,8 @@ static_assert(DirectionalField::kReadPastRow >= 32 * kGroups && RowMasks::kRowSl
         for (int g = 0; g < kGroups; ++g) {
           __m256i e0, e1, b0, b1;
           read32(r.end + x + 32 * g, r.end_mask == nullptr ? nullptr : r.end_mask + x + 32 * g, r.end_other, e0, e1);
-          read32(r.before + x + 32 * g, r.before_mask == nullptr ? nullptr : r.before_mask + x + 32 * g, r.before_other, b0, b1);
+          read32(r.before + x + 32 * g, r.before_mask == nullptr ? nullptr : r.before_mask + x + 32 * g, r.before_other,
+                 b0, b1);
           sums[2 * g] = _mm256_add_epi32(sums[2 * g], _mm256_and_si256(_mm256_sub_epi16(e0, b0), even));
           sums[2 * g + 1] = _mm256_add_epi32(sums[2 * g + 1], _mm256_and_si256(_mm256_sub_epi16(e1, b1), even));
         }
@@ -135,13 +142,16 @@ static_assert(DirectionalField::kReadPastRow >= 32 * kGroups && RowMasks::kRowSl
 // choice of row as a masked load.
 constexpr int kVectors = kGroups;
 
-[[gnu::target("avx512f,avx512bw")]] void row_sums_avx512(const std::vector<RowRead>& reads, int x0, int count, std::uint32_t budget,
+[[gnu::target("avx512f,avx512bw")]] void row_sums_avx512(const std::vector<RowRead>& reads, int x0, int count,
+                                                         std::uint32_t budget,
                                                          std::vector<std::pair<int, std::uint32_t>>& under) {
   const __m512i even = _mm512_set1_epi32(0xffff);
   const __m512i limit = _mm512_set1_epi32(static_cast<int>(budget));
   const __m512i over = _mm512_set1_epi32(static_cast<int>(budget) + 1);
   // Placements past the row's end start over the budget.
-  auto past = [](int left) { return static_cast<__mmask16>(left >= 16 ? 0 : left <= 0 ? 0xFFFF : ~((1U << left) - 1)); };
+  auto past = [](int left) {
+    return static_cast<__mmask16>(left >= 16 ? 0 : left <= 0 ? 0xFFFF : ~((1U << left) - 1));
+  };
   const std::size_t n = reads.size();
   for (int i = 0; i < count; i += 16 * kVectors) {
     const int x = x0 + 2 * i, left = count - i;
@@ -175,7 +185,8 @@ constexpr int kVectors = kGroups;
           const __mmask32 end_down = _mm512_movepi16_mask(_mm512_loadu_si512(r.end_mask + x + 32 * v));
           const __mmask32 before_up = _mm512_movepi16_mask(_mm512_loadu_si512(r.before_mask + x + 32 * v));
           const __m512i e = _mm512_mask_loadu_epi16(_mm512_loadu_si512(end + 32 * v), end_down, end_other + 32 * v);
-          const __m512i b = _mm512_mask_loadu_epi16(_mm512_loadu_si512(before + 32 * v), before_up, before_other + 32 * v);
+          const __m512i b =
+              _mm512_mask_loadu_epi16(_mm512_loadu_si512(before + 32 * v), before_up, before_other + 32 * v);
           sums[v] = _mm512_add_epi32(sums[v], _mm512_and_si512(_mm512_sub_epi16(e, b), even));
         }
       }
@@ -208,7 +219,8 @@ void row_sums(RowKernel kernel, const std::vector<RowRead>& reads, int x0, int c
 
 RowKernel row_kernel(int) { return RowKernel::none; }
 
-void row_sums(RowKernel, const std::vector<RowRead>&, int, int, std::uint32_t, std::vector<std::pair<int, std::uint32_t>>&) {
+void row_sums(RowKernel, const std::vector<RowRead>&, int, int, std::uint32_t,
+              std::vector<std::pair<int, std::uint32_t>>&) {
   throw std::logic_error("fdcm: the vector search was called on a machine without it");
 }
 

@@ -49,7 +49,7 @@ class RowMasks {
  private:
   const DirectionalField& field_;
   std::map<std::pair<int, int>, std::vector<std::int16_t>> end_;  // by (channel, steps)
-  std::map<int, std::vector<std::int16_t>> before_;                // by channel
+  std::map<int, std::vector<std::int16_t>> before_;               // by channel
 };
 
 // The vector kernels, narrowest first: a group of 16 placements in two AVX2 vectors, or in one

@@ -1,5 +1,6 @@
 #include "template_files.hpp"
 
+#include <yaml-cpp/yaml.h>
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -7,7 +8,6 @@
 #include <set>
 #include <sstream>
 #include <vp/error.hpp>
-#include <yaml-cpp/yaml.h>
 
 #include "line_art.hpp"
 
@@ -17,7 +17,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const std::set<std::string> kImageExtensions = {".png", ".pgm", ".pbm", ".ppm", ".jpg", ".jpeg", ".bmp", ".tif", ".tiff", ".webp"};
+const std::set<std::string> kImageExtensions = {".png",  ".pgm", ".pbm", ".ppm",  ".jpg",
+                                                ".jpeg", ".bmp", ".tif", ".tiff", ".webp"};
 
 std::string lower(std::string s) {
   std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
@@ -59,7 +60,8 @@ void apply_metadata(LineTemplate& t, const YAML::Node& node, const fs::path& sou
   const bool any = node["theta"] || node["phi"] || node["psi"];
   if (any) {
     Viewpoint v;
-    if (!node["theta"] || !node["phi"]) fail(source, "a viewpoint needs both theta and phi (psi defaults to 0)", node.Mark().line + 1);
+    if (!node["theta"] || !node["phi"])
+      fail(source, "a viewpoint needs both theta and phi (psi defaults to 0)", node.Mark().line + 1);
     v.theta = angle(node, "theta", source);
     v.phi = angle(node, "phi", source);
     if (node["psi"]) v.psi = angle(node, "psi", source);
@@ -134,10 +136,12 @@ LineSet read_segment_file(const fs::path& file) {
   if (rows.size() < 2) fail(file, "expected 'width height' and a segment count");
   const std::vector<double> size = numbers_of(0, 2);
   const std::vector<double> count = numbers_of(1, 1);
-  if (size[0] < 1 || size[1] < 1 || size[0] > 1e5 || size[1] > 1e5 || size[0] != std::floor(size[0]) || size[1] != std::floor(size[1])) {
+  if (size[0] < 1 || size[1] < 1 || size[0] > 1e5 || size[1] > 1e5 || size[0] != std::floor(size[0]) ||
+      size[1] != std::floor(size[1])) {
     fail(file, "width and height must be whole numbers in 1..100000", numbers[0]);
   }
-  if (count[0] < 0 || count[0] != std::floor(count[0]) || count[0] > 1e6) fail(file, "the segment count must be a whole number >= 0", numbers[1]);
+  if (count[0] < 0 || count[0] != std::floor(count[0]) || count[0] > 1e6)
+    fail(file, "the segment count must be a whole number >= 0", numbers[1]);
   const auto n = static_cast<std::size_t>(count[0]);
   if (rows.size() != n + 2) {
     fail(file, "declares " + std::to_string(n) + " segments but has " + std::to_string(rows.size() - 2), numbers[1]);
@@ -186,7 +190,8 @@ TemplateSet load_templates(const fs::path& path, const TemplateLoadSettings& set
   if (is_manifest(path)) {
     const YAML::Node root = load_yaml(path);
     const YAML::Node list = root.IsMap() ? root["templates"] : YAML::Node();
-    if (!list || !list.IsSequence() || list.size() == 0) fail(path, "needs a non-empty list 'templates' of {file: ..., name: ..., ...}", root.Mark().line + 1);
+    if (!list || !list.IsSequence() || list.size() == 0)
+      fail(path, "needs a non-empty list 'templates' of {file: ..., name: ..., ...}", root.Mark().line + 1);
     for (const YAML::Node& entry : list) {
       if (!entry.IsMap() || !entry["file"]) fail(path, "each template entry needs a 'file'", entry.Mark().line + 1);
       fs::path file;
@@ -202,7 +207,8 @@ TemplateSet load_templates(const fs::path& path, const TemplateLoadSettings& set
     }
     return set;
   }
-  if (!is_template_file(path)) fail(path, "is neither a template file (.txt segments or an image), a folder, nor a .yaml/.json manifest");
+  if (!is_template_file(path))
+    fail(path, "is neither a template file (.txt segments or an image), a folder, nor a .yaml/.json manifest");
   LineTemplate t = read_template(path, settings);
   apply_sidecar(t, path);
   set.templates.push_back(std::move(t));

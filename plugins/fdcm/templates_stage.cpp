@@ -15,13 +15,17 @@ namespace {
 class TemplatesStage final : public Stage {
  public:
   static void declare(Contract& c) {
-    c.doc("Loads templates once per run: .txt line-segment files (width height / count / x1 y1 x2 y2 per line), images of line "
-          "drawings (lines fitted), a folder of them, or a .yaml/.json manifest with name, part, theta, phi, psi per template.");
+    c.doc(
+        "Loads templates once per run: .txt line-segment files (width height / count / x1 y1 x2 y2 per line), images "
+        "of line "
+        "drawings (lines fitted), a folder of them, or a .yaml/.json manifest with name, part, theta, phi, psi per "
+        "template.");
     c.output<TemplateSet>("templates", "The templates as line segments with their metadata");
     c.required_param("path", ParamType::string, "A template file, a folder of them, or a .yaml/.json manifest");
     c.param("min_length", 5.0, "Image templates: shortest segment kept, pixels").range(0.0, 1e4);
     c.param("max_gap", 2.0, "Image templates: widest gap bridged within a segment, pixels").range(0.0, 1e3);
-    c.param("tolerance", 1.0, "Image templates: farthest a line pixel may lie from its segment, pixels").range(0.1, 100.0);
+    c.param("tolerance", 1.0, "Image templates: farthest a line pixel may lie from its segment, pixels")
+        .range(0.1, 100.0);
     c.once_per_run();
   }
 

@@ -24,7 +24,8 @@ class GaussianBlur final : public Stage {
   void open(const Params& p) override {
     sigma_ = p.get<double>("sigma");
     ksize_ = p.get<int>("ksize");
-    if (ksize_ != 0 && ksize_ % 2 == 0) throw Error("parameter 'ksize' must be odd or 0, got " + std::to_string(ksize_));
+    if (ksize_ != 0 && ksize_ % 2 == 0)
+      throw Error("parameter 'ksize' must be odd or 0, got " + std::to_string(ksize_));
   }
 
   void process(Context& ctx) override {

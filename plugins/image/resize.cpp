@@ -22,13 +22,16 @@ int interpolation_flag(const std::string& name) {
 class Resize final : public Stage {
  public:
   static void declare(Contract& c) {
-    c.doc("Resizes the image to a width and/or height (the other side keeps the aspect ratio when 0), or by a scale factor.");
+    c.doc(
+        "Resizes the image to a width and/or height (the other side keeps the aspect ratio when 0), or by a scale "
+        "factor.");
     c.input<Image>("image", "Image of any depth and channel count");
     c.output<Image>("image", "The resized image");
     c.param("width", 0, "Target width in pixels; 0 follows from height and the aspect ratio").range(0, 65536);
     c.param("height", 0, "Target height in pixels; 0 follows from width and the aspect ratio").range(0, 65536);
     c.param("scale", 0.0, "Scale factor, used when width and height are both 0").range(0.0, 64.0);
-    c.param("interpolation", "area", "area (best for shrinking), linear, cubic or nearest").one_of({"area", "linear", "cubic", "nearest"});
+    c.param("interpolation", "area", "area (best for shrinking), linear, cubic or nearest")
+        .one_of({"area", "linear", "cubic", "nearest"});
   }
 
   void open(const Params& p) override {

@@ -13,9 +13,12 @@ namespace {
 class Stats final : public Stage {
  public:
   static void declare(Contract& c) {
-    c.doc("Measures an image: size, channels, per-image mean and standard deviation, minimum, maximum and the share of non-zero pixels.");
+    c.doc(
+        "Measures an image: size, channels, per-image mean and standard deviation, minimum, maximum and the share of "
+        "non-zero pixels.");
     c.input<Image>("image", "Image of any depth and channel count");
-    c.output<Measurements>("values", "width, height, channels, mean, stddev, min, max, nonzero_fraction (over all channels)");
+    c.output<Measurements>("values",
+                           "width, height, channels, mean, stddev, min, max, nonzero_fraction (over all channels)");
   }
 
   void process(Context& ctx) override {

@@ -20,7 +20,8 @@ class Threshold final : public Stage {
     c.output<Measurements>("threshold", "The threshold used (Otsu's, in otsu mode)");
     c.param("threshold", 128.0, "Pixels above it become max_value (ignored in otsu mode)").range(0.0, 255.0);
     c.param("max_value", 255, "Value of pixels above the threshold").range(1, 255);
-    c.param("mode", "binary", "binary, binary_inv, otsu or otsu_inv").one_of({"binary", "binary_inv", "otsu", "otsu_inv"});
+    c.param("mode", "binary", "binary, binary_inv, otsu or otsu_inv")
+        .one_of({"binary", "binary_inv", "otsu", "otsu_inv"});
   }
 
   void open(const Params& p) override {
@@ -34,8 +35,8 @@ class Threshold final : public Stage {
   void process(Context& ctx) override {
     const Image& in = ctx.in<Image>("image");
     if (in.pixels.channels() != 1 || in.pixels.depth() != CV_8U) {
-      throw Error(std::string("needs a single-channel 8-bit image, got ") + std::to_string(in.pixels.channels()) + " channel(s) of " +
-                  depth_name(in.pixels.depth()) + "; add an image.Grayscale stage before it");
+      throw Error(std::string("needs a single-channel 8-bit image, got ") + std::to_string(in.pixels.channels()) +
+                  " channel(s) of " + depth_name(in.pixels.depth()) + "; add an image.Grayscale stage before it");
     }
     Image out{cv::Mat(), in.path, in.view};
     double used = cv::threshold(in.pixels, out.pixels, threshold_, max_value_, type_);

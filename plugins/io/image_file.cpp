@@ -16,7 +16,8 @@ class ImageFile final : public Stage {
     c.doc("Reads one image file once per run; every item sees the same image (for templates, masks, references).");
     c.output<Image>("image", "The image");
     c.required_param("path", ParamType::string, "The image file");
-    c.param("mode", "color", "How the image is read: color (8-bit BGR), grayscale (8-bit) or unchanged").one_of(kReadModes);
+    c.param("mode", "color", "How the image is read: color (8-bit BGR), grayscale (8-bit) or unchanged")
+        .one_of(kReadModes);
     c.once_per_run();
   }
 

@@ -7,11 +7,11 @@
 // `group`, one item per set of views whose file names share the regex's first capture group.
 #include <fnmatch.h>
 
-#include <filesystem>
 #include <algorithm>
+#include <filesystem>
 #include <map>
-#include <optional>
 #include <opencv2/imgcodecs.hpp>
+#include <optional>
 #include <regex>
 #include <set>
 #include <sstream>
@@ -60,7 +60,8 @@ class ImageFolder final : public Source {
     c.param("group", "",
             "Regex over the file's path without extension; files sharing the first capture group form one "
             "multi-view item (e.g. (.*)_cam[0-9]). Empty: one item per file");
-    c.param("mode", "color", "How images are read: color (8-bit BGR), grayscale (8-bit) or unchanged").one_of(kReadModes);
+    c.param("mode", "color", "How images are read: color (8-bit BGR), grayscale (8-bit) or unchanged")
+        .one_of(kReadModes);
   }
 
   void open(const Params& p) override {
@@ -75,7 +76,8 @@ class ImageFolder final : public Source {
       } catch (const std::regex_error& e) {
         throw Error("parameter 'group': '" + group_text_ + "' is not a valid regular expression: " + e.what());
       }
-      if (group_->mark_count() < 1) throw Error("parameter 'group': '" + group_text_ + "' needs a capture group (...) naming the item");
+      if (group_->mark_count() < 1)
+        throw Error("parameter 'group': '" + group_text_ + "' needs a capture group (...) naming the item");
     }
   }
 
@@ -84,7 +86,8 @@ class ImageFolder final : public Source {
     if (!fs::is_directory(dir_, ec)) throw Error("input folder '" + dir_ + "' does not exist or is not a folder");
     std::vector<std::string> files = list_files();
     if (files.empty()) {
-      throw Error("no images matching '" + join(patterns_) + "' in '" + dir_ + "'" + (recursive_ ? "" : " (set recursive: true to search subfolders)"));
+      throw Error("no images matching '" + join(patterns_) + "' in '" + dir_ + "'" +
+                  (recursive_ ? "" : " (set recursive: true to search subfolders)"));
     }
     return group_ ? grouped(files) : one_per_file(files);
   }
@@ -135,7 +138,9 @@ class ImageFolder final : public Source {
     return (p.parent_path() / p.stem()).generic_string();
   }
 
-  View view_of(const std::string& relative) const { return View{fs::path(relative).stem().string(), (fs::path(dir_) / relative).string()}; }
+  View view_of(const std::string& relative) const {
+    return View{fs::path(relative).stem().string(), (fs::path(dir_) / relative).string()};
+  }
 
   // Keys are paths without extension; where two files differ only by extension they keep it.
   std::vector<ItemSpec> one_per_file(const std::vector<std::string>& files) const {
@@ -164,8 +169,8 @@ class ImageFolder final : public Source {
       item.views.push_back(view_of(f));
     }
     if (!unmatched.empty()) {
-      log_warning("io.ImageFolder: " + std::to_string(unmatched.size()) + " file(s) in '" + dir_ + "' do not match group '" +
-                  group_text_ + "' and are skipped (first: '" + unmatched.front() + "')");
+      log_warning("io.ImageFolder: " + std::to_string(unmatched.size()) + " file(s) in '" + dir_ +
+                  "' do not match group '" + group_text_ + "' and are skipped (first: '" + unmatched.front() + "')");
     }
     std::vector<ItemSpec> items;
     for (auto& [key, item] : groups) items.push_back(std::move(item));

@@ -46,8 +46,8 @@ class ImageWriter final : public Sink {
     try {
       ok = cv::imencode("." + format_, image.pixels, bytes);
     } catch (const cv::Exception& e) {
-      throw Error("cannot encode the " + std::string(depth_name(image.pixels.depth())) + " image of item '" + report.item.key +
-                  "' as " + format_ + ": " + e.err);
+      throw Error("cannot encode the " + std::string(depth_name(image.pixels.depth())) + " image of item '" +
+                  report.item.key + "' as " + format_ + ": " + e.err);
     }
     if (!ok) throw Error("cannot encode the image of item '" + report.item.key + "' as " + format_);
     write_file_atomically(path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));

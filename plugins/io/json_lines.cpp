@@ -29,7 +29,9 @@ double rounded_ms(double ms) { return std::round(ms * 1000.0) / 1000.0; }
 class JsonLines final : public Sink {
  public:
   static void declare(Contract& c) {
-    c.doc("Writes one JSON object per item (name, status, outputs, per-stage timings) to a JSON-lines file, in input order.");
+    c.doc(
+        "Writes one JSON object per item (name, status, outputs, per-stage timings) to a JSON-lines file, in input "
+        "order.");
     c.any_inputs("Each connected input is written under 'outputs' with its port name");
     c.required_param("path", ParamType::string, "The results file (written as <path>.partial until the run completes)");
   }
@@ -55,8 +57,8 @@ class JsonLines final : public Sink {
     } else {
       std::error_code ec;
       if (fs::exists(partial, ec)) {
-        log_warning("io.JsonLines: replacing the partial results of an earlier interrupted run in '" + partial.string() +
-                    "' (use --resume to keep them)");
+        log_warning("io.JsonLines: replacing the partial results of an earlier interrupted run in '" +
+                    partial.string() + "' (use --resume to keep them)");
       }
       // Records kept for an earlier resume belong to that series of runs, not to this fresh one.
       fs::remove(resume_file_, ec);

@@ -56,7 +56,8 @@ const StepTable& steps() {
 
 // Steps from `p` (already taken, at `at`) while a free neighbour exists, appending the pixels
 // taken to `out`; returns the direction of the first step, or -1 when there was none.
-int walk(std::uint8_t* state, const std::array<int, 8>& offset, int p, cv::Point at, int previous, std::vector<cv::Point>& out) {
+int walk(std::uint8_t* state, const std::array<int, 8>& offset, int p, cv::Point at, int previous,
+         std::vector<cv::Point>& out) {
   const StepTable& table = steps();
   int first = -1;
   for (;;) {

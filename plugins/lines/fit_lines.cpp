@@ -4,8 +4,8 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
-#include <tuple>
 #include <numeric>
+#include <tuple>
 #include <vp/error.hpp>
 
 #include "chains.hpp"
@@ -36,9 +36,11 @@ std::string check_value(const char* name, double v) {
 // segment fits them.
 constexpr int kLongestRun = 2048;
 
-void split_chain(const std::vector<cv::Point>& points, Span chain, double tol2, std::vector<Piece>& pieces, std::vector<Span>& stack) {
+void split_chain(const std::vector<cv::Point>& points, Span chain, double tol2, std::vector<Piece>& pieces,
+                 std::vector<Span>& stack) {
   stack.clear();
-  for (int end = chain.last; end > chain.first; end -= kLongestRun) stack.push_back({std::max(chain.first, end - kLongestRun), end});
+  for (int end = chain.last; end > chain.first; end -= kLongestRun)
+    stack.push_back({std::max(chain.first, end - kLongestRun), end});
   if (stack.empty()) stack.push_back(chain);
   while (!stack.empty()) {
     const Span s = stack.back();
@@ -87,7 +89,8 @@ struct Workspace {
 }  // namespace
 
 std::string settings_problem(const FitSettings& s) {
-  for (const auto& [name, value] : {std::pair{"min_length", s.min_length}, std::pair{"max_gap", s.max_gap}, std::pair{"tolerance", s.tolerance}}) {
+  for (const auto& [name, value] :
+       {std::pair{"min_length", s.min_length}, std::pair{"max_gap", s.max_gap}, std::pair{"tolerance", s.tolerance}}) {
     if (std::string problem = check_value(name, value); !problem.empty()) return problem;
   }
   return "";
@@ -113,7 +116,9 @@ std::vector<LineSegment> fit_lines(const cv::Mat& edges, const FitSettings& s) {
   const std::vector<cv::Point>& points = w.chains.points;
   w.pieces.clear();
   for (int c = 0; c < w.chains.size(); ++c) {
-    split_chain(points, {w.chains.starts[static_cast<std::size_t>(c)], w.chains.starts[static_cast<std::size_t>(c) + 1] - 1}, tol2, w.pieces, w.stack);
+    split_chain(points,
+                {w.chains.starts[static_cast<std::size_t>(c)], w.chains.starts[static_cast<std::size_t>(c) + 1] - 1},
+                tol2, w.pieces, w.stack);
   }
   merge_pieces(points, w.pieces, s.max_gap, tol2, edges.size(), w.merge, w.merged);
 

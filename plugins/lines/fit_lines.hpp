@@ -15,8 +15,9 @@ namespace vp::lines {
 
 struct FitSettings {
   double min_length = 5.0;  // px, end point to end point: shorter segments are dropped (after merging)
-  double max_gap = 2.0;     // missing pixels bridged between collinear pieces (Chebyshev distance of their facing ends - 1)
-  double tolerance = 1.0;   // px: the largest distance of any supporting pixel's centre from its segment
+  double max_gap =
+      2.0;  // missing pixels bridged between collinear pieces (Chebyshev distance of their facing ends - 1)
+  double tolerance = 1.0;  // px: the largest distance of any supporting pixel's centre from its segment
 };
 
 // Why the settings cannot be used (a NaN, an infinity, a negative value), or "" when they can.

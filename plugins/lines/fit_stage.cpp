@@ -17,15 +17,20 @@ namespace {
 class FitStage final : public Stage {
  public:
   static void declare(Contract& c) {
-    c.doc("Straight line segments fitted to an edge map: 8-connected chains of edge pixels, split until every pixel is within "
-          "'tolerance' of its segment, least-squares end points, collinear pieces merged across gaps of up to 'max_gap' "
-          "missing pixels, segments shorter than 'min_length' dropped; longest first (see docs/stages.md).");
+    c.doc(
+        "Straight line segments fitted to an edge map: 8-connected chains of edge pixels, split until every pixel is "
+        "within "
+        "'tolerance' of its segment, least-squares end points, collinear pieces merged across gaps of up to 'max_gap' "
+        "missing pixels, segments shorter than 'min_length' dropped; longest first (see docs/stages.md).");
     c.input<EdgeMap>("edges", "Edge map (any nonzero pixel is an edge pixel)");
     c.output<LineSet>("lines", "The segments, longest first, with the edge map's size, path and view");
-    c.output<Measurements>("stats", "edge_pixels, segments, total_length, covered_fraction (edge pixels within 1 px of a segment)");
+    c.output<Measurements>(
+        "stats", "edge_pixels, segments, total_length, covered_fraction (edge pixels within 1 px of a segment)");
     c.param("min_length", 5.0, "Shortest segment kept, end point to end point, in pixels").range(0.0, 100000.0);
-    c.param("max_gap", 2.0, "Most missing pixels bridged between the facing ends of collinear pieces").range(0.0, 100.0);
-    c.param("tolerance", 1.0, "Largest distance, in pixels, of a supporting edge pixel from its segment").range(0.0, 100.0);
+    c.param("max_gap", 2.0, "Most missing pixels bridged between the facing ends of collinear pieces")
+        .range(0.0, 100.0);
+    c.param("tolerance", 1.0, "Largest distance, in pixels, of a supporting edge pixel from its segment")
+        .range(0.0, 100.0);
   }
 
   void open(const Params& p) override {
@@ -48,11 +53,12 @@ class FitStage final : public Stage {
     lines.size = edges.edges.size();
     lines.path = edges.path;
     lines.view = edges.view;
-    ctx.out("stats", Measurements{}
-                         .add("edge_pixels", edge_pixels)
-                         .add("segments", static_cast<double>(lines.segments.size()))
-                         .add("total_length", total_length(lines))
-                         .add("covered_fraction", edge_pixels == 0 ? 0.0 : covered_fraction(edges.edges, lines.segments, 1.0)));
+    ctx.out("stats",
+            Measurements{}
+                .add("edge_pixels", edge_pixels)
+                .add("segments", static_cast<double>(lines.segments.size()))
+                .add("total_length", total_length(lines))
+                .add("covered_fraction", edge_pixels == 0 ? 0.0 : covered_fraction(edges.edges, lines.segments, 1.0)));
     ctx.out("lines", std::move(lines));
   }
 

@@ -25,7 +25,14 @@ const T& at(const std::vector<T>& v, int i) {
 class Groups {
  public:
   Groups(const std::vector<cv::Point>& points, std::vector<Piece>& pieces, double tol2, MergeScratch& s)
-      : points_(points), pieces_(pieces), tol2_(tol2), parent_(s.parent), next_(s.next), tail_(s.tail), outer_(s.outer), end_(s.end) {
+      : points_(points),
+        pieces_(pieces),
+        tol2_(tol2),
+        parent_(s.parent),
+        next_(s.next),
+        tail_(s.tail),
+        outer_(s.outer),
+        end_(s.end) {
     const std::size_t n = pieces.size();
     parent_.resize(n);
     next_.assign(n, -1);
@@ -52,10 +59,12 @@ class Groups {
     if (g1 == g2) return;
     const int s1 = side(g1, h1), s2 = side(g2, h2);
     if (s1 < 0 || s2 < 0) return;
-    const int o1 = at(outer_, g1)[static_cast<std::size_t>(1 - s1)], o2 = at(outer_, g2)[static_cast<std::size_t>(1 - s2)];
+    const int o1 = at(outer_, g1)[static_cast<std::size_t>(1 - s1)],
+              o2 = at(outer_, g2)[static_cast<std::size_t>(1 - s2)];
     const cv::Point e1 = end_pixel(o1), e2 = end_pixel(o2), f1 = end_pixel(h1), f2 = end_pixel(h2);
     const double merged = squared(e1 - e2);
-    if (merged <= squared(e1 - f1) || merged <= squared(e2 - f2)) return;  // not end to end: folding back or side by side
+    if (merged <= squared(e1 - f1) || merged <= squared(e2 - f2))
+      return;  // not end to end: folding back or side by side
     if (!near_line(e1, e2, f1, merged) || !near_line(e1, e2, f2, merged)) return;  // as in the candidate search
     Piece& r1 = at(pieces_, g1);
     Moments m = r1.moments;
@@ -143,7 +152,8 @@ double alignment(const Piece& p, const Piece& q) {
 // orders them in linear time, keeping the search order within a key.
 class Candidates {
  public:
-  Candidates(int reach, int handles, MergeScratch& s) : gaps_(reach + 1), count_(s.count), keyed_(s.keyed), ordered_(s.ordered) {
+  Candidates(int reach, int handles, MergeScratch& s)
+      : gaps_(reach + 1), count_(s.count), keyed_(s.keyed), ordered_(s.ordered) {
     count_.assign(static_cast<std::size_t>(kBins * gaps_) + 1, 0);
     keyed_.clear();
     keyed_.reserve(static_cast<std::size_t>(handles));
@@ -175,8 +185,8 @@ class Candidates {
 
 }  // namespace
 
-void merge_pieces(const std::vector<cv::Point>& points, std::vector<Piece>& pieces, double max_gap, double tol2, cv::Size image,
-                  MergeScratch& scratch, std::vector<LineSegment>& out) {
+void merge_pieces(const std::vector<cv::Point>& points, std::vector<Piece>& pieces, double max_gap, double tol2,
+                  cv::Size image, MergeScratch& scratch, std::vector<LineSegment>& out) {
   Groups groups(points, pieces, tol2, scratch);
   const int handles = groups.handles();
   // Cells `reach` pixels wide: two end pixels at Chebyshev distance <= reach are in the same cell
@@ -189,7 +199,8 @@ void merge_pieces(const std::vector<cv::Point>& points, std::vector<Piece>& piec
   const auto cell_of = [&](cv::Point p) { return (p.y / reach) * grid_w + p.x / reach; };
   for (int h = 0; h < handles; ++h) ++at(first, cell_of(groups.end_pixel(h)) + 1);
   for (std::size_t c = 1; c < first.size(); ++c) first[c] += first[c - 1];
-  std::vector<MergeScratch::HandleAt>& by_cell = scratch.by_cell;  // handles grouped by cell, in handle order within one
+  std::vector<MergeScratch::HandleAt>& by_cell =
+      scratch.by_cell;  // handles grouped by cell, in handle order within one
   by_cell.resize(static_cast<std::size_t>(handles));
   scratch.fill.assign(first.begin(), first.end() - 1);
   for (int h = 0; h < handles; ++h) {

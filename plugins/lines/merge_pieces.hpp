@@ -14,7 +14,7 @@ namespace vp::lines {
 // Buffers merge_pieces reuses from call to call (their contents do not carry over).
 struct MergeScratch {
   struct HandleAt {
-    int handle;  // 2 · piece for its first pixel, 2 · piece + 1 for its last
+    int handle;         // 2 · piece for its first pixel, 2 · piece + 1 for its last
     cv::Point at, far;  // that pixel, and the piece's pixel at its other end
   };
   struct Keyed {
@@ -35,7 +35,7 @@ struct MergeScratch {
 // Pairs are tried by increasing angle between the pieces' segments, then increasing gap; end
 // pixels are paired through a grid of cells max_gap + 1 wide, so the cost is linear in the
 // pieces for small max_gap (plus the pixels checked when a merge is tried).
-void merge_pieces(const std::vector<cv::Point>& points, std::vector<Piece>& pieces, double max_gap, double tol2, cv::Size image,
-                  MergeScratch& scratch, std::vector<vp::LineSegment>& out);
+void merge_pieces(const std::vector<cv::Point>& points, std::vector<Piece>& pieces, double max_gap, double tol2,
+                  cv::Size image, MergeScratch& scratch, std::vector<vp::LineSegment>& out);
 
 }  // namespace vp::lines

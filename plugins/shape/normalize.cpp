@@ -38,13 +38,16 @@ Normalized normalize_contour(const Contour& contour, cv::Point2d centre, double 
   out.scale = extent > 0 ? inner / extent : 1.0;
   out.origin = cv::Point2d(s.margin, s.margin) - low * out.scale;
   // ceil(extent · inner / extent) can round up past `inner`: clamp, so the result never exceeds `size`.
-  auto side = [&](double length) { return std::min(inner, static_cast<int>(std::ceil(length * out.scale - 1e-9))) + 2 * s.margin + 1; };
+  auto side = [&](double length) {
+    return std::min(inner, static_cast<int>(std::ceil(length * out.scale - 1e-9))) + 2 * s.margin + 1;
+  };
   const cv::Size size(side(high.x - low.x), side(high.y - low.y));
 
   // Index + 1 of each input point over their bounding box, to find their 8-neighbours.
   const cv::Rect bounds = cv::boundingRect(contour.points);
   cv::Mat index = cv::Mat::zeros(bounds.size(), CV_32S);
-  for (std::size_t i = 0; i < contour.points.size(); ++i) index.at<int>(contour.points[i] - bounds.tl()) = static_cast<int>(i) + 1;
+  for (std::size_t i = 0; i < contour.points.size(); ++i)
+    index.at<int>(contour.points[i] - bounds.tl()) = static_cast<int>(i) + 1;
   cv::Mat mask = cv::Mat::zeros(size, CV_8U), angle = cv::Mat::zeros(size, CV_32F);
   auto target = [&](std::size_t i) { return fixed_point(turned[i] * out.scale + out.origin); };
   const cv::Point forward[] = {{1, 0}, {-1, 1}, {0, 1}, {1, 1}};  // each neighbour pair once
@@ -90,7 +93,8 @@ TemplateFit normalize_to_template(const Contour& contour, cv::Point2d centre, do
 
 double chamfer_cost(const Contour& query, const Contour& reference) {
   if (query.points.empty() || reference.points.empty()) return std::numeric_limits<double>::infinity();
-  const cv::Size size(std::max(query.size.width, reference.size.width), std::max(query.size.height, reference.size.height));
+  const cv::Size size(std::max(query.size.width, reference.size.width),
+                      std::max(query.size.height, reference.size.height));
   cv::Mat background(size, CV_8U, cv::Scalar(255));
   for (const cv::Point& p : reference.points) background.at<uchar>(p) = 0;
   cv::Mat distance;

@@ -18,12 +18,13 @@ struct Normalized {
   // An input point p lands at q = scale · R(rotation) · (p - centre) + origin.
   double rotation = 0;  // radians
   double scale = 1;
-  cv::Point2d centre;   // of the input, where the turn happens
+  cv::Point2d centre;  // of the input, where the turn happens
   cv::Point2d origin;
 };
 
 // Throws vp::Error for an empty contour.
-Normalized normalize_contour(const Contour& contour, cv::Point2d centre, double rotation, const NormalizeSettings& settings);
+Normalized normalize_contour(const Contour& contour, cv::Point2d centre, double rotation,
+                             const NormalizeSettings& settings);
 
 // Mean distance from each point of `query` to the nearest point of `reference`, both drawn in the
 // same frame (a chamfer cost; lower is more alike).

@@ -22,17 +22,23 @@ constexpr double kPi = std::numbers::pi;
 class NormalizeStage final : public Stage {
  public:
   static void declare(Contract& c) {
-    c.doc("Turns a contour to a template's orientation (trying theta and theta + pi), crops it to its box plus a margin and "
-          "scales it so that the box's longer side fills `size`. Nothing is cut off by the turn.");
+    c.doc(
+        "Turns a contour to a template's orientation (trying theta and theta + pi), crops it to its box plus a margin "
+        "and "
+        "scales it so that the box's longer side fills `size`. Nothing is cut off by the turn.");
     c.input<Contour>("contour", "The contour to normalise (at least 2 points)");
-    c.optional_input<Contour>("template", "The template's contour: its orientation is the target, and its shape picks theta or theta + pi");
+    c.optional_input<Contour>(
+        "template", "The template's contour: its orientation is the target, and its shape picks theta or theta + pi");
     c.output<Contour>("contour", "The normalised contour, at most size x size pixels");
-    c.output<Measurements>("transform",
-                           "angle_deg (fitted), rotation_deg, scale, centre_x/y, origin_x/y (a point p lands at scale * R(rotation) * "
-                           "(p - centre) + origin), half_turn (1 when theta + pi won), and with a template cost_theta, cost_theta_pi");
-    c.param("size", 150, "Longer side of the result in pixels, margins included (paper: ~150 coarse, ~400 fine)").range(8, 8192);
+    c.output<Measurements>(
+        "transform",
+        "angle_deg (fitted), rotation_deg, scale, centre_x/y, origin_x/y (a point p lands at scale * R(rotation) * "
+        "(p - centre) + origin), half_turn (1 when theta + pi won), and with a template cost_theta, cost_theta_pi");
+    c.param("size", 150, "Longer side of the result in pixels, margins included (paper: ~150 coarse, ~400 fine)")
+        .range(8, 8192);
     c.param("margin", 4, "Empty pixels around the shape").range(0, 1000);
-    c.param("template_angle", 0.0, "Target orientation in degrees when no template is connected (0 = principal axis along +x)")
+    c.param("template_angle", 0.0,
+            "Target orientation in degrees when no template is connected (0 = principal axis along +x)")
         .range(-360.0, 360.0);
   }
 
@@ -41,7 +47,8 @@ class NormalizeStage final : public Stage {
     settings_.margin = p.get<int>("margin");
     template_angle_ = p.get<double>("template_angle") * kPi / 180;
     if (2 * settings_.margin + 2 > settings_.size) {
-      throw Error("parameter 'margin' (" + std::to_string(settings_.margin) + ") leaves no room in 'size' (" + std::to_string(settings_.size) + ")");
+      throw Error("parameter 'margin' (" + std::to_string(settings_.margin) + ") leaves no room in 'size' (" +
+                  std::to_string(settings_.size) + ")");
     }
   }
 
@@ -68,7 +75,10 @@ class NormalizeStage final : public Stage {
     if (rotation_deg < 0) rotation_deg += 360;
     if (rotation_deg >= 360) rotation_deg -= 360;  // -1e-15 + 360 rounds to 360
     transform.add("rotation_deg", rotation_deg).add("scale", best.scale);
-    transform.add("centre_x", best.centre.x).add("centre_y", best.centre.y).add("origin_x", best.origin.x).add("origin_y", best.origin.y);
+    transform.add("centre_x", best.centre.x)
+        .add("centre_y", best.centre.y)
+        .add("origin_x", best.origin.x)
+        .add("origin_y", best.origin.y);
     transform.add("half_turn", half_turn ? 1 : 0);
     ctx.out("transform", std::move(transform));
     ctx.out("contour", std::move(best.contour));

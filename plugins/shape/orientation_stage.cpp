@@ -17,11 +17,14 @@ namespace {
 class OrientationStage final : public Stage {
  public:
   static void declare(Contract& c) {
-    c.doc("Centre and principal orientation of a contour (second moments of its points; the third moment picks the sense).");
+    c.doc(
+        "Centre and principal orientation of a contour (second moments of its points; the third moment picks the "
+        "sense).");
     c.input<Contour>("contour", "At least 2 points");
-    c.output<Measurements>("axis",
-                           "centre_x, centre_y, angle_deg in [0, 360), elongation (null for a straight line: infinite), ambiguous "
-                           "(1 when no axis dominates or the shape is symmetric along it)");
+    c.output<Measurements>(
+        "axis",
+        "centre_x, centre_y, angle_deg in [0, 360), elongation (null for a straight line: infinite), ambiguous "
+        "(1 when no axis dominates or the shape is symmetric along it)");
   }
 
   void process(Context& ctx) override {

@@ -7,7 +7,8 @@
 namespace vp::shape {
 
 PrincipalAxis fit_principal_axis(const std::vector<cv::Point>& points) {
-  if (points.size() < 2) throw Error("cannot fit an orientation to " + std::to_string(points.size()) + " contour point(s)");
+  if (points.size() < 2)
+    throw Error("cannot fit an orientation to " + std::to_string(points.size()) + " contour point(s)");
   PrincipalAxis axis;
   const double n = static_cast<double>(points.size());
   for (const cv::Point& p : points) axis.centre += cv::Point2d(p.x, p.y);

@@ -10,8 +10,8 @@ namespace vp::shape {
 
 struct PrincipalAxis {
   cv::Point2d centre;
-  double angle = 0;       // radians in [0, 2π), image coordinates (x right, y down)
-  double elongation = 1;  // sqrt(major / minor second moment); 1 for a circle, large for a bar
+  double angle = 0;        // radians in [0, 2π), image coordinates (x right, y down)
+  double elongation = 1;   // sqrt(major / minor second moment); 1 for a circle, large for a bar
   bool ambiguous = false;  // no dominant axis (elongation ~ 1) or no skew: the angle is arbitrary
 };
 

@@ -20,7 +20,8 @@ TEST(Cli, ValidateAcceptsTheShippedPipelines) {
     const std::string text = slurp(e.path());
     const std::regex variable(R"(\$\{([A-Za-z_][A-Za-z0-9_]*)\})");
     std::set<std::string> names;
-    for (auto m = std::sregex_iterator(text.begin(), text.end(), variable); m != std::sregex_iterator(); ++m) names.insert((*m)[1]);
+    for (auto m = std::sregex_iterator(text.begin(), text.end(), variable); m != std::sregex_iterator(); ++m)
+      names.insert((*m)[1]);
     for (const std::string& name : names) {
       if (name != "input" && name != "output") args.insert(args.end(), {"--set", name + "=value"});
     }
@@ -45,8 +46,12 @@ TEST(Cli, ValidateReportsEveryErrorWithFileLineAndColumn) {
   std::string file = (dir / "bad.yaml").string();
   Result r = vpipe({"validate", file});
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_THAT(r.err, HasSubstr(file + ":5:11: error: stage 'gray': unknown stage type 'image.Grayscal'; did you mean 'image.Grayscale'?"));
-  EXPECT_THAT(r.err, HasSubstr(file + ":10:21: error: stage 'blur (image.GaussianBlur)': parameter 'sigma': value 500 is out of range [0.01, 100]"));
+  EXPECT_THAT(
+      r.err,
+      HasSubstr(file +
+                ":5:11: error: stage 'gray': unknown stage type 'image.Grayscal'; did you mean 'image.Grayscale'?"));
+  EXPECT_THAT(r.err, HasSubstr(file + ":10:21: error: stage 'blur (image.GaussianBlur)': parameter 'sigma': value 500 "
+                                      "is out of range [0.01, 100]"));
   EXPECT_THAT(r.err, HasSubstr("2 error(s)"));
 }
 
@@ -73,14 +78,16 @@ TEST(Cli, PluginsListsLoadedAndRejectedWithVersionsAndFiles) {
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_THAT(r.out, HasSubstr("io 0.1.0  (ABI 1.1)"));
   EXPECT_THAT(r.out, HasSubstr("stages: image.GaussianBlur"));
-  EXPECT_THAT(r.out, HasSubstr("REJECTED " + std::string(VP_TEST_BAD_PLUGINS) + "/vp_bad_abi_major.so: incompatible: plugin ABI 999.1, vpipe ABI 1.1"));
+  EXPECT_THAT(r.out, HasSubstr("REJECTED " + std::string(VP_TEST_BAD_PLUGINS) +
+                               "/vp_bad_abi_major.so: incompatible: plugin ABI 999.1, vpipe ABI 1.1"));
   EXPECT_THAT(r.out, HasSubstr("vp_bad_throws.so: registration threw: cannot find my model file"));
 }
 
 TEST(Cli, RejectedPluginsAreNotSilentDuringARun) {
   Result r = vpipe({"validate", pipeline_path("threshold_stats.yaml")}, "VP_PLUGIN_PATH=" + quote(VP_TEST_BAD_PLUGINS));
   EXPECT_EQ(r.exit_code, 0);
-  EXPECT_THAT(r.err, HasSubstr("warning: plugin " + std::string(VP_TEST_BAD_PLUGINS) + "/vp_bad_build_tag.so rejected"));
+  EXPECT_THAT(r.err,
+              HasSubstr("warning: plugin " + std::string(VP_TEST_BAD_PLUGINS) + "/vp_bad_build_tag.so rejected"));
 }
 
 TEST(Cli, PluginsJson) {
@@ -149,7 +156,8 @@ TEST(Cli, GraphIsDotWithPortTypesOnTheEdges) {
 
 TEST(Cli, GraphEscapesPortNames) {
   Scratch dir;
-  std::ofstream(dir / "p.yaml") << "vpipe: 1\nsource: {type: test.Source}\nsinks:\n  - {type: test.Collect, in: {'a\"b\\c': source.value}}\n";
+  std::ofstream(dir / "p.yaml")
+      << "vpipe: 1\nsource: {type: test.Source}\nsinks:\n  - {type: test.Collect, in: {'a\"b\\c': source.value}}\n";
   Result r = vpipe({"graph", (dir / "p.yaml").string()}, with_test_plugins());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_THAT(r.out, HasSubstr("[label=\"value → a\\\"b\\\\c\\nvp.Measurements\"]"));

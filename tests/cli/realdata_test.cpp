@@ -21,7 +21,8 @@ TEST(RealData, ThresholdStatsOnRealPhotos) {
   }
   for (const fs::path& p : photos) fs::create_symlink(p, dir / "in" / p.filename());  // referenced, never copied
 
-  Result r = vpipe({"run", pipeline_path("threshold_stats.yaml"), "-i", (dir / "in").string(), "-o", (dir / "out").string(), "--quiet"});
+  Result r = vpipe({"run", pipeline_path("threshold_stats.yaml"), "-i", (dir / "in").string(), "-o",
+                    (dir / "out").string(), "--quiet"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   std::vector<nlohmann::json> records = read_jsonl(dir / "out/results.jsonl");
   ASSERT_EQ(records.size(), photos.size());

@@ -26,20 +26,22 @@ std::string item(int i) {
 }
 
 void write_pipeline(const Scratch& dir, const std::string& middle) {
-  std::ofstream(dir / "p.yaml") << "vpipe: 1\n"
-                                   "variables: {crash_at: \"\", fail_on: \"\", jitter: 0}\n"
-                                   "source: {type: test.Source, params: {count: 10}}\n"
-                                   "stages:\n"
-                                   "  - {id: record, type: test.Record, in: {value: source.value}, params: {path: \"${output}/processed.txt\"}}\n"
-                                << middle
-                                << "sinks:\n"
-                                   "  - {type: io.JsonLines, in: {value: last.value}, params: {path: \"${output}/results.jsonl\"}}\n";
+  std::ofstream(dir / "p.yaml")
+      << "vpipe: 1\n"
+         "variables: {crash_at: \"\", fail_on: \"\", jitter: 0}\n"
+         "source: {type: test.Source, params: {count: 10}}\n"
+         "stages:\n"
+         "  - {id: record, type: test.Record, in: {value: source.value}, params: {path: \"${output}/processed.txt\"}}\n"
+      << middle
+      << "sinks:\n"
+         "  - {type: io.JsonLines, in: {value: last.value}, params: {path: \"${output}/results.jsonl\"}}\n";
 }
 
 TEST(Resume, AfterACrashOnlyTheMissingItemsRun) {
   Scratch dir;
   write_pipeline(dir, "  - {id: last, type: test.Crash, in: {value: record.value}, params: {at: \"${crash_at}\"}}\n");
-  std::vector<std::string> args{"run", (dir / "p.yaml").string(), "-o", (dir / "out").string(), "--jobs", "1", "--quiet"};
+  std::vector<std::string> args{"run",    (dir / "p.yaml").string(), "-o", (dir / "out").string(), "--jobs", "1",
+                                "--quiet"};
 
   std::vector<std::string> crash = args;
   crash.insert(crash.end(), {"--set", "crash_at=item004"});
@@ -71,9 +73,11 @@ TEST(Resume, AfterACrashOnlyTheMissingItemsRun) {
 
 TEST(Resume, InterruptKeepsPartialResultsAndExits130) {
   Scratch dir;
-  write_pipeline(dir, "  - {id: last, type: test.Add, in: {value: record.value}, params: {add: 0, jitter_us: \"${jitter}\"}}\n");
-  Result r = vpipe_interrupted_once({"run", (dir / "p.yaml").string(), "-o", (dir / "out").string(), "--jobs", "1", "--set", "jitter=400000"},
-                                    dir / "out/results.jsonl.partial", with_test_plugins());
+  write_pipeline(
+      dir, "  - {id: last, type: test.Add, in: {value: record.value}, params: {add: 0, jitter_us: \"${jitter}\"}}\n");
+  Result r = vpipe_interrupted_once(
+      {"run", (dir / "p.yaml").string(), "-o", (dir / "out").string(), "--jobs", "1", "--set", "jitter=400000"},
+      dir / "out/results.jsonl.partial", with_test_plugins());
   EXPECT_EQ(r.exit_code, 130) << r.err;
   EXPECT_THAT(r.err, HasSubstr("interrupted after"));
   EXPECT_THAT(r.err, HasSubstr("rerun with --resume"));
@@ -81,7 +85,8 @@ TEST(Resume, InterruptKeepsPartialResultsAndExits130) {
   std::size_t kept = read_jsonl(dir / "out/results.jsonl.partial").size();
   EXPECT_LT(kept, 10u);
 
-  Result resumed = vpipe({"run", (dir / "p.yaml").string(), "-o", (dir / "out").string(), "--resume"}, with_test_plugins());
+  Result resumed =
+      vpipe({"run", (dir / "p.yaml").string(), "-o", (dir / "out").string(), "--resume"}, with_test_plugins());
   ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
   EXPECT_THAT(resumed.err, HasSubstr("resuming: " + std::to_string(kept) + " of 10 items are already done"));
   EXPECT_EQ(read_jsonl(dir / "out/results.jsonl").size(), 10u);
@@ -90,7 +95,8 @@ TEST(Resume, InterruptKeepsPartialResultsAndExits130) {
 TEST(Resume, RepeatedCrashesLoseNothing) {
   Scratch dir;
   write_pipeline(dir, "  - {id: last, type: test.Crash, in: {value: record.value}, params: {at: \"${crash_at}\"}}\n");
-  std::vector<std::string> args{"run", (dir / "p.yaml").string(), "-o", (dir / "out").string(), "--jobs", "1", "--quiet"};
+  std::vector<std::string> args{"run",    (dir / "p.yaml").string(), "-o", (dir / "out").string(), "--jobs", "1",
+                                "--quiet"};
   auto with = [&](std::vector<std::string> extra) {
     std::vector<std::string> a = args;
     a.insert(a.end(), extra.begin(), extra.end());
@@ -98,7 +104,8 @@ TEST(Resume, RepeatedCrashesLoseNothing) {
   };
   ASSERT_EQ(with({"--set", "crash_at=item003"}).exit_code, 99);
   ASSERT_EQ(with({"--resume", "--set", "crash_at=item007"}).exit_code, 99);
-  EXPECT_TRUE(fs::exists(dir / "out/results.jsonl.resume")) << "the first run's records are kept while the second is partial";
+  EXPECT_TRUE(fs::exists(dir / "out/results.jsonl.resume"))
+      << "the first run's records are kept while the second is partial";
   ASSERT_EQ(with({"--resume"}).exit_code, 0);
   std::vector<nlohmann::json> all = read_jsonl(dir / "out/results.jsonl");
   ASSERT_EQ(all.size(), 10u);
@@ -116,8 +123,10 @@ TEST(Resume, AFreshRunForgetsRecordsKeptForAnEarlierResume) {
   Scratch dir;
   write_pipeline(dir, "  - {id: last, type: test.Fail, in: {value: record.value}, params: {on: \"${fail_on}\"}}\n");
   fs::create_directories(dir / "out");
-  std::ofstream(dir / "out/results.jsonl.resume") << R"({"item":"item000","status":"ok","STALE":true})" << "\n";
-  std::vector<std::string> args{"run", (dir / "p.yaml").string(), "-o", (dir / "out").string(), "--quiet", "--jobs", "1"};
+  std::ofstream(dir / "out/results.jsonl.resume") << R"({"item":"item000","status":"ok","STALE":true})"
+                                                  << "\n";
+  std::vector<std::string> args{"run", (dir / "p.yaml").string(), "-o", (dir / "out").string(), "--quiet", "--jobs",
+                                "1"};
   std::vector<std::string> fresh = args;
   fresh.insert(fresh.end(), {"--fail-fast", "--set", "fail_on=item002"});
   ASSERT_EQ(vpipe(fresh, with_test_plugins()).exit_code, 1);

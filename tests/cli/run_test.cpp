@@ -18,9 +18,11 @@ TEST(Run, FolderWithACorruptImageRecordsTheErrorAndProcessesTheRest) {
   Scratch dir;
   write_images(dir / "in", 6);
   write_truncated_png(dir / "in" / "img03_corrupt.png");
-  Result r = vpipe({"run", pipeline_path("threshold_stats.yaml"), "--input", (dir / "in").string(), "--output", (dir / "out").string(), "--quiet"});
+  Result r = vpipe({"run", pipeline_path("threshold_stats.yaml"), "--input", (dir / "in").string(), "--output",
+                    (dir / "out").string(), "--quiet"});
   EXPECT_EQ(r.exit_code, 1) << "some items failed: " << r.err;
-  EXPECT_THAT(r.err, HasSubstr("item 'img03_corrupt': stage 'source (io.ImageFolder)': cannot decode image '" + (dir / "in/img03_corrupt.png").string()));
+  EXPECT_THAT(r.err, HasSubstr("item 'img03_corrupt': stage 'source (io.ImageFolder)': cannot decode image '" +
+                               (dir / "in/img03_corrupt.png").string()));
 
   std::vector<nlohmann::json> records = read_jsonl(dir / "out/results.jsonl");
   ASSERT_EQ(records.size(), 7u);
@@ -48,11 +50,12 @@ TEST(Run, OneAndTwoJobsWriteTheSameResultsInTheSameOrder) {
   Scratch dir;
   write_images(dir / "in", 16);
   for (const char* jobs : {"1", "2"}) {
-    Result r = vpipe({"run", pipeline_path("threshold_stats.yaml"), "-i", (dir / "in").string(), "-o", (dir / ("out" + std::string(jobs))).string(),
-                      "--jobs", jobs, "--quiet"});
+    Result r = vpipe({"run", pipeline_path("threshold_stats.yaml"), "-i", (dir / "in").string(), "-o",
+                      (dir / ("out" + std::string(jobs))).string(), "--jobs", jobs, "--quiet"});
     ASSERT_EQ(r.exit_code, 0) << r.err;
   }
-  std::vector<nlohmann::json> one = read_jsonl(dir / "out1/results.jsonl"), two = read_jsonl(dir / "out2/results.jsonl");
+  std::vector<nlohmann::json> one = read_jsonl(dir / "out1/results.jsonl"),
+                              two = read_jsonl(dir / "out2/results.jsonl");
   ASSERT_EQ(one.size(), 16u);
   ASSERT_EQ(one.size(), two.size());
   for (std::size_t i = 0; i < one.size(); ++i) EXPECT_EQ(without_timings(one[i]), without_timings(two[i])) << i;
@@ -63,7 +66,8 @@ TEST(Run, FailFastStopsAndKeepsOnlyPartialResults) {
   Scratch dir;
   write_images(dir / "in", 40);
   write_truncated_png(dir / "in" / "img05b.png");
-  Result r = vpipe({"run", pipeline_path("threshold_stats.yaml"), "-i", (dir / "in").string(), "-o", (dir / "out").string(), "--fail-fast", "--jobs", "1"});
+  Result r = vpipe({"run", pipeline_path("threshold_stats.yaml"), "-i", (dir / "in").string(), "-o",
+                    (dir / "out").string(), "--fail-fast", "--jobs", "1"});
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_THAT(r.err, HasSubstr("stopped at the first failure (--fail-fast)"));
   EXPECT_FALSE(fs::exists(dir / "out/results.jsonl")) << "an incomplete run leaves nothing that looks complete";
@@ -74,9 +78,11 @@ TEST(Run, FailFastStopsAndKeepsOnlyPartialResults) {
 
 TEST(Run, MissingInputFolderIsARunError) {
   Scratch dir;
-  Result r = vpipe({"run", pipeline_path("threshold_stats.yaml"), "-i", (dir / "nope").string(), "-o", (dir / "out").string()});
+  Result r = vpipe(
+      {"run", pipeline_path("threshold_stats.yaml"), "-i", (dir / "nope").string(), "-o", (dir / "out").string()});
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_THAT(r.err, HasSubstr("source 'source (io.ImageFolder)': input folder '" + (dir / "nope").string() + "' does not exist"));
+  EXPECT_THAT(r.err, HasSubstr("source 'source (io.ImageFolder)': input folder '" + (dir / "nope").string() +
+                               "' does not exist"));
   EXPECT_FALSE(fs::exists(dir / "out/results.jsonl"));
 }
 
@@ -84,12 +90,13 @@ TEST(Run, EmptyFolderSaysWhatItLookedFor) {
   Scratch dir;
   fs::create_directories(dir / "in/sub");
   write_images(dir / "in/sub", 1);
-  Result r = vpipe({"run", pipeline_path("threshold_stats.yaml"), "-i", (dir / "in").string(), "-o", (dir / "out").string()});
+  Result r =
+      vpipe({"run", pipeline_path("threshold_stats.yaml"), "-i", (dir / "in").string(), "-o", (dir / "out").string()});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_THAT(r.err, HasSubstr("no images matching '*.png;"));
   EXPECT_THAT(r.err, HasSubstr("(set recursive: true to search subfolders)"));
-  Result deep = vpipe({"run", pipeline_path("threshold_stats.yaml"), "-i", (dir / "in").string(), "-o", (dir / "out").string(),
-                       "--set", "source.recursive=true", "--quiet"});
+  Result deep = vpipe({"run", pipeline_path("threshold_stats.yaml"), "-i", (dir / "in").string(), "-o",
+                       (dir / "out").string(), "--set", "source.recursive=true", "--quiet"});
   EXPECT_EQ(deep.exit_code, 0) << deep.err;
   std::vector<nlohmann::json> records = read_jsonl(dir / "out/results.jsonl");
   ASSERT_EQ(records.size(), 1u);
@@ -107,17 +114,21 @@ TEST(Run, WithoutInputTheRunSaysWhichFlagIsMissing) {
 TEST(Run, MultiViewItemsGroupFilesByRegex) {
   Scratch dir;
   write_images(dir / "in", 1);
-  for (const char* name : {"chair_cam0.png", "chair_cam1.png", "table_cam0.png", "table_cam1.png", "table_cam2.png", "stray.png"}) {
+  for (const char* name :
+       {"chair_cam0.png", "chair_cam1.png", "table_cam0.png", "table_cam1.png", "table_cam2.png", "stray.png"}) {
     fs::copy_file(dir / "in/img00.png", dir / "in" / name);
   }
   fs::remove(dir / "in/img00.png");
-  std::ofstream(dir / "views.yaml") << "vpipe: 1\n"
-                                       "source: {type: io.ImageFolder, params: {dir: \"${input}\", group: \"(.*)_cam[0-9]\"}}\n"
-                                       "sinks:\n"
-                                       "  - {type: io.JsonLines, in: {views: source.views}, params: {path: \"${output}/r.jsonl\"}}\n";
-  Result r = vpipe({"run", (dir / "views.yaml").string(), "-i", (dir / "in").string(), "-o", (dir / "out").string(), "--quiet"});
+  std::ofstream(dir / "views.yaml")
+      << "vpipe: 1\n"
+         "source: {type: io.ImageFolder, params: {dir: \"${input}\", group: \"(.*)_cam[0-9]\"}}\n"
+         "sinks:\n"
+         "  - {type: io.JsonLines, in: {views: source.views}, params: {path: \"${output}/r.jsonl\"}}\n";
+  Result r = vpipe(
+      {"run", (dir / "views.yaml").string(), "-i", (dir / "in").string(), "-o", (dir / "out").string(), "--quiet"});
   EXPECT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_THAT(r.err, HasSubstr("1 file(s) in '" + (dir / "in").string() + "' do not match group '(.*)_cam[0-9]' and are skipped (first: 'stray.png')"));
+  EXPECT_THAT(r.err, HasSubstr("1 file(s) in '" + (dir / "in").string() +
+                               "' do not match group '(.*)_cam[0-9]' and are skipped (first: 'stray.png')"));
   std::vector<nlohmann::json> records = read_jsonl(dir / "out/r.jsonl");
   ASSERT_EQ(records.size(), 2u);
   EXPECT_EQ(records[0]["item"], "chair");
@@ -130,8 +141,8 @@ TEST(Run, MultiViewItemsGroupFilesByRegex) {
 TEST(Run, TraceIsChromeTraceJsonWithEveryStage) {
   Scratch dir;
   write_images(dir / "in", 3);
-  Result r = vpipe({"run", pipeline_path("threshold_stats.yaml"), "-i", (dir / "in").string(), "-o", (dir / "out").string(), "--trace",
-                    (dir / "trace.json").string(), "--quiet"});
+  Result r = vpipe({"run", pipeline_path("threshold_stats.yaml"), "-i", (dir / "in").string(), "-o",
+                    (dir / "out").string(), "--trace", (dir / "trace.json").string(), "--quiet"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   nlohmann::json trace = nlohmann::json::parse(slurp(dir / "trace.json"));
   ASSERT_EQ(trace["traceEvents"].size(), 3u * 5u) << "3 items x 5 stages";
@@ -147,12 +158,13 @@ TEST(Run, TraceIsChromeTraceJsonWithEveryStage) {
 TEST(Run, SetOverridesAStageParameter) {
   Scratch dir;
   write_images(dir / "in", 2);
-  Result r = vpipe({"run", pipeline_path("threshold_stats.yaml"), "-i", (dir / "in").string(), "-o", (dir / "out").string(), "--set",
-                    "mask.mode=binary", "--set", "mask.threshold=250", "--quiet"});
+  Result r = vpipe({"run", pipeline_path("threshold_stats.yaml"), "-i", (dir / "in").string(), "-o",
+                    (dir / "out").string(), "--set", "mask.mode=binary", "--set", "mask.threshold=250", "--quiet"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   std::vector<nlohmann::json> records = read_jsonl(dir / "out/results.jsonl");
   EXPECT_EQ(records[0]["outputs"]["threshold"]["threshold"], 250);
-  Result bad = vpipe({"run", pipeline_path("threshold_stats.yaml"), "-i", (dir / "in").string(), "--set", "mask.treshold=2"});
+  Result bad =
+      vpipe({"run", pipeline_path("threshold_stats.yaml"), "-i", (dir / "in").string(), "--set", "mask.treshold=2"});
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_THAT(bad.err, HasSubstr("unknown parameter 'treshold'; did you mean 'threshold'?"));
 }
@@ -160,7 +172,9 @@ TEST(Run, SetOverridesAStageParameter) {
 TEST(Run, ExistingResultsAreReplacedOnlyWhenTheNewRunCompletes) {
   Scratch dir;
   write_images(dir / "in", 2);
-  std::vector<std::string> args{"run", pipeline_path("threshold_stats.yaml"), "-i", (dir / "in").string(), "-o", (dir / "out").string(), "--quiet"};
+  std::vector<std::string> args{
+      "run",    pipeline_path("threshold_stats.yaml"), "-i", (dir / "in").string(), "-o", (dir / "out").string(),
+      "--quiet"};
   ASSERT_EQ(vpipe(args).exit_code, 0);
   std::string before = slurp(dir / "out/results.jsonl");
 
@@ -184,8 +198,8 @@ TEST(Run, SymlinkedFoldersStayInsideTheOutputAndLoopsEnd) {
   write_images(dir / "in", 1);
   fs::create_directory_symlink(dir / "elsewhere", dir / "in/linked");
   fs::create_directory_symlink(dir / "in", dir / "in/loop");
-  Result r = vpipe({"run", pipeline_path("threshold_stats.yaml"), "-i", (dir / "in").string(), "-o", (dir / "out").string(), "--set",
-                    "source.recursive=true", "--quiet"});
+  Result r = vpipe({"run", pipeline_path("threshold_stats.yaml"), "-i", (dir / "in").string(), "-o",
+                    (dir / "out").string(), "--set", "source.recursive=true", "--quiet"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   std::vector<nlohmann::json> records = read_jsonl(dir / "out/results.jsonl");
   ASSERT_EQ(records.size(), 2u);
@@ -197,12 +211,13 @@ TEST(Run, SymlinkedFoldersStayInsideTheOutputAndLoopsEnd) {
 
 TEST(Run, AnImageSinkFailureFailsTheItemAndTheRecordSaysWhy) {
   Scratch dir;
-  std::ofstream(dir / "p.yaml") << "vpipe: 1\n"
-                                   "source: {type: test.Source, params: {count: 3}}\n"
-                                   "stages:\n  - {id: empty, type: test.ImageOut}\n"
-                                   "sinks:\n"
-                                   "  - {type: io.JsonLines, in: {}, params: {path: \"${output}/r.jsonl\"}}\n"
-                                   "  - {type: io.ImageWriter, in: {image: empty.image}, params: {dir: \"${output}/img\"}}\n";
+  std::ofstream(dir / "p.yaml")
+      << "vpipe: 1\n"
+         "source: {type: test.Source, params: {count: 3}}\n"
+         "stages:\n  - {id: empty, type: test.ImageOut}\n"
+         "sinks:\n"
+         "  - {type: io.JsonLines, in: {}, params: {path: \"${output}/r.jsonl\"}}\n"
+         "  - {type: io.ImageWriter, in: {image: empty.image}, params: {dir: \"${output}/img\"}}\n";
   Result r = vpipe({"run", (dir / "p.yaml").string(), "-o", (dir / "out").string(), "--quiet"}, with_test_plugins());
   EXPECT_EQ(r.exit_code, 1) << r.err;
   std::vector<nlohmann::json> records = read_jsonl(dir / "out/r.jsonl");

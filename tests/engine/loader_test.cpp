@@ -92,7 +92,8 @@ TEST(Loader, DuplicateStageTypeNamesBothFiles) {
   EXPECT_FALSE(load_plugin(r, kBad / "vp_bad_duplicate.so"));
   const PluginRecord& p = last_record(r);
   EXPECT_EQ(p.file, (kBad / "vp_bad_duplicate.so").string());
-  EXPECT_THAT(p.reason, HasSubstr("stage type 'test.Add' is already registered by " + (kGood / "vp_test_stages.so").string()));
+  EXPECT_THAT(p.reason,
+              HasSubstr("stage type 'test.Add' is already registered by " + (kGood / "vp_test_stages.so").string()));
 }
 
 TEST(Loader, ListsEveryFileOfAFolderNoneSilently) {
@@ -137,7 +138,9 @@ TEST(Registry, RejectsADefaultOutsideItsOwnRange) {
     r.add_plugin("bad", "bad.so", [](Registrar& reg) { reg.stage<Bad>("bad.Default"); });
     FAIL() << "accepted";
   } catch (const Error& e) {
-    EXPECT_STREQ(e.what(), "stage type 'bad.Default': the default of parameter 'k' is invalid: value 500 is out of range [0, 255]");
+    EXPECT_STREQ(
+        e.what(),
+        "stage type 'bad.Default': the default of parameter 'k' is invalid: value 500 is out of range [0, 255]");
   }
   EXPECT_EQ(r.find_stage("bad.Default"), nullptr);
 }

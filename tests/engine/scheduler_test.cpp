@@ -28,7 +28,8 @@ engine::RunConfig jobs(int n) {
   return c;
 }
 
-const std::string kJittered = "  - {id: add, type: test.Add, in: {value: source.value}, params: {add: 0.5, jitter_us: 3000}}\n";
+const std::string kJittered =
+    "  - {id: add, type: test.Add, in: {value: source.value}, params: {add: 0.5, jitter_us: 3000}}\n";
 
 TEST(Scheduler, ResultsComeInInputOrderWhateverTheParallelism) {
   engine::RunSummary s = run(pipeline(40, kJittered, "add.value"), jobs(2));
@@ -56,7 +57,8 @@ TEST(Scheduler, OneAndTwoJobsGiveTheSameResults) {
 }
 
 TEST(Scheduler, SerialStagesSeeItemsInInputOrder) {
-  run(pipeline(40, kJittered + "  - {id: serial, type: test.Serial, in: {value: add.value}}\n", "serial.value"), jobs(2));
+  run(pipeline(40, kJittered + "  - {id: serial, type: test.Serial, in: {value: add.value}}\n", "serial.value"),
+      jobs(2));
   EXPECT_EQ(collected().size(), 40u);
   EXPECT_EQ(counters().serial_order_errors.load(), 0);
 }
@@ -84,14 +86,17 @@ TEST(Scheduler, NoTwoItemsShareAnInstanceAndInstancesArePooled) {
 TEST(Scheduler, ItemsInFlightAreBounded) {
   engine::RunConfig c = jobs(2);
   c.max_in_flight = 3;
-  run(pipeline(200, "  - {id: add, type: test.Add, in: {value: source.value}, params: {jitter_us: 200}}\n", "add.value"), c);
+  run(pipeline(200, "  - {id: add, type: test.Add, in: {value: source.value}, params: {jitter_us: 200}}\n",
+               "add.value"),
+      c);
   EXPECT_EQ(collected().size(), 200u);
   EXPECT_LE(counters().max_live_items.load(), 3);
 }
 
 TEST(Scheduler, AFailedItemIsReportedAndTheRunGoesOn) {
-  engine::RunSummary s =
-      run(pipeline(10, "  - {id: fail, type: test.Fail, in: {value: source.value}, params: {on: item004}}\n", "fail.value"), jobs(2));
+  engine::RunSummary s = run(
+      pipeline(10, "  - {id: fail, type: test.Fail, in: {value: source.value}, params: {on: item004}}\n", "fail.value"),
+      jobs(2));
   EXPECT_EQ(s.ok, 9u);
   EXPECT_EQ(s.failed, 1u);
   EXPECT_TRUE(s.complete());
@@ -106,7 +111,10 @@ TEST(Scheduler, AFailedItemIsReportedAndTheRunGoesOn) {
 TEST(Scheduler, FailFastStopsAfterTheFirstFailure) {
   engine::RunConfig c = jobs(2);
   c.fail_fast = true;
-  engine::RunSummary s = run(pipeline(500, "  - {id: fail, type: test.Fail, in: {value: source.value}, params: {on: item010}}\n", "fail.value"), c);
+  engine::RunSummary s =
+      run(pipeline(500, "  - {id: fail, type: test.Fail, in: {value: source.value}, params: {on: item010}}\n",
+                   "fail.value"),
+          c);
   EXPECT_EQ(s.failed, 1u);
   EXPECT_TRUE(s.stopped_early);
   std::vector<Collected> got = collected();
@@ -115,10 +123,14 @@ TEST(Scheduler, FailFastStopsAfterTheFirstFailure) {
 }
 
 TEST(Scheduler, BrokenContractsBecomeItemErrors) {
-  run(pipeline(2, "  - {id: bad, type: test.WrongOutput, in: {value: source.value}, params: {mode: type}}\n", "bad.value"), jobs(1));
+  run(pipeline(2, "  - {id: bad, type: test.WrongOutput, in: {value: source.value}, params: {mode: type}}\n",
+               "bad.value"),
+      jobs(1));
   ASSERT_EQ(collected().size(), 2u);
   EXPECT_EQ(collected()[0].error, "stage wrote a vp.Image to output 'value', declared as vp.Measurements");
-  run(pipeline(2, "  - {id: bad, type: test.WrongOutput, in: {value: source.value}, params: {mode: none}}\n", "bad.value"), jobs(1));
+  run(pipeline(2, "  - {id: bad, type: test.WrongOutput, in: {value: source.value}, params: {mode: none}}\n",
+               "bad.value"),
+      jobs(1));
   EXPECT_EQ(collected()[0].error, "stage finished without producing its output 'value'");
 }
 
@@ -130,14 +142,18 @@ TEST(Scheduler, AStopRequestMidRunFinishesTheItemsInFlightAndClosesIncomplete) {
     std::this_thread::sleep_for(std::chrono::milliseconds(150));
     stop = true;
   });
-  engine::RunSummary s = run(pipeline(400, "  - {id: add, type: test.Add, in: {value: source.value}, params: {jitter_us: 5000}}\n", "add.value"), c);
+  engine::RunSummary s =
+      run(pipeline(400, "  - {id: add, type: test.Add, in: {value: source.value}, params: {jitter_us: 5000}}\n",
+                   "add.value"),
+          c);
   stopper.join();
   EXPECT_TRUE(s.interrupted);
   EXPECT_GT(s.ok, 0u);
   EXPECT_LT(s.ok, 400u);
   std::vector<Collected> got = collected();
   ASSERT_EQ(got.size(), s.ok) << "every item taken in was finished and delivered";
-  for (std::size_t i = 0; i < got.size(); ++i) EXPECT_EQ(got[i].key, "item" + std::string(3 - std::to_string(i).size(), '0') + std::to_string(i));
+  for (std::size_t i = 0; i < got.size(); ++i)
+    EXPECT_EQ(got[i].key, "item" + std::string(3 - std::to_string(i).size(), '0') + std::to_string(i));
   EXPECT_EQ(counters().closed.load(), 0) << "sinks are told the run is incomplete";
 }
 

@@ -10,7 +10,8 @@ namespace {
 using ::testing::HasSubstr;
 
 // Expects exactly one error, containing `message`, at line:col.
-void expect_error(const std::string& yaml, int line, int col, const std::string& message, const engine::ReadOptions& options = {}) {
+void expect_error(const std::string& yaml, int line, int col, const std::string& message,
+                  const engine::ReadOptions& options = {}) {
   Checked c = check(yaml, options);
   ASSERT_FALSE(c.plan.has_value()) << "accepted:\n" << yaml;
   ASSERT_EQ(c.diagnostics.error_count(), 1u) << c.text();
@@ -47,7 +48,8 @@ TEST(Validate, EmptyTypeIsAnError) {
 }
 
 TEST(Validate, MissingTypeIsAnError) {
-  expect_error(std::string(kHeader) + "stages:\n  - {id: a, in: {value: source.value}}\n", 4, 5, "stage 'a': no 'type' given");
+  expect_error(std::string(kHeader) + "stages:\n  - {id: a, in: {value: source.value}}\n", 4, 5,
+               "stage 'a': no 'type' given");
 }
 
 TEST(Validate, NodeOfTheWrongKindSaysWhereItBelongs) {
@@ -56,8 +58,9 @@ TEST(Validate, NodeOfTheWrongKindSaysWhereItBelongs) {
 }
 
 TEST(Validate, UnknownInputPortSuggestsTheClosest) {
-  expect_error(std::string(kHeader) + "stages:\n  - {id: a, type: test.Add, in: {value: source.value, ofset: source.value}}\n", 4,
-               55, "'test.Add' has no input 'ofset'; did you mean 'offset'?");
+  expect_error(
+      std::string(kHeader) + "stages:\n  - {id: a, type: test.Add, in: {value: source.value, ofset: source.value}}\n",
+      4, 55, "'test.Add' has no input 'ofset'; did you mean 'offset'?");
 }
 
 TEST(Validate, UnknownOutputPortOfTheProducer) {
@@ -73,8 +76,9 @@ TEST(Validate, UnknownProducerStage) {
 }
 
 TEST(Validate, UnknownParameterSuggestsTheClosest) {
-  expect_error(std::string(kHeader) + "stages:\n  - {id: a, type: test.Add, in: {value: source.value}, params: {ad: 1}}\n", 4, 65,
-               "stage 'a (test.Add)': unknown parameter 'ad'; did you mean 'add'?");
+  expect_error(
+      std::string(kHeader) + "stages:\n  - {id: a, type: test.Add, in: {value: source.value}, params: {ad: 1}}\n", 4,
+      65, "stage 'a (test.Add)': unknown parameter 'ad'; did you mean 'add'?");
 }
 
 TEST(Validate, TypeMismatchNamesBothTypes) {
@@ -102,17 +106,20 @@ TEST(Validate, DuplicateStageId) {
 }
 
 TEST(Validate, ParameterOfTheWrongType) {
-  expect_error(std::string(kHeader) + "stages:\n  - {id: a, type: test.Add, in: {value: source.value}, params: {jitter_us: fast}}\n",
+  expect_error(std::string(kHeader) +
+                   "stages:\n  - {id: a, type: test.Add, in: {value: source.value}, params: {jitter_us: fast}}\n",
                4, 76, "parameter 'jitter_us': expected an integer, got 'fast'");
 }
 
 TEST(Validate, ParameterOutOfRange) {
-  expect_error(std::string(kHeader) + "stages:\n  - {id: a, type: test.Add, in: {value: source.value}, params: {jitter_us: -5}}\n", 4,
-               76, "parameter 'jitter_us': value -5 is out of range [0, 1e+06]");
+  expect_error(std::string(kHeader) +
+                   "stages:\n  - {id: a, type: test.Add, in: {value: source.value}, params: {jitter_us: -5}}\n",
+               4, 76, "parameter 'jitter_us': value -5 is out of range [0, 1e+06]");
 }
 
 TEST(Validate, ParameterNotAmongTheChoices) {
-  expect_error(std::string(kHeader) + "stages:\n  - {id: a, type: test.WrongOutput, in: {value: source.value}, params: {mode: nne}}\n",
+  expect_error(std::string(kHeader) +
+                   "stages:\n  - {id: a, type: test.WrongOutput, in: {value: source.value}, params: {mode: nne}}\n",
                4, 79, "parameter 'mode': 'nne' is not one of: type, none; did you mean 'none'?");
 }
 
@@ -122,26 +129,33 @@ TEST(Validate, MissingRequiredParameter) {
 }
 
 TEST(Validate, UndefinedVariable) {
-  expect_error(std::string(kHeader) + "stages:\n  - {id: r, type: test.Record, in: {value: source.value}, params: {path: \"${logdir}/k\"}}\n",
-               4, 74, "undefined variable '${logdir}'");
+  expect_error(
+      std::string(kHeader) +
+          "stages:\n  - {id: r, type: test.Record, in: {value: source.value}, params: {path: \"${logdir}/k\"}}\n",
+      4, 74, "undefined variable '${logdir}'");
 }
 
 TEST(Validate, UndefinedVariableSuggestsADeclaredOne) {
-  expect_error(std::string("vpipe: 1\nvariables: {logdir: /tmp}\nsource: {type: test.Source}\n") +
-                   "stages:\n  - {id: r, type: test.Record, in: {value: source.value}, params: {path: \"${logdri}/k\"}}\n",
-               5, 74, "undefined variable '${logdri}'; did you mean 'logdir'?");
+  expect_error(
+      std::string("vpipe: 1\nvariables: {logdir: /tmp}\nsource: {type: test.Source}\n") +
+          "stages:\n  - {id: r, type: test.Record, in: {value: source.value}, params: {path: \"${logdri}/k\"}}\n",
+      5, 74, "undefined variable '${logdri}'; did you mean 'logdir'?");
 }
 
 TEST(Validate, InputAndOutputVariablesNameTheirFlags) {
-  expect_error(std::string(kHeader) + "stages:\n  - {id: r, type: test.Record, in: {value: source.value}, params: {path: \"${output}/k\"}}\n",
-               4, 74, "undefined variable '${output}' (pass --output DIR)");
+  expect_error(
+      std::string(kHeader) +
+          "stages:\n  - {id: r, type: test.Record, in: {value: source.value}, params: {path: \"${output}/k\"}}\n",
+      4, 74, "undefined variable '${output}' (pass --output DIR)");
 }
 
 TEST(Validate, VariablesFromTheCommandLineAreSubstituted) {
   engine::ReadOptions options;
   options.set["logdir"] = "/var/log";
-  Checked c = check(std::string(kHeader) + "stages:\n  - {id: r, type: test.Record, in: {value: source.value}, params: {path: \"${logdir}/k\"}}\n",
-                    options);
+  Checked c =
+      check(std::string(kHeader) +
+                "stages:\n  - {id: r, type: test.Record, in: {value: source.value}, params: {path: \"${logdir}/k\"}}\n",
+            options);
   ASSERT_TRUE(c.plan.has_value()) << c.text();
   EXPECT_EQ(c.plan->nodes[1].params.get<std::string>("path"), "/var/log/k");
 }
@@ -149,7 +163,9 @@ TEST(Validate, VariablesFromTheCommandLineAreSubstituted) {
 TEST(Validate, SetOfAStageParameterOverridesTheFile) {
   engine::ReadOptions options;
   options.set["a.add"] = "7.5";
-  Checked c = check(std::string(kHeader) + "stages:\n  - {id: a, type: test.Add, in: {value: source.value}, params: {add: 1}}\n", options);
+  Checked c = check(
+      std::string(kHeader) + "stages:\n  - {id: a, type: test.Add, in: {value: source.value}, params: {add: 1}}\n",
+      options);
   ASSERT_TRUE(c.plan.has_value()) << c.text();
   EXPECT_EQ(c.plan->nodes[1].params.get<double>("add"), 7.5);
 }
@@ -159,7 +175,10 @@ TEST(Validate, SetOfAnUnknownVariableIsAnError) {
   options.set["templat"] = "x";
   Checked c = check(std::string("vpipe: 1\nvariables: {template: a}\nsource: {type: test.Source}\n"), options);
   ASSERT_FALSE(c.plan.has_value());
-  EXPECT_THAT(c.text(), HasSubstr("<command line>: error: --set templat: the pipeline has no variable 'templat'; did you mean 'template'?"));
+  EXPECT_THAT(
+      c.text(),
+      HasSubstr(
+          "<command line>: error: --set templat: the pipeline has no variable 'templat'; did you mean 'template'?"));
 }
 
 TEST(Validate, CycleListsItsMembers) {
@@ -171,12 +190,14 @@ TEST(Validate, CycleListsItsMembers) {
 }
 
 TEST(Validate, StageFeedingItselfIsACycle) {
-  expect_error(std::string(kHeader) + "stages:\n  - {id: a, type: test.Add, in: {value: source.value, offset: a.value}}\n", 4, 5,
-               "cycle between stages: a -> a");
+  expect_error(
+      std::string(kHeader) + "stages:\n  - {id: a, type: test.Add, in: {value: source.value, offset: a.value}}\n", 4, 5,
+      "cycle between stages: a -> a");
 }
 
 TEST(Validate, UnsupportedSchemaVersion) {
-  expect_error("vpipe: 2\nsource: {type: test.Source}\n", 1, 8, "unsupported schema version '2' (this vpipe reads 'vpipe: 1')");
+  expect_error("vpipe: 2\nsource: {type: test.Source}\n", 1, 8,
+               "unsupported schema version '2' (this vpipe reads 'vpipe: 1')");
 }
 
 TEST(Validate, MissingSchemaVersionDoesNotHideOtherErrors) {
@@ -196,8 +217,8 @@ TEST(Validate, UnknownTopLevelKeySuggestsTheClosest) {
 }
 
 TEST(Validate, OncePerRunStageCannotTakePerItemValues) {
-  expect_error(std::string(kHeader) + "stages:\n  - {id: o, type: test.OnceWithInput, in: {value: source.value}}\n", 4, 51,
-               "a stage that runs once per run cannot take per-item values from 'source'");
+  expect_error(std::string(kHeader) + "stages:\n  - {id: o, type: test.OnceWithInput, in: {value: source.value}}\n", 4,
+               51, "a stage that runs once per run cannot take per-item values from 'source'");
 }
 
 TEST(Validate, ReportsEveryErrorAtOnce) {

@@ -14,20 +14,26 @@ using ::testing::HasSubstr;
 // A segment-file template (a house: square body, triangle roof) and a query edge map with the
 // house drawn at (60, 40) and scale 1, and clutter elsewhere.
 void write_house(const fs::path& dir) {
-  std::ofstream(dir / "house.txt") << "41 61\n7\n0 20 40 20\n40 20 40 60\n40 60 0 60\n0 60 0 20\n0 20 20 0\n20 0 40 20\n15 60 15 40\n";
+  std::ofstream(dir / "house.txt")
+      << "41 61\n7\n0 20 40 20\n40 20 40 60\n40 60 0 60\n0 60 0 20\n0 20 20 0\n20 0 40 20\n15 60 15 40\n";
   cv::Mat query = cv::Mat::zeros(200, 260, CV_8UC1);
   const cv::Point o(60, 40);
-  auto line = [&](int x1, int y1, int x2, int y2) { cv::line(query, o + cv::Point(x1, y1), o + cv::Point(x2, y2), 255); };
-  line(0, 20, 40, 20), line(40, 20, 40, 60), line(40, 60, 0, 60), line(0, 60, 0, 20), line(0, 20, 20, 0), line(20, 0, 40, 20), line(15, 60, 15, 40);
+  auto line = [&](int x1, int y1, int x2, int y2) {
+    cv::line(query, o + cv::Point(x1, y1), o + cv::Point(x2, y2), 255);
+  };
+  line(0, 20, 40, 20), line(40, 20, 40, 60), line(40, 60, 0, 60), line(0, 60, 0, 20), line(0, 20, 20, 0),
+      line(20, 0, 40, 20), line(15, 60, 15, 40);
   cv::circle(query, {190, 120}, 30, 255);
   cv::line(query, {150, 180}, {250, 170}, 255);
   fs::create_directories(dir / "in");
   cv::imwrite((dir / "in/query.pgm").string(), query);
 }
 
-std::vector<std::string> demo(const Scratch& dir, const std::string& template_file, std::vector<std::string> extra = {}) {
-  std::vector<std::string> args{"run", pipeline_path("fdcm_demo.yaml"), "--input", (dir / "in").string(), "--set", "template=" + template_file,
-                                "--output", (dir / "out").string(), "--quiet"};
+std::vector<std::string> demo(const Scratch& dir, const std::string& template_file,
+                              std::vector<std::string> extra = {}) {
+  std::vector<std::string> args{"run",    pipeline_path("fdcm_demo.yaml"), "--input",  (dir / "in").string(),
+                                "--set",  "template=" + template_file,     "--output", (dir / "out").string(),
+                                "--quiet"};
   args.insert(args.end(), extra.begin(), extra.end());
   return args;
 }
@@ -36,7 +42,8 @@ TEST(FdcmCli, DemoPipelineFindsTheDrawnTemplate) {
   Scratch dir;
   write_house(dir.path());
   // At template_scale 1 and query scale 1 the house is drawn at its own size.
-  Result r = vpipe(demo(dir, (dir / "house.txt").string(), {"--set", "match.template_scale=1", "--set", "match.scale_from=0"}));
+  Result r = vpipe(
+      demo(dir, (dir / "house.txt").string(), {"--set", "match.template_scale=1", "--set", "match.scale_from=0"}));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto records = read_jsonl(dir / "out/results.jsonl");
   ASSERT_EQ(records.size(), 1U);
@@ -49,12 +56,14 @@ TEST(FdcmCli, DemoPipelineFindsTheDrawnTemplate) {
   EXPECT_LT(found[0]["cost"].get<double>(), 0.03);
   EXPECT_EQ(found[0]["template"], "house");
   for (const char* key : {"scale", "aspect", "angle", "template_index"}) EXPECT_TRUE(found[0].contains(key)) << key;
-  for (std::size_t i = 1; i < found.size(); ++i) EXPECT_LE(found[i - 1]["cost"].get<double>(), found[i]["cost"].get<double>()) << "sorted by cost";
+  for (std::size_t i = 1; i < found.size(); ++i)
+    EXPECT_LE(found[i - 1]["cost"].get<double>(), found[i]["cost"].get<double>()) << "sorted by cost";
   const cv::Mat overlay = cv::imread((dir / "out/overlays/query_fdcm.png").string(), cv::IMREAD_COLOR);
   ASSERT_EQ(overlay.size(), cv::Size(260, 200));
   cv::Mat green;
   cv::inRange(overlay, cv::Scalar(0, 150, 0), cv::Scalar(120, 255, 120), green);
-  EXPECT_GT(cv::countNonZero(green(cv::Rect(55, 35, 52, 72))), 150) << "the matched template drawn in green on the house";
+  EXPECT_GT(cv::countNonZero(green(cv::Rect(55, 35, 52, 72))), 150)
+      << "the matched template drawn in green on the house";
 }
 
 TEST(FdcmCli, BadTemplatesAreErrorsNamingTheFile) {
@@ -81,7 +90,8 @@ TEST(FdcmCli, TemplateLargerThanTheQueryIsSaidAndFindsNothing) {
   Scratch dir;
   write_house(dir.path());
   std::ofstream(dir / "huge.txt") << "900 900\n1\n0 0 899 899\n";
-  Result r = vpipe(demo(dir, (dir / "huge.txt").string(), {"--set", "match.template_scale=1", "--set", "match.scale_from=0"}));
+  Result r =
+      vpipe(demo(dir, (dir / "huge.txt").string(), {"--set", "match.template_scale=1", "--set", "match.scale_from=0"}));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_THAT(r.err, HasSubstr("huge.txt is larger than the query"));
   const auto records = read_jsonl(dir / "out/results.jsonl");
@@ -102,8 +112,8 @@ TEST(FdcmCli, QueryWithoutEdgesWarnsAndFindsNothingUnderTheThreshold) {
 TEST(FdcmCli, BadParametersAreRejectedBeforeTheRun) {
   Scratch dir;
   write_house(dir.path());
-  for (const std::string bad : {"match.threshold=-1", "match.threshold=nan", "field.truncation=0", "field.channels=0", "match.step=0",
-                                 "field.direction_cost=-0.5", "match.template_scale=nan"}) {
+  for (const std::string bad : {"match.threshold=-1", "match.threshold=nan", "field.truncation=0", "field.channels=0",
+                                "match.step=0", "field.direction_cost=-0.5", "match.template_scale=nan"}) {
     Result r = vpipe(demo(dir, (dir / "house.txt").string(), {"--set", bad}));
     EXPECT_EQ(r.exit_code, 2) << bad << "\n" << r.err;
     EXPECT_THAT(r.err, HasSubstr(bad.substr(bad.find('.') + 1, bad.find('=') - bad.find('.') - 1))) << bad;

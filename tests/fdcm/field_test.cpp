@@ -26,13 +26,13 @@ double brute_dt3(const ChannelPixels& edges, const Channels& channels, const Fie
   double best = s.truncation;
   for (int j = 0; j < channels.count(); ++j) {
     for (const cv::Point& u : edges.pixels[static_cast<std::size_t>(j)]) {
-      const double d = std::min(s.truncation, std::hypot(p.x - u.x, p.y - u.y)) + s.direction_cost * channels.circular_distance(c, j);
+      const double d = std::min(s.truncation, std::hypot(p.x - u.x, p.y - u.y)) +
+                       s.direction_cost * channels.circular_distance(c, j);
       best = std::min(best, d);
     }
   }
   return best;
 }
-
 
 struct FieldCase {
   cv::Size size;
@@ -60,13 +60,14 @@ TEST_P(FieldMatchesDefinition, AtEveryPixelAndChannel) {
   EXPECT_LE(worst, 0.5 / field.unit() + 1e-9) << "fixed-point rounding of one distance";
 }
 
-INSTANTIATE_TEST_SUITE_P(Settings, FieldMatchesDefinition,
-                         ::testing::Values(FieldCase{{37, 29}, {8, 6.0, 0.5}, 6}, FieldCase{{64, 48}, {60, 30.0, 0.5}, 10},
-                                           FieldCase{{50, 70}, {13, 9.5, 2.0}, 8}, FieldCase{{41, 33}, {4, 12.0, 0.0}, 5},
-                                           FieldCase{{1, 1}, {60, 30.0, 0.5}, 2}, FieldCase{{90, 3}, {30, 4.25, 1.0}, 4},
-                                           FieldCase{{3, 90}, {30, 4.25, 1.0}, 4}, FieldCase{{45, 45}, {1, 20.0, 0.5}, 3},
-                                           // stamp windows wider than the image; a last band holding one block of x-major rows and more
-                                           FieldCase{{83, 52}, {20, 100.0, 3.0}, 6}));
+INSTANTIATE_TEST_SUITE_P(
+    Settings, FieldMatchesDefinition,
+    ::testing::Values(FieldCase{{37, 29}, {8, 6.0, 0.5}, 6}, FieldCase{{64, 48}, {60, 30.0, 0.5}, 10},
+                      FieldCase{{50, 70}, {13, 9.5, 2.0}, 8}, FieldCase{{41, 33}, {4, 12.0, 0.0}, 5},
+                      FieldCase{{1, 1}, {60, 30.0, 0.5}, 2}, FieldCase{{90, 3}, {30, 4.25, 1.0}, 4},
+                      FieldCase{{3, 90}, {30, 4.25, 1.0}, 4}, FieldCase{{45, 45}, {1, 20.0, 0.5}, 3},
+                      // stamp windows wider than the image; a last band holding one block of x-major rows and more
+                      FieldCase{{83, 52}, {20, 100.0, 3.0}, 6}));
 
 // A row run ending at the right border, on the last row of a full band, in the last channel,
 // with τ under one 16-pixel chunk: its last chunk of the run's own distance reaches furthest past
@@ -82,7 +83,8 @@ TEST(Field, RowRunAtTheImageCornerWithSmallTau) {
   for (int c = 0; c < 4; ++c) {
     for (int y = 0; y < size.height; ++y) {
       for (int x = 0; x < size.width; ++x) {
-        ASSERT_NEAR(static_cast<double>(field.cost_at(c, x, y)) / field.unit(), brute_dt3(edges, channels, s, c, {x, y}), 0.5 / field.unit() + 1e-9)
+        ASSERT_NEAR(static_cast<double>(field.cost_at(c, x, y)) / field.unit(),
+                    brute_dt3(edges, channels, s, c, {x, y}), 0.5 / field.unit() + 1e-9)
             << c << " " << x << "," << y;
       }
     }
@@ -108,11 +110,15 @@ TEST(Field, NoEdgesCostsTauEverywhere) {
 
 TEST(Field, RejectsBadSettings) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  for (const FieldSettings& s : {FieldSettings{0, 30, 0.5}, FieldSettings{60, nan, 0.5}, FieldSettings{60, -1, 0.5}, FieldSettings{60, 200, 0.5},
-                                 FieldSettings{60, 30, nan}, FieldSettings{60, 30, -0.1}}) {
+  for (const FieldSettings& s :
+       {FieldSettings{0, 30, 0.5}, FieldSettings{60, nan, 0.5}, FieldSettings{60, -1, 0.5}, FieldSettings{60, 200, 0.5},
+        FieldSettings{60, 30, nan}, FieldSettings{60, 30, -0.1}}) {
     EXPECT_NE(field_settings_problem(s), "");
-    EXPECT_THROW(DirectionalField(ChannelPixels{std::vector<std::vector<cv::Point>>(static_cast<std::size_t>(std::max(s.channels, 1)))}, {8, 8}, s),
-                 std::invalid_argument);
+    EXPECT_THROW(
+        DirectionalField(
+            ChannelPixels{std::vector<std::vector<cv::Point>>(static_cast<std::size_t>(std::max(s.channels, 1)))},
+            {8, 8}, s),
+        std::invalid_argument);
   }
 }
 
@@ -146,8 +152,10 @@ TEST(Field, LineSumsAreSumsOfTheirPixels) {
   std::mt19937 rng(7);
   const cv::Size size(80, 60);
   const Channels channels(60, size);
-  const DirectionalField field(rasterize(random_segments(rng, size, 12), size, channels), size, FieldSettings{60, 30.0, 0.5});
-  std::uniform_int_distribution<int> pick_c(0, 59), pick_x(0, size.width - 1), pick_y(0, size.height - 1), pick_n(0, field.max_line_pixels() - 1);
+  const DirectionalField field(rasterize(random_segments(rng, size, 12), size, channels), size,
+                               FieldSettings{60, 30.0, 0.5});
+  std::uniform_int_distribution<int> pick_c(0, 59), pick_x(0, size.width - 1), pick_y(0, size.height - 1),
+      pick_n(0, field.max_line_pixels() - 1);
   int checked = 0;
   for (int trial = 0; trial < 5000; ++trial) {
     const int c = pick_c(rng), steps = pick_n(rng);

@@ -18,7 +18,8 @@ namespace vp::fdcm {
 namespace {
 
 LineSet random_template(std::mt19937& rng, cv::Size size, int count) {
-  std::uniform_real_distribution<float> x(0, static_cast<float>(size.width - 1)), y(0, static_cast<float>(size.height - 1));
+  std::uniform_real_distribution<float> x(0, static_cast<float>(size.width - 1)),
+      y(0, static_cast<float>(size.height - 1));
   LineSet t;
   t.size = size;
   for (int i = 0; i < count; ++i) t.segments.push_back({{x(rng), y(rng)}, {x(rng), y(rng)}});
@@ -40,7 +41,8 @@ double brute_dt3(const ChannelPixels& edges, const Channels& channels, const Fie
   double best = s.truncation;
   for (int j = 0; j < channels.count(); ++j) {
     for (const cv::Point& u : edges.pixels[static_cast<std::size_t>(j)]) {
-      best = std::min(best, std::min(s.truncation, std::hypot(p.x - u.x, p.y - u.y)) + s.direction_cost * channels.circular_distance(c, j));
+      best = std::min(best, std::min(s.truncation, std::hypot(p.x - u.x, p.y - u.y)) +
+                                s.direction_cost * channels.circular_distance(c, j));
     }
   }
   return best;
@@ -73,13 +75,16 @@ TEST(Match, PlacementCostEqualsTheDefinition) {
   SearchSettings s;
   for (int trial = 0; trial < 40; ++trial) {
     std::uniform_real_distribution<double> angle(-180, 180), scale(0.4, 1.3), aspect(0.8, 1.25);
-    const TemplateVariant v = make_variant(random_template(rng, {40, 50}, 1 + trial % 9), 0, scale(rng), aspect(rng), angle(rng), channels,
-                                           field.max_line_pixels());
-    std::uniform_int_distribution<int> x(-v.reach.x, query.width - v.reach.x - v.reach.width), y(-v.reach.y, query.height - v.reach.y - v.reach.height);
+    const TemplateVariant v = make_variant(random_template(rng, {40, 50}, 1 + trial % 9), 0, scale(rng), aspect(rng),
+                                           angle(rng), channels, field.max_line_pixels());
+    std::uniform_int_distribution<int> x(-v.reach.x, query.width - v.reach.x - v.reach.width),
+        y(-v.reach.y, query.height - v.reach.y - v.reach.height);
     if (query.width - v.reach.width < 0 || query.height - v.reach.height < 0) continue;
     const cv::Point at(x(rng), y(rng));
     // Each pixel's distance is rounded to 1/unit px: the mean is off by at most half of that, over τ.
-    EXPECT_NEAR(placement_cost(field, v, at, s), brute_cost(edges, field, v, at), 0.5 / field.unit() / fs.truncation + 1e-12) << "trial " << trial;
+    EXPECT_NEAR(placement_cost(field, v, at, s), brute_cost(edges, field, v, at),
+                0.5 / field.unit() / fs.truncation + 1e-12)
+        << "trial " << trial;
   }
 }
 
@@ -92,7 +97,8 @@ TEST(Match, VariantPixelsFollowTheTemplateSegments) {
   EXPECT_EQ(v.box, cv::Size(81, 141));
   // Every pixel the matcher reads lies within 1.5 px of the scaled template's segments, and the
   // pieces cover them: their step counts add up to the segments' lengths along their major axes.
-  const std::vector<std::pair<cv::Point2d, cv::Point2d>> scaled = {{{0, 0}, {80, 0}}, {{80, 0}, {80, 140}}, {{80, 140}, {0, 0}}};
+  const std::vector<std::pair<cv::Point2d, cv::Point2d>> scaled = {
+      {{0, 0}, {80, 0}}, {{80, 0}, {80, 140}}, {{80, 140}, {0, 0}}};
   int pixels = 0;
   for (const PlacedSegment& seg : v.segments) {
     cv::Point p = seg.start;
@@ -139,7 +145,8 @@ TEST(Match, FindsAPlantedTemplateExactly) {
   const Detections found = search(field, edges, set, make_variants(set, s, field), s, scratch);
   ASSERT_FALSE(found.detections.empty());
   EXPECT_EQ(found.detections.front().box.tl(), at);
-  EXPECT_LT(found.detections.front().cost, 0.02) << "digital lines of channel directions, not the query's Bresenham lines";
+  EXPECT_LT(found.detections.front().cost, 0.02)
+      << "digital lines of channel directions, not the query's Bresenham lines";
   ASSERT_EQ(found.per_template.size(), 1u);
   EXPECT_EQ(found.per_template[0].detections.front().box, found.detections.front().box);
 }
@@ -170,7 +177,8 @@ TEST(Match, SearchAgreesWithAnExhaustiveScan) {
     const DirectionalField field(edges.at_scale(sigma, Channels(30, scaled)), scaled, fs);
     for (const TemplateVariant& v : variants) {
       for (int y = -v.reach.y; y + v.reach.y + v.reach.height <= scaled.height; ++y) {
-        for (int x = -v.reach.x; x + v.reach.x + v.reach.width <= scaled.width; ++x) best = std::min(best, placement_cost(field, v, {x, y}, s));
+        for (int x = -v.reach.x; x + v.reach.x + v.reach.width <= scaled.width; ++x)
+          best = std::min(best, placement_cost(field, v, {x, y}, s));
       }
     }
   }
@@ -214,7 +222,8 @@ TEST_P(SearchAtStep, FindsEveryPlacementUnderTheThreshold) {
   std::vector<Found> all;
   for (const TemplateVariant& v : variants) {
     for (int y = -v.reach.y; y + v.reach.y + v.reach.height <= size.height; y += step) {
-      for (int x = -v.reach.x; x + v.reach.x + v.reach.width <= size.width; x += step) all.push_back({{x, y, v.box.width, v.box.height}, placement_cost(field, v, {x, y}, s)});
+      for (int x = -v.reach.x; x + v.reach.x + v.reach.width <= size.width; x += step)
+        all.push_back({{x, y, v.box.width, v.box.height}, placement_cost(field, v, {x, y}, s)});
     }
   }
   // Thresholds at the 60th cheapest placement's cost, exactly (placements costing it are kept), and
@@ -234,14 +243,17 @@ TEST_P(SearchAtStep, FindsEveryPlacementUnderTheThreshold) {
     SCOPED_TRACE("threshold " + std::to_string(threshold));
     s.threshold = threshold;
     std::vector<Found> want;
-    std::copy_if(all.begin(), all.end(), std::back_inserter(want), [&](const Found& f) { return f.cost <= s.threshold; });
+    std::copy_if(all.begin(), all.end(), std::back_inserter(want),
+                 [&](const Found& f) { return f.cost <= s.threshold; });
     const std::size_t placements = all.size();
     auto order = [](const Found& a, const Found& b) {
-      return std::make_tuple(a.cost, a.box.x, a.box.y, a.box.width) < std::make_tuple(b.cost, b.box.x, b.box.y, b.box.width);
+      return std::make_tuple(a.cost, a.box.x, a.box.y, a.box.width) <
+             std::make_tuple(b.cost, b.box.x, b.box.y, b.box.width);
     };
     std::sort(want.begin(), want.end(), order);
     // At step 2 every kernel this machine has, and the scalar search; at other steps the scalar search.
-    const std::vector<RowKernel> kernels = step == 2 ? std::vector{RowKernel::none, RowKernel::avx2, RowKernel::avx512} : std::vector{RowKernel::avx512};
+    const std::vector<RowKernel> kernels =
+        step == 2 ? std::vector{RowKernel::none, RowKernel::avx2, RowKernel::avx512} : std::vector{RowKernel::avx512};
     for (RowKernel kernel : kernels) {
       limit_row_kernel(kernel);
       const RowKernel used = row_kernel(step);
@@ -271,7 +283,8 @@ TEST_P(SearchAtStep, FindsEveryPlacementUnderTheThreshold) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(StepsAndTruncations, SearchAtStep, ::testing::Combine(::testing::Values(1, 2, 3), ::testing::Values(30.0, 6.5)));
+INSTANTIATE_TEST_SUITE_P(StepsAndTruncations, SearchAtStep,
+                         ::testing::Combine(::testing::Values(1, 2, 3), ::testing::Values(30.0, 6.5)));
 
 // Narrow queries leave rows of placements shorter than a step of 64 and end in every partial
 // step: each vector kernel must find what the scalar search finds, every cost compared.
@@ -301,7 +314,8 @@ TEST(Match, VectorKernelsAgreeWithTheScalarSearchOnNarrowQueries) {
       if (row_kernel(2) != kernel) continue;  // not on this machine
       SearchScratch scratch;
       std::vector<std::tuple<int, int, int, double>> list;
-      for (const Detection& d : search(field, edges, set, variants, s, scratch).detections) list.emplace_back(d.box.x, d.box.y, d.box.width, d.cost);
+      for (const Detection& d : search(field, edges, set, variants, s, scratch).detections)
+        list.emplace_back(d.box.x, d.box.y, d.box.width, d.cost);
       std::sort(list.begin(), list.end());
       found.push_back(std::move(list));
     }
@@ -339,10 +353,12 @@ TEST(Match, ThresholdEqualToAPlacementCostKeepsIt) {
   for (int y = -v.reach.y; y + v.reach.y + v.reach.height <= size.height && checked < 10; y += 3) {
     for (int x = -v.reach.x; x + v.reach.x + v.reach.width <= size.width && checked < 10; x += 3) {
       s.threshold = placement_cost(native, v, {x, y}, s);
-      if (std::floor(s.threshold * norm) >= std::round(s.threshold * norm)) continue;  // only costs whose product rounds down
+      if (std::floor(s.threshold * norm) >= std::round(s.threshold * norm))
+        continue;  // only costs whose product rounds down
       std::size_t expected = 0;
       for (int py = -v.reach.y; py + v.reach.y + v.reach.height <= size.height; ++py) {
-        for (int px = -v.reach.x; px + v.reach.x + v.reach.width <= size.width; ++px) expected += placement_cost(native, v, {px, py}, s) <= s.threshold;
+        for (int px = -v.reach.x; px + v.reach.x + v.reach.width <= size.width; ++px)
+          expected += placement_cost(native, v, {px, py}, s) <= s.threshold;
       }
       SearchScratch scratch;
       SearchStats stats;
@@ -363,7 +379,8 @@ TEST(Match, FindsATemplateInAnEdgeMapWithItsOwnOrientations) {
   cv::Mat edges = cv::Mat::zeros(160, 200, CV_8UC1), orientation = cv::Mat::zeros(160, 200, CV_32FC1);
   const cv::Point at(70, 40);
   for (const LineSegment& seg : t.segments) {
-    const cv::Point a = at + cv::Point(cvRound(seg.a.x * 2), cvRound(seg.a.y * 2)), b = at + cv::Point(cvRound(seg.b.x * 2), cvRound(seg.b.y * 2));
+    const cv::Point a = at + cv::Point(cvRound(seg.a.x * 2), cvRound(seg.a.y * 2)),
+                    b = at + cv::Point(cvRound(seg.b.x * 2), cvRound(seg.b.y * 2));
     cv::LineIterator it(edges, a, b, 8);
     for (int i = 0; i < it.count; ++i, ++it) {
       edges.at<uchar>(it.pos()) = 255;
@@ -461,13 +478,15 @@ TEST(Match, SuppressionKeepsTheBestOfOverlappingPlacements) {
   SearchStats stats;
   const Detections found = search(native, edges, set, make_variants(set, s, native), s, scratch, &stats);
   EXPECT_GT(stats.candidates, 2u);
-  ASSERT_EQ(found.detections.size(), 2u) << "one per square: every other placement under the threshold overlaps one of them";
+  ASSERT_EQ(found.detections.size(), 2u)
+      << "one per square: every other placement under the threshold overlaps one of them";
   EXPECT_LT(found.detections[0].cost, 0.03);
   EXPECT_LT(found.detections[1].cost, 0.03);
   EXPECT_GT(iou(found.detections[0].box, {10, 10, 20, 20}) + iou(found.detections[1].box, {10, 10, 20, 20}), 0.8);
   EXPECT_GT(iou(found.detections[0].box, {60, 30, 20, 20}) + iou(found.detections[1].box, {60, 30, 20, 20}), 0.8);
   for (std::size_t i = 0; i < found.detections.size(); ++i) {
-    for (std::size_t j = i + 1; j < found.detections.size(); ++j) EXPECT_LT(iou(found.detections[i].box, found.detections[j].box), s.nms_iou);
+    for (std::size_t j = i + 1; j < found.detections.size(); ++j)
+      EXPECT_LT(iou(found.detections[i].box, found.detections[j].box), s.nms_iou);
   }
 }
 
@@ -500,7 +519,8 @@ TEST(Match, ObjectSizeWeightFavoursTheLargerScale) {
   ASSERT_GE(found.detections.size(), 2u);
   EXPECT_NEAR(found.detections[0].scale, 2.0, 1e-9) << "the square twice the template's size comes first";
   EXPECT_NEAR(found.detections[0].cost, 0.0, 0.01);
-  EXPECT_NEAR(found.detections[1].cost, 0.05, 0.01) << "the small square pays half the weight (half the apparent length)";
+  EXPECT_NEAR(found.detections[1].cost, 0.05, 0.01)
+      << "the small square pays half the weight (half the apparent length)";
 }
 
 TEST(Match, RejectsBadSettings) {

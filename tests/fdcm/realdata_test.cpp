@@ -6,10 +6,10 @@
 // definition for the real template on a real query.
 #include <gtest/gtest.h>
 
+#include <yaml-cpp/yaml.h>
 #include <cmath>
 #include <map>
 #include <opencv2/imgcodecs.hpp>
-#include <yaml-cpp/yaml.h>
 
 #include "canny.hpp"
 #include "fit_lines.hpp"
@@ -32,7 +32,9 @@ const lines::FitSettings& kQueryFit = kDemoQueryFit;
 std::map<std::string, std::vector<cv::Rect>> labels() {
   std::map<std::string, std::vector<cv::Rect>> out;
   for (const auto& entry : YAML::LoadFile(VP_FDCM_LABELS)) {
-    for (const auto& box : entry.second) out[entry.first.as<std::string>()].push_back({box[0].as<int>(), box[1].as<int>(), box[2].as<int>(), box[3].as<int>()});
+    for (const auto& box : entry.second)
+      out[entry.first.as<std::string>()].push_back(
+          {box[0].as<int>(), box[1].as<int>(), box[2].as<int>(), box[3].as<int>()});
   }
   return out;
 }
@@ -99,9 +101,11 @@ TEST(FdcmRealData, RawPhotosThroughTheEdgeStageFindTheSameBottles) {
   for (const auto& [name, count] : kReferenceCounts) {
     const cv::Mat photo = cv::imread((data_dir() / "fdcm_liu" / (name + ".jpg")).string(), cv::IMREAD_COLOR);
     ASSERT_FALSE(photo.empty()) << name;
-    const Detections found = detect(edges::canny_edges(edges::to_gray8(photo), shipped_canny_settings()).map.edges, bottle);
+    const Detections found =
+        detect(edges::canny_edges(edges::to_gray8(photo), shipped_canny_settings()).map.edges, bottle);
     const int hits = on_labels(found, boxes.at(name));
-    std::printf("%s: %d of %d reference detections found from the photo (%zu detections)\n", name.c_str(), hits, count, found.detections.size());
+    std::printf("%s: %d of %d reference detections found from the photo (%zu detections)\n", name.c_str(), hits, count,
+                found.detections.size());
     survived += hits;
     total += count;
   }
@@ -115,7 +119,8 @@ TEST(FdcmRealData, PrefixSumCostEqualsTheDefinitionForTheRealTemplate) {
   const Channels channels(kField.channels, map.size());
   const ChannelPixels edges = rasterize(lines::fit_lines(map, kQueryFit), map.size(), channels);
   const DirectionalField field(edges, map.size(), kField);
-  const TemplateVariant v = make_variant(bottle.templates[0].lines, 0, 0.6761 * 1.2 * 1.2, 1.1, 0.0, channels, field.max_line_pixels());
+  const TemplateVariant v =
+      make_variant(bottle.templates[0].lines, 0, 0.6761 * 1.2 * 1.2, 1.1, 0.0, channels, field.max_line_pixels());
   for (cv::Point at : {cv::Point(160, 80), cv::Point(5, 3), cv::Point(400, 120), cv::Point(250, 40)}) {
     double sum = 0;
     for (const PlacedSegment& seg : v.segments) {
@@ -132,7 +137,9 @@ TEST(FdcmRealData, PrefixSumCostEqualsTheDefinitionForTheRealTemplate) {
         if (i < seg.steps) p = channels.lines(seg.channel).advance(p, 1, map.cols);
       }
     }
-    EXPECT_NEAR(placement_cost(field, v, at, demo_search()), sum / (kField.truncation * v.pixels), 0.5 / field.unit() / kField.truncation) << at;
+    EXPECT_NEAR(placement_cost(field, v, at, demo_search()), sum / (kField.truncation * v.pixels),
+                0.5 / field.unit() / kField.truncation)
+        << at;
   }
 }
 

@@ -2,13 +2,13 @@
 // metadata from manifests and sidecars; every bad file is an error naming the file and line.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <random>
-#include <unistd.h>
 #include <vp/error.hpp>
 
 #include "template_files.hpp"
@@ -154,7 +154,8 @@ TEST_F(TemplateFiles, RandomSegmentFilesLoadOrFailCleanly) {
     const fs::path file = write("random.txt", text);
     try {
       const TemplateSet set = load_templates(file, {});
-      for (const LineSegment& seg : set.templates.at(0).lines.segments) ASSERT_TRUE(std::isfinite(seg.a.x) && std::isfinite(seg.b.y));
+      for (const LineSegment& seg : set.templates.at(0).lines.segments)
+        ASSERT_TRUE(std::isfinite(seg.a.x) && std::isfinite(seg.b.y));
     } catch (const Error& e) {
       ASSERT_NE(std::string(e.what()).find(file.string()), std::string::npos) << e.what();
       ++rejected;

@@ -1,8 +1,8 @@
 // Fuzz target: any bytes given to the pipeline reader and validator must produce diagnostics or a
 // plan, never a crash, a hang or an escaping exception.
 #include <cstddef>
-#include <cstdlib>
 #include <cstdint>
+#include <cstdlib>
 #include <string>
 
 #include "pipeline/document.hpp"

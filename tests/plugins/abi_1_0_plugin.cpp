@@ -33,6 +33,7 @@ void register_old(vp::Registrar& r) {
 }  // namespace
 
 extern "C" __attribute__((visibility("default"))) const VpPluginDescriptor* vp_plugin() {
-  static const VpPluginDescriptor d{::vp::kAbiMajor, 0, VP_BUILD_TAG, "old_minor", "1.0.0", "Built against ABI 1.0", &register_old, {}};
+  static const VpPluginDescriptor d{::vp::kAbiMajor, 0, VP_BUILD_TAG, "old_minor", "1.0.0", "Built against ABI 1.0",
+                                    &register_old,   {}};
   return &d;
 }

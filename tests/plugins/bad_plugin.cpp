@@ -33,7 +33,8 @@ extern "C" __attribute__((visibility("default"))) int not_a_vpipe_plugin() { ret
 #define VP_BAD_TAG VP_BUILD_TAG
 #endif
 extern "C" __attribute__((visibility("default"))) const VpPluginDescriptor* vp_plugin() {
-  static const VpPluginDescriptor d{VP_BAD_ABI_MAJOR, VP_BAD_ABI_MINOR, VP_BAD_TAG, VP_BAD_NAME, "9.9.9", "incompatible", &register_dummy, {}};
+  static const VpPluginDescriptor d{VP_BAD_ABI_MAJOR, VP_BAD_ABI_MINOR, VP_BAD_TAG,      VP_BAD_NAME,
+                                    "9.9.9",          "incompatible",   &register_dummy, {}};
   return &d;
 }
 #endif

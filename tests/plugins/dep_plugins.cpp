@@ -32,7 +32,9 @@ class Use final : public vp::Stage {
     c.input<dep::Thing>("thing", "any thing");
     c.output<vp::Measurements>("value", "v = n");
   }
-  void process(vp::Context& ctx) override { ctx.out("value", vp::Measurements{}.add("v", ctx.in<dep::Thing>("thing").n)); }
+  void process(vp::Context& ctx) override {
+    ctx.out("value", vp::Measurements{}.add("v", ctx.in<dep::Thing>("thing").n));
+  }
 };
 #endif
 }  // namespace

@@ -41,8 +41,8 @@ class Scratch {
  public:
   Scratch() {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path_ = fs::temp_directory_path() / ("vpipe_test_" + std::string(info->test_suite_name()) + "_" + info->name() + "_" +
-                                         std::to_string(::getpid()));
+    path_ = fs::temp_directory_path() / ("vpipe_test_" + std::string(info->test_suite_name()) + "_" + info->name() +
+                                         "_" + std::to_string(::getpid()));
     fs::remove_all(path_);
     fs::create_directories(path_);
   }
@@ -64,7 +64,8 @@ inline std::string vpipe_command(const std::vector<std::string>& args, const std
 // Runs `script` with sh, handing it the files its stdout and stderr must go to ($1, $2).
 inline Result run_script(const std::string& script) {
   static int counter = 0;
-  const fs::path base = fs::temp_directory_path() / ("vpipe_cli_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
+  const fs::path base =
+      fs::temp_directory_path() / ("vpipe_cli_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
   const std::string out = base.string() + ".out", err = base.string() + ".err";
   const int status = std::system(("sh -c " + quote(script) + " sh " + quote(out) + " " + quote(err)).c_str());
   Result r;
@@ -83,10 +84,11 @@ inline Result vpipe(const std::vector<std::string>& args, const std::string& pre
 
 // Runs vpipe and sends it SIGINT once `started` (a file the run writes) is not empty, so that the
 // signal never arrives before vpipe handles it, however slowly it starts on a loaded machine.
-inline Result vpipe_interrupted_once(const std::vector<std::string>& args, const fs::path& started, const std::string& prefix = "") {
+inline Result vpipe_interrupted_once(const std::vector<std::string>& args, const fs::path& started,
+                                     const std::string& prefix = "") {
   return run_script(vpipe_command(args, prefix) + " >\"$1\" 2>\"$2\" & pid=$!; " +
-                    "while kill -0 $pid 2>/dev/null && [ ! -s " + quote(started.string()) + " ]; do sleep 0.02; done; " +
-                    "kill -INT $pid 2>/dev/null; wait $pid");
+                    "while kill -0 $pid 2>/dev/null && [ ! -s " + quote(started.string()) +
+                    " ]; do sleep 0.02; done; " + "kill -INT $pid 2>/dev/null; wait $pid");
 }
 
 inline std::string with_test_plugins() { return "VP_PLUGIN_PATH=" + quote(VP_TEST_GOOD_PLUGINS); }
@@ -108,7 +110,8 @@ inline void write_truncated_png(const fs::path& file) {
   cv::Mat m(64, 64, CV_8UC3, cv::Scalar(1, 2, 3));
   std::vector<uchar> bytes;
   cv::imencode(".png", m, bytes);
-  std::ofstream(file, std::ios::binary).write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size() / 3));
+  std::ofstream(file, std::ios::binary)
+      .write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size() / 3));
 }
 
 inline std::vector<nlohmann::json> read_jsonl(const fs::path& file) {

@@ -16,11 +16,12 @@ inline std::filesystem::path data_dir() {
 
 }  // namespace vp::test
 
-#define REQUIRE_DATA(sub)                                                                                          \
-  do {                                                                                                             \
-    if (!std::filesystem::exists(::vp::test::data_dir() / sub)) {                                                  \
-      const char* ci = std::getenv("CI");                                                                          \
+#define REQUIRE_DATA(sub)                                                                                              \
+  do {                                                                                                                 \
+    if (!std::filesystem::exists(::vp::test::data_dir() / sub)) {                                                      \
+      const char* ci = std::getenv("CI");                                                                              \
       if (ci && std::string(ci) == "true") FAIL() << "real data missing under CI: " << (::vp::test::data_dir() / sub); \
-      GTEST_SKIP() << "real data not found at " << (::vp::test::data_dir() / sub) << " (set VP_DATA_DIR to ../shared/data)"; \
-    }                                                                                                              \
+      GTEST_SKIP() << "real data not found at " << (::vp::test::data_dir() / sub)                                      \
+                   << " (set VP_DATA_DIR to ../shared/data)";                                                          \
+    }                                                                                                                  \
   } while (0)

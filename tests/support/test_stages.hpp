@@ -20,12 +20,12 @@ struct Collected {
 };
 
 struct Counters {
-  std::atomic<int> instances{0};       // test.Add instances created
-  std::atomic<int> once_runs{0};       // test.Once process() calls
+  std::atomic<int> instances{0};            // test.Add instances created
+  std::atomic<int> once_runs{0};            // test.Once process() calls
   std::atomic<int> serial_order_errors{0};  // test.Serial items seen out of input order
-  std::atomic<int> concurrent_use{0};  // times a test.Add instance was entered by two items at once
-  std::atomic<int> closed{-1};         // test.Collect's close(): -1 not called, else `complete`
-  std::atomic<int> live_items{0};      // items between test.Source and test.Collect
+  std::atomic<int> concurrent_use{0};       // times a test.Add instance was entered by two items at once
+  std::atomic<int> closed{-1};              // test.Collect's close(): -1 not called, else `complete`
+  std::atomic<int> live_items{0};           // items between test.Source and test.Collect
   std::atomic<int> max_live_items{0};
   std::mutex mutex;
   std::vector<Collected> collected;

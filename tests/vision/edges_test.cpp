@@ -70,9 +70,12 @@ TEST(Canny, FindsTheRectangleWithTangentOrientations) {
       ASSERT_LT(a, kPi);
       const bool near_top_bottom = (std::abs(y - 30) <= 1 || std::abs(y - 89) <= 1) && x > 45 && x < 115;
       const bool near_sides = (std::abs(x - 40) <= 1 || std::abs(x - 119) <= 1) && y > 35 && y < 85;
-      if (near_top_bottom) horizontal += orientation_error(a, 0) < 0.05F;
-      else if (near_sides) vertical += orientation_error(a, kPi / 2) < 0.05F;
-      else if (std::min({std::abs(y - 30), std::abs(y - 89), std::abs(x - 40), std::abs(x - 119)}) > 3) ++off;
+      if (near_top_bottom)
+        horizontal += orientation_error(a, 0) < 0.05F;
+      else if (near_sides)
+        vertical += orientation_error(a, kPi / 2) < 0.05F;
+      else if (std::min({std::abs(y - 30), std::abs(y - 89), std::abs(x - 40), std::abs(x - 119)}) > 3)
+        ++off;
     }
   }
   EXPECT_GE(horizontal, 2 * 65) << "top and bottom sides, oriented along x";
@@ -117,7 +120,8 @@ TEST(Canny, AutoThresholdFollowsTheMedian) {
 TEST(Canny, MedianFilterRemovesSaltAndPepper) {
   cv::Mat gray(100, 100, CV_8U, cv::Scalar(128));
   cv::RNG rng(7);
-  for (int i = 0; i < 300; ++i) gray.at<uchar>(rng.uniform(0, 100), rng.uniform(0, 100)) = rng.uniform(0, 2) != 0 ? 255 : 0;
+  for (int i = 0; i < 300; ++i)
+    gray.at<uchar>(rng.uniform(0, 100), rng.uniform(0, 100)) = rng.uniform(0, 2) != 0 ? 255 : 0;
   CannySettings s;
   s.sigma = 0;
   EXPECT_GT(cv::countNonZero(canny_edges(gray, s).map.edges), 300) << "noise alone makes edges";
@@ -145,7 +149,8 @@ TEST(LineArt, ThickLinesBecomeOnePixelWideAndOrientedAlongTheLine) {
   // One pixel wide: no 2x2 block fully on.
   for (int y = 0; y + 1 < e.rows; ++y) {
     for (int x = 0; x + 1 < e.cols; ++x) {
-      ASSERT_FALSE(e.at<uchar>(y, x) && e.at<uchar>(y + 1, x) && e.at<uchar>(y, x + 1) && e.at<uchar>(y + 1, x + 1)) << x << "," << y;
+      ASSERT_FALSE(e.at<uchar>(y, x) && e.at<uchar>(y + 1, x) && e.at<uchar>(y, x + 1) && e.at<uchar>(y + 1, x + 1))
+          << x << "," << y;
     }
   }
   // Each line has about one pixel per unit of its length (minus the thinned ends), not seven.
@@ -222,7 +227,8 @@ TEST(EdgeKernels, TinyImagesGiveValidMaps) {
     const std::string what = std::to_string(size.width) + "x" + std::to_string(size.height);
     expect_valid_edge_map(canny_edges(image, s).map, size, "canny " + what);
     expect_valid_edge_map(line_art_edges(image, {}).map, size, "line art " + what);
-    EXPECT_EQ(cv::countNonZero(canny_edges(cv::Mat(size, CV_8U, cv::Scalar(90)), s).map.edges), 0) << "uniform " << what;
+    EXPECT_EQ(cv::countNonZero(canny_edges(cv::Mat(size, CV_8U, cv::Scalar(90)), s).map.edges), 0)
+        << "uniform " << what;
   }
 }
 
@@ -238,7 +244,8 @@ TEST(EdgeKernels, InputsAreNeverWrittenTo) {
   canny_edges(gray, s);
   line_art_edges(gray, {});
   EXPECT_EQ(cv::norm(gray, before, cv::NORM_INF), 0);
-  EXPECT_EQ(to_gray8(gray).data, gray.data) << "8-bit grey passes through without a copy, so the kernels must not write it";
+  EXPECT_EQ(to_gray8(gray).data, gray.data)
+      << "8-bit grey passes through without a copy, so the kernels must not write it";
 }
 
 }  // namespace

@@ -44,7 +44,8 @@ double exact_coverage(const cv::Mat& edges, const std::vector<LineSegment>& segm
 // Whether segment s joins p and q, in either order, each end within `slack` px.
 bool joins(const LineSegment& s, cv::Point2d p, cv::Point2d q, double slack) {
   const cv::Point2d a(s.a), b(s.b);
-  return (cv::norm(a - p) <= slack && cv::norm(b - q) <= slack) || (cv::norm(a - q) <= slack && cv::norm(b - p) <= slack);
+  return (cv::norm(a - p) <= slack && cv::norm(b - q) <= slack) ||
+         (cv::norm(a - q) <= slack && cv::norm(b - p) <= slack);
 }
 
 std::string describe(const std::vector<LineSegment>& segments) {
@@ -76,17 +77,18 @@ TEST(Lines, StraightLineAtEveryAngleIsOneSegmentWithItsEnds) {
       cv::line(edges, p, q, 255, 1, cv::LINE_8);
       const auto segments = fit_lines(edges, {});
       ASSERT_EQ(segments.size(), 1U) << "length " << length << ", " << degrees << " deg:" << describe(segments);
-      EXPECT_TRUE(joins(segments[0], p, q, 1.0)) << "length " << length << ", " << degrees << " deg:" << describe(segments);
+      EXPECT_TRUE(joins(segments[0], p, q, 1.0))
+          << "length " << length << ", " << degrees << " deg:" << describe(segments);
     }
   }
 }
 
 TEST(Lines, PolygonGivesItsSides) {
   const std::vector<std::vector<cv::Point>> polygons = {
-      {{20, 20}, {180, 20}, {180, 120}, {20, 120}},               // rectangle
-      {{30, 150}, {100, 20}, {170, 150}},                         // triangle
-      {{100, 15}, {180, 75}, {150, 170}, {50, 170}, {20, 75}},    // pentagon
-      {{40, 40}, {160, 60}, {140, 160}, {60, 140}}};              // skewed quadrilateral
+      {{20, 20}, {180, 20}, {180, 120}, {20, 120}},             // rectangle
+      {{30, 150}, {100, 20}, {170, 150}},                       // triangle
+      {{100, 15}, {180, 75}, {150, 170}, {50, 170}, {20, 75}},  // pentagon
+      {{40, 40}, {160, 60}, {140, 160}, {60, 140}}};            // skewed quadrilateral
   for (const auto& poly : polygons) {
     cv::Mat edges = cv::Mat::zeros(200, 200, CV_8U);
     cv::polylines(edges, poly, true, 255, 1, cv::LINE_8);
@@ -114,14 +116,16 @@ cv::Mat broken_line(cv::Point p, cv::Point q, int gap) {
 }
 
 TEST(Lines, GapsUpToMaxGapAreBridgedLargerOnesAreNot) {
-  const std::vector<std::pair<cv::Point, cv::Point>> lines = {{{10, 60}, {110, 60}}, {{10, 10}, {110, 110}}, {{10, 20}, {110, 75}}, {{60, 5}, {40, 115}}};
+  const std::vector<std::pair<cv::Point, cv::Point>> lines = {
+      {{10, 60}, {110, 60}}, {{10, 10}, {110, 110}}, {{10, 20}, {110, 75}}, {{60, 5}, {40, 115}}};
   for (double max_gap : {0.0, 1.0, 2.0, 4.0}) {
     FitSettings s;
     s.max_gap = max_gap;
     for (const auto& [p, q] : lines) {
       for (int gap = 1; gap <= static_cast<int>(max_gap) + 2; ++gap) {
         const auto segments = fit_lines(broken_line(p, q, gap), s);
-        const std::string what = "max_gap " + std::to_string(max_gap) + ", gap " + std::to_string(gap) + ":" + describe(segments);
+        const std::string what =
+            "max_gap " + std::to_string(max_gap) + ", gap " + std::to_string(gap) + ":" + describe(segments);
         if (gap <= max_gap) {
           ASSERT_EQ(segments.size(), 1U) << what;
           EXPECT_TRUE(joins(segments[0], p, q, 1.0)) << what;
@@ -145,7 +149,8 @@ TEST(Lines, RandomLineDrawingsAreCoveredWithinTheTolerance) {
       EXPECT_GE(exact, 0.95) << "seed " << seed << ", tolerance " << tolerance;
       // With the default min_length a few pixels near crossings may be left to short pieces.
       s.min_length = 5;
-      EXPECT_GE(exact_coverage(edges, fit_lines(edges, s), tolerance + 0.5), 0.95) << "seed " << seed << ", tolerance " << tolerance;
+      EXPECT_GE(exact_coverage(edges, fit_lines(edges, s), tolerance + 0.5), 0.95)
+          << "seed " << seed << ", tolerance " << tolerance;
       EXPECT_GE(covered_fraction(edges, fit_lines(edges, s), 1.0), 0.95) << "seed " << seed;
     }
   }
@@ -171,7 +176,8 @@ TEST(Lines, WithNoMinimumLengthEveryEdgePixelIsWithinTheToleranceOfASegment) {
       s.tolerance = tolerance;
       s.max_gap = max_gap;
       s.min_length = 0;
-      EXPECT_EQ(exact_coverage(edges, fit_lines(edges, s), tolerance + 1e-3), 1.0) << "tolerance " << tolerance << ", max_gap " << max_gap;
+      EXPECT_EQ(exact_coverage(edges, fit_lines(edges, s), tolerance + 1e-3), 1.0)
+          << "tolerance " << tolerance << ", max_gap " << max_gap;
     }
   }
 }
@@ -188,7 +194,8 @@ TEST(Lines, EverySegmentLiesOnItsEdgePixels) {
       for (int i = 0; i <= steps; ++i) {
         const cv::Point2f p = s.a + (s.b - s.a) * (static_cast<float>(i) / static_cast<float>(steps));
         const cv::Point pixel(cvRound(p.x), cvRound(p.y));
-        ASSERT_LE(distance.at<float>(pixel), 2.0 + 1.5) << "seed " << seed << ", point " << p;  // max_gap 2: at most 1.5 px from a pixel at a gap's middle
+        ASSERT_LE(distance.at<float>(pixel), 2.0 + 1.5)
+            << "seed " << seed << ", point " << p;  // max_gap 2: at most 1.5 px from a pixel at a gap's middle
       }
     }
   }
@@ -257,8 +264,10 @@ TEST(Lines, DegenerateImages) {
   cv::rectangle(frame, cv::Rect(0, 0, 50, 30), 255);
   const auto sides = fit_lines(frame, {});
   ASSERT_EQ(sides.size(), 4U) << describe(sides);
-  for (const auto& [p, q] : {std::pair{cv::Point(0, 0), cv::Point(49, 0)}, {cv::Point(49, 0), cv::Point(49, 29)},
-                             {cv::Point(49, 29), cv::Point(0, 29)}, {cv::Point(0, 29), cv::Point(0, 0)}}) {
+  for (const auto& [p, q] : {std::pair{cv::Point(0, 0), cv::Point(49, 0)},
+                             {cv::Point(49, 0), cv::Point(49, 29)},
+                             {cv::Point(49, 29), cv::Point(0, 29)},
+                             {cv::Point(0, 29), cv::Point(0, 0)}}) {
     bool found = false;
     for (const LineSegment& s : sides) found = found || joins(s, p, q, 1.0);
     EXPECT_TRUE(found) << p << "-" << q << ":" << describe(sides);
@@ -312,7 +321,8 @@ TEST(Lines, BadSettingsAndImagesThrow) {
     fit_lines(edges, s);
     ADD_FAILURE() << "no exception";
   } catch (const std::exception& e) {
-    EXPECT_NE(std::string(e.what()).find("'tolerance' must be a finite number >= 0, got -0.5"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("'tolerance' must be a finite number >= 0, got -0.5"), std::string::npos)
+        << e.what();
   }
   EXPECT_THROW(fit_lines(cv::Mat::zeros(10, 10, CV_16U), {}), std::runtime_error);
   EXPECT_THROW(fit_lines(cv::Mat::zeros(10, 10, CV_8UC3), {}), std::runtime_error);

@@ -35,18 +35,21 @@ cv::Mat random_outlines(cv::Size size, unsigned seed) {
 
 void expect_same(const cv::Mat& edges, const RayCastSettings& s, const std::string& what) {
   const cv::Mat fast = outer_contour(edges, s), naive = outer_contour_naive(edges, s);
-  ASSERT_EQ(cv::countNonZero(fast != naive), 0) << what << ": rays " << s.rays << ", max_length " << s.max_length << ", gaps closed "
-                                                << s.close_diagonal_gaps << " (" << cv::countNonZero(naive) << " outer by the oracle)";
+  ASSERT_EQ(cv::countNonZero(fast != naive), 0)
+      << what << ": rays " << s.rays << ", max_length " << s.max_length << ", gaps closed " << s.close_diagonal_gaps
+      << " (" << cv::countNonZero(naive) << " outer by the oracle)";
 }
 
 TEST(RayCast, SweepMatchesTheNaiveOracleOnRandomImages) {
   unsigned seed = 1;
-  for (cv::Size size : {cv::Size(1, 1), cv::Size(1, 17), cv::Size(23, 1), cv::Size(2, 2), cv::Size(37, 29), cv::Size(64, 64), cv::Size(97, 61)}) {
+  for (cv::Size size : {cv::Size(1, 1), cv::Size(1, 17), cv::Size(23, 1), cv::Size(2, 2), cv::Size(37, 29),
+                        cv::Size(64, 64), cv::Size(97, 61)}) {
     for (int rays : {1, 2, 3, 4, 5, 8, 16, 32}) {
       for (int max_length : {0, 1, 5, 20}) {
         for (bool gaps : {false, true}) {
           for (double density : {0.02, 0.1, 0.4}) {
-            expect_same(random_edges(size, density, seed++), {rays, max_length, gaps}, "noise " + std::to_string(size.width) + "x" + std::to_string(size.height));
+            expect_same(random_edges(size, density, seed++), {rays, max_length, gaps},
+                        "noise " + std::to_string(size.width) + "x" + std::to_string(size.height));
           }
           if (size.area() > 100) expect_same(random_outlines(size, seed++), {rays, max_length, gaps}, "outlines");
         }
@@ -59,7 +62,7 @@ TEST(RayCast, RingKeepsItsOutsideAndDropsWhatItEncloses) {
   cv::Mat edges = cv::Mat::zeros(60, 80, CV_8U);
   cv::rectangle(edges, cv::Rect(10, 10, 50, 40), 255);  // outer ring
   cv::rectangle(edges, cv::Rect(25, 20, 10, 10), 255);  // a square inside it
-  edges.at<uchar>(40, 45) = 255;                         // a lone pixel inside it
+  edges.at<uchar>(40, 45) = 255;                        // a lone pixel inside it
   const cv::Mat outer = outer_contour(edges, {16, 0, true});
   cv::Mat ring = cv::Mat::zeros(edges.size(), CV_8U);
   cv::rectangle(ring, cv::Rect(10, 10, 50, 40), 255);
@@ -100,15 +103,19 @@ TEST(RayCast, DiagonalGapsLeakUnlessClosed) {
   EXPECT_GT(cv::countNonZero(leaky(cv::Rect(18, 18, 5, 5))), 0) << "without closing, the 45-degree rays leak";
   for (int rays : {3, 5, 6, 8, 12, 16, 32}) {
     const cv::Mat closed = outer_contour(edges, {rays, 0, true});
-    EXPECT_EQ(cv::countNonZero(closed(cv::Rect(18, 18, 5, 5))), 0) << rays << " rays: with closing, the centre is enclosed";
-    EXPECT_EQ(cv::countNonZero(closed), cv::countNonZero(edges) - 3) << rays << " rays: every side pixel is still outer";
+    EXPECT_EQ(cv::countNonZero(closed(cv::Rect(18, 18, 5, 5))), 0)
+        << rays << " rays: with closing, the centre is enclosed";
+    EXPECT_EQ(cv::countNonZero(closed), cv::countNonZero(edges) - 3)
+        << rays << " rays: every side pixel is still outer";
   }
 }
 
 // A pixel in the inner corner of a diagonal step of its curve: two of its 4-neighbours at right
 // angles are edge pixels, so the curve runs past it through their corner.
 bool behind_a_diagonal_step(const cv::Mat& edges, int x, int y) {
-  auto on = [&](int u, int v) { return u >= 0 && v >= 0 && u < edges.cols && v < edges.rows && edges.at<uchar>(v, u) != 0; };
+  auto on = [&](int u, int v) {
+    return u >= 0 && v >= 0 && u < edges.cols && v < edges.rows && edges.at<uchar>(v, u) != 0;
+  };
   const bool n = on(x, y - 1), e = on(x + 1, y), s = on(x, y + 1), w = on(x - 1, y);
   return (n && e) || (e && s) || (s && w) || (w && n);
 }
@@ -133,7 +140,8 @@ TEST(RayCast, ClosingGapsKeepsEveryPixelOfAnEmptyOutline) {
       for (int y = 0; y < 160; ++y) {
         for (int x = 0; x < 160; ++x) {
           if (ellipse.at<uchar>(y, x) != 0 && outer.at<uchar>(y, x) == 0 && rays >= 8) {
-            EXPECT_TRUE(behind_a_diagonal_step(ellipse, x, y)) << rays << " rays, ellipse turned " << angle << " deg, lost " << x << "," << y;
+            EXPECT_TRUE(behind_a_diagonal_step(ellipse, x, y))
+                << rays << " rays, ellipse turned " << angle << " deg, lost " << x << "," << y;
           }
         }
       }
@@ -147,13 +155,15 @@ TEST(DigitalRays, LinesTileTheImageAndRaysAreEightConnected) {
       ASSERT_LE(std::abs(d.slope), 1.0 + 1e-9);
       const std::vector<int> offset = line_offsets(200, d.slope);
       EXPECT_EQ(offset[0], 0);
-      for (std::size_t m = 1; m < offset.size(); ++m) ASSERT_LE(std::abs(offset[m] - offset[m - 1]), 1) << "a ray step skips a pixel";
+      for (std::size_t m = 1; m < offset.size(); ++m)
+        ASSERT_LE(std::abs(offset[m] - offset[m - 1]), 1) << "a ray step skips a pixel";
     }
   }
   // The k directions are evenly spread: 8 rays are the 4 axis and 4 diagonal directions.
   const std::vector<RayDirection> eight = ray_directions(8, 0);
   ASSERT_EQ(eight.size(), 8U);
-  for (std::size_t j = 0; j < 8; ++j) EXPECT_DOUBLE_EQ(std::abs(eight[j].slope), j % 2 == 0 ? 0.0 : 1.0) << "direction " << j;
+  for (std::size_t j = 0; j < 8; ++j)
+    EXPECT_DOUBLE_EQ(std::abs(eight[j].slope), j % 2 == 0 ? 0.0 : 1.0) << "direction " << j;
 }
 
 TEST(RayCast, RayLengthCountsEuclideanPixels) {

@@ -50,8 +50,9 @@ TEST(RealData, CannyEdgesOverlapTheShippedEdgeMaps) {
     // The shipped maps are soft (Berkeley Pb): their strong edges are the ones to find.
     const cv::Mat strong = shipped >= 64;
     const double recall = fraction_near(strong, ours, 2.0), precision = fraction_near(ours, shipped > 0, 2.0);
-    std::printf("%-9s strong Pb edges with a Canny edge within 2 px: %.3f; Canny edges within 2 px of a Pb edge: %.3f\n", name,
-                recall, precision);
+    std::printf(
+        "%-9s strong Pb edges with a Canny edge within 2 px: %.3f; Canny edges within 2 px of a Pb edge: %.3f\n", name,
+        recall, precision);
     // Measured 2026-12-13: recall ray 0.74, four 0.96, pale 0.94, ceazanne 0.75; precision 0.61-0.91.
     EXPECT_GE(recall, 0.65) << name;
     EXPECT_GE(precision, 0.55) << name;
@@ -140,8 +141,8 @@ TEST(RealData, PartDrawingContoursLieOnTheirMaskBoundaries) {
     cv::drawContours(boundary, outlines, -1, 255);
     const double on_boundary = fraction_near(outer, boundary, 3.0), covered = fraction_near(boundary, outer, 3.0);
     const double lines_on_boundary = fraction_near(lines, boundary, 3.0);
-    std::printf("step %d parts %-12s contour on mask boundary %.3f (all lines %.3f), boundary covered %.3f\n", label.step,
-                label.parts.c_str(), on_boundary, lines_on_boundary, covered);
+    std::printf("step %d parts %-12s contour on mask boundary %.3f (all lines %.3f), boundary covered %.3f\n",
+                label.step, label.parts.c_str(), on_boundary, lines_on_boundary, covered);
     // Measured 2026-12-13 over the 8 labelled regions: on boundary 0.934-0.999 (all lines 0.34-0.70),
     // outer boundary covered 0.947-1.000.
     EXPECT_GE(on_boundary, 0.90) << "parts " << label.parts;

@@ -47,7 +47,8 @@ TEST(PrincipalAxis, FollowsTheShapeAllTheWayRound) {
   for (int degrees = 0; degrees < 360; degrees += 15) {
     const double angle = degrees * kPi / 180;
     const PrincipalAxis axis = fit_principal_axis(arrow(angle).points);
-    EXPECT_LT(angle_error(axis.angle, angle + kPi), 2.0 * kPi / 180) << degrees << " deg: the long tail is the bar, away from the head";
+    EXPECT_LT(angle_error(axis.angle, angle + kPi), 2.0 * kPi / 180)
+        << degrees << " deg: the long tail is the bar, away from the head";
     EXPECT_NEAR(axis.centre.x, 150, 30);
     EXPECT_GT(axis.elongation, 1.5);
     EXPECT_FALSE(axis.ambiguous);
@@ -115,7 +116,8 @@ TEST(Normalize, TheTemplateSettlesTheSenseWhenTheAxisHasItWrong) {
       const TemplateFit fit = normalize_to_template(photo, axis.centre, angle, drawing, reference.angle, {150, 4});
       EXPECT_EQ(fit.half_turn, wrong) << degrees << " deg";
       const double turned = fit.normalized.rotation;
-      EXPECT_LT(std::abs(std::remainder(turned + degrees * kPi / 180, 2 * kPi)), 2 * kPi / 180) << degrees << " deg, wrong sense " << wrong;
+      EXPECT_LT(std::abs(std::remainder(turned + degrees * kPi / 180, 2 * kPi)), 2 * kPi / 180)
+          << degrees << " deg, wrong sense " << wrong;
       EXPECT_LT(std::min(fit.cost_theta, fit.cost_theta_pi), 1.0);
       EXPECT_GT(std::max(fit.cost_theta, fit.cost_theta_pi), 3.0);
     }
@@ -156,7 +158,8 @@ TEST(Normalize, NeverExceedsTheTargetSize) {
     const Normalized n = normalize_contour(c, {150, 150}, rng.uniform(-4.0, 4.0), {size, margin});
     ASSERT_LE(n.contour.size.width, size) << "case " << i;
     ASSERT_LE(n.contour.size.height, size) << "case " << i;
-    ASSERT_TRUE(c.points.size() < 2 || std::max(n.contour.size.width, n.contour.size.height) >= size - 1) << "case " << i;
+    ASSERT_TRUE(c.points.size() < 2 || std::max(n.contour.size.width, n.contour.size.height) >= size - 1)
+        << "case " << i;
     ASSERT_EQ(contour_problem(n.contour), "") << "case " << i;
   }
 }

@@ -35,7 +35,8 @@ TEST(EdgesContours, PipelineWritesContourImagesAndCounts) {
   Scratch dir;
   fs::create_directories(dir / "in");
   cv::imwrite((dir / "in/plate.png").string(), plate());
-  Result r = vpipe({"run", pipeline_path("edges_contours.yaml"), "-i", (dir / "in").string(), "-o", (dir / "out").string(), "--quiet"});
+  Result r = vpipe({"run", pipeline_path("edges_contours.yaml"), "-i", (dir / "in").string(), "-o",
+                    (dir / "out").string(), "--quiet"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto records = read_jsonl(dir / "out/results.jsonl");
   ASSERT_EQ(records.size(), 1U);
@@ -64,8 +65,8 @@ TEST(EdgesContours, EveryInputLayoutGivesAResultOrAClearError) {
   cv::imwrite((dir / "in/double.tiff").string(), plate(CV_64F, 1));
   cv::imwrite((dir / "in/black.png").string(), cv::Mat::zeros(50, 50, CV_8UC3));
   std::ofstream(dir / "in/empty.png").close();
-  Result r = vpipe({"run", pipeline_path("edges_contours.yaml"), "-i", (dir / "in").string(), "-o", (dir / "out").string(),
-                    "--set", "source.mode=unchanged", "--quiet"});
+  Result r = vpipe({"run", pipeline_path("edges_contours.yaml"), "-i", (dir / "in").string(), "-o",
+                    (dir / "out").string(), "--set", "source.mode=unchanged", "--quiet"});
   EXPECT_EQ(r.exit_code, 1) << "two items fail, the others go on: " << r.err;
   auto records = by_item(read_jsonl(dir / "out/results.jsonl"));
   ASSERT_EQ(records.size(), 8U);
@@ -73,13 +74,15 @@ TEST(EdgesContours, EveryInputLayoutGivesAResultOrAClearError) {
   EXPECT_GT(reference, 300);
   for (const char* same : {"grey", "deep", "alpha", "float"}) {
     ASSERT_EQ(records[same]["status"], "ok") << same;
-    EXPECT_EQ(records[same]["outputs"]["contour"]["contour_pixels"], reference) << same << " gives the colour image's contour";
+    EXPECT_EQ(records[same]["outputs"]["contour"]["contour_pixels"], reference)
+        << same << " gives the colour image's contour";
   }
   const cv::Mat colour_overlay = cv::imread((dir / "out/overlays/colour_overlay.png").string());
   for (const char* same : {"grey", "deep", "alpha"}) {
     const cv::Mat overlay = cv::imread((dir / "out/overlays" / (std::string(same) + "_overlay.png")).string());
     ASSERT_EQ(overlay.size(), colour_overlay.size()) << same;
-    EXPECT_LE(cv::norm(overlay, colour_overlay, cv::NORM_INF), 1) << same << ": the same picture, the source untouched by the edge stage";
+    EXPECT_LE(cv::norm(overlay, colour_overlay, cv::NORM_INF), 1)
+        << same << ": the same picture, the source untouched by the edge stage";
   }
   EXPECT_EQ(records["black"]["status"], "ok");
   EXPECT_EQ(records["black"]["outputs"]["edges"]["edge_pixels"], 0);
@@ -121,7 +124,8 @@ sinks:
   const nlohmann::json& out = records[0]["outputs"];
   const double angle = out["axis"]["angle_deg"];
   EXPECT_NEAR(std::fmod(angle, 180.0), 30.0, 3.0) << "the bar's axis";
-  EXPECT_NEAR(out["transform"]["rotation_deg"].get<double>(), std::fmod(360.0 - angle, 360.0), 1e-6) << "turned onto +x";
+  EXPECT_NEAR(out["transform"]["rotation_deg"].get<double>(), std::fmod(360.0 - angle, 360.0), 1e-6)
+      << "turned onto +x";
   EXPECT_EQ(out["contour"]["width"], 150) << "the longer side fills the size";
   // The centre of the bar maps to where the transform says: scale * R * (p - centre) + origin.
   const nlohmann::json& t = out["transform"];
@@ -141,9 +145,9 @@ std::vector<cv::Point> arrow(cv::Point2d centre, double length, double degrees) 
   const cv::Point2d d(std::cos(a), std::sin(a)), n(-d.y, d.x);
   const double w = length / 16, head = length / 5, wing = length / 6;
   std::vector<cv::Point> out;
-  for (cv::Point2d p : {centre - half * d + w * n, centre + (half - head) * d + w * n, centre + (half - head) * d + wing * n,
-                        centre + half * d, centre + (half - head) * d - wing * n, centre + (half - head) * d - w * n,
-                        centre - half * d - w * n}) {
+  for (cv::Point2d p : {centre - half * d + w * n, centre + (half - head) * d + w * n,
+                        centre + (half - head) * d + wing * n, centre + half * d, centre + (half - head) * d - wing * n,
+                        centre + (half - head) * d - w * n, centre - half * d - w * n}) {
     out.emplace_back(cvRound(p.x), cvRound(p.y));
   }
   return out;
@@ -158,11 +162,12 @@ TEST(EdgesContours, NormaliseToTemplateTurnsEachPhotoOntoTheDrawing) {
   const std::vector<double> turns{30, 135, 200, 290};
   for (double degrees : turns) {
     cv::Mat photo(360, 480, CV_8UC3, cv::Scalar(40, 50, 60));
-    cv::fillPoly(photo, std::vector<std::vector<cv::Point>>{arrow({240, 180}, 260, degrees)}, cv::Scalar(200, 190, 170), cv::LINE_AA);
+    cv::fillPoly(photo, std::vector<std::vector<cv::Point>>{arrow({240, 180}, 260, degrees)}, cv::Scalar(200, 190, 170),
+                 cv::LINE_AA);
     cv::imwrite((dir / "in" / ("arrow_" + std::to_string(static_cast<int>(degrees)) + ".png")).string(), photo);
   }
-  Result r = vpipe({"run", pipeline_path("normalise_to_template.yaml"), "-i", (dir / "in").string(), "-o", (dir / "out").string(),
-                    "--set", "template=" + (dir / "template.png").string(), "--quiet"});
+  Result r = vpipe({"run", pipeline_path("normalise_to_template.yaml"), "-i", (dir / "in").string(), "-o",
+                    (dir / "out").string(), "--set", "template=" + (dir / "template.png").string(), "--quiet"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   auto records = by_item(read_jsonl(dir / "out/results.jsonl"));
   ASSERT_EQ(records.size(), turns.size());
@@ -184,12 +189,12 @@ TEST(EdgesContours, NormaliseToTemplateTurnsEachPhotoOntoTheDrawing) {
 TEST(EdgesContours, StageParametersAreCheckedBeforeAnythingRuns) {
   Scratch dir;
   write_images(dir / "in", 1);
-  Result r = vpipe({"run", pipeline_path("edges_contours.yaml"), "-i", (dir / "in").string(), "-o", (dir / "out").string(), "--set",
-                    "contour.rays=0", "--quiet"});
+  Result r = vpipe({"run", pipeline_path("edges_contours.yaml"), "-i", (dir / "in").string(), "-o",
+                    (dir / "out").string(), "--set", "contour.rays=0", "--quiet"});
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_THAT(r.err, HasSubstr("rays"));
-  r = vpipe({"run", pipeline_path("edges_contours.yaml"), "-i", (dir / "in").string(), "-o", (dir / "out").string(), "--set",
-             "edges.median=4", "--quiet"});
+  r = vpipe({"run", pipeline_path("edges_contours.yaml"), "-i", (dir / "in").string(), "-o", (dir / "out").string(),
+             "--set", "edges.median=4", "--quiet"});
   EXPECT_NE(r.exit_code, 0);
   EXPECT_THAT(r.err, HasSubstr("'median' must be odd"));
   EXPECT_FALSE(fs::exists(dir / "out/results.jsonl"));

@@ -24,10 +24,13 @@ TEST(Thinning, MatchesOpenCVOnBlobsLinesAndNoise) {
     for (int s = 0; s < 8; ++s) {
       const cv::Point a(rng.uniform(-5, image.cols + 5), rng.uniform(-5, image.rows + 5));
       const cv::Point b(rng.uniform(-5, image.cols + 5), rng.uniform(-5, image.rows + 5));
-      if (s % 3 == 0) cv::circle(image, a, rng.uniform(1, 30), 255, rng.uniform(-1, 8));
-      else cv::line(image, a, b, 255, rng.uniform(1, 9));
+      if (s % 3 == 0)
+        cv::circle(image, a, rng.uniform(1, 30), 255, rng.uniform(-1, 8));
+      else
+        cv::line(image, a, b, 255, rng.uniform(1, 9));
     }
-    for (std::size_t n = 0; n < image.total() / 50; ++n) image.at<uchar>(rng.uniform(0, image.rows), rng.uniform(0, image.cols)) = 255;
+    for (std::size_t n = 0; n < image.total() / 50; ++n)
+      image.at<uchar>(rng.uniform(0, image.rows), rng.uniform(0, image.cols)) = 255;
     expect_same_as_opencv(image, "random drawing " + std::to_string(i));
   }
   expect_same_as_opencv(cv::Mat(40, 40, CV_8U, cv::Scalar(255)), "all ink: the border stays");

@@ -2,11 +2,11 @@
 // A stage's declared contract: its doc, typed ports, parameters and how it may be scheduled.
 // Declared once per stage type in a static `declare(vp::Contract&)`; the host uses it to validate
 // pipelines before any image is read and to document the stage (`vpipe describe`).
-#include <vp/export.hpp>
 #include <deque>
 #include <string>
 #include <string_view>
 #include <vector>
+#include <vp/export.hpp>
 #include <vp/params.hpp>
 #include <vp/payload.hpp>
 

@@ -1,9 +1,9 @@
 #pragma once
 // The one exception type stages throw for a failure they can explain. The engine turns it into an
 // error record for the item (or a run error, when thrown from open()) naming the stage.
-#include <vp/export.hpp>
 #include <stdexcept>
 #include <string>
+#include <vp/export.hpp>
 
 namespace vp {
 

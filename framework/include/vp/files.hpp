@@ -2,12 +2,12 @@
 // Writing output files so that an interrupted run never leaves a truncated file that looks
 // complete: everything is written to a temporary file next to the target and renamed over it.
 // This holds when the process is killed; only PartialFile::commit also syncs to disk (power loss).
-#include <vp/error.hpp>
-#include <vp/export.hpp>
 #include <cstdio>
 #include <filesystem>
 #include <string>
 #include <string_view>
+#include <vp/error.hpp>
+#include <vp/export.hpp>
 
 namespace vp {
 

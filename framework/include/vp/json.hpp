@@ -1,10 +1,10 @@
 #pragma once
 // A streaming JSON writer interface. Payload types describe themselves through it, so that sinks
 // and tools can serialise any payload without the SDK exposing a JSON library.
-#include <vp/export.hpp>
 #include <cstdint>
 #include <string>
 #include <string_view>
+#include <vp/export.hpp>
 
 namespace vp {
 

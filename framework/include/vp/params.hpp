@@ -2,7 +2,6 @@
 // Stage parameters. A stage declares each one in its Contract (type, default, range, doc); the host
 // parses the pipeline file, checks every value against the declaration and hands the stage a
 // complete, host-owned Params in open(). Stages never see YAML.
-#include <vp/export.hpp>
 #include <cstdint>
 #include <map>
 #include <optional>
@@ -12,6 +11,7 @@
 #include <variant>
 #include <vector>
 #include <vp/error.hpp>
+#include <vp/export.hpp>
 
 namespace vp {
 
@@ -75,7 +75,9 @@ T Params::get(std::string_view name) const {
     if (auto* i = std::get_if<std::int64_t>(&v)) return static_cast<T>(*i);
   } else if constexpr (std::is_integral_v<T>) {
     if (auto* i = std::get_if<std::int64_t>(&v)) {
-      if (!std::in_range<T>(*i)) throw Error("parameter '" + std::string(name) + "' = " + std::to_string(*i) + " does not fit the stage's integer type");
+      if (!std::in_range<T>(*i))
+        throw Error("parameter '" + std::string(name) + "' = " + std::to_string(*i) +
+                    " does not fit the stage's integer type");
       return static_cast<T>(*i);
     }
   }

@@ -8,7 +8,8 @@
 // types are registered by the host):
 //
 //   namespace my { struct Blob { int count; };
-//                  inline void to_json(const Blob& b, vp::JsonWriter& j) { j.begin_object(); j.field("count", b.count); j.end_object(); } }
+//                  inline void to_json(const Blob& b, vp::JsonWriter& j) { j.begin_object(); j.field("count", b.count);
+//                  j.end_object(); } }
 //   VP_PAYLOAD_TYPE(my::Blob, "my.Blob", "A count of blobs");
 //
 // A payload type is also drawable (so that `vpipe run --tap` can show it) when a `to_image` is
@@ -37,7 +38,8 @@ template <class T>
 concept PayloadType = requires {
   { PayloadTraits<T>::name } -> std::convertible_to<const char*>;
   { PayloadTraits<T>::doc } -> std::convertible_to<const char*>;
-} && requires(const T& value, JsonWriter& out) { to_json(value, out); };
+}
+&&requires(const T& value, JsonWriter& out) { to_json(value, out); };
 
 // What the registry knows about a payload type.
 struct TypeInfo {
@@ -53,7 +55,9 @@ TypeInfo type_info_of() {
 }
 
 template <class T>
-concept Drawable = PayloadType<T> && requires(const T& value, cv::Mat& out) { to_image(value, out); };
+concept Drawable = PayloadType<T> && requires(const T& value, cv::Mat& out) {
+  to_image(value, out);
+};
 
 // Draws a value of a drawable type (passed as the payload's raw pointer) into `out`.
 using DrawFn = void (*)(const void* value, cv::Mat& out);
@@ -98,9 +102,9 @@ void write_json(const Payload& payload, JsonWriter& out);
 
 }  // namespace vp
 
-#define VP_PAYLOAD_TYPE(CppType, Name, Doc)      \
-  template <>                                     \
-  struct vp::PayloadTraits<CppType> {             \
-    static constexpr const char* name = Name;     \
-    static constexpr const char* doc = Doc;       \
+#define VP_PAYLOAD_TYPE(CppType, Name, Doc)   \
+  template <>                                 \
+  struct vp::PayloadTraits<CppType> {         \
+    static constexpr const char* name = Name; \
+    static constexpr const char* doc = Doc;   \
   }

@@ -37,17 +37,20 @@ class VP_API Registrar {
   void stage(std::string type) {
     static_assert(std::is_base_of_v<Stage, S> && !std::is_base_of_v<Source, S>,
                   "registrar.stage<S>: S must derive from vp::Stage (register sources with registrar.source<S>)");
-    add_stage(std::move(type), &S::declare, +[]() -> std::unique_ptr<Stage> { return std::make_unique<S>(); });
+    add_stage(
+        std::move(type), &S::declare, +[]() -> std::unique_ptr<Stage> { return std::make_unique<S>(); });
   }
   template <class S>
   void source(std::string type) {
     static_assert(std::is_base_of_v<Source, S>, "registrar.source<S>: S must derive from vp::Source");
-    add_source(std::move(type), &S::declare, +[]() -> std::unique_ptr<Source> { return std::make_unique<S>(); });
+    add_source(
+        std::move(type), &S::declare, +[]() -> std::unique_ptr<Source> { return std::make_unique<S>(); });
   }
   template <class S>
   void sink(std::string type) {
     static_assert(std::is_base_of_v<Sink, S>, "registrar.sink<S>: S must derive from vp::Sink");
-    add_sink(std::move(type), &S::declare, +[]() -> std::unique_ptr<Sink> { return std::make_unique<S>(); });
+    add_sink(
+        std::move(type), &S::declare, +[]() -> std::unique_ptr<Sink> { return std::make_unique<S>(); });
   }
   template <PayloadType T>
   void type() {
@@ -95,12 +98,11 @@ struct VpPluginDescriptor {
 // The one symbol the loader looks up.
 #define VP_PLUGIN_ENTRY "vp_plugin"
 
-#define VP_PLUGIN(NAME, VERSION, DESCRIPTION, REGISTRAR)                                        \
-  static void vp_register_plugin_(::vp::Registrar&);                                            \
-  extern "C" __attribute__((visibility("default"))) const VpPluginDescriptor* vp_plugin() {     \
-    static const VpPluginDescriptor descriptor{::vp::kAbiMajor, ::vp::kAbiMinor, VP_BUILD_TAG, \
-                                               NAME,            VERSION,         DESCRIPTION,  \
-                                               &vp_register_plugin_, {}};                      \
-    return &descriptor;                                                                         \
-  }                                                                                             \
+#define VP_PLUGIN(NAME, VERSION, DESCRIPTION, REGISTRAR)                                                     \
+  static void vp_register_plugin_(::vp::Registrar&);                                                         \
+  extern "C" __attribute__((visibility("default"))) const VpPluginDescriptor* vp_plugin() {                  \
+    static const VpPluginDescriptor descriptor{::vp::kAbiMajor, ::vp::kAbiMinor, VP_BUILD_TAG,         NAME, \
+                                               VERSION,         DESCRIPTION,     &vp_register_plugin_, {}};  \
+    return &descriptor;                                                                                      \
+  }                                                                                                          \
   static void vp_register_plugin_(::vp::Registrar& REGISTRAR)

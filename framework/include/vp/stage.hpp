@@ -5,12 +5,12 @@
 //   vp::Sink   — consumes every item's result, in input order, including failed items.
 //
 // A node type is a class with a static `declare(vp::Contract&)`; see vp/plugin.hpp to register it.
-#include <vp/export.hpp>
 #include <span>
 #include <string>
 #include <string_view>
 #include <vector>
 #include <vp/contract.hpp>
+#include <vp/export.hpp>
 #include <vp/item.hpp>
 #include <vp/params.hpp>
 #include <vp/payload.hpp>

@@ -68,7 +68,8 @@ std::string parse_param(const ParamSpec& spec, const std::string& text, ParamVal
       auto [end, ec] = std::from_chars(first, last, v);
       if (ec != std::errc() || end != last || text.empty()) return "expected a number, got '" + text + "'";
       if (!std::isfinite(v)) return "expected a finite number, got '" + text + "'";
-      if ((spec.min && v < *spec.min) || (spec.max && v > *spec.max)) return "value " + text + " is out of range " + range_text(spec);
+      if ((spec.min && v < *spec.min) || (spec.max && v > *spec.max))
+        return "value " + text + " is out of range " + range_text(spec);
       out = v;
       return {};
     }

@@ -30,8 +30,8 @@ struct PlanNode {
 struct Plan {
   std::string file;
   std::string name;
-  std::vector<PlanNode> nodes;  // topological order; nodes[0] is the source
-  std::vector<PlanNode> sinks;  // in file order
+  std::vector<PlanNode> nodes;          // topological order; nodes[0] is the source
+  std::vector<PlanNode> sinks;          // in file order
   std::vector<std::string> slot_types;  // payload type name of each value slot
 };
 

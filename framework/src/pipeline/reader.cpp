@@ -18,7 +18,8 @@ const std::regex kIdPattern(R"([A-Za-z_][A-Za-z0-9_\-]*)");
 
 class Reader {
  public:
-  Reader(std::string file, const ReadOptions& options, Diagnostics& d) : file_(std::move(file)), options_(options), diag_(d) {}
+  Reader(std::string file, const ReadOptions& options, Diagnostics& d)
+      : file_(std::move(file)), options_(options), diag_(d) {}
 
   PipelineDocument read(const std::string& text) {
     doc_.file = file_;
@@ -69,7 +70,8 @@ class Reader {
     if (!v.IsScalar() || v.Scalar() != std::to_string(kSchemaVersion)) {
       std::string shown = v.IsScalar() ? v.Scalar() : std::string("a non-scalar");
       diag_.error(at(v.Mark()), "",
-                  "unsupported schema version '" + shown + "' (this vpipe reads 'vpipe: " + std::to_string(kSchemaVersion) + "')");
+                  "unsupported schema version '" + shown +
+                      "' (this vpipe reads 'vpipe: " + std::to_string(kSchemaVersion) + "')");
       return false;
     }
     return true;
@@ -122,9 +124,7 @@ class Reader {
         node.id = "source";
         node.id_at = node.at;
         break;
-      case NodeRole::stage:
-        check_keys(n, {"id", "type", "in", "params", "doc"}, "");
-        break;
+      case NodeRole::stage: check_keys(n, {"id", "type", "in", "params", "doc"}, ""); break;
       case NodeRole::sink:
         check_keys(n, {"id", "type", "in", "params", "doc"}, "");
         node.id = "sink" + std::to_string(index + 1);
@@ -278,11 +278,13 @@ class Reader {
       auto dot = key.find('.');
       if (dot == std::string::npos) {
         if (key == "input" || key == "output") {
-          if (!used_.count(key)) diag_.warning(cli, "", "--" + key + " is given but the pipeline does not use ${" + key + "}");
+          if (!used_.count(key))
+            diag_.warning(cli, "", "--" + key + " is given but the pipeline does not use ${" + key + "}");
         } else if (!used_.count(key) && !declared_.count(key)) {
           std::vector<std::string> known(used_.begin(), used_.end());
           known.insert(known.end(), declared_.begin(), declared_.end());
-          diag_.error(cli, "", "--set " + key + ": the pipeline has no variable '" + key + "'" + did_you_mean(key, known));
+          diag_.error(cli, "",
+                      "--set " + key + ": the pipeline has no variable '" + key + "'" + did_you_mean(key, known));
         }
         continue;
       }

@@ -47,7 +47,8 @@ std::vector<std::string> names_of(const auto& specs) {
 
 class Validator {
  public:
-  Validator(const PipelineDocument& doc, const Registry& registry, Diagnostics& d) : doc_(doc), registry_(registry), diag_(d) {}
+  Validator(const PipelineDocument& doc, const Registry& registry, Diagnostics& d)
+      : doc_(doc), registry_(registry), diag_(d) {}
 
   std::optional<Plan> run() {
     if (doc_.source) specs_.push_back(&*doc_.source);
@@ -86,7 +87,8 @@ class Validator {
       if (s->id.empty()) continue;
       auto [it, inserted] = first.emplace(s->id, s);
       if (!inserted) {
-        std::string prior = it->second->role == NodeRole::source ? "the source" : "line " + std::to_string(it->second->id_at.line);
+        std::string prior =
+            it->second->role == NodeRole::source ? "the source" : "line " + std::to_string(it->second->id_at.line);
         diag_.error(s->id_at, s->label(), "duplicate stage id '" + s->id + "' (already used by " + prior + ")");
       }
     }
@@ -116,7 +118,8 @@ class Validator {
     }
     if (e->kind != want) {
       diag_.error(s.type_at, s.id,
-                  "'" + s.type + "' is a " + to_string(e->kind) + ", not a " + role_name(s.role) + ": " + where_listed(e->kind));
+                  "'" + s.type + "' is a " + to_string(e->kind) + ", not a " + role_name(s.role) + ": " +
+                      where_listed(e->kind));
       return;
     }
     n.entry = e;
@@ -134,7 +137,8 @@ class Validator {
         continue;
       }
       if (!p.scalar) {
-        diag_.error(p.value_at, s.label(), "parameter '" + p.name + "' must be a single " + to_string(spec->type) + " value");
+        diag_.error(p.value_at, s.label(),
+                    "parameter '" + p.name + "' must be a single " + to_string(spec->type) + " value");
         continue;
       }
       ParamValue v;
@@ -148,8 +152,10 @@ class Validator {
       if (values.count(spec.name)) continue;
       if (spec.default_value) {
         values[spec.name] = *spec.default_value;
-      } else if (std::none_of(s.params.begin(), s.params.end(), [&](const ParamSetting& p) { return p.name == spec.name; })) {
-        diag_.error(s.at, s.label(), "missing required parameter '" + spec.name + "' (" + to_string(spec.type) + ": " + spec.doc + ")");
+      } else if (std::none_of(s.params.begin(), s.params.end(),
+                              [&](const ParamSetting& p) { return p.name == spec.name; })) {
+        diag_.error(s.at, s.label(),
+                    "missing required parameter '" + spec.name + "' (" + to_string(spec.type) + ": " + spec.doc + ")");
       }
     }
     return Params(std::move(values));
@@ -181,7 +187,11 @@ class Validator {
         port = n.entry->contract.find_input(w.port);
         if (port == nullptr && !n.entry->contract.accepts_any_inputs()) {
           std::string hint = did_you_mean(w.port, names_of(n.entry->contract.inputs()));
-          if (hint.empty()) hint = " (its inputs: " + (n.entry->contract.inputs().empty() ? std::string("none") : join(names_of(n.entry->contract.inputs()))) + ")";
+          if (hint.empty())
+            hint = " (its inputs: " +
+                   (n.entry->contract.inputs().empty() ? std::string("none")
+                                                       : join(names_of(n.entry->contract.inputs()))) +
+                   ")";
           diag_.error(w.port_at, s.label(), "'" + s.type + "' has no input '" + w.port + "'" + hint);
           continue;
         }
@@ -193,35 +203,41 @@ class Validator {
           if (o->role != NodeRole::sink) ids.push_back(o->id);
         }
         diag_.error(w.value_at, s.label(),
-                    "input '" + w.port + "': unknown stage '" + w.from_node + "' in '" + w.from_node + "." + w.from_port + "'" +
-                        did_you_mean(w.from_node, ids));
+                    "input '" + w.port + "': unknown stage '" + w.from_node + "' in '" + w.from_node + "." +
+                        w.from_port + "'" + did_you_mean(w.from_node, ids));
         continue;
       }
       if (specs_[j]->role == NodeRole::sink) {
-        diag_.error(w.value_at, s.label(), "input '" + w.port + "': '" + w.from_node + "' is a sink and has no outputs");
+        diag_.error(w.value_at, s.label(),
+                    "input '" + w.port + "': '" + w.from_node + "' is a sink and has no outputs");
         continue;
       }
       const PlanNode& producer = nodes_[j];
       if (producer.entry == nullptr) continue;  // its unknown type is reported already
-      auto out = std::find_if(producer.outputs.begin(), producer.outputs.end(), [&](const PortBinding& b) { return b.port == w.from_port; });
+      auto out = std::find_if(producer.outputs.begin(), producer.outputs.end(),
+                              [&](const PortBinding& b) { return b.port == w.from_port; });
       if (out == producer.outputs.end()) {
         std::vector<std::string> outs;
         for (const PortBinding& b : producer.outputs) outs.push_back(b.port);
         std::string hint = did_you_mean(w.from_port, outs);
         if (hint.empty()) hint = outs.empty() ? " (it has no outputs)" : " (its outputs: " + join(outs) + ")";
-        diag_.error(w.value_at, s.label(), "input '" + w.port + "': stage '" + producer.label() + "' has no output '" + w.from_port + "'" + hint);
+        diag_.error(
+            w.value_at, s.label(),
+            "input '" + w.port + "': stage '" + producer.label() + "' has no output '" + w.from_port + "'" + hint);
         continue;
       }
       const std::string& provided = slot_types_[out->slot];
       if (port != nullptr && port->type != provided) {
         diag_.error(w.value_at, s.label(),
-                    "type mismatch: input '" + w.port + "' expects " + port->type + " but '" + w.from_node + "." + w.from_port +
-                        "' provides " + provided);
+                    "type mismatch: input '" + w.port + "' expects " + port->type + " but '" + w.from_node + "." +
+                        w.from_port + "' provides " + provided);
         continue;
       }
-      if (n.entry != nullptr && n.execution() == Execution::once_per_run && producer.execution() != Execution::once_per_run) {
+      if (n.entry != nullptr && n.execution() == Execution::once_per_run &&
+          producer.execution() != Execution::once_per_run) {
         diag_.error(w.value_at, s.label(),
-                    "input '" + w.port + "': a stage that runs once per run cannot take per-item values from '" + producer.id + "'");
+                    "input '" + w.port + "': a stage that runs once per run cannot take per-item values from '" +
+                        producer.id + "'");
         continue;
       }
       n.inputs.push_back({w.port, out->slot});

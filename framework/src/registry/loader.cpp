@@ -35,8 +35,8 @@ std::string incompatibility(const VpPluginDescriptor& d) {
            " (update vpipe or rebuild the plugin)";
   }
   if (d.build_tag == nullptr || std::string(d.build_tag) != VP_BUILD_TAG) {
-    return std::string("incompatible: plugin built with '") + (d.build_tag ? d.build_tag : "(none)") + "', vpipe with '" +
-           VP_BUILD_TAG + "'";
+    return std::string("incompatible: plugin built with '") + (d.build_tag ? d.build_tag : "(none)") +
+           "', vpipe with '" + VP_BUILD_TAG + "'";
   }
   if (d.name == nullptr || *d.name == '\0' || d.version == nullptr || d.register_plugin == nullptr) {
     return "broken descriptor: missing name, version or registration function";

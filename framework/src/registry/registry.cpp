@@ -42,7 +42,8 @@ class StagingRegistrar final : public Registrar {
   }
   void add_type(const TypeInfo& info) override { types.push_back(TypeEntry{info, nullptr, {}}); }
   void add_type_drawing(const char* type, DrawFn draw) override {
-    auto it = std::find_if(types.begin(), types.end(), [&](const TypeEntry& t) { return std::strcmp(t.info.name, type) == 0; });
+    auto it = std::find_if(types.begin(), types.end(),
+                           [&](const TypeEntry& t) { return std::strcmp(t.info.name, type) == 0; });
     if (it == types.end()) throw Error(std::string("payload type '") + type + "' has a drawing but was not registered");
     it->draw = draw;
   }
@@ -77,10 +78,12 @@ std::string contract_problem(const StageEntry& e, const std::function<bool(const
   }
   if (e.kind == NodeKind::sink && !e.contract.outputs().empty()) return where("a sink cannot have outputs");
   if (e.kind == NodeKind::source && !e.contract.inputs().empty()) return where("a source cannot have inputs");
-  if (e.kind != NodeKind::stage && e.contract.execution() == Execution::once_per_run) return where("only stages can run once per run");
+  if (e.kind != NodeKind::stage && e.contract.execution() == Execution::once_per_run)
+    return where("only stages can run once per run");
   for (const ParamSpec& p : e.contract.params()) {
     if (p.min && p.max && *p.min > *p.max) return where("parameter '" + p.name + "' has an empty range");
-    if (!p.choices.empty() && p.type != ParamType::string) return where("parameter '" + p.name + "' has choices but is not a string");
+    if (!p.choices.empty() && p.type != ParamType::string)
+      return where("parameter '" + p.name + "' has choices but is not a string");
     if (p.default_value) {
       ParamValue parsed;
       if (std::string err = parse_param(p, param_text(*p.default_value), parsed); !err.empty()) {
@@ -216,7 +219,8 @@ std::vector<std::string> Registry::drawable_types() const {
 }
 
 PluginRecord* Registry::find_plugin(std::string_view name) {
-  auto it = std::find_if(plugins_.begin(), plugins_.end(), [&](const PluginRecord& p) { return p.loaded && p.name == name; });
+  auto it =
+      std::find_if(plugins_.begin(), plugins_.end(), [&](const PluginRecord& p) { return p.loaded && p.name == name; });
   return it == plugins_.end() ? nullptr : &*it;
 }
 

@@ -21,8 +21,8 @@ struct StageEntry {
   StageFactory make_stage = nullptr;    // for stages
   SourceFactory make_source = nullptr;  // for sources
   SinkFactory make_sink = nullptr;      // for sinks
-  std::string plugin;                 // the plugin's name
-  std::string file;                   // the .so it came from (kBuiltIn for the host's own)
+  std::string plugin;                   // the plugin's name
+  std::string file;                     // the .so it came from (kBuiltIn for the host's own)
 };
 
 struct TypeEntry {

@@ -24,7 +24,8 @@ void NodeContext::set_output(std::string_view port, Payload value) {
     const std::string& declared = slot_types_[static_cast<std::size_t>(b.slot)];
     if (value.empty()) throw Error("stage set output '" + std::string(port) + "' to an empty value");
     if (declared != value.type()) {
-      throw Error("stage wrote a " + std::string(value.type()) + " to output '" + std::string(port) + "', declared as " + declared);
+      throw Error("stage wrote a " + std::string(value.type()) + " to output '" + std::string(port) +
+                  "', declared as " + declared);
     }
     item_.values[static_cast<std::size_t>(b.slot)] = std::move(value);
     return;

@@ -166,7 +166,8 @@ class Runner {
 
   void open_stages() {
     for (std::size_t i = 0; i < plan_.nodes.size(); ++i) {
-      if (plan_.nodes[i].execution() == Execution::serial) serial_[i] = opened(plan_.nodes[i], make_stage(plan_.nodes[i]));
+      if (plan_.nodes[i].execution() == Execution::serial)
+        serial_[i] = opened(plan_.nodes[i], make_stage(plan_.nodes[i]));
     }
     pool_.prefill(jobs_);
   }
@@ -188,7 +189,8 @@ class Runner {
     if (set) pool_.release(std::move(set));
     std::unordered_set<std::string> keys;
     for (const ItemSpec& item : items_) {
-      if (!keys.insert(item.key).second) throw Error("source '" + src.label() + "' listed item '" + item.key + "' twice");
+      if (!keys.insert(item.key).second)
+        throw Error("source '" + src.label() + "' listed item '" + item.key + "' twice");
     }
     summary_.items = items_.size();
   }
@@ -221,12 +223,14 @@ class Runner {
       sinks_.push_back({&n, std::move(sink), keeps_records});
     }
     std::stable_partition(sinks_.begin(), sinks_.end(), [](const OpenSink& s) { return !s.keeps_records; });
-    if (config_.resume && !done) log_warning("--resume: no sink of this pipeline keeps per-item results, so every item runs");
+    if (config_.resume && !done)
+      log_warning("--resume: no sink of this pipeline keeps per-item results, so every item runs");
     if (done) {
       done_.insert(done->begin(), done->end());
       std::size_t skip = 0;
       for (const ItemSpec& item : items_) skip += done_.count(item.key);
-      log_info("resuming: " + std::to_string(skip) + " of " + std::to_string(items_.size()) + " items are already done");
+      log_info("resuming: " + std::to_string(skip) + " of " + std::to_string(items_.size()) +
+               " items are already done");
     }
   }
 
@@ -240,7 +244,8 @@ class Runner {
                return item;
              });
     }
-    return head & tbb::make_filter<ItemState*, void>(tbb::filter_mode::serial_in_order, [this](ItemState* item) { finish_item(item); });
+    return head & tbb::make_filter<ItemState*, void>(tbb::filter_mode::serial_in_order,
+                                                     [this](ItemState* item) { finish_item(item); });
   }
 
   ItemState* next_item(tbb::flow_control& fc) {
@@ -331,7 +336,8 @@ class Runner {
       } catch (const std::exception& e) {
         // A sink that keeps the records --resume trusts cannot go on; any other sink's failure is
         // this item's failure, which the record-keeping sinks (written last) then record.
-        if (s.keeps_records) throw Error("sink '" + s.node->label() + "' failed on item '" + item.spec.key + "': " + e.what());
+        if (s.keeps_records)
+          throw Error("sink '" + s.node->label() + "' failed on item '" + item.spec.key + "': " + e.what());
         if (item.status != ItemStatus::failed) fail(item, *s.node, e.what());
       }
     }

@@ -25,7 +25,7 @@ struct RunConfig {
 };
 
 struct RunSummary {
-  std::size_t items = 0;    // listed by the source
+  std::size_t items = 0;  // listed by the source
   std::size_t ok = 0;
   std::size_t failed = 0;
   std::size_t resumed = 0;  // skipped because an earlier run completed them

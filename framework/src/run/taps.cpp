@@ -62,7 +62,8 @@ std::vector<Tap> resolve_taps(const Plan& plan, const Registry& registry, const 
       }
       continue;
     }
-    auto out = std::find_if(node->outputs.begin(), node->outputs.end(), [&](const PortBinding& b) { return b.port == port; });
+    auto out =
+        std::find_if(node->outputs.begin(), node->outputs.end(), [&](const PortBinding& b) { return b.port == port; });
     if (out == node->outputs.end()) {
       std::vector<std::string> names;
       for (const PortBinding& b : node->outputs) names.push_back(b.port);
@@ -72,8 +73,8 @@ std::vector<Tap> resolve_taps(const Plan& plan, const Registry& registry, const 
     const std::string& type = plan.slot_types[static_cast<std::size_t>(out->slot)];
     const TypeEntry* entry = registry.find_type(type);
     if (entry == nullptr || entry->draw == nullptr) {
-      error(node->label(), "output '" + port + "' carries " + type + ", which cannot be drawn (drawable types: " +
-                               join(registry.drawable_types()) + ")");
+      error(node->label(), "output '" + port + "' carries " + type +
+                               ", which cannot be drawn (drawable types: " + join(registry.drawable_types()) + ")");
       continue;
     }
     if (std::any_of(taps.begin(), taps.end(), [&](const Tap& t) { return t.name == spec; })) continue;

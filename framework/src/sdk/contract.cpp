@@ -53,13 +53,15 @@ ParamSpec& Contract::param(std::string name, bool default_value, std::string doc
   return add_param({std::move(name), ParamType::boolean, ParamValue(default_value), {}, {}, {}, std::move(doc)});
 }
 ParamSpec& Contract::param(std::string name, int default_value, std::string doc) {
-  return add_param({std::move(name), ParamType::integer, ParamValue(std::int64_t{default_value}), {}, {}, {}, std::move(doc)});
+  return add_param(
+      {std::move(name), ParamType::integer, ParamValue(std::int64_t{default_value}), {}, {}, {}, std::move(doc)});
 }
 ParamSpec& Contract::param(std::string name, double default_value, std::string doc) {
   return add_param({std::move(name), ParamType::real, ParamValue(default_value), {}, {}, {}, std::move(doc)});
 }
 ParamSpec& Contract::param(std::string name, const char* default_value, std::string doc) {
-  return add_param({std::move(name), ParamType::string, ParamValue(std::string(default_value)), {}, {}, {}, std::move(doc)});
+  return add_param(
+      {std::move(name), ParamType::string, ParamValue(std::string(default_value)), {}, {}, {}, std::move(doc)});
 }
 ParamSpec& Contract::required_param(std::string name, ParamType type, std::string doc) {
   return add_param({std::move(name), type, std::nullopt, {}, {}, {}, std::move(doc)});

@@ -28,5 +28,6 @@ const char* depth_name(int cv_depth);
 
 }  // namespace vp
 
-VP_PAYLOAD_TYPE(vp::Image, "vp.Image", "An image (cv::Mat of any depth and channel count) with its source path and view name");
+VP_PAYLOAD_TYPE(vp::Image, "vp.Image",
+                "An image (cv::Mat of any depth and channel count) with its source path and view name");
 VP_PAYLOAD_TYPE(vp::ImageSet, "vp.ImageSet", "All views of a multi-view item, in view order");

@@ -14,7 +14,7 @@ struct Detection {
   int template_index = -1;  // index in the template set
   std::string template_name;
   double scale = 1, aspect = 1, angle = 0;  // the template's scale, width/height stretch, in-plane turn (degrees)
-  cv::Matx23d to_query;     // maps a template point (its own pixel frame) onto the query
+  cv::Matx23d to_query;                     // maps a template point (its own pixel frame) onto the query
 };
 
 struct TemplateDetections {
@@ -24,9 +24,9 @@ struct TemplateDetections {
 };
 
 struct Detections {
-  std::vector<Detection> detections;           // over all templates, best first, after suppression
+  std::vector<Detection> detections;             // over all templates, best first, after suppression
   std::vector<TemplateDetections> per_template;  // each template's own best, in template order
-  cv::Size size;                               // the query image's size
+  cv::Size size;                                 // the query image's size
   std::string path, view;
 };
 

@@ -21,7 +21,8 @@ inline std::string edge_map_problem(const EdgeMap& e) {
   if (e.edges.type() != CV_8UC1 || e.orientation.type() != CV_32FC1 || e.orientation.size() != e.edges.size()) {
     return "malformed edge map: needs 8-bit edges and a 32-bit float orientation image of the same size";
   }
-  if (!e.orientation.empty() && !cv::checkRange(e.orientation)) return "malformed edge map: an orientation is not a finite number";
+  if (!e.orientation.empty() && !cv::checkRange(e.orientation))
+    return "malformed edge map: an orientation is not a finite number";
   return "";
 }
 
@@ -50,5 +51,6 @@ inline void to_image(const EdgeMap& e, cv::Mat& out) {
 
 }  // namespace vp
 
-VP_PAYLOAD_TYPE(vp::EdgeMap, "vp.EdgeMap",
-                "Binary edge map (8-bit, 255 = edge) with each edge pixel's tangent orientation in [0, pi) (32-bit float)");
+VP_PAYLOAD_TYPE(
+    vp::EdgeMap, "vp.EdgeMap",
+    "Binary edge map (8-bit, 255 = edge) with each edge pixel's tangent orientation in [0, pi) (32-bit float)");

@@ -62,11 +62,13 @@ inline void to_image(const LineSet& lines, cv::Mat& out) {
   out = cv::Mat::zeros(lines.size, CV_8UC3);
   for (const LineSegment& s : lines.segments) {
     const cv::Vec3b c = vision::orientation_colour(s.orientation());
-    cv::line(out, cv::Point(cvRound(s.a.x), cvRound(s.a.y)), cv::Point(cvRound(s.b.x), cvRound(s.b.y)), cv::Scalar(c[0], c[1], c[2]));
+    cv::line(out, cv::Point(cvRound(s.a.x), cvRound(s.a.y)), cv::Point(cvRound(s.b.x), cvRound(s.b.y)),
+             cv::Scalar(c[0], c[1], c[2]));
   }
 }
 
 }  // namespace vp
 
-VP_PAYLOAD_TYPE(vp::LineSet, "vp.LineSet",
-                "Straight line segments (end points in pixels, x right / y down) fitted to an image's edges, with the image size");
+VP_PAYLOAD_TYPE(
+    vp::LineSet, "vp.LineSet",
+    "Straight line segments (end points in pixels, x right / y down) fitted to an image's edges, with the image size");

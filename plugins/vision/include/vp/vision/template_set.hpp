@@ -17,10 +17,10 @@ struct Viewpoint {
 };
 
 struct LineTemplate {
-  LineSet lines;       // in the template's own pixel frame; lines.size is its drawing's size
-  std::string file;    // the file it was read from
-  std::string name;    // defaults to the file's stem
-  std::string part;    // part id, if the metadata gives one
+  LineSet lines;     // in the template's own pixel frame; lines.size is its drawing's size
+  std::string file;  // the file it was read from
+  std::string name;  // defaults to the file's stem
+  std::string part;  // part id, if the metadata gives one
   std::optional<Viewpoint> viewpoint;
 };
 
@@ -55,5 +55,6 @@ inline void to_json(const TemplateSet& set, JsonWriter& out) {
 
 }  // namespace vp
 
-VP_PAYLOAD_TYPE(vp::TemplateSet, "vp.TemplateSet",
-                "Template shapes as line segments, each with its file, name, part id and optional viewpoint (theta, phi, psi)");
+VP_PAYLOAD_TYPE(
+    vp::TemplateSet, "vp.TemplateSet",
+    "Template shapes as line segments, each with its file, name, part id and optional viewpoint (theta, phi, psi)");
