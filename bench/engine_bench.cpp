@@ -124,7 +124,6 @@ void memory() {
 }  // namespace
 
 int main(int argc, char** argv) {
-  vp::engine::set_active_types(&registry());
   bool all = argc < 2;
   auto want = [&](const char* name) {
     for (int i = 1; i < argc; ++i) {

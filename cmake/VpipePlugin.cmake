@@ -9,16 +9,10 @@ function(vpipe_add_plugin name)
     message(FATAL_ERROR "vpipe_add_plugin(${name}): no SOURCES given")
   endif()
   add_library(${name} MODULE ${ARG_SOURCES})
-  if(TARGET vpipe::vpipe)
-    target_link_libraries(${name} PRIVATE vpipe::vpipe ${ARG_LIBRARIES})
-  else()
-    target_link_libraries(${name} PRIVATE vpipe ${ARG_LIBRARIES})
-  endif()
+  target_link_libraries(${name} PRIVATE vpipe::vpipe ${ARG_LIBRARIES})
   set_target_properties(${name} PROPERTIES
     PREFIX ""
     OUTPUT_NAME "vp_${name}"
     CXX_VISIBILITY_PRESET hidden
-    VISIBILITY_INLINES_HIDDEN ON
-    CXX_STANDARD 20
-    CXX_STANDARD_REQUIRED ON)
+    VISIBILITY_INLINES_HIDDEN ON)
 endfunction()

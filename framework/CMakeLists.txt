@@ -1,13 +1,27 @@
-# libvpipe: the SDK (framework/include/vp) and the engine behind it. Plugins link it; the vpipe
-# executable, the tests and the benchmarks use the engine headers in framework/src directly.
+# libvpipe: the SDK (framework/include/vp), the only library a plugin links. Built with hidden
+# visibility: only what the SDK marks VP_API is exported.
 add_library(vpipe SHARED
   src/sdk/contract.cpp
   src/sdk/core_types.cpp
   src/sdk/error.cpp
   src/sdk/files.cpp
   src/sdk/json_text.cpp
+  src/sdk/log.cpp
   src/sdk/params.cpp
-  src/sdk/stage.cpp
+  src/sdk/stage.cpp)
+add_library(vpipe::vpipe ALIAS vpipe)
+set_target_properties(vpipe PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 2 EXPORT_NAME vpipe
+  CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+target_include_directories(vpipe
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_features(vpipe PUBLIC cxx_std_20)
+target_link_libraries(vpipe PUBLIC opencv_core PRIVATE nlohmann_json::nlohmann_json)
+vp_set_warnings(vpipe)
+
+# The engine: registry and plugin loader, pipeline reader and validator, scheduler. A static
+# library linked into the vpipe executable (and the tests, benchmarks and fuzzers), never exported
+# to plugins. Not installed.
+add_library(vpipe_engine STATIC
   src/registry/loader.cpp
   src/registry/registry.cpp
   src/pipeline/diagnostics.cpp
@@ -16,29 +30,21 @@ add_library(vpipe SHARED
   src/pipeline/reader.cpp
   src/pipeline/suggest.cpp
   src/pipeline/validator.cpp
+  src/run/instance_pool.cpp
   src/run/item_state.cpp
-  src/run/log.cpp
   src/run/progress.cpp
   src/run/runner.cpp
   src/run/taps.cpp
   src/run/trace.cpp)
-add_library(vpipe::vpipe ALIAS vpipe)
-set_target_properties(vpipe PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 1 EXPORT_NAME vpipe)
-target_include_directories(vpipe
-  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
-  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(vpipe
-  PUBLIC opencv_core
-  PRIVATE opencv_imgcodecs yaml-cpp TBB::tbb nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS} Threads::Threads)
+target_include_directories(vpipe_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(vpipe_engine
+  PUBLIC vpipe nlohmann_json::nlohmann_json
+  PRIVATE opencv_imgcodecs yaml-cpp TBB::tbb ${CMAKE_DL_LIBS} Threads::Threads)
 file(RELATIVE_PATH VP_PLUGIN_RELDIR ${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_BINDIR} ${CMAKE_INSTALL_PREFIX}/${VP_PLUGIN_INSTALL_DIR})
-target_compile_definitions(vpipe PRIVATE VP_PLUGIN_RELDIR="${VP_PLUGIN_RELDIR}")
-vp_set_warnings(vpipe)
+target_compile_definitions(vpipe_engine PRIVATE VP_PLUGIN_RELDIR="${VP_PLUGIN_RELDIR}")
+vp_set_warnings(vpipe_engine)
 
-# Engine internals for in-tree users (CLI, tests, benchmarks, fuzzers); not installed.
-add_library(vpipe_engine INTERFACE)
-target_include_directories(vpipe_engine INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(vpipe_engine INTERFACE vpipe nlohmann_json::nlohmann_json)
-
+set(VP_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/vpipe)
 add_executable(vpipe_cli
   cli/main.cpp
   cli/host.cpp
@@ -50,22 +56,31 @@ add_executable(vpipe_cli
   cli/new_plugin_command.cpp)
 set_target_properties(vpipe_cli PROPERTIES OUTPUT_NAME vpipe)
 target_link_libraries(vpipe_cli PRIVATE vpipe_engine CLI11::CLI11)
-target_compile_definitions(vpipe_cli PRIVATE VP_VERSION="${PROJECT_VERSION}")
+file(RELATIVE_PATH VP_BINDIR_TO_PREFIX ${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_BINDIR} ${CMAKE_INSTALL_PREFIX})
+target_compile_definitions(vpipe_cli PRIVATE VP_VERSION="${PROJECT_VERSION}" VP_BINDIR_TO_PREFIX="${VP_BINDIR_TO_PREFIX}"
+  VP_CMAKE_CONFIG_DIR="${VP_CMAKE_DIR}")
 set_target_properties(vpipe_cli PROPERTIES INSTALL_RPATH "$ORIGIN/${VP_LIB_RELDIR}")
 vp_set_warnings(vpipe_cli)
 
 # Installation and the CMake package for out-of-tree plugins: find_package(vpipe) gives the target
-# vpipe::vpipe and the function vpipe_add_plugin().
+# vpipe::vpipe and the function vpipe_add_plugin(). The build tree carries the same package, so
+# CMAKE_PREFIX_PATH=<build folder> works as well as the install prefix.
 include(CMakePackageConfigHelpers)
 install(TARGETS vpipe EXPORT vpipeTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(TARGETS vpipe_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY include/vp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-set(VP_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/vpipe)
 install(EXPORT vpipeTargets NAMESPACE vpipe:: DESTINATION ${VP_CMAKE_DIR})
 configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/vpipeConfig.cmake.in ${PROJECT_BINARY_DIR}/vpipeConfig.cmake
   INSTALL_DESTINATION ${VP_CMAKE_DIR} PATH_VARS VP_PLUGIN_INSTALL_DIR)
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/vpipeConfigVersion.cmake COMPATIBILITY SameMajorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/vpipeConfig.cmake ${PROJECT_BINARY_DIR}/vpipeConfigVersion.cmake
   ${PROJECT_SOURCE_DIR}/cmake/VpipePlugin.cmake DESTINATION ${VP_CMAKE_DIR})
+
+set(VP_BUILD_CMAKE_DIR ${PROJECT_BINARY_DIR}/${VP_CMAKE_DIR})
+export(EXPORT vpipeTargets NAMESPACE vpipe:: FILE ${VP_BUILD_CMAKE_DIR}/vpipeTargets.cmake)
+configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/vpipeConfig.cmake.in ${VP_BUILD_CMAKE_DIR}/vpipeConfig.cmake
+  INSTALL_DESTINATION ${VP_CMAKE_DIR} INSTALL_PREFIX ${PROJECT_BINARY_DIR} PATH_VARS VP_PLUGIN_INSTALL_DIR)
+configure_file(${PROJECT_BINARY_DIR}/vpipeConfigVersion.cmake ${VP_BUILD_CMAKE_DIR}/vpipeConfigVersion.cmake COPYONLY)
+configure_file(${PROJECT_SOURCE_DIR}/cmake/VpipePlugin.cmake ${VP_BUILD_CMAKE_DIR}/VpipePlugin.cmake COPYONLY)

@@ -8,9 +8,12 @@ doc: >
   threshold, best first (box, cost, template, scale, aspect, angle) to results.jsonl, and the
   matched templates drawn over the image to overlays/.
 
+variables:
+  template: {doc: "The template: a line-segment file (.txt), a line drawing, a folder of them or a manifest", required: true}
+
 source:
   type: io.ImageFolder
-  params: {dir: "${input}", mode: grayscale}
+  params: {dir: "${input}", pattern: "*_edges.*", mode: grayscale}   # the demo's edge maps, not its template drawing
 
 stages:
   - id: templates

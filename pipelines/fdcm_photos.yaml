@@ -6,6 +6,9 @@ doc: >
   demo photos it finds every bottle the reference finds in its Pb edge maps. --set
   template=FILE as for fdcm_demo.
 
+variables:
+  template: {doc: "The template: a line-segment file (.txt), a line drawing, a folder of them or a manifest", required: true}
+
 source:
   type: io.ImageFolder
   params: {dir: "${input}"}

@@ -8,6 +8,9 @@ doc: >
   --set template=FILE. Writes per photo the normalised contour and a JSON record with the axis,
   the turn and both chamfer costs.
 
+variables:
+  template: {doc: "The template: an image of the part's line drawing", required: true}
+
 source:
   type: io.ImageFolder
   params: {dir: "${input}"}

@@ -1,4 +1,6 @@
 find_package(GTest REQUIRED)
+# The thinning tests compare with OpenCV contrib's Zhang-Suen (ximgproc), only needed here and in bench/.
+find_package(OpenCV 4 REQUIRED COMPONENTS ximgproc)
 include(GoogleTest)
 
 # Where the real data lives: VP_DATA_DIR, else ../shared/data beside the checkout.
@@ -41,11 +43,12 @@ function(vp_dep_plugin name define)
 endfunction()
 vp_dep_plugin(a_consumer VP_DEP_CONSUMER)
 vp_dep_plugin(b_provider VP_DEP_PROVIDER)
-# A plugin whose descriptor says ABI minor 0 (older than the host's).
-set(VP_TEST_OLD_PLUGINS ${CMAKE_CURRENT_BINARY_DIR}/plugins/old)
-vpipe_add_plugin(abi_1_0 SOURCES plugins/abi_1_0_plugin.cpp)
-set_target_properties(abi_1_0 PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${VP_TEST_OLD_PLUGINS})
-vp_set_warnings(abi_1_0)
+# A plugin compiled against an engine-internal header: it must not load (the ABI test).
+set(VP_TEST_ENGINE_PLUGINS ${CMAKE_CURRENT_BINARY_DIR}/plugins/engine)
+vpipe_add_plugin(engine_symbol SOURCES plugins/engine_symbol_plugin.cpp)
+target_include_directories(engine_symbol PRIVATE ${PROJECT_SOURCE_DIR}/framework/src)
+set_target_properties(engine_symbol PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${VP_TEST_ENGINE_PLUGINS})
+vp_set_warnings(engine_symbol)
 # A file named like a plugin that is not a shared library at all.
 file(WRITE ${VP_TEST_BAD_PLUGINS}/bad_not_elf.so "this is not a shared library\n")
 
@@ -59,7 +62,7 @@ function(vp_test name)
     VP_TEST_GOOD_PLUGINS="${VP_TEST_GOOD_PLUGINS}"
     VP_TEST_BAD_PLUGINS="${VP_TEST_BAD_PLUGINS}"
     VP_TEST_DEP_PLUGINS="${VP_TEST_DEP_PLUGINS}"
-    VP_TEST_OLD_PLUGINS="${VP_TEST_OLD_PLUGINS}"
+    VP_TEST_ENGINE_PLUGINS="${VP_TEST_ENGINE_PLUGINS}"
     VP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     VP_TEST_DATA_DIR="${VP_DATA_DIR}")
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -71,7 +74,7 @@ vp_test(vp_sdk_tests SOURCES engine/params_test.cpp engine/json_test.cpp engine/
   engine/graph_test.cpp engine/progress_test.cpp engine/draw_test.cpp LABELS unit)
 vp_test(vp_validate_tests SOURCES engine/validate_test.cpp LABELS unit)
 vp_test(vp_loader_tests SOURCES engine/loader_test.cpp LABELS unit)
-add_dependencies(vp_loader_tests test_stages bad_abi_major bad_abi_minor bad_build_tag bad_throws bad_duplicate bad_no_descriptor a_consumer b_provider abi_1_0)
+add_dependencies(vp_loader_tests test_stages bad_abi_major bad_abi_minor bad_build_tag bad_throws bad_duplicate bad_no_descriptor a_consumer b_provider engine_symbol)
 vp_test(vp_scheduler_tests SOURCES engine/scheduler_test.cpp LABELS unit)
 vp_test(vp_cli_tests SOURCES cli/cli_test.cpp cli/run_test.cpp cli/resume_test.cpp cli/tap_test.cpp LABELS cli)
 add_dependencies(vp_cli_tests vpipe_cli io image test_stages)

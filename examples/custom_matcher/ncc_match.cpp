@@ -13,15 +13,20 @@ namespace {
 
 class NccMatch final : public vp::Stage {
  public:
+  struct Settings {
+    double min_score = -1;
+  };
+
   static void declare(vp::Contract& c) {
     c.doc("Finds a template in the image by normalised cross-correlation (cv::matchTemplate, TM_CCOEFF_NORMED).");
     c.input<vp::Image>("image", "The image to search (single-channel 8-bit)");
     c.input<vp::Image>("template", "The template (single-channel 8-bit, no larger than the image)");
     c.output<vp::Measurements>("match", "score in [-1, 1], and the best box x, y, w, h");
-    c.param("min_score", -1.0, "Below this score the item is reported with a warning").range(-1.0, 1.0);
+    c.param("min_score", &Settings::min_score, -1.0, "Below this score the item is reported with a warning")
+        .range(-1.0, 1.0);
   }
 
-  void open(const vp::Params& params) override { min_score_ = params.get<double>("min_score"); }
+  void open(const vp::Params& params) override { settings_ = params.settings<Settings>(); }
 
   void process(vp::Context& ctx) override {
     const cv::Mat& image = ctx.in<vp::Image>("image").pixels;
@@ -38,13 +43,13 @@ class NccMatch final : public vp::Stage {
     double best = 0;
     cv::Point at;
     cv::minMaxLoc(scores, nullptr, &best, nullptr, &at);
-    if (best < min_score_) ctx.warn("best score " + std::to_string(best) + " is below min_score");
+    if (best < settings_.min_score) ctx.warn("best score " + std::to_string(best) + " is below min_score");
     ctx.out("match",
             vp::Measurements{}.add("score", best).add("x", at.x).add("y", at.y).add("w", tpl.cols).add("h", tpl.rows));
   }
 
  private:
-  double min_score_ = -1;
+  Settings settings_;
 };
 
 }  // namespace

@@ -1,6 +1,8 @@
 vpipe: 1
 name: ncc_match
 doc: Finds the template image (--set template=FILE) in every image of the input folder with the custom.NccMatch example plugin.
+variables:
+  template: {doc: "The template image to find (grayscale is read)", required: true}
 
 source: {type: io.ImageFolder, params: {dir: "${input}", mode: grayscale}}
 stages:

@@ -6,8 +6,9 @@
 #include <sstream>
 #include <vp/files.hpp>
 
+#include <vp/log.hpp>
+
 #include "commands.hpp"
-#include "run/log.hpp"
 
 namespace vp::cli {
 
@@ -26,27 +27,60 @@ std::string escaped(const std::string& s) {
 std::string quoted(const std::string& s) { return "\"" + escaped(s) + "\""; }
 
 std::string dot_of(const engine::Plan& plan) {
-  std::map<int, std::pair<std::string, std::string>> producer;  // slot -> (node id, port)
+  // Who writes each item slot: the node and port, or for a gathered slot the stage in the map.
+  std::map<int, std::pair<std::string, std::string>> producer;
   for (const engine::PlanNode& n : plan.nodes) {
-    for (const engine::PortBinding& b : n.outputs) producer[b.slot] = {n.id, b.port};
+    for (const engine::PortBinding& b : n.outputs) {
+      if (!b.local) producer[b.slot] = {n.id, b.port};
+    }
+  }
+  std::map<std::pair<int, int>, std::pair<std::string, std::string>> local_producer;  // (map, local slot)
+  for (std::size_t m = 0; m < plan.maps.size(); ++m) {
+    const engine::PlanMap& map = plan.maps[m];
+    local_producer[{static_cast<int>(m), map.each}] = {map.id, "each"};
+    for (std::size_t i : map.nodes) {
+      for (const engine::PortBinding& b : plan.nodes[i].outputs) {
+        local_producer[{static_cast<int>(m), b.slot}] = {plan.nodes[i].id, b.port};
+        for (const engine::PlanMap::Gather& g : map.gather) {
+          if (g.local == b.slot) producer[g.slot] = {plan.nodes[i].id, b.port};
+        }
+      }
+    }
   }
   std::ostringstream dot;
   dot << "digraph " << quoted(plan.name.empty() ? "pipeline" : plan.name) << " {\n"
       << "  rankdir=LR;\n  node [shape=box, style=rounded, fontname=\"Helvetica\"];\n  edge [fontname=\"Helvetica\", "
          "fontsize=10];\n";
-  auto node_line = [&](const engine::PlanNode& n, const char* extra) {
-    std::string label = escaped(n.id) + "\\n" + escaped(n.entry->type);
+  auto node_line = [&](const engine::PlanNode& n, const char* extra, const char* indent) {
+    std::string label = escaped(n.id) + "\\n" + escaped(n.type->type);
     if (n.execution() == Execution::serial) label += "\\n(serial)";
-    if (n.execution() == Execution::once_per_run) label += "\\n(once per run)";
-    dot << "  " << quoted(n.id) << " [label=\"" << label << "\"" << extra << "];\n";
+    if (n.runs_once) label += "\\n(once per run)";
+    dot << indent << quoted(n.id) << " [label=\"" << label << "\"" << extra << "];\n";
   };
-  for (const engine::PlanNode& n : plan.nodes) node_line(n, n.role == engine::NodeRole::source ? ", shape=cds" : "");
-  for (const engine::PlanNode& n : plan.sinks) node_line(n, ", shape=folder");
+  for (const engine::PlanNode& n : plan.nodes) {
+    if (n.map < 0) node_line(n, n.kind() == engine::NodeKind::source ? ", shape=cds" : "", "  ");
+  }
+  for (std::size_t m = 0; m < plan.maps.size(); ++m) {
+    const engine::PlanMap& map = plan.maps[m];
+    dot << "  subgraph " << quoted("cluster_" + map.id) << " {\n    label=\"" << escaped(map.id)
+        << ": once per view of " << escaped(map.over_text) << (map.runs_once ? " (once per run)" : "")
+        << "\";\n    style=dashed;\n";
+    dot << "    " << quoted(map.id) << " [label=\"" << escaped(map.id) << ".each\\n"
+        << escaped(map.local_types[static_cast<std::size_t>(map.each)]) << "\", shape=ellipse];\n";
+    for (std::size_t i : map.nodes) node_line(plan.nodes[i], "", "    ");
+    dot << "  }\n";
+    const auto& [from, port] = producer.at(map.over);
+    dot << "  " << quoted(from) << " -> " << quoted(map.id) << " [label=\"" << escaped(port) << " → each view\\n"
+        << escaped(plan.slot_types[static_cast<std::size_t>(map.over)]) << "\"];\n";
+  }
+  for (const engine::PlanNode& n : plan.sinks) node_line(n, ", shape=folder", "  ");
   auto edges = [&](const engine::PlanNode& n) {
     for (const engine::PortBinding& in : n.inputs) {
-      const auto& [from, port] = producer.at(in.slot);
-      std::string label = escaped(port) + " → " + escaped(in.port) + "\\n" +
-                          escaped(plan.slot_types[static_cast<std::size_t>(in.slot)]);
+      const auto& [from, port] = in.local ? local_producer.at({n.map, in.slot}) : producer.at(in.slot);
+      const std::string& type =
+          in.local ? plan.maps[static_cast<std::size_t>(n.map)].local_types[static_cast<std::size_t>(in.slot)]
+                   : plan.slot_types[static_cast<std::size_t>(in.slot)];
+      std::string label = escaped(port) + " → " + escaped(in.port) + "\\n" + escaped(type);
       dot << "  " << quoted(from) << " -> " << quoted(n.id) << " [label=\"" << label << "\"];\n";
     }
   };

@@ -4,18 +4,17 @@
 #include <cstdio>
 #include <tuple>
 #include <vp/error.hpp>
+#include <vp/log.hpp>
 
 #include "pipeline/document.hpp"
 #include "pipeline/validator.hpp"
 #include "registry/loader.hpp"
-#include "run/log.hpp"
 
 namespace vp::cli {
 
 std::unique_ptr<engine::Registry> load_registry(bool report_rejected) {
   auto registry = std::make_unique<engine::Registry>();
   engine::load_plugins(*registry, engine::plugin_search_path());
-  engine::set_active_types(registry.get());
   if (report_rejected) {
     for (const engine::PluginRecord& p : registry->plugins()) {
       if (!p.loaded && p.reason.rfind("shadowed", 0) != 0) log_warning("plugin " + p.file + " rejected: " + p.reason);
@@ -24,10 +23,10 @@ std::unique_ptr<engine::Registry> load_registry(bool report_rejected) {
   return registry;
 }
 
-std::optional<engine::Plan> load_plan(const engine::Registry& registry, const PipelineArgs& args, bool io_placeholders,
+std::optional<engine::Plan> load_plan(const engine::Registry& registry, const PipelineArgs& args, bool placeholders,
                                       engine::Diagnostics& diagnostics, bool print) {
   engine::ReadOptions options;
-  options.io_placeholders = io_placeholders;
+  options.placeholders = placeholders;
   for (const std::string& kv : args.sets) {
     auto eq = kv.find('=');
     if (eq == std::string::npos || eq == 0) {

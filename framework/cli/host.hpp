@@ -19,8 +19,8 @@ enum ExitCode : int {
   kInterrupted = 130  // stopped by SIGINT/SIGTERM
 };
 
-// Loads the plugins and makes their payload types the ones results are written with. Rejected
-// plugins are reported on stderr unless `report_rejected` is false (`vpipe plugins` lists them).
+// Loads the plugins. Rejected plugins are reported on stderr unless `report_rejected` is false
+// (`vpipe plugins` lists them).
 std::unique_ptr<engine::Registry> load_registry(bool report_rejected);
 
 struct PipelineArgs {
@@ -29,8 +29,9 @@ struct PipelineArgs {
   std::vector<std::string> sets;  // "key=value"
 };
 
-// Reads and validates the pipeline, printing every diagnostic. Empty on error.
-std::optional<engine::Plan> load_plan(const engine::Registry& registry, const PipelineArgs& args, bool io_placeholders,
+// Reads and validates the pipeline, printing every diagnostic. Empty on error. With
+// `placeholders` (validate, graph), variables without a value are drawn as <name> and noted.
+std::optional<engine::Plan> load_plan(const engine::Registry& registry, const PipelineArgs& args, bool placeholders,
                                       engine::Diagnostics& diagnostics, bool print);
 
 }  // namespace vp::cli

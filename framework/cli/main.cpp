@@ -3,8 +3,9 @@
 #include <cstdio>
 #include <vp/error.hpp>
 
+#include <vp/log.hpp>
+
 #include "commands.hpp"
-#include "run/log.hpp"
 
 namespace {
 
@@ -88,10 +89,10 @@ int main(int argc, char** argv) {
     if (*graph_cmd) return graph_command(graph, graph_out);
     if (*new_cmd) return new_plugin_command(plugin_name, plugin_dir);
   } catch (const std::exception& e) {
-    vp::engine::log_error(e.what());
+    vp::host_log::error(e.what());
     return kInvalid;
   } catch (...) {
-    vp::engine::log_error("a plugin threw a non-standard exception");
+    vp::host_log::error("a plugin threw a non-standard exception");
     return kInvalid;
   }
   return kInvalid;

@@ -6,10 +6,13 @@
 #include <vp/error.hpp>
 #include <vp/files.hpp>
 
+#include <vp/log.hpp>
+
 #include "commands.hpp"
-#include "run/log.hpp"
 
 namespace vp::cli {
+
+namespace fs = std::filesystem;
 
 namespace {
 
@@ -34,27 +37,32 @@ namespace {
 
 class Invert final : public vp::Stage {
  public:
+  struct Settings {
+    int max_value = 255;
+  };
+
   static void declare(vp::Contract& c) {
     c.doc("Inverts an 8-bit image: every value v becomes max_value - v.");
     c.input<vp::Image>("image", "The image to invert (8-bit, any channel count)");
     c.output<vp::Image>("image", "The inverted image");
-    c.param("max_value", 255, "The value black maps to").range(0, 255);
+    c.param("max_value", &Settings::max_value, 255, "The value black maps to").range(0, 255);
   }
 
-  void open(const vp::Params& params) override { max_value_ = params.get<int>("max_value"); }
+  // The parameters, checked against their declarations, in their members.
+  void open(const vp::Params& params) override { settings_ = params.settings<Settings>(); }
 
   void process(vp::Context& ctx) override {
     const vp::Image& in = ctx.in<vp::Image>("image");
     if (in.pixels.depth() != CV_8U) throw vp::Error("@NAME@.Invert needs an 8-bit image");
     // Inputs are shared with other stages and read-only: write into new pixels, never into
     // in.pixels (a cv::Mat copy shares its buffer).
-    vp::Image out{cv::Mat(), in.path, in.view};
-    cv::subtract(cv::Scalar::all(max_value_), in.pixels, out.pixels);
+    vp::Image out;
+    cv::subtract(cv::Scalar::all(settings_.max_value), in.pixels, out.pixels);
     ctx.out("image", std::move(out));
   }
 
  private:
-  int max_value_ = 255;
+  Settings settings_;
 };
 
 }  // namespace
@@ -78,40 +86,55 @@ sinks:
 
 constexpr const char* kReadme = R"tpl(# @NAME@ — a vpipe plugin
 
-    cmake -S . -B build -DCMAKE_PREFIX_PATH=<vpipe install prefix>
+    cmake -S . -B build -DCMAKE_PREFIX_PATH=@PREFIX@
     cmake --build build
     export VP_PLUGIN_PATH=$PWD/build
     vpipe describe @NAME@.Invert
     vpipe run pipeline.yaml --input <folder of images> --output out
 
-Edit `src/@NAME@.cpp`: each stage declares its ports, parameters and docs in `declare()`, reads its
-parameters in `open()` and handles one item in `process()`. See the vpipe plugin guide
+Edit `src/@NAME@.cpp`: each stage declares its ports, parameters (bound to the members of its
+settings struct) and docs in `declare()`, takes its settings in `open()` and handles one item in
+`process()`. See the vpipe plugin guide
 (`docs/plugins.md` in the vpipe sources).
 )tpl";
 
-std::string fill(std::string text, const std::string& name) {
+std::string fill(std::string text, const std::string& name, const std::string& prefix) {
   for (std::size_t at; (at = text.find("@NAME@")) != std::string::npos;) text.replace(at, 6, name);
+  for (std::size_t at; (at = text.find("@PREFIX@")) != std::string::npos;) text.replace(at, 8, prefix);
   return text;
+}
+
+// The prefix that find_package(vpipe) finds this vpipe under: its installation, or its build
+// tree (which carries a package configuration of its own); empty if neither is found.
+std::string own_prefix() {
+  std::error_code ec;
+  fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (ec) return {};
+  fs::path prefix = (exe.parent_path() / VP_BINDIR_TO_PREFIX).lexically_normal();
+  return fs::exists(prefix / VP_CMAKE_CONFIG_DIR / "vpipeConfig.cmake", ec) ? prefix.string() : std::string();
 }
 
 }  // namespace
 
 int new_plugin_command(const std::string& name, const std::string& parent_dir) {
   if (!std::regex_match(name, std::regex("[a-z][a-z0-9_]*"))) {
-    engine::log_error("plugin name '" + name + "' must be lower case letters, digits and '_', starting with a letter");
+    host_log::error("plugin name '" + name + "' must be lower case letters, digits and '_', starting with a letter");
     return kInvalid;
   }
   std::filesystem::path root = std::filesystem::path(parent_dir) / name;
   if (std::filesystem::exists(root)) {
-    engine::log_error("'" + root.string() + "' already exists; nothing was written");
+    host_log::error("'" + root.string() + "' already exists; nothing was written");
     return kInvalid;
   }
-  write_file_atomically(root / "CMakeLists.txt", fill(kCMakeLists, name));
-  write_file_atomically(root / "src" / (name + ".cpp"), fill(kSource, name));
-  write_file_atomically(root / "pipeline.yaml", fill(kPipeline, name));
-  write_file_atomically(root / "README.md", fill(kReadme, name));
-  std::printf("created %s: build it with\n  cmake -S %s -B %s/build && cmake --build %s/build\n", root.c_str(),
-              root.c_str(), root.c_str(), root.c_str());
+  const std::string prefix = own_prefix();
+  const std::string shown_prefix = prefix.empty() ? "<vpipe install prefix>" : prefix;
+  for (const auto& [file, text] :
+       {std::pair{fs::path("CMakeLists.txt"), kCMakeLists}, std::pair{fs::path("src") / (name + ".cpp"), kSource},
+        std::pair{fs::path("pipeline.yaml"), kPipeline}, std::pair{fs::path("README.md"), kReadme}}) {
+    write_file_atomically(root / file, fill(text, name, shown_prefix));
+  }
+  std::printf("created %s: build it with\n  cmake -S %s -B %s/build -DCMAKE_PREFIX_PATH=%s && cmake --build %s/build\n",
+              root.c_str(), root.c_str(), root.c_str(), shown_prefix.c_str(), root.c_str());
   return kOk;
 }
 

@@ -4,8 +4,9 @@
 #include <vp/error.hpp>
 #include <vp/stage.hpp>
 
+#include <vp/log.hpp>
+
 #include "commands.hpp"
-#include "run/log.hpp"
 #include "run/runner.hpp"
 
 namespace vp::cli {
@@ -42,8 +43,8 @@ std::optional<std::vector<engine::Tap>> taps_for(const engine::Registry& registr
   }
   for (const engine::Diagnostic& d : diagnostics.all()) std::fprintf(stderr, "%s\n", d.format().c_str());
   if (diagnostics.has_errors()) {
-    engine::log_error(args.pipeline.path + ": " + std::to_string(diagnostics.error_count()) +
-                      " error(s) in --tap; nothing was run");
+    host_log::error(args.pipeline.path + ": " + std::to_string(diagnostics.error_count()) +
+                    " error(s) in --tap; nothing was run");
     return std::nullopt;
   }
   return taps;
@@ -52,13 +53,13 @@ std::optional<std::vector<engine::Tap>> taps_for(const engine::Registry& registr
 }  // namespace
 
 int run_command(const RunArgs& args) {
-  engine::set_quiet(args.quiet);
+  host_log::set_quiet(args.quiet);
   auto registry = load_registry(true);
   engine::Diagnostics diagnostics;
   std::optional<engine::Plan> plan = load_plan(*registry, args.pipeline, false, diagnostics, true);
   if (!plan) {
-    engine::log_error(args.pipeline.path + ": " + std::to_string(diagnostics.error_count()) +
-                      " error(s); nothing was run");
+    host_log::error(args.pipeline.path + ": " + std::to_string(diagnostics.error_count()) +
+                    " error(s); nothing was run");
     return kInvalid;
   }
   std::optional<std::vector<engine::Tap>> taps = taps_for(*registry, *plan, args);
@@ -83,7 +84,7 @@ int run_command(const RunArgs& args) {
   try {
     s = engine::run_plan(*plan, config);
   } catch (const Error& e) {
-    engine::log_error(e.what());
+    host_log::error(e.what());
     return kInvalid;
   }
 

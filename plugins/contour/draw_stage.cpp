@@ -15,6 +15,10 @@ namespace {
 
 class DrawStage final : public Stage {
  public:
+  struct Settings {
+    double dim = 0.35;
+  };
+
   static void declare(Contract& c) {
     c.doc("Draws a contour (coloured by orientation) over its edge map (grey) and, if given, the dimmed image.");
     c.input<Contour>("contour", "The contour to draw");
@@ -22,10 +26,10 @@ class DrawStage final : public Stage {
     c.optional_input<Image>("image",
                             "Background (the contour's size; 1, 3 or 4 channels of 8U, 16U or 32F 0..1), dimmed");
     c.output<Image>("image", "8-bit BGR drawing, the contour's size");
-    c.param("dim", 0.35, "Brightness kept of the background image").range(0.0, 1.0);
+    c.param("dim", &Settings::dim, 0.35, "Brightness kept of the background image").range(0.0, 1.0);
   }
 
-  void open(const Params& p) override { dim_ = p.get<double>("dim"); }
+  void open(const Params& p) override { dim_ = p.settings<Settings>().dim; }
 
   void process(Context& ctx) override {
     const Contour& contour = ctx.in<Contour>("contour");
@@ -47,7 +51,7 @@ class DrawStage final : public Stage {
     for (std::size_t i = 0; i < contour.points.size(); ++i) {
       canvas.at<cv::Vec3b>(contour.points[i]) = vision::orientation_colour(contour.orientations[i]);
     }
-    ctx.out("image", Image{std::move(canvas), contour.path, contour.view});
+    ctx.out("image", Image{std::move(canvas)});
   }
 
  private:

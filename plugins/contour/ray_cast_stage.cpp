@@ -15,24 +15,22 @@ namespace {
 
 class RayCastStage final : public Stage {
  public:
+  using Settings = RayCastSettings;
+
   static void declare(Contract& c) {
     c.doc(
-        "Outer contour by ray casting: an edge pixel is on it if at least one of k evenly spread rays from it meets no "
-        "other "
-        "edge pixel. Exact digital rays, one sweep per pair of opposite directions (see docs/stages.md).");
+        "Outer contour by ray casting: an edge pixel is on it if at least one of k evenly spread rays from it meets "
+        "no other edge pixel. Exact digital rays, one sweep per pair of opposite directions (see docs/stages.md).");
     c.input<EdgeMap>("edges", "Edge map with orientations");
     c.output<Contour>("contour", "The outer-contour pixels, with their orientations");
     c.output<Measurements>("stats", "edge_pixels, contour_pixels");
-    c.param("rays", 16, "Number of rays, evenly spread over 360 degrees").range(1, 360);
-    c.param("max_length", 0, "Ray length in pixels; 0 = to the image border").range(0, 1 << 20);
-    c.param("close_diagonal_gaps", true, "Stop rays at diagonal steps of 8-connected edges (else they slip through)");
+    c.param("rays", &Settings::rays, 16, "Number of rays, evenly spread over 360 degrees").range(1, 360);
+    c.param("max_length", &Settings::max_length, 0, "Ray length in pixels; 0 = to the image border").range(0, 1 << 20);
+    c.param("close_diagonal_gaps", &Settings::close_diagonal_gaps, true,
+            "Stop rays at diagonal steps of 8-connected edges (else they slip through)");
   }
 
-  void open(const Params& p) override {
-    s_.rays = p.get<int>("rays");
-    s_.max_length = p.get<int>("max_length");
-    s_.close_diagonal_gaps = p.get<bool>("close_diagonal_gaps");
-  }
+  void open(const Params& p) override { s_ = p.settings<Settings>(); }
 
   void process(Context& ctx) override {
     const EdgeMap& edges = ctx.in<EdgeMap>("edges");
@@ -42,8 +40,6 @@ class RayCastStage final : public Stage {
     contour.orientations.reserve(contour.points.size());
     for (const cv::Point& p : contour.points) contour.orientations.push_back(edges.orientation.at<float>(p));
     contour.size = edges.edges.size();
-    contour.path = edges.path;
-    contour.view = edges.view;
     const int edge_pixels = edges.edges.empty() ? 0 : cv::countNonZero(edges.edges);
     if (edge_pixels == 0) ctx.warn("the edge map has no edge pixels: the contour is empty");
     ctx.out("stats", Measurements{}
@@ -53,7 +49,7 @@ class RayCastStage final : public Stage {
   }
 
  private:
-  RayCastSettings s_;
+  Settings s_;
 };
 
 }  // namespace

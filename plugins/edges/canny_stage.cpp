@@ -16,8 +16,15 @@ namespace vp::edges {
 
 namespace {
 
+ParamProblem odd_or_zero(const char* param, int size) {
+  if (size != 0 && size % 2 == 0) return {param, "must be odd or 0, got " + std::to_string(size)};
+  return {};
+}
+
 class CannyStage final : public Stage {
  public:
+  using Settings = CannySettings;
+
   static void declare(Contract& c) {
     c.doc(
         "Canny edges of a photo, after Gaussian and optional median smoothing, with each edge pixel's orientation "
@@ -25,39 +32,36 @@ class CannyStage final : public Stage {
     c.input<Image>("image", "1, 3 or 4 channels of 8U, 16U (scaled to 8 bits) or 32F (0..1)");
     c.output<EdgeMap>("edges", "The edge map with orientations");
     c.output<Measurements>("stats", "low and high thresholds used, edge_pixels");
-    c.param("sigma", 1.0, "Gaussian standard deviation in pixels; 0 = no Gaussian").range(0.0, 50.0);
-    c.param("ksize", 0, "Gaussian kernel size (odd); 0 = derived from sigma").range(0, 255);
-    c.param("median", 0, "Median filter size after the Gaussian (odd; 0 = none)").range(0, 255);
-    c.param("low", 50.0, "Canny low threshold on the gradient magnitude").range(0.0, 10000.0);
-    c.param("high", 150.0, "Canny high threshold on the gradient magnitude").range(0.0, 10000.0);
-    c.param("l2_gradient", true, "Gradient magnitude sqrt(gx^2 + gy^2) instead of |gx| + |gy|");
-    c.param("auto_threshold", false, "Derive low/high from the smoothed image's median m: (1 -/+ auto_spread) * m");
-    c.param("auto_spread", 0.33, "Spread around the median for auto_threshold").range(0.0, 1.0);
+    c.param("sigma", &Settings::sigma, 1.0, "Gaussian standard deviation in pixels; 0 = no Gaussian").range(0.0, 50.0);
+    c.param("ksize", &Settings::gaussian_ksize, 0, "Gaussian kernel size (odd); 0 = derived from sigma").range(0, 255);
+    c.param("median", &Settings::median_ksize, 0, "Median filter size after the Gaussian (odd; 0 = none)")
+        .range(0, 255);
+    c.param("low", &Settings::low, 50.0, "Canny low threshold on the gradient magnitude").range(0.0, 10000.0);
+    c.param("high", &Settings::high, 150.0, "Canny high threshold on the gradient magnitude").range(0.0, 10000.0);
+    c.param("l2_gradient", &Settings::l2_gradient, true, "Gradient magnitude sqrt(gx^2 + gy^2) instead of |gx| + |gy|");
+    c.param("auto_threshold", &Settings::auto_threshold, false,
+            "Derive low/high from the smoothed image's median m: (1 -/+ auto_spread) * m");
+    c.param("auto_spread", &Settings::auto_spread, 0.33, "Spread around the median for auto_threshold").range(0.0, 1.0);
+    c.rule<Settings>("ksize is odd or 0", [](const Settings& s) { return odd_or_zero("ksize", s.gaussian_ksize); });
+    c.rule<Settings>("median is odd or 0", [](const Settings& s) { return odd_or_zero("median", s.median_ksize); });
+    c.rule<Settings>("ksize needs a Gaussian (sigma > 0)", [](const Settings& s) -> ParamProblem {
+      if (s.gaussian_ksize != 0 && s.sigma == 0) return {"ksize", "is set but 'sigma' is 0 (no Gaussian)"};
+      return {};
+    });
+    c.rule<Settings>("low is not above high (unless auto_threshold)", [](const Settings& s) -> ParamProblem {
+      if (!s.auto_threshold && s.low > s.high) {
+        char text[96];
+        std::snprintf(text, sizeof text, "%g is above 'high' (%g)", s.low, s.high);
+        return {"low", text};
+      }
+      return {};
+    });
   }
 
-  void open(const Params& p) override {
-    s_.sigma = p.get<double>("sigma");
-    s_.gaussian_ksize = p.get<int>("ksize");
-    s_.median_ksize = p.get<int>("median");
-    s_.low = p.get<double>("low");
-    s_.high = p.get<double>("high");
-    s_.l2_gradient = p.get<bool>("l2_gradient");
-    s_.auto_threshold = p.get<bool>("auto_threshold");
-    s_.auto_spread = p.get<double>("auto_spread");
-    if (s_.gaussian_ksize % 2 == 0 && s_.gaussian_ksize != 0)
-      throw Error("parameter 'ksize' must be odd or 0, got " + std::to_string(s_.gaussian_ksize));
-    if (s_.gaussian_ksize != 0 && s_.sigma == 0) throw Error("parameter 'ksize' is set but 'sigma' is 0 (no Gaussian)");
-    if (s_.median_ksize % 2 == 0 && s_.median_ksize != 0)
-      throw Error("parameter 'median' must be odd or 0, got " + std::to_string(s_.median_ksize));
-    if (!s_.auto_threshold && s_.low > s_.high)
-      throw Error("parameter 'low' (" + std::to_string(s_.low) + ") is above 'high' (" + std::to_string(s_.high) + ")");
-  }
+  void open(const Params& p) override { s_ = p.settings<Settings>(); }
 
   void process(Context& ctx) override {
-    const Image& in = ctx.in<Image>("image");
-    CannyResult result = canny_edges(to_gray8(in.pixels), s_);
-    result.map.path = in.path;
-    result.map.view = in.view;
+    CannyResult result = canny_edges(to_gray8(ctx.in<Image>("image").pixels), s_);
     const int count = cv::countNonZero(result.map.edges);
     if (count == 0) {
       char thresholds[96];
@@ -70,7 +74,7 @@ class CannyStage final : public Stage {
   }
 
  private:
-  CannySettings s_;
+  Settings s_;
 };
 
 }  // namespace

@@ -16,35 +16,31 @@ namespace {
 
 class LineArtStage final : public Stage {
  public:
+  using Settings = LineArtSettings;
+
   static void declare(Contract& c) {
     c.doc(
         "Takes line art (dark lines on light) or an edge map (bright on dark) as an edge map: thresholds the ink, "
         "thins lines to one pixel (Zhang-Suen), orients each pixel along its line.");
     c.input<Image>("image", "1, 3 or 4 channels of 8U, 16U (scaled to 8 bits) or 32F (0..1)");
     c.output<EdgeMap>("edges", "The one-pixel-wide edge map with orientations");
-    c.param("polarity", "auto", "dark_lines, bright_lines, or auto (dark lines when the median level is >= 128)")
-        .one_of({"auto", "dark_lines", "bright_lines"});
-    c.param("threshold", 128, "Ink is darker (dark_lines) or brighter (bright_lines) than this level").range(0, 255);
-    c.param("thin", true, "Thin lines to one pixel (Zhang-Suen)");
-    c.param("orientation_radius", 3, "Orientation from the line pixels within this many pixels (after thinning)")
+    c.choice(
+        "polarity", &Settings::polarity, Polarity::automatic,
+        {{"auto", Polarity::automatic}, {"dark_lines", Polarity::dark_lines}, {"bright_lines", Polarity::bright_lines}},
+        "dark_lines, bright_lines, or auto (dark lines when the median level is >= 128)");
+    c.param("threshold", &Settings::threshold, 128,
+            "Ink is darker (dark_lines) or brighter (bright_lines) than this level")
+        .range(0, 255);
+    c.param("thin", &Settings::thin, true, "Thin lines to one pixel (Zhang-Suen)");
+    c.param("orientation_radius", &Settings::orientation_radius, 3,
+            "Orientation from the line pixels within this many pixels (after thinning)")
         .range(1, 20);
   }
 
-  void open(const Params& p) override {
-    const std::string polarity = p.get<std::string>("polarity");
-    s_.polarity = polarity == "dark_lines"     ? Polarity::dark_lines
-                  : polarity == "bright_lines" ? Polarity::bright_lines
-                                               : Polarity::automatic;
-    s_.threshold = p.get<int>("threshold");
-    s_.thin = p.get<bool>("thin");
-    s_.orientation_radius = p.get<int>("orientation_radius");
-  }
+  void open(const Params& p) override { s_ = p.settings<Settings>(); }
 
   void process(Context& ctx) override {
-    const Image& in = ctx.in<Image>("image");
-    LineArtResult result = line_art_edges(to_gray8(in.pixels), s_);
-    result.map.path = in.path;
-    result.map.view = in.view;
+    LineArtResult result = line_art_edges(to_gray8(ctx.in<Image>("image").pixels), s_);
     if (cv::countNonZero(result.map.edges) == 0) {
       ctx.warn(
           std::string("no line pixels found (") +
@@ -55,7 +51,7 @@ class LineArtStage final : public Stage {
   }
 
  private:
-  LineArtSettings s_;
+  Settings s_;
 };
 
 }  // namespace

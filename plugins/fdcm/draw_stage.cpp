@@ -16,6 +16,11 @@ namespace {
 
 class DrawStage final : public Stage {
  public:
+  struct Settings {
+    int show = 5;
+    double dim = 0.5;
+  };
+
   static void declare(Contract& c) {
     c.doc(
         "Draws the matched templates over the dimmed query: the best in green, the others in orange, with box and "
@@ -24,23 +29,20 @@ class DrawStage final : public Stage {
     c.input<Detections>("detections", "What fdcm.Match found");
     c.input<TemplateSet>("templates", "The templates the detections refer to");
     c.output<Image>("image", "8-bit BGR drawing, the query's size");
-    c.param("show", 5, "How many detections to draw, best first").range(0, 1000);
-    c.param("dim", 0.5, "Brightness kept of the query").range(0.0, 1.0);
+    c.param("show", &Settings::show, 5, "How many detections to draw, best first").range(0, 1000);
+    c.param("dim", &Settings::dim, 0.5, "Brightness kept of the query").range(0.0, 1.0);
   }
 
-  void open(const Params& p) override {
-    show_ = p.get<int>("show");
-    dim_ = p.get<double>("dim");
-  }
+  void open(const Params& p) override { s_ = p.settings<Settings>(); }
 
   void process(Context& ctx) override {
     const Image& query = ctx.in<Image>("image");
     const Detections& found = ctx.in<Detections>("detections");
     const TemplateSet& templates = ctx.in<TemplateSet>("templates");
     cv::Mat gray = edges::to_gray8(query.pixels), canvas;
-    gray.convertTo(gray, CV_8U, dim_);
+    gray.convertTo(gray, CV_8U, s_.dim);
     cv::cvtColor(gray, canvas, cv::COLOR_GRAY2BGR);
-    const int n = std::min<int>(show_, static_cast<int>(found.detections.size()));
+    const int n = std::min<int>(s_.show, static_cast<int>(found.detections.size()));
     for (int i = n - 1; i >= 0; --i) {  // best drawn last, on top
       const Detection& d = found.detections[static_cast<std::size_t>(i)];
       if (d.template_index < 0 || d.template_index >= static_cast<int>(templates.templates.size())) {
@@ -59,12 +61,11 @@ class DrawStage final : public Stage {
       std::snprintf(label, sizeof label, "%.3f", d.cost);
       cv::putText(canvas, label, d.box.tl() + cv::Point(2, 14), cv::FONT_HERSHEY_SIMPLEX, 0.45, colour, 1, cv::LINE_AA);
     }
-    ctx.out("image", Image{std::move(canvas), query.path, query.view});
+    ctx.out("image", Image{std::move(canvas)});
   }
 
  private:
-  int show_ = 5;
-  double dim_ = 0.5;
+  Settings s_;
 };
 
 }  // namespace

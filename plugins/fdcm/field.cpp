@@ -271,7 +271,7 @@ VP_HOT void prefix_band_x_major(const ChannelLines& lines, const Fixed* __restri
 
 std::string field_settings_problem(const FieldSettings& s) {
   if (s.channels < 1 || s.channels > 360) return "channels must be in 1..360, got " + std::to_string(s.channels);
-  if (!std::isfinite(s.truncation) || s.truncation <= 0 || s.truncation > 127) {
+  if (!std::isfinite(s.truncation) || s.truncation <= 0 || s.truncation > FieldSettings::kMaxTruncation) {
     return "truncation (tau) must be a number in (0, 127] pixels, got " + std::to_string(s.truncation);
   }
   if (!std::isfinite(s.direction_cost) || s.direction_cost < 0) {

@@ -36,8 +36,10 @@
 namespace vp::fdcm {
 
 struct FieldSettings {
+  static constexpr double kMaxTruncation = 127;  // the distances' 8-bit steps
+
   int channels = 60;            // q
-  double truncation = 30;       // τ, pixels; at most 127
+  double truncation = 30;       // τ, pixels; at most kMaxTruncation
   double direction_cost = 0.5;  // λ, pixels per channel step
 };
 

@@ -1,5 +1,6 @@
 #pragma once
-// fdcm.Field: a query's directional distance field as it travels from fdcm.Field to fdcm.Match,
+// fdcm.DirectionalField: a query's directional distance field as it travels from the fdcm.Field
+// stage to fdcm.Match,
 // with the query's edges, from which the matcher builds the field of each scaled query.
 #include <memory>
 #include <opencv2/core.hpp>
@@ -13,7 +14,6 @@ namespace vp::fdcm {
 struct QueryField {
   std::shared_ptr<const DirectionalField> field;  // at the query's own scale
   std::shared_ptr<const QueryEdges> edges;
-  std::string path, view;
 };
 
 inline void to_json(const QueryField& f, JsonWriter& out) {
@@ -27,7 +27,6 @@ inline void to_json(const QueryField& f, JsonWriter& out) {
     out.field("edge_pixels", static_cast<std::int64_t>(f.field->edge_pixels()));
     out.field("bytes", static_cast<std::int64_t>(f.field->bytes()));
   }
-  if (!f.path.empty()) out.field("path", f.path);
   out.end_object();
 }
 
@@ -48,6 +47,6 @@ inline void to_image(const QueryField& f, cv::Mat& out) {
 
 }  // namespace vp::fdcm
 
-VP_PAYLOAD_TYPE(vp::fdcm::QueryField, "fdcm.Field",
+VP_PAYLOAD_TYPE(vp::fdcm::QueryField, "fdcm.DirectionalField",
                 "A query's directional distance field (orientation channels, truncated distances, prefix sums along "
                 "each channel's lines)");

@@ -19,25 +19,21 @@ class FieldStage final : public Stage {
   static void declare(Contract& c) {
     c.doc(
         "Directional distance field of a query: q orientation channels, truncated distance per channel, circular "
-        "min-plus "
-        "across orientations, prefix sums along each channel's lines. From fitted lines (as the reference) or from an "
-        "edge "
-        "map's own pixel orientations.");
+        "min-plus across orientations, prefix sums along each channel's lines. From fitted lines (as the reference) "
+        "or from an edge map's own pixel orientations.");
     c.optional_input<LineSet>("lines", "Query line segments (each rasterised into the channel of its orientation)");
     c.optional_input<EdgeMap>("edges", "Or: query edge pixels, each in the channel of its own orientation");
     c.output<QueryField>("field", "The directional distance field");
     c.output<Measurements>("stats", "edge_pixels, megabytes");
-    c.param("channels", 60, "Orientation channels q over [0, pi)").range(1, 360);
-    c.param("truncation", 30.0, "tau: distances are capped at this many pixels").range(0.5, 127.0);
-    c.param("direction_cost", 0.5, "lambda: cost in pixels of one channel step of orientation difference")
+    c.param("channels", &FieldSettings::channels, 60, "Orientation channels q over [0, pi)").range(1, 360);
+    c.param("truncation", &FieldSettings::truncation, 30.0, "tau: distances are capped at this many pixels")
+        .range(0.5, FieldSettings::kMaxTruncation);
+    c.param("direction_cost", &FieldSettings::direction_cost, 0.5,
+            "lambda: cost in pixels of one channel step of orientation difference")
         .range(0.0, 1000.0);
   }
 
-  void open(const Params& p) override {
-    settings_.channels = p.get<int>("channels");
-    settings_.truncation = p.get<double>("truncation");
-    settings_.direction_cost = p.get<double>("direction_cost");
-  }
+  void open(const Params& p) override { settings_ = p.settings<FieldSettings>(); }
 
   void process(Context& ctx) override {
     if (ctx.has("lines") == ctx.has("edges")) throw Error("connect exactly one of the inputs 'lines' and 'edges'");
@@ -47,14 +43,10 @@ class FieldStage final : public Stage {
       const LineSet& lines = ctx.in<LineSet>("lines");
       if (std::string problem = line_set_problem(lines); !problem.empty()) throw Error(problem);
       *edges = QueryEdges::from_lines(lines.segments, lines.size);
-      out.path = lines.path;
-      out.view = lines.view;
     } else {
       const EdgeMap& map = ctx.in<EdgeMap>("edges");
       if (std::string problem = edge_map_problem(map); !problem.empty()) throw Error(problem);
       *edges = QueryEdges::from_edge_map(map.edges, map.orientation);
-      out.path = map.path;
-      out.view = map.view;
     }
     const cv::Size size = edges->size;
     if (size.width < 1 || size.height < 1) throw Error("the query image is empty");

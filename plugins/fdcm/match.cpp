@@ -136,23 +136,11 @@ std::vector<Detection> suppress(const std::vector<Detection>& sorted, double nms
 
 }  // namespace
 
-std::string search_settings_problem(const SearchSettings& s) {
-  auto finite = [](double v) { return std::isfinite(v); };
-  if (!finite(s.template_scale) || s.template_scale <= 0) return "template_scale must be a number > 0";
-  if (!finite(s.scale_base) || s.scale_base <= 0) return "scale_base must be a number > 0";
-  if (!finite(s.aspect_base) || s.aspect_base <= 0) return "aspect_base must be a number > 0";
-  if (s.scale_from > s.scale_to) return "scale_from must not exceed scale_to";
-  if (s.aspect_from > s.aspect_to) return "aspect_from must not exceed aspect_to";
-  if (!finite(s.angle_from) || !finite(s.angle_to) || s.angle_from > s.angle_to)
-    return "angle_from must be a number not above angle_to";
-  if (!finite(s.angle_step) || s.angle_step <= 0) return "angle_step must be a number > 0";
-  if (s.step < 1) return "step must be at least 1 pixel";
-  if (!finite(s.threshold) || s.threshold < 0) return "threshold must be a number >= 0";
-  if (!finite(s.size_bias) || s.size_bias < 0) return "size_bias must be a number >= 0";
-  if (!finite(s.object_size_weight) || s.object_size_weight < 0) return "object_size_weight must be a number >= 0";
-  if (!finite(s.nms_iou) || s.nms_iou <= 0 || s.nms_iou > 1) return "nms_iou must be in (0, 1]";
-  if (s.top_k < 1 || s.per_template_k < 0) return "top_k must be at least 1 and per_template_k at least 0";
-  return "";
+ParamProblem search_settings_problem(const SearchSettings& s) {
+  if (s.scale_from > s.scale_to) return {"scale_from", "is above 'scale_to': the series would be empty"};
+  if (s.aspect_from > s.aspect_to) return {"aspect_from", "is above 'aspect_to': the series would be empty"};
+  if (s.angle_from > s.angle_to) return {"angle_from", "is above 'angle_to': the series would be empty"};
+  return {};
 }
 
 TemplateVariant make_variant(const LineSet& lines, int template_index, double scale, double aspect,

@@ -23,6 +23,7 @@
 // when a neighbour's sum proves, by a Lipschitz bound (match.cpp), that it exceeds the threshold.
 #include <memory>
 #include <vector>
+#include <vp/contract.hpp>
 #include <vp/vision/detections.hpp>
 #include <vp/vision/template_set.hpp>
 
@@ -47,7 +48,9 @@ struct SearchSettings {
   int per_template_k = 5;  // detections kept per template
 };
 
-std::string search_settings_problem(const SearchSettings& s);
+// Why the series of scales, aspects or angles would be empty (a first above its last), or {}.
+// The settings' ranges are fdcm.Match's declared ones.
+ParamProblem search_settings_problem(const SearchSettings& s);
 
 // One template segment after scaling, stretching and turning, as the matcher reads it: n + 1
 // pixels from `start` (relative to the placement's top-left) along channel `channel`'s line.

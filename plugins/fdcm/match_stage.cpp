@@ -21,66 +21,50 @@ namespace {
 
 class MatchStage final : public Stage {
  public:
+  using Settings = SearchSettings;
+
   static void declare(Contract& c) {
     c.doc(
         "Directional chamfer matching of every template (at template_scale, width stretched by aspect_base^a, turned "
-        "by "
-        "in-plane angles) at every step-grid translation of the query scaled by scale_base^s; cost = mean truncated "
-        "directional "
-        "distance / tau (size_bias 1), plus the object-size term; early termination at the threshold; IoU "
-        "suppression.");
+        "by in-plane angles) at every step-grid translation of the query scaled by scale_base^s; cost = mean "
+        "truncated directional distance / tau (size_bias 1), plus the object-size term; early termination at the "
+        "threshold; IoU suppression.");
     c.input<QueryField>("field", "The query's directional distance field");
     c.input<TemplateSet>("templates", "The templates");
     c.output<Detections>("detections", "Detections under the threshold, best first, and each template's own best");
     c.output<Measurements>("stats", "variants, placements, candidates, detections, best_cost, search_ms");
-    c.param("template_scale", 1.0, "Scale applied to every template first").range(1e-3, 1e3);
-    c.param("scale_base", 1.2,
+    c.param("template_scale", &Settings::template_scale, 1.0, "Scale applied to every template first").range(1e-3, 1e3);
+    c.param("scale_base", &Settings::scale_base, 1.2,
             "The query is searched scaled by scale_base^s (s < 0 shrinks it: the template looks larger)")
         .range(1.001, 1e3);
-    c.param("scale_from", 0, "First exponent s").range(-50, 50);
-    c.param("scale_to", 0, "Last exponent s").range(-50, 50);
-    c.param("aspect_base", 1.1, "Ratio between successive width stretches").range(1e-3, 1e3);
-    c.param("aspect_from", 0, "First exponent a of aspect_base^a").range(-50, 50);
-    c.param("aspect_to", 0, "Last exponent a").range(-50, 50);
-    c.param("angle_from", 0.0, "First in-plane turn, degrees (clockwise on screen)").range(-360.0, 360.0);
-    c.param("angle_to", 0.0, "Last in-plane turn, degrees").range(-360.0, 360.0);
-    c.param("angle_step", 10.0, "Turn between successive angles, degrees").range(0.01, 360.0);
-    c.param("step", 2, "Translation grid step, pixels").range(1, 1000);
-    c.param("threshold", 0.12, "Keep placements costing at most this (cost scale: mean distance / tau)")
+    c.param("scale_from", &Settings::scale_from, 0, "First exponent s").range(-50, 50);
+    c.param("scale_to", &Settings::scale_to, 0, "Last exponent s").range(-50, 50);
+    c.param("aspect_base", &Settings::aspect_base, 1.1, "Ratio between successive width stretches").range(1e-3, 1e3);
+    c.param("aspect_from", &Settings::aspect_from, 0, "First exponent a of aspect_base^a").range(-50, 50);
+    c.param("aspect_to", &Settings::aspect_to, 0, "Last exponent a").range(-50, 50);
+    c.param("angle_from", &Settings::angle_from, 0.0, "First in-plane turn, degrees (clockwise on screen)")
+        .range(-360.0, 360.0);
+    c.param("angle_to", &Settings::angle_to, 0.0, "Last in-plane turn, degrees").range(-360.0, 360.0);
+    c.param("angle_step", &Settings::angle_step, 10.0, "Turn between successive angles, degrees").range(0.01, 360.0);
+    c.param("step", &Settings::step, 2, "Translation grid step, pixels").range(1, 1000);
+    c.param("threshold", &Settings::threshold, 0.12,
+            "Keep placements costing at most this (cost scale: mean distance / tau)")
         .range(0.0, 100.0);
-    c.param("size_bias", 1.0,
-            "Cost divides the summed distances by tau * N^size_bias (N template pixels); < 1 favours larger "
-            "templates")
+    c.param("size_bias", &Settings::size_bias, 1.0,
+            "Cost divides the summed distances by tau * N^size_bias (N template pixels); < 1 favours larger templates")
         .range(0.0, 2.0);
-    c.param("object_size_weight", 0.0,
-            "Adds this * (1 - (N/s) / max(N/s)), N template pixels at query scale s: favours the largest apparent "
-            "size")
+    c.param("object_size_weight", &Settings::object_size_weight, 0.0,
+            "Adds this * (1 - (N/s) / max(N/s)), N template pixels at query scale s: favours the largest apparent size")
         .range(0.0, 10.0);
-    c.param("nms_iou", 0.2, "A detection overlapping a better one by at least this IoU is suppressed").range(0.01, 1.0);
-    c.param("top_k", 100, "Detections kept over all templates").range(1, 100000);
-    c.param("per_template_k", 5, "Detections kept per template").range(0, 100000);
+    c.param("nms_iou", &Settings::nms_iou, 0.2,
+            "A detection overlapping a better one by at least this IoU is suppressed")
+        .range(0.01, 1.0);
+    c.param("top_k", &Settings::top_k, 100, "Detections kept over all templates").range(1, 100000);
+    c.param("per_template_k", &Settings::per_template_k, 5, "Detections kept per template").range(0, 100000);
+    c.rule<Settings>("each series (scales, aspects, angles) runs from its first to its last", search_settings_problem);
   }
 
-  void open(const Params& p) override {
-    s_.template_scale = p.get<double>("template_scale");
-    s_.scale_base = p.get<double>("scale_base");
-    s_.scale_from = p.get<int>("scale_from");
-    s_.scale_to = p.get<int>("scale_to");
-    s_.aspect_base = p.get<double>("aspect_base");
-    s_.aspect_from = p.get<int>("aspect_from");
-    s_.aspect_to = p.get<int>("aspect_to");
-    s_.angle_from = p.get<double>("angle_from");
-    s_.angle_to = p.get<double>("angle_to");
-    s_.angle_step = p.get<double>("angle_step");
-    s_.step = p.get<int>("step");
-    s_.threshold = p.get<double>("threshold");
-    s_.size_bias = p.get<double>("size_bias");
-    s_.object_size_weight = p.get<double>("object_size_weight");
-    s_.nms_iou = p.get<double>("nms_iou");
-    s_.top_k = p.get<int>("top_k");
-    s_.per_template_k = p.get<int>("per_template_k");
-    if (std::string problem = search_settings_problem(s_); !problem.empty()) throw Error(problem);
-  }
+  void open(const Params& p) override { s_ = p.settings<Settings>(); }
 
   void process(Context& ctx) override {
     const QueryField& query = ctx.in<QueryField>("field");
@@ -97,8 +81,6 @@ class MatchStage final : public Stage {
     SearchStats stats;
     Detections found = search(*query.field, *query.edges, templates, variants, s_, scratch_, &stats);
     const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-    found.path = query.path;
-    found.view = query.view;
     ctx.out("stats", Measurements{}
                          .add("variants", static_cast<double>(variants.size()))
                          .add("placements", static_cast<double>(stats.placements))

@@ -85,7 +85,6 @@ LineTemplate read_template(const fs::path& file, const TemplateLoadSettings& set
   t.name = file.stem().string();
   if (!fs::is_regular_file(file)) fail(file, "no such file");
   t.lines = lower(file.extension().string()) == ".txt" ? read_segment_file(file) : read_image_template(file, settings);
-  t.lines.path = t.file;
   if (t.lines.segments.empty()) fail(file, "has no line segments: nothing to match");
   return t;
 }

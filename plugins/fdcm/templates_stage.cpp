@@ -14,33 +14,37 @@ namespace {
 
 class TemplatesStage final : public Stage {
  public:
+  struct Settings {
+    std::string path;
+    double min_length = 5, max_gap = 2, tolerance = 1;
+  };
+
   static void declare(Contract& c) {
     c.doc(
         "Loads templates once per run: .txt line-segment files (width height / count / x1 y1 x2 y2 per line), images "
-        "of line "
-        "drawings (lines fitted), a folder of them, or a .yaml/.json manifest with name, part, theta, phi, psi per "
-        "template.");
+        "of line drawings (lines fitted), a folder of them, or a .yaml/.json manifest with name, part, theta, phi, psi "
+        "per template.");
     c.output<TemplateSet>("templates", "The templates as line segments with their metadata");
-    c.required_param("path", ParamType::string, "A template file, a folder of them, or a .yaml/.json manifest");
-    c.param("min_length", 5.0, "Image templates: shortest segment kept, pixels").range(0.0, 1e4);
-    c.param("max_gap", 2.0, "Image templates: widest gap bridged within a segment, pixels").range(0.0, 1e3);
-    c.param("tolerance", 1.0, "Image templates: farthest a line pixel may lie from its segment, pixels")
+    c.required_param("path", &Settings::path, "A template file, a folder of them, or a .yaml/.json manifest")
+        .must_exist(PathKind::file_or_folder);
+    c.param("min_length", &Settings::min_length, 5.0, "Image templates: shortest segment kept, pixels").range(0.0, 1e4);
+    c.param("max_gap", &Settings::max_gap, 2.0, "Image templates: widest gap bridged within a segment, pixels")
+        .range(0.0, 1e3);
+    c.param("tolerance", &Settings::tolerance, 1.0,
+            "Image templates: farthest a line pixel may lie from its segment, pixels")
         .range(0.1, 100.0);
     c.once_per_run();
   }
 
-  void open(const Params& p) override {
-    path_ = p.get<std::string>("path");
-    settings_.fit.min_length = p.get<double>("min_length");
-    settings_.fit.max_gap = p.get<double>("max_gap");
-    settings_.fit.tolerance = p.get<double>("tolerance");
+  void open(const Params& p) override { s_ = p.settings<Settings>(); }
+
+  void process(Context& ctx) override {
+    const TemplateLoadSettings load{{s_.min_length, s_.max_gap, s_.tolerance}};
+    ctx.out("templates", load_templates(s_.path, load));
   }
 
-  void process(Context& ctx) override { ctx.out("templates", load_templates(path_, settings_)); }
-
  private:
-  std::string path_;
-  TemplateLoadSettings settings_;
+  Settings s_;
 };
 
 }  // namespace

@@ -13,31 +13,34 @@ namespace {
 
 class GaussianBlur final : public Stage {
  public:
+  struct Settings {
+    double sigma = 1.0;
+    int ksize = 0;
+  };
+
   static void declare(Contract& c) {
     c.doc("Smooths the image with a Gaussian kernel (cv::GaussianBlur).");
     c.input<Image>("image", "Image of any depth and channel count");
     c.output<Image>("image", "The smoothed image");
-    c.param("sigma", 1.0, "Standard deviation of the kernel, in pixels").range(0.01, 100.0);
-    c.param("ksize", 0, "Kernel size (odd); 0 derives it from sigma").range(0, 255);
+    c.param("sigma", &Settings::sigma, 1.0, "Standard deviation of the kernel, in pixels").range(0.01, 100.0);
+    c.param("ksize", &Settings::ksize, 0, "Kernel size (odd); 0 derives it from sigma").range(0, 255);
+    c.rule<Settings>("ksize is odd or 0", [](const Settings& s) -> ParamProblem {
+      if (s.ksize != 0 && s.ksize % 2 == 0) return {"ksize", "must be odd or 0, got " + std::to_string(s.ksize)};
+      return {};
+    });
   }
 
-  void open(const Params& p) override {
-    sigma_ = p.get<double>("sigma");
-    ksize_ = p.get<int>("ksize");
-    if (ksize_ != 0 && ksize_ % 2 == 0)
-      throw Error("parameter 'ksize' must be odd or 0, got " + std::to_string(ksize_));
-  }
+  void open(const Params& p) override { s_ = p.settings<Settings>(); }
 
   void process(Context& ctx) override {
     const Image& in = ctx.in<Image>("image");
-    Image out{cv::Mat(), in.path, in.view};
-    cv::GaussianBlur(in.pixels, out.pixels, cv::Size(ksize_, ksize_), sigma_, sigma_, cv::BORDER_REPLICATE);
+    Image out;
+    cv::GaussianBlur(in.pixels, out.pixels, cv::Size(s_.ksize, s_.ksize), s_.sigma, s_.sigma, cv::BORDER_REPLICATE);
     ctx.out("image", std::move(out));
   }
 
  private:
-  double sigma_ = 1.0;
-  int ksize_ = 0;
+  Settings s_;
 };
 
 }  // namespace

@@ -20,7 +20,7 @@ class Grayscale final : public Stage {
 
   void process(Context& ctx) override {
     const Image& in = ctx.in<Image>("image");
-    Image out{cv::Mat(), in.path, in.view};
+    Image out;
     switch (in.pixels.channels()) {
       case 1: out.pixels = in.pixels; break;
       case 3: cv::cvtColor(in.pixels, out.pixels, cv::COLOR_BGR2GRAY); break;

@@ -21,47 +21,55 @@ int interpolation_flag(const std::string& name) {
 
 class Resize final : public Stage {
  public:
+  struct Settings {
+    int width = 0, height = 0;
+    double scale = 0;
+    std::string interpolation = "area";
+  };
+
   static void declare(Contract& c) {
     c.doc(
         "Resizes the image to a width and/or height (the other side keeps the aspect ratio when 0), or by a scale "
         "factor.");
     c.input<Image>("image", "Image of any depth and channel count");
     c.output<Image>("image", "The resized image");
-    c.param("width", 0, "Target width in pixels; 0 follows from height and the aspect ratio").range(0, 65536);
-    c.param("height", 0, "Target height in pixels; 0 follows from width and the aspect ratio").range(0, 65536);
-    c.param("scale", 0.0, "Scale factor, used when width and height are both 0").range(0.0, 64.0);
-    c.param("interpolation", "area", "area (best for shrinking), linear, cubic or nearest")
+    c.param("width", &Settings::width, 0, "Target width in pixels; 0 follows from height and the aspect ratio")
+        .range(0, 65536);
+    c.param("height", &Settings::height, 0, "Target height in pixels; 0 follows from width and the aspect ratio")
+        .range(0, 65536);
+    c.param("scale", &Settings::scale, 0.0, "Scale factor, used when width and height are both 0").range(0.0, 64.0);
+    c.param("interpolation", &Settings::interpolation, "area", "area (best for shrinking), linear, cubic or nearest")
         .one_of({"area", "linear", "cubic", "nearest"});
+    c.rule<Settings>("width, height or scale is set", [](const Settings& s) -> ParamProblem {
+      if (s.width == 0 && s.height == 0 && s.scale == 0.0) return {"scale", "set 'width', 'height' or 'scale'"};
+      return {};
+    });
   }
 
   void open(const Params& p) override {
-    width_ = p.get<int>("width");
-    height_ = p.get<int>("height");
-    scale_ = p.get<double>("scale");
-    interpolation_ = interpolation_flag(p.get<std::string>("interpolation"));
-    if (width_ == 0 && height_ == 0 && scale_ == 0.0) throw Error("set 'width', 'height' or 'scale'");
+    s_ = p.settings<Settings>();
+    interpolation_ = interpolation_flag(s_.interpolation);
   }
 
   void process(Context& ctx) override {
     const Image& in = ctx.in<Image>("image");
     if (in.pixels.empty()) throw Error("cannot resize an empty image");
-    cv::Size size = target(in.pixels.size());
-    Image out{cv::Mat(), in.path, in.view};
-    cv::resize(in.pixels, out.pixels, size, 0, 0, interpolation_);
+    Image out;
+    cv::resize(in.pixels, out.pixels, target(in.pixels.size()), 0, 0, interpolation_);
     ctx.out("image", std::move(out));
   }
 
  private:
   cv::Size target(cv::Size from) const {
     auto at_least_one = [](double v) { return std::max(1, static_cast<int>(std::lround(v))); };
-    if (width_ == 0 && height_ == 0) return {at_least_one(from.width * scale_), at_least_one(from.height * scale_)};
-    if (height_ == 0) return {width_, at_least_one(static_cast<double>(from.height) * width_ / from.width)};
-    if (width_ == 0) return {at_least_one(static_cast<double>(from.width) * height_ / from.height), height_};
-    return {width_, height_};
+    const int w = s_.width, h = s_.height;
+    if (w == 0 && h == 0) return {at_least_one(from.width * s_.scale), at_least_one(from.height * s_.scale)};
+    if (h == 0) return {w, at_least_one(static_cast<double>(from.height) * w / from.width)};
+    if (w == 0) return {at_least_one(static_cast<double>(from.width) * h / from.height), h};
+    return {w, h};
   }
 
-  int width_ = 0, height_ = 0;
-  double scale_ = 0;
+  Settings s_;
   int interpolation_ = cv::INTER_AREA;
 };
 

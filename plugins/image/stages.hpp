@@ -1,5 +1,6 @@
 #pragma once
 // The image plugin's stages; each source file registers its own.
+#include <string>
 #include <vp/vp.hpp>
 
 namespace vp::image {

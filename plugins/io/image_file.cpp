@@ -12,25 +12,27 @@ namespace {
 
 class ImageFile final : public Stage {
  public:
+  struct Settings {
+    std::string path;
+    std::string mode = "color";
+  };
+
   static void declare(Contract& c) {
     c.doc("Reads one image file once per run; every item sees the same image (for templates, masks, references).");
     c.output<Image>("image", "The image");
-    c.required_param("path", ParamType::string, "The image file");
-    c.param("mode", "color", "How the image is read: color (8-bit BGR), grayscale (8-bit) or unchanged")
+    c.required_param("path", &Settings::path, "The image file").must_exist(PathKind::file);
+    c.param("mode", &Settings::mode, "color",
+            "How the image is read: color (8-bit BGR), grayscale (8-bit) or unchanged")
         .one_of(kReadModes);
     c.once_per_run();
   }
 
-  void open(const Params& p) override {
-    path_ = p.get<std::string>("path");
-    flags_ = imread_flags(p.get<std::string>("mode"));
-  }
+  void open(const Params& p) override { s_ = p.settings<Settings>(); }
 
-  void process(Context& ctx) override { ctx.out("image", read_image(path_, "", flags_)); }
+  void process(Context& ctx) override { ctx.out("image", read_image(s_.path, imread_flags(s_.mode))); }
 
  private:
-  std::string path_;
-  int flags_ = 0;
+  Settings s_;
 };
 
 }  // namespace

@@ -3,12 +3,14 @@
 //     type: io.ImageFolder
 //     params: {dir: "${input}", pattern: "*.png;*.jpg", recursive: true, group: "(.*)_cam[0-9]"}
 //
-// Lists the images of a folder, sorted by path, as the run's items: one item per image, or, with
-// `group`, one item per set of views whose file names share the regex's first capture group.
+// Lists the images of a folder (or of the folders and files a list file names), sorted by path,
+// as the run's items: one item per image, or, with `group`, one item per set of views whose file
+// names share the regex's first capture group.
 #include <fnmatch.h>
 
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <opencv2/imgcodecs.hpp>
 #include <optional>
@@ -28,12 +30,12 @@ int imread_flags(const std::string& mode) {
   return cv::IMREAD_COLOR;
 }
 
-Image read_image(const std::string& path, const std::string& view, int flags) {
+Image read_image(const std::string& path, int flags) {
   std::error_code ec;
   if (!fs::is_regular_file(path, ec)) throw Error("image file '" + path + "' does not exist");
   cv::Mat pixels = cv::imread(path, flags);
   if (pixels.empty()) throw Error("cannot decode image '" + path + "': the file is corrupt, truncated or not an image");
-  return Image{std::move(pixels), path, view};
+  return Image{std::move(pixels)};
 }
 
 namespace {
@@ -47,78 +49,104 @@ std::vector<std::string> split_patterns(const std::string& list) {
   return out;
 }
 
+// The regex of `group`, or why it is not one with a capture group.
+std::optional<std::regex> group_regex(const std::string& text, std::string* problem) {
+  try {
+    std::regex re(text);
+    if (re.mark_count() >= 1) return re;
+    *problem = "'" + text + "' needs a capture group (...) naming the item";
+  } catch (const std::regex_error& e) {
+    *problem = "'" + text + "' is not a valid regular expression: " + e.what();
+  }
+  return std::nullopt;
+}
+
 class ImageFolder final : public Source {
  public:
+  struct Settings {
+    std::string dir;
+    std::string pattern = kPhotoPatterns;
+    bool recursive = false;
+    std::string group;
+    std::string mode = "color";
+  };
+
   static void declare(Contract& c) {
-    c.doc("Lists the images of a folder (sorted by path) as the run's items and reads each one.");
+    c.doc(
+        "Lists the images of a folder (sorted by path), or those a list file names, as the run's items and reads each "
+        "one.");
     c.output<Image>("image", "The item's first (or only) view");
-    c.output<ImageSet>("views", "All of the item's views, in file-name order");
-    c.required_param("dir", ParamType::string, "Folder to read images from");
-    c.param("pattern", "*.png;*.jpg;*.jpeg;*.pgm;*.ppm;*.pbm;*.bmp;*.tif;*.tiff;*.webp",
-            "File-name globs separated by ';' (case-insensitive)");
-    c.param("recursive", false, "Also list the images of subfolders");
-    c.param("group", "",
+    c.output<Views<Image>>("views",
+                           "All of the item's views, in file-name order (a map over them runs stages per view)");
+    c.required_param("dir", &Settings::dir,
+                     "A folder of images, or a text file listing images and folders (one per line, relative to the "
+                     "file; # starts a comment)")
+        .must_exist(PathKind::file_or_folder);
+    c.param("pattern", &Settings::pattern, kPhotoPatterns,
+            "File-name globs separated by ';' (case-insensitive), for the files of folders");
+    c.param("recursive", &Settings::recursive, false, "Also list the images of subfolders");
+    c.param("group", &Settings::group, "",
             "Regex over the file's path without extension; files sharing the first capture group form one "
             "multi-view item (e.g. (.*)_cam[0-9]). Empty: one item per file");
-    c.param("mode", "color", "How images are read: color (8-bit BGR), grayscale (8-bit) or unchanged")
+    c.param("mode", &Settings::mode, "color", "How images are read: color (8-bit BGR), grayscale (8-bit) or unchanged")
         .one_of(kReadModes);
+    c.rule<Settings>("group is a regex with a capture group", [](const Settings& s) -> ParamProblem {
+      std::string problem;
+      if (!s.group.empty() && !group_regex(s.group, &problem)) return {"group", problem};
+      return {};
+    });
   }
 
   void open(const Params& p) override {
-    dir_ = p.get<std::string>("dir");
-    patterns_ = split_patterns(p.get<std::string>("pattern"));
-    recursive_ = p.get<bool>("recursive");
-    flags_ = imread_flags(p.get<std::string>("mode"));
-    group_text_ = p.get<std::string>("group");
-    if (!group_text_.empty()) {
-      try {
-        group_ = std::regex(group_text_);
-      } catch (const std::regex_error& e) {
-        throw Error("parameter 'group': '" + group_text_ + "' is not a valid regular expression: " + e.what());
-      }
-      if (group_->mark_count() < 1)
-        throw Error("parameter 'group': '" + group_text_ + "' needs a capture group (...) naming the item");
-    }
+    s_ = p.settings<Settings>();
+    patterns_ = split_patterns(s_.pattern);
+    flags_ = imread_flags(s_.mode);
+    std::string problem;
+    if (!s_.group.empty()) group_ = group_regex(s_.group, &problem);
   }
 
   std::vector<ItemSpec> enumerate() override {
     std::error_code ec;
-    if (!fs::is_directory(dir_, ec)) throw Error("input folder '" + dir_ + "' does not exist or is not a folder");
-    std::vector<std::string> files = list_files();
+    if (!fs::exists(s_.dir, ec)) throw Error("input '" + s_.dir + "' does not exist");
+    const bool list = !fs::is_directory(s_.dir, ec);
+    base_ = list ? fs::path(s_.dir).parent_path() : fs::path(s_.dir);
+    std::vector<std::string> files = list ? listed_files() : folder_files(s_.dir);
+    std::sort(files.begin(), files.end());
+    files.erase(std::unique(files.begin(), files.end()), files.end());
     if (files.empty()) {
-      throw Error("no images matching '" + join(patterns_) + "' in '" + dir_ + "'" +
-                  (recursive_ ? "" : " (set recursive: true to search subfolders)"));
+      throw Error("no images matching '" + s_.pattern + "' in '" + s_.dir + "'" +
+                  (s_.recursive || list ? "" : " (set recursive: true to search subfolders)"));
     }
     return group_ ? grouped(files) : one_per_file(files);
   }
 
   void process(Context& ctx) override {
-    ImageSet set;
-    for (const View& v : ctx.item().views) set.views.push_back(read_image(v.path, v.name, flags_));
-    ctx.out("image", set.views.front());
-    ctx.out("views", std::move(set));
+    Views<Image> views;
+    for (const View& v : ctx.item().views) views.add(v, read_image(v.path, flags_));
+    ctx.set_output("image", views.payload(0));
+    ctx.out("views", std::move(views));
   }
 
  private:
-  // Paths relative to dir_ (as reached, so a symlinked folder stays under dir_), sorted.
-  std::vector<std::string> list_files() const {
+  bool matches(const fs::path& file) const {
+    const std::string name = file.filename().string();
+    return std::any_of(patterns_.begin(), patterns_.end(),
+                       [&](const std::string& p) { return ::fnmatch(p.c_str(), name.c_str(), FNM_CASEFOLD) == 0; });
+  }
+
+  // The images of `dir` matching the patterns, as paths relative to base_ (as reached, so that a
+  // symlinked folder stays under it).
+  std::vector<std::string> folder_files(const fs::path& dir) const {
     std::vector<std::string> files;
     auto consider = [&](const fs::directory_entry& e) {
       std::error_code ec;
-      if (!e.is_regular_file(ec)) return;
-      std::string name = e.path().filename().string();
-      for (const std::string& p : patterns_) {
-        if (::fnmatch(p.c_str(), name.c_str(), FNM_CASEFOLD) == 0) {
-          files.push_back(e.path().lexically_relative(dir_).generic_string());
-          return;
-        }
-      }
+      if (e.is_regular_file(ec) && matches(e.path())) files.push_back(relative(e.path()));
     };
     auto options = fs::directory_options::skip_permission_denied | fs::directory_options::follow_directory_symlink;
-    if (recursive_) {
+    if (s_.recursive) {
       // Symlinked folders are followed, but each real folder once, so a link loop ends.
-      std::set<fs::path> seen{fs::canonical(dir_)};
-      for (auto it = fs::recursive_directory_iterator(dir_, options); it != fs::recursive_directory_iterator(); ++it) {
+      std::set<fs::path> seen{fs::canonical(dir)};
+      for (auto it = fs::recursive_directory_iterator(dir, options); it != fs::recursive_directory_iterator(); ++it) {
         std::error_code ec;
         if (it->is_directory(ec) && !seen.insert(fs::canonical(it->path(), ec)).second) {
           it.disable_recursion_pending();
@@ -127,10 +155,42 @@ class ImageFolder final : public Source {
         consider(*it);
       }
     } else {
-      for (const auto& e : fs::directory_iterator(dir_, options)) consider(e);
+      for (const auto& e : fs::directory_iterator(dir, options)) consider(e);
     }
-    std::sort(files.begin(), files.end());
     return files;
+  }
+
+  // The images a list file names: each line an image or a folder, relative to the list file.
+  std::vector<std::string> listed_files() const {
+    std::ifstream in(s_.dir);
+    if (!in) throw Error("cannot read the list file '" + s_.dir + "'");
+    std::vector<std::string> files;
+    int number = 0;
+    for (std::string line; std::getline(in, line);) {
+      ++number;
+      line = line.substr(0, line.find('#'));
+      line.erase(0, line.find_first_not_of(" \t\r"));
+      line.erase(line.find_last_not_of(" \t\r") + 1);
+      if (line.empty()) continue;
+      const fs::path entry = fs::path(line).is_absolute() ? fs::path(line) : base_ / line;
+      std::error_code ec;
+      if (fs::is_directory(entry, ec)) {
+        std::vector<std::string> more = folder_files(entry);
+        files.insert(files.end(), more.begin(), more.end());
+      } else if (fs::is_regular_file(entry, ec)) {
+        files.push_back(relative(entry));
+      } else {
+        throw Error(s_.dir + ":" + std::to_string(number) + ": '" + line + "' is neither an image nor a folder");
+      }
+    }
+    return files;
+  }
+
+  // `file` relative to base_, or its name when it lies outside (keys never climb out of a folder).
+  std::string relative(const fs::path& file) const {
+    fs::path r = file.lexically_relative(base_);
+    if (r.empty() || *r.begin() == "..") r = file.filename();
+    return r.generic_string();
   }
 
   static std::string stem_of(const std::string& relative) {
@@ -139,7 +199,8 @@ class ImageFolder final : public Source {
   }
 
   View view_of(const std::string& relative) const {
-    return View{fs::path(relative).stem().string(), (fs::path(dir_) / relative).string()};
+    const fs::path full = fs::path(relative).is_absolute() ? fs::path(relative) : base_ / relative;
+    return View{fs::path(relative).stem().string(), full.string()};
   }
 
   // Keys are paths without extension; where two files differ only by extension they keep it.
@@ -169,27 +230,20 @@ class ImageFolder final : public Source {
       item.views.push_back(view_of(f));
     }
     if (!unmatched.empty()) {
-      log_warning("io.ImageFolder: " + std::to_string(unmatched.size()) + " file(s) in '" + dir_ +
-                  "' do not match group '" + group_text_ + "' and are skipped (first: '" + unmatched.front() + "')");
+      log_warning("io.ImageFolder: " + std::to_string(unmatched.size()) + " file(s) in '" + s_.dir +
+                  "' do not match group '" + s_.group + "' and are skipped (first: '" + unmatched.front() + "')");
     }
     std::vector<ItemSpec> items;
     for (auto& [key, item] : groups) items.push_back(std::move(item));
-    if (items.empty()) throw Error("no file name in '" + dir_ + "' matches group '" + group_text_ + "'");
+    if (items.empty()) throw Error("no file name in '" + s_.dir + "' matches group '" + s_.group + "'");
     return items;
   }
 
-  static std::string join(const std::vector<std::string>& parts) {
-    std::string out;
-    for (const std::string& p : parts) out += (out.empty() ? "" : ";") + p;
-    return out;
-  }
-
-  std::string dir_;
+  Settings s_;
   std::vector<std::string> patterns_;
-  bool recursive_ = false;
   int flags_ = cv::IMREAD_COLOR;
-  std::string group_text_;
   std::optional<std::regex> group_;
+  fs::path base_;
 };
 
 }  // namespace

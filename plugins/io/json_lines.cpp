@@ -28,16 +28,20 @@ double rounded_ms(double ms) { return std::round(ms * 1000.0) / 1000.0; }
 
 class JsonLines final : public Sink {
  public:
+  struct Settings {
+    std::string path;
+  };
+
   static void declare(Contract& c) {
     c.doc(
         "Writes one JSON object per item (name, status, outputs, per-stage timings) to a JSON-lines file, in input "
         "order.");
     c.any_inputs("Each connected input is written under 'outputs' with its port name");
-    c.required_param("path", ParamType::string, "The results file (written as <path>.partial until the run completes)");
+    c.required_param("path", &Settings::path, "The results file (written as <path>.partial until the run completes)");
   }
 
   void open(const Params& p, const RunOptions& options) override {
-    path_ = p.get<std::string>("path");
+    path_ = p.settings<Settings>().path;
     resume_file_ = path_;
     resume_file_ += ".resume";
     fs::path partial = path_;

@@ -14,8 +14,12 @@ void register_image_writer(Registrar& r);
 int imread_flags(const std::string& mode);
 inline const std::vector<std::string> kReadModes{"color", "grayscale", "unchanged"};
 
+// What io.ImageFolder lists by default: photos, not the .pgm/.ppm edge maps and templates that
+// often sit beside them (list those with `pattern`).
+inline constexpr const char* kPhotoPatterns = "*.png;*.jpg;*.jpeg;*.bmp;*.tif;*.tiff;*.webp";
+
 // Reads an image file; throws vp::Error naming the file when it is missing, unreadable or not a
 // decodable image.
-Image read_image(const std::string& path, const std::string& view, int flags);
+Image read_image(const std::string& path, int flags);
 
 }  // namespace vp::io

@@ -16,13 +16,6 @@ namespace vp::lines {
 
 namespace {
 
-std::string check_value(const char* name, double v) {
-  if (std::isfinite(v) && v >= 0) return "";
-  char text[128];
-  std::snprintf(text, sizeof text, "'%s' must be a finite number >= 0, got %g", name, v);
-  return text;
-}
-
 // Douglas–Peucker on one chain, accepting a run of pixels as one piece when the least-squares
 // segment of its pixels (its end pixels projected onto their least-squares line), or else the
 // chord between its end pixels, keeps every pixel within the tolerance; otherwise the run is split
@@ -88,16 +81,7 @@ struct Workspace {
 
 }  // namespace
 
-std::string settings_problem(const FitSettings& s) {
-  for (const auto& [name, value] :
-       {std::pair{"min_length", s.min_length}, std::pair{"max_gap", s.max_gap}, std::pair{"tolerance", s.tolerance}}) {
-    if (std::string problem = check_value(name, value); !problem.empty()) return problem;
-  }
-  return "";
-}
-
 std::vector<LineSegment> fit_lines(const cv::Mat& edges, const FitSettings& s) {
-  if (std::string problem = settings_problem(s); !problem.empty()) throw Error("line fitting: " + problem);
   // Buffers kept from call to call on each thread: fresh pages cost more than the fitting itself
   // on a virtual machine (about 14 µs each here). Dropped after an image above 4 megapixels.
   thread_local Workspace w;

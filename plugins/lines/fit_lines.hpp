@@ -13,21 +13,18 @@
 
 namespace vp::lines {
 
+// Finite and >= 0, as lines.Fit declares them.
 struct FitSettings {
   double min_length = 5.0;  // px, end point to end point: shorter segments are dropped (after merging)
-  double max_gap =
-      2.0;  // missing pixels bridged between collinear pieces (Chebyshev distance of their facing ends - 1)
-  double tolerance = 1.0;  // px: the largest distance of any supporting pixel's centre from its segment
+  double max_gap = 2.0;     // missing pixels bridged between collinear pieces (Chebyshev distance of facing ends - 1)
+  double tolerance = 1.0;   // px: the largest distance of any supporting pixel's centre from its segment
 };
-
-// Why the settings cannot be used (a NaN, an infinity, a negative value), or "" when they can.
-std::string settings_problem(const FitSettings& s);
 
 // The segments of `edges` (CV_8UC1; any nonzero pixel is an edge pixel), longest first (ties by
 // end points), deterministic. Every segment's supporting pixels lie within `tolerance` of it; its
 // end points are its two extreme supporting pixels projected onto the least-squares line of all
 // of them (or those pixel centres themselves when the projected segment would break the
-// tolerance). Throws vp::Error for bad settings or a wrong image type.
+// tolerance). Throws vp::Error for a wrong image type.
 std::vector<vp::LineSegment> fit_lines(const cv::Mat& edges, const FitSettings& s);
 
 }  // namespace vp::lines

@@ -16,29 +16,28 @@ namespace {
 
 class FitStage final : public Stage {
  public:
+  using Settings = FitSettings;
+
   static void declare(Contract& c) {
     c.doc(
         "Straight line segments fitted to an edge map: 8-connected chains of edge pixels, split until every pixel is "
-        "within "
-        "'tolerance' of its segment, least-squares end points, collinear pieces merged across gaps of up to 'max_gap' "
-        "missing pixels, segments shorter than 'min_length' dropped; longest first (see docs/stages.md).");
+        "within 'tolerance' of its segment, least-squares end points, collinear pieces merged across gaps of up to "
+        "'max_gap' missing pixels, segments shorter than 'min_length' dropped; longest first (see docs/stages.md).");
     c.input<EdgeMap>("edges", "Edge map (any nonzero pixel is an edge pixel)");
-    c.output<LineSet>("lines", "The segments, longest first, with the edge map's size, path and view");
+    c.output<LineSet>("lines", "The segments, longest first, with the edge map's size");
     c.output<Measurements>(
         "stats", "edge_pixels, segments, total_length, covered_fraction (edge pixels within 1 px of a segment)");
-    c.param("min_length", 5.0, "Shortest segment kept, end point to end point, in pixels").range(0.0, 100000.0);
-    c.param("max_gap", 2.0, "Most missing pixels bridged between the facing ends of collinear pieces")
+    c.param("min_length", &Settings::min_length, 5.0, "Shortest segment kept, end point to end point, in pixels")
+        .range(0.0, 100000.0);
+    c.param("max_gap", &Settings::max_gap, 2.0,
+            "Most missing pixels bridged between the facing ends of collinear pieces")
         .range(0.0, 100.0);
-    c.param("tolerance", 1.0, "Largest distance, in pixels, of a supporting edge pixel from its segment")
+    c.param("tolerance", &Settings::tolerance, 1.0,
+            "Largest distance, in pixels, of a supporting edge pixel from its segment")
         .range(0.0, 100.0);
   }
 
-  void open(const Params& p) override {
-    s_.min_length = p.get<double>("min_length");
-    s_.max_gap = p.get<double>("max_gap");
-    s_.tolerance = p.get<double>("tolerance");
-    if (std::string problem = settings_problem(s_); !problem.empty()) throw Error("parameter " + problem);
-  }
+  void open(const Params& p) override { s_ = p.settings<Settings>(); }
 
   void process(Context& ctx) override {
     const EdgeMap& edges = ctx.in<EdgeMap>("edges");
@@ -51,8 +50,6 @@ class FitStage final : public Stage {
       lines.segments = fit_lines(edges.edges, s_);
     }
     lines.size = edges.edges.size();
-    lines.path = edges.path;
-    lines.view = edges.view;
     ctx.out("stats",
             Measurements{}
                 .add("edge_pixels", edge_pixels)
@@ -63,7 +60,7 @@ class FitStage final : public Stage {
   }
 
  private:
-  FitSettings s_;
+  Settings s_;
 };
 
 }  // namespace

@@ -71,8 +71,6 @@ Normalized normalize_contour(const Contour& contour, cv::Point2d centre, double 
 
   Contour& result = out.contour;
   result.size = size;
-  result.path = contour.path;
-  result.view = contour.view;
   cv::findNonZero(mask, result.points);
   result.orientations.reserve(result.points.size());
   for (const cv::Point& p : result.points) result.orientations.push_back(angle.at<float>(p));

@@ -21,6 +21,12 @@ constexpr double kPi = std::numbers::pi;
 
 class NormalizeStage final : public Stage {
  public:
+  struct Settings {
+    int size = 150;
+    int margin = 4;
+    double template_angle = 0;  // degrees
+  };
+
   static void declare(Contract& c) {
     c.doc(
         "Turns a contour to a template's orientation (trying theta and theta + pi), crops it to its box plus a margin "
@@ -34,22 +40,25 @@ class NormalizeStage final : public Stage {
         "transform",
         "angle_deg (fitted), rotation_deg, scale, centre_x/y, origin_x/y (a point p lands at scale * R(rotation) * "
         "(p - centre) + origin), half_turn (1 when theta + pi won), and with a template cost_theta, cost_theta_pi");
-    c.param("size", 150, "Longer side of the result in pixels, margins included (paper: ~150 coarse, ~400 fine)")
+    c.param("size", &Settings::size, 150,
+            "Longer side of the result in pixels, margins included (paper: ~150 coarse, ~400 fine)")
         .range(8, 8192);
-    c.param("margin", 4, "Empty pixels around the shape").range(0, 1000);
-    c.param("template_angle", 0.0,
+    c.param("margin", &Settings::margin, 4, "Empty pixels around the shape").range(0, 1000);
+    c.param("template_angle", &Settings::template_angle, 0.0,
             "Target orientation in degrees when no template is connected (0 = principal axis along +x)")
         .range(-360.0, 360.0);
+    c.rule<Settings>("the margins leave room in size", [](const Settings& s) -> ParamProblem {
+      if (2 * s.margin + 2 > s.size) {
+        return {"margin", std::to_string(s.margin) + " leaves no room in 'size' (" + std::to_string(s.size) + ")"};
+      }
+      return {};
+    });
   }
 
   void open(const Params& p) override {
-    settings_.size = p.get<int>("size");
-    settings_.margin = p.get<int>("margin");
-    template_angle_ = p.get<double>("template_angle") * kPi / 180;
-    if (2 * settings_.margin + 2 > settings_.size) {
-      throw Error("parameter 'margin' (" + std::to_string(settings_.margin) + ") leaves no room in 'size' (" +
-                  std::to_string(settings_.size) + ")");
-    }
+    const Settings s = p.settings<Settings>();
+    settings_ = {s.size, s.margin};
+    template_angle_ = s.template_angle * kPi / 180;
   }
 
   void process(Context& ctx) override {

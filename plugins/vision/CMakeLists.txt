@@ -4,3 +4,4 @@ add_library(vp_vision_types INTERFACE)
 target_include_directories(vp_vision_types INTERFACE
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 install(DIRECTORY include/vp/vision DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/vp)
+target_link_libraries(vp_vision_types INTERFACE opencv_core opencv_imgproc)

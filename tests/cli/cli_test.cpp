@@ -12,23 +12,38 @@ namespace {
 
 using ::testing::HasSubstr;
 
-TEST(Cli, ValidateAcceptsTheShippedPipelines) {
+// Out of the box: no --set. What a run will need is named instead (fdcm_demo needs a template).
+TEST(Cli, ValidateAndGraphAcceptTheShippedPipelinesWithNoSet) {
   for (const auto& e : fs::directory_iterator(std::string(VP_SOURCE_DIR) + "/pipelines")) {
     if (e.path().extension() != ".yaml") continue;
-    // Variables a pipeline needs from the command line (such as ${template}) are given a value.
-    std::vector<std::string> args{"validate", e.path().string()};
-    const std::string text = slurp(e.path());
-    const std::regex variable(R"(\$\{([A-Za-z_][A-Za-z0-9_]*)\})");
-    std::set<std::string> names;
-    for (auto m = std::sregex_iterator(text.begin(), text.end(), variable); m != std::sregex_iterator(); ++m)
-      names.insert((*m)[1]);
-    for (const std::string& name : names) {
-      if (name != "input" && name != "output") args.insert(args.end(), {"--set", name + "=value"});
-    }
-    Result r = vpipe(args);
+    Result r = vpipe({"validate", e.path().string()});
     EXPECT_EQ(r.exit_code, 0) << e.path() << "\n" << r.err;
     EXPECT_THAT(r.out, HasSubstr(": ok (")) << e.path();
+    if (slurp(e.path()).find("${template}") != std::string::npos) {
+      EXPECT_THAT(r.out, HasSubstr("a run needs --set template=...")) << e.path();
+      EXPECT_THAT(r.err, HasSubstr("note: a run needs --set template=VALUE (The template")) << e.path();
+    }
+    Result g = vpipe({"graph", e.path().string()});
+    EXPECT_EQ(g.exit_code, 0) << e.path() << "\n" << g.err;
+    EXPECT_THAT(g.out, HasSubstr("digraph")) << e.path();
   }
+}
+
+TEST(Cli, ValidateWithAMissingTemplateSaysTheFileIsMissing) {
+  Result r = vpipe({"validate", pipeline_path("fdcm_photos.yaml"), "--set", "template=/nonexistent"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr("fdcm_photos.yaml:"));
+  EXPECT_THAT(r.err, HasSubstr("stage 'templates (fdcm.Templates)': parameter 'path': '/nonexistent' does not exist"));
+}
+
+TEST(Cli, ARunWithoutARequiredVariableSaysWhichSetItNeeds) {
+  Scratch dir;
+  write_images(dir / "in", 1);
+  Result r =
+      vpipe({"run", pipeline_path("fdcm_photos.yaml"), "-i", (dir / "in").string(), "-o", (dir / "out").string()});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr("error: stage 'templates (fdcm.Templates)': variable '${template}' has no value: pass "
+                               "--set template=VALUE (The template"));
 }
 
 TEST(Cli, ValidateReportsEveryErrorWithFileLineAndColumn) {
@@ -76,10 +91,13 @@ TEST(Cli, ValidateOfAMissingFileNamesIt) {
 TEST(Cli, PluginsListsLoadedAndRejectedWithVersionsAndFiles) {
   Result r = vpipe({"plugins"}, "VP_PLUGIN_PATH=" + quote(VP_TEST_BAD_PLUGINS));
   EXPECT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_THAT(r.out, HasSubstr("io 0.1.0  (ABI 1.1)"));
-  EXPECT_THAT(r.out, HasSubstr("stages: image.GaussianBlur"));
+  EXPECT_THAT(r.out, HasSubstr("io 0.1.0  (ABI 2.0)"));
+  EXPECT_THAT(r.out, HasSubstr("stages:  image.GaussianBlur"));
+  EXPECT_THAT(r.out, HasSubstr("    sources: io.ImageFolder\n    stages:  io.ImageFile\n    sinks:   io.ImageWriter, "
+                               "io.JsonLines\n"))
+      << "sources and sinks are not listed as stages";
   EXPECT_THAT(r.out, HasSubstr("REJECTED " + std::string(VP_TEST_BAD_PLUGINS) +
-                               "/vp_bad_abi_major.so: incompatible: plugin ABI 999.1, vpipe ABI 1.1"));
+                               "/vp_bad_abi_major.so: incompatible: plugin ABI 999.0, vpipe ABI 2.0"));
   EXPECT_THAT(r.out, HasSubstr("vp_bad_throws.so: registration threw: cannot find my model file"));
 }
 
@@ -100,8 +118,8 @@ TEST(Cli, PluginsJson) {
 
 TEST(Cli, PluginsSayWhichPayloadTypesAreDrawable) {
   Result r = vpipe({"plugins"}, with_test_plugins());
-  EXPECT_THAT(r.out, HasSubstr("built-in payload types: vp.Image (drawable), vp.ImageSet, vp.Measurements"));
-  EXPECT_THAT(r.out, HasSubstr("types:  test.Swatch (drawable)"));
+  EXPECT_THAT(r.out, HasSubstr("built-in payload types: vp.Image (drawable), vp.Measurements"));
+  EXPECT_THAT(r.out, HasSubstr("types:   test.Swatch (drawable)"));
   nlohmann::json j = nlohmann::json::parse(vpipe({"plugins", "--json"}, with_test_plugins()).out);
   std::vector<std::string> drawable = j["drawable_types"];
   EXPECT_THAT(drawable, ::testing::IsSupersetOf({"test.Swatch", "vp.Image"}));
@@ -112,8 +130,39 @@ TEST(Cli, DescribeShowsPortsParametersDefaultsRangesAndDocs) {
   Result r = vpipe({"describe", "image.GaussianBlur"});
   EXPECT_EQ(r.exit_code, 0);
   EXPECT_THAT(r.out, HasSubstr("Smooths the image with a Gaussian kernel"));
-  EXPECT_THAT(r.out, HasSubstr("image          vp.Image"));
-  EXPECT_THAT(r.out, HasSubstr("sigma          float   default 1            [0.01, 100]"));
+  EXPECT_THAT(r.out, HasSubstr("  image  vp.Image  Image of any depth"));
+  EXPECT_THAT(r.out, HasSubstr("  sigma  float  default 1  [0.01, 100]  Standard deviation"));
+  EXPECT_THAT(r.out, HasSubstr("Rules (checked by vpipe validate):\n  ksize is odd or 0\n"));
+}
+
+// Each column as wide as its widest cell: long parameter names keep the docs in one column.
+TEST(Cli, DescribeAlignsItsTablesWhateverTheNames) {
+  Result r = vpipe({"describe", "fdcm.Match"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string params = r.out.substr(r.out.find("Parameters:\n"));
+  std::size_t doc_column = std::string::npos;
+  for (const char* doc : {"Scale applied to every template first", "Adds this * (1 - (N/s)", "Detections kept per"}) {
+    const std::size_t at = params.find(doc);
+    ASSERT_NE(at, std::string::npos) << doc;
+    const std::size_t column = at - params.rfind('\n', at) - 1;
+    if (doc_column == std::string::npos) doc_column = column;
+    EXPECT_EQ(column, doc_column) << doc;
+  }
+}
+
+TEST(Cli, DescribeSuggestsATypeNamedWithoutItsNamespace) {
+  Result r = vpipe({"describe", "Canny"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr("unknown type 'Canny'; did you mean 'edges.Canny'?"));
+}
+
+TEST(Cli, DescribeSaysHowEachKindIsScheduled) {
+  EXPECT_THAT(vpipe({"describe", "io.ImageWriter"}).out,
+              HasSubstr("scheduling: one instance; every item, failed ones included, in input order"));
+  EXPECT_THAT(vpipe({"describe", "lines.Fit"}).out,
+              HasSubstr("scheduling: per worker (items in parallel); once per run when every input comes from a "
+                        "once-per-run stage"));
+  EXPECT_THAT(vpipe({"describe", "fdcm.Templates"}).out, HasSubstr("scheduling: once per run"));
 }
 
 TEST(Cli, DescribeJson) {

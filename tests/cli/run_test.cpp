@@ -76,13 +76,13 @@ TEST(Run, FailFastStopsAndKeepsOnlyPartialResults) {
   EXPECT_EQ(records.back()["item"], "img05b");
 }
 
-TEST(Run, MissingInputFolderIsARunError) {
+TEST(Run, MissingInputFolderIsReportedBeforeAnythingRuns) {
   Scratch dir;
   Result r = vpipe(
       {"run", pipeline_path("threshold_stats.yaml"), "-i", (dir / "nope").string(), "-o", (dir / "out").string()});
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_THAT(r.err, HasSubstr("source 'source (io.ImageFolder)': input folder '" + (dir / "nope").string() +
-                               "' does not exist"));
+  EXPECT_THAT(r.err, HasSubstr("threshold_stats.yaml:9:17: error: stage 'source (io.ImageFolder)': parameter 'dir': '" +
+                               (dir / "nope").string() + "' does not exist"));
   EXPECT_FALSE(fs::exists(dir / "out/results.jsonl"));
 }
 
@@ -107,7 +107,7 @@ TEST(Run, EmptyFolderSaysWhatItLookedFor) {
 TEST(Run, WithoutInputTheRunSaysWhichFlagIsMissing) {
   Result r = vpipe({"run", pipeline_path("threshold_stats.yaml")});
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_THAT(r.err, HasSubstr("undefined variable '${input}' (pass --input DIR)"));
+  EXPECT_THAT(r.err, HasSubstr("variable '${input}' has no value: pass --input DIR"));
   EXPECT_THAT(r.err, HasSubstr("nothing was run"));
 }
 

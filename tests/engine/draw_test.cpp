@@ -12,11 +12,11 @@ namespace {
 
 static_assert(Drawable<Image>);
 static_assert(!Drawable<Measurements>);
-static_assert(!Drawable<ImageSet>);
+static_assert(!Drawable<Views<Image>>);
 
 cv::Mat drawn(const cv::Mat& pixels) {
   cv::Mat out;
-  to_image(Image{pixels, "", ""}, out);
+  to_image(Image{pixels}, out);
   return out;
 }
 
@@ -91,8 +91,8 @@ TEST(DrawImage, AnEmptyImageCannotBeDrawn) {
 
 TEST(DrawImage, TheRegistryKnowsWhichBuiltInTypesAreDrawable) {
   engine::Registry r;
-  EXPECT_NE(r.find_type("vp.Image")->draw, nullptr);
-  EXPECT_EQ(r.find_type("vp.Measurements")->draw, nullptr);
+  EXPECT_NE(r.find_payload_type("vp.Image")->info->draw, nullptr);
+  EXPECT_EQ(r.find_payload_type("vp.Measurements")->info->draw, nullptr);
   EXPECT_EQ(r.drawable_types(), std::vector<std::string>{"vp.Image"});
 }
 

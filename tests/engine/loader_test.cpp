@@ -25,39 +25,40 @@ TEST(Loader, LoadsAGoodPlugin) {
   EXPECT_EQ(p.name, "test");
   EXPECT_EQ(p.version, "0.1.0");
   EXPECT_EQ(p.abi_major, kAbiMajor);
-  ASSERT_NE(r.find_stage("test.Add"), nullptr);
-  EXPECT_EQ(r.find_stage("test.Add")->file, (kGood / "vp_test_stages.so").string());
+  ASSERT_NE(r.find_node_type("test.Add"), nullptr);
+  EXPECT_EQ(r.find_node_type("test.Add")->file, (kGood / "vp_test_stages.so").string());
 }
 
 TEST(Loader, RejectsAnotherAbiMajorNamingBothVersions) {
   Registry r;
   EXPECT_FALSE(load_plugin(r, kBad / "vp_bad_abi_major.so"));
   EXPECT_EQ(last_record(r).file, (kBad / "vp_bad_abi_major.so").string());
-  EXPECT_THAT(last_record(r).reason, HasSubstr("incompatible: plugin ABI 999.1, vpipe ABI 1.1 (major versions differ"));
-  EXPECT_EQ(r.find_stage("bad.Dummy"), nullptr) << "nothing of a rejected plugin is registered";
+  EXPECT_THAT(last_record(r).reason, HasSubstr("incompatible: plugin ABI 999.0, vpipe ABI 2.0 (major versions differ"));
+  EXPECT_EQ(r.find_node_type("bad.Dummy"), nullptr) << "nothing of a rejected plugin is registered";
 }
 
 TEST(Loader, RejectsANewerAbiMinor) {
   Registry r;
   EXPECT_FALSE(load_plugin(r, kBad / "vp_bad_abi_minor.so"));
-  EXPECT_THAT(last_record(r).reason, HasSubstr("plugin ABI 1.99 is newer than vpipe ABI 1.1"));
+  EXPECT_THAT(last_record(r).reason, HasSubstr("plugin ABI 2.99 is newer than vpipe ABI 2.0"));
 }
 
-TEST(Loader, LoadsAPluginBuiltAgainstAnOlderAbiMinor) {
+// The ABI test: the engine lives in the vpipe executable and exports nothing, so a plugin that
+// calls into it (here vp::engine::closest_match) is rejected when loaded, naming the symbol.
+TEST(Loader, APluginUsingAnEngineSymbolCannotLoad) {
   Registry r;
-  ASSERT_TRUE(load_plugin(r, fs::path(VP_TEST_OLD_PLUGINS) / "vp_abi_1_0.so")) << last_record(r).reason;
-  EXPECT_EQ(last_record(r).abi_minor, 0u);
-  ASSERT_NE(r.find_stage("old.MakeCount"), nullptr);
-  ASSERT_NE(r.find_type("old.Count"), nullptr);
-  EXPECT_EQ(r.find_type("old.Count")->draw, nullptr) << "it has no to_image";
+  EXPECT_FALSE(load_plugin(r, fs::path(VP_TEST_ENGINE_PLUGINS) / "vp_engine_symbol.so"));
+  EXPECT_THAT(last_record(r).reason, HasSubstr("cannot be loaded:"));
+  EXPECT_THAT(last_record(r).reason, HasSubstr("undefined symbol: _ZN2vp6engine13closest_match"));
+  EXPECT_EQ(r.find_node_type("internal.Suggest"), nullptr);
 }
 
 TEST(Loader, APluginDefinedTypeWithToImageIsDrawable) {
   Registry r;
   ASSERT_TRUE(load_plugin(r, kGood / "vp_test_stages.so")) << last_record(r).reason;
-  ASSERT_NE(r.find_type("test.Swatch"), nullptr);
-  EXPECT_NE(r.find_type("test.Swatch")->draw, nullptr);
-  EXPECT_EQ(r.find_type("test.Swatch")->file, (kGood / "vp_test_stages.so").string());
+  ASSERT_NE(r.find_payload_type("test.Swatch"), nullptr);
+  EXPECT_NE(r.find_payload_type("test.Swatch")->info->draw, nullptr);
+  EXPECT_EQ(r.find_payload_type("test.Swatch")->file, (kGood / "vp_test_stages.so").string());
 }
 
 TEST(Loader, RejectsAnotherBuildTag) {
@@ -115,8 +116,8 @@ TEST(Loader, APluginMayUseAPayloadTypeThatALaterPluginDeclares) {
   ASSERT_EQ(r.plugins().size(), 2u);
   EXPECT_EQ(r.plugins()[0].name, "a_consumer") << "loaded first";
   for (const PluginRecord& p : r.plugins()) EXPECT_TRUE(p.loaded) << p.file << ": " << p.reason;
-  ASSERT_NE(r.find_stage("dep.Use"), nullptr);
-  EXPECT_EQ(r.find_type("dep.Thing")->file, std::string(VP_TEST_DEP_PLUGINS) + "/vp_b_provider.so");
+  ASSERT_NE(r.find_node_type("dep.Use"), nullptr);
+  EXPECT_EQ(r.find_payload_type("dep.Thing")->file, std::string(VP_TEST_DEP_PLUGINS) + "/vp_b_provider.so");
 }
 
 TEST(Loader, APluginNeedingATypeNobodyDeclaresIsRejected) {
@@ -125,11 +126,15 @@ TEST(Loader, APluginNeedingATypeNobodyDeclaresIsRejected) {
   EXPECT_EQ(last_record(r).reason, "stage type 'dep.Use': input 'thing' has unregistered type 'dep.Thing'");
 }
 
+struct Sized {
+  int k = 0;
+};
+
 TEST(Registry, RejectsADefaultOutsideItsOwnRange) {
   struct Bad final : Stage {
     static void declare(Contract& c) {
       c.doc("bad default");
-      c.param("k", 500, "a size").range(0, 255);
+      c.param("k", &Sized::k, 500, "a size").range(0, 255);
     }
     void process(Context&) override {}
   };
@@ -142,7 +147,34 @@ TEST(Registry, RejectsADefaultOutsideItsOwnRange) {
         e.what(),
         "stage type 'bad.Default': the default of parameter 'k' is invalid: value 500 is out of range [0, 255]");
   }
-  EXPECT_EQ(r.find_stage("bad.Default"), nullptr);
+  EXPECT_EQ(r.find_node_type("bad.Default"), nullptr);
+}
+
+struct Named {
+  int n = 0;
+};
+void to_json(const Named&, JsonWriter& j) { j.null(); }
+}  // namespace
+}  // namespace vp::engine
+VP_PAYLOAD_TYPE(vp::engine::Named, "named.Thing", "A payload type named like a stage type");
+namespace vp::engine {
+namespace {
+
+// One name, one concept: `vpipe describe named.Thing` could not show both.
+TEST(Registry, APayloadTypeCannotTakeTheNameOfAStageType) {
+  struct Thing final : Stage {
+    static void declare(Contract& c) { c.doc("a stage"); }
+    void process(Context&) override {}
+  };
+  Registry r;
+  r.add_plugin("stages", "stages.so", [](Registrar& reg) { reg.stage<Thing>("named.Thing"); });
+  try {
+    r.add_plugin("types", "types.so", [](Registrar& reg) { reg.type<Named>(); });
+    FAIL() << "accepted";
+  } catch (const Error& e) {
+    EXPECT_STREQ(e.what(), "payload type 'named.Thing' has the name of a stage type of stages.so");
+  }
+  EXPECT_EQ(r.find_payload_type("named.Thing"), nullptr);
 }
 
 TEST(Loader, SearchPathStartsWithVpPluginPath) {

@@ -58,15 +58,89 @@ TEST(ParseParam, RangesAreInclusive) {
   EXPECT_EQ(parse_param(s, "-1", v), "value -1 is out of range [0, inf]");
 }
 
-TEST(Params, GetChecksTheCxxType) {
-  Params p({{"n", ParamValue(std::int64_t{3})}, {"s", ParamValue(std::string("x"))}});
-  EXPECT_EQ(p.get<int>("n"), 3);
-  EXPECT_DOUBLE_EQ(p.get<double>("n"), 3.0) << "an integer may be read as a double";
-  EXPECT_THROW(p.get<std::string>("n"), Error);
-  EXPECT_THROW(p.get<int>("missing"), Error);
-  Params big({{"n", ParamValue(std::int64_t{5000000000})}});
-  EXPECT_EQ(big.get<std::int64_t>("n"), 5000000000);
-  EXPECT_THROW(big.get<int>("n"), Error) << "no silent narrowing";
+struct Bound {
+  int n = 0;
+  double x = 0;
+  std::int64_t big = 0;
+  std::string s;
+  bool flag = false;
+  enum class Mode { fast, careful } mode = Mode::fast;
+};
+
+Contract bound_contract() {
+  Contract c;
+  c.param("n", &Bound::n, 3, "an int");
+  c.param("x", &Bound::x, 0.5, "a double");
+  c.param("big", &Bound::big, 1, "a 64-bit int");
+  c.required_param("s", &Bound::s, "a string");
+  c.param("flag", &Bound::flag, false, "a bool");
+  c.choice("mode", &Bound::mode, Bound::Mode::fast, {{"fast", Bound::Mode::fast}, {"careful", Bound::Mode::careful}},
+           "an enum by name");
+  return c;
+}
+
+TEST(Params, SettingsFillEveryBoundMember) {
+  Contract c = bound_contract();
+  Params p({{"n", ParamValue(std::int64_t{7})},
+            {"x", ParamValue(std::int64_t{2})},
+            {"big", ParamValue(std::int64_t{5000000000})},
+            {"s", ParamValue(std::string("text"))},
+            {"flag", ParamValue(true)},
+            {"mode", ParamValue(std::string("careful"))}},
+           &c.params());
+  const Bound b = p.settings<Bound>();
+  EXPECT_EQ(b.n, 7);
+  EXPECT_DOUBLE_EQ(b.x, 2.0) << "an integer value fills a floating-point member";
+  EXPECT_EQ(b.big, 5000000000);
+  EXPECT_EQ(b.s, "text");
+  EXPECT_TRUE(b.flag);
+  EXPECT_EQ(b.mode, Bound::Mode::careful);
+}
+
+TEST(Params, DeclaredTypesAndDefaultsFollowTheMembers) {
+  Contract c = bound_contract();
+  EXPECT_EQ(c.find_param("n")->type, ParamType::integer);
+  EXPECT_EQ(c.find_param("x")->type, ParamType::real);
+  EXPECT_EQ(c.find_param("flag")->type, ParamType::boolean);
+  EXPECT_EQ(c.find_param("mode")->type, ParamType::string);
+  EXPECT_EQ(c.find_param("mode")->choices, (std::vector<std::string>{"fast", "careful"}));
+  EXPECT_EQ(std::get<std::string>(*c.find_param("mode")->default_value), "fast");
+  EXPECT_EQ(std::get<std::int64_t>(*c.find_param("n")->default_value), 3);
+  EXPECT_FALSE(c.find_param("s")->default_value) << "required";
+}
+
+TEST(Params, NoSilentNarrowing) {
+  Contract c;
+  c.param("n", &Bound::n, 0, "an int");
+  Params p({{"n", ParamValue(std::int64_t{5000000000})}}, &c.params());
+  EXPECT_THROW(p.settings<Bound>(), Error);
+}
+
+TEST(Params, SettingsOfAnotherStructAreRefused) {
+  struct Other {
+    int n = 0;
+  };
+  Contract c;
+  c.param("n", &Bound::n, 0, "an int");
+  Params p({{"n", ParamValue(std::int64_t{1})}}, &c.params());
+  EXPECT_THROW(p.settings<Other>(), Error);
+  EXPECT_THROW(c.param("m", &Other::n, 0, "bound to another struct"), Error);
+}
+
+TEST(Contract, RulesJudgeTheWholeSettings) {
+  Contract c;
+  c.param("n", &Bound::n, 0, "an int");
+  c.param("x", &Bound::x, 0.0, "a double");
+  c.rule<Bound>("n is not above x", [](const Bound& b) -> ParamProblem {
+    if (b.n > b.x) return {"n", "is above 'x'"};
+    return {};
+  });
+  ASSERT_EQ(c.rules().size(), 1u);
+  const ParamProblem bad =
+      c.rules()[0].check(Params({{"n", ParamValue(std::int64_t{2})}, {"x", ParamValue(1.0)}}, &c.params()));
+  EXPECT_TRUE(bad);
+  EXPECT_EQ(bad.param, "n");
+  EXPECT_FALSE(c.rules()[0].check(Params({{"n", ParamValue(std::int64_t{1})}, {"x", ParamValue(1.0)}}, &c.params())));
 }
 
 TEST(ParamText, RoundTripsThroughParseParam) {
@@ -80,8 +154,8 @@ TEST(ParamText, RoundTripsThroughParseParam) {
 
 TEST(Contract, RejectsDuplicateDeclarations) {
   Contract c;
-  c.param("a", 1, "doc");
-  EXPECT_THROW(c.param("a", 2.0, "doc"), Error);
+  c.param("a", &Bound::n, 1, "doc");
+  EXPECT_THROW(c.param("a", &Bound::x, 2.0, "doc"), Error);
   c.input<Measurements>("in", "doc");
   EXPECT_THROW(c.input<Measurements>("in", "doc"), Error);
 }

@@ -32,8 +32,8 @@ TEST(Validate, AcceptsAWellFormedPipeline) {
                     "  - {type: test.Collect, in: {value: add.value}}\n");
   ASSERT_TRUE(c.plan.has_value()) << c.text();
   ASSERT_EQ(c.plan->nodes.size(), 2u);
-  EXPECT_EQ(c.plan->nodes[1].params.get<double>("add"), 2.0);
-  EXPECT_EQ(c.plan->nodes[1].params.get<int>("jitter_us"), 0) << "default filled in";
+  EXPECT_EQ(std::get<double>(c.plan->nodes[1].params.values().at("add")), 2.0);
+  EXPECT_EQ(std::get<std::int64_t>(c.plan->nodes[1].params.values().at("jitter_us")), 0) << "default filled in";
 }
 
 TEST(Validate, UnknownStageTypeSuggestsTheClosest) {
@@ -146,7 +146,7 @@ TEST(Validate, InputAndOutputVariablesNameTheirFlags) {
   expect_error(
       std::string(kHeader) +
           "stages:\n  - {id: r, type: test.Record, in: {value: source.value}, params: {path: \"${output}/k\"}}\n",
-      4, 74, "undefined variable '${output}' (pass --output DIR)");
+      4, 74, "variable '${output}' has no value: pass --output DIR");
 }
 
 TEST(Validate, VariablesFromTheCommandLineAreSubstituted) {
@@ -157,7 +157,7 @@ TEST(Validate, VariablesFromTheCommandLineAreSubstituted) {
                 "stages:\n  - {id: r, type: test.Record, in: {value: source.value}, params: {path: \"${logdir}/k\"}}\n",
             options);
   ASSERT_TRUE(c.plan.has_value()) << c.text();
-  EXPECT_EQ(c.plan->nodes[1].params.get<std::string>("path"), "/var/log/k");
+  EXPECT_EQ(std::get<std::string>(c.plan->nodes[1].params.values().at("path")), "/var/log/k");
 }
 
 TEST(Validate, SetOfAStageParameterOverridesTheFile) {
@@ -167,7 +167,7 @@ TEST(Validate, SetOfAStageParameterOverridesTheFile) {
       std::string(kHeader) + "stages:\n  - {id: a, type: test.Add, in: {value: source.value}, params: {add: 1}}\n",
       options);
   ASSERT_TRUE(c.plan.has_value()) << c.text();
-  EXPECT_EQ(c.plan->nodes[1].params.get<double>("add"), 7.5);
+  EXPECT_EQ(std::get<double>(c.plan->nodes[1].params.values().at("add")), 7.5);
 }
 
 TEST(Validate, SetOfAnUnknownVariableIsAnError) {

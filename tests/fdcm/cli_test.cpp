@@ -78,7 +78,7 @@ TEST(FdcmCli, BadTemplatesAreErrorsNamingTheFile) {
 
   r = vpipe(demo(dir, (dir / "missing.txt").string()));
   EXPECT_NE(r.exit_code, 0);
-  EXPECT_THAT(r.err, HasSubstr("missing.txt: no such file or folder"));
+  EXPECT_THAT(r.err, HasSubstr("parameter 'path': '" + (dir / "missing.txt").string() + "' does not exist"));
 
   std::ofstream(dir / "empty.txt") << "41 61\n0\n";
   r = vpipe(demo(dir, (dir / "empty.txt").string()));

@@ -523,23 +523,19 @@ TEST(Match, ObjectSizeWeightFavoursTheLargerScale) {
       << "the small square pays half the weight (half the apparent length)";
 }
 
-TEST(Match, RejectsBadSettings) {
-  const double nan = std::numeric_limits<double>::quiet_NaN();
+// What ranges cannot say: a series whose first is above its last (the ranges are fdcm.Match's
+// declared ones, checked by the validator).
+TEST(Match, NamesTheSeriesThatWouldBeEmpty) {
   auto with = [](auto change) {
     SearchSettings s;
     change(s);
     return search_settings_problem(s);
   };
-  EXPECT_EQ(with([](SearchSettings&) {}), "");
-  EXPECT_NE(with([&](SearchSettings& s) { s.threshold = nan; }), "");
-  EXPECT_NE(with([](SearchSettings& s) { s.threshold = -1; }), "");
-  EXPECT_NE(with([&](SearchSettings& s) { s.template_scale = nan; }), "");
-  EXPECT_NE(with([](SearchSettings& s) { s.template_scale = -2; }), "");
-  EXPECT_NE(with([](SearchSettings& s) { s.step = 0; }), "");
-  EXPECT_NE(with([](SearchSettings& s) { s.scale_from = 2, s.scale_to = 1; }), "");
-  EXPECT_NE(with([&](SearchSettings& s) { s.size_bias = nan; }), "");
-  EXPECT_NE(with([](SearchSettings& s) { s.nms_iou = 0; }), "");
-  EXPECT_NE(with([](SearchSettings& s) { s.angle_step = 0; }), "");
+  EXPECT_FALSE(with([](SearchSettings&) {}));
+  EXPECT_EQ(with([](SearchSettings& s) { s.scale_from = 2, s.scale_to = 1; }).param, "scale_from");
+  EXPECT_EQ(with([](SearchSettings& s) { s.aspect_from = 1, s.aspect_to = 0; }).param, "aspect_from");
+  EXPECT_EQ(with([](SearchSettings& s) { s.angle_from = 10, s.angle_to = -10; }).param, "angle_from");
+  EXPECT_FALSE(with([](SearchSettings& s) { s.angle_from = s.angle_to = 5; })) << "one angle is a series";
 }
 
 }  // namespace

@@ -23,7 +23,7 @@ const vp::engine::Registry& registry() {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   std::string text(reinterpret_cast<const char*>(data), size);
   vp::engine::ReadOptions options;
-  options.io_placeholders = true;
+  options.placeholders = true;
   options.set["a.add"] = "2";
   vp::engine::Diagnostics diagnostics;
   vp::engine::PipelineDocument doc = vp::engine::parse_pipeline(text, "fuzz.yaml", options, diagnostics);
@@ -32,14 +32,25 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   // Invariants the runner relies on; breaking one is a crash waiting to happen, so abort.
   if (plan.has_value() == diagnostics.has_errors()) std::abort();  // a plan exactly when no error
   if (plan) {
-    if (plan->nodes.empty() || plan->nodes.front().role != vp::engine::NodeRole::source) std::abort();
+    if (plan->nodes.empty() || plan->nodes.front().kind() != vp::engine::NodeKind::source) std::abort();
+    auto slot_ok = [&](const vp::engine::PlanNode& n, const vp::engine::PortBinding& b) {
+      if (!b.local) return b.slot >= 0 && static_cast<std::size_t>(b.slot) < plan->slot_types.size();
+      return n.map >= 0 && static_cast<std::size_t>(n.map) < plan->maps.size() && b.slot >= 0 &&
+             static_cast<std::size_t>(b.slot) < plan->maps[static_cast<std::size_t>(n.map)].local_types.size();
+    };
     for (const auto* nodes : {&plan->nodes, &plan->sinks}) {
       for (const vp::engine::PlanNode& n : *nodes) {
-        if (n.entry == nullptr) std::abort();
+        if (n.type == nullptr) std::abort();
         for (const auto& b : n.inputs) {
-          if (b.slot < 0 || static_cast<std::size_t>(b.slot) >= plan->slot_types.size()) std::abort();
+          if (!slot_ok(n, b)) std::abort();
+        }
+        for (const auto& b : n.outputs) {
+          if (!slot_ok(n, b)) std::abort();
         }
       }
+    }
+    for (const vp::engine::PlanMap& m : plan->maps) {
+      if (m.nodes.empty() || m.over < 0 || m.each < 0) std::abort();
     }
   }
   return 0;

@@ -19,7 +19,6 @@ inline engine::Registry& test_registry() {
   static engine::Registry* registry = [] {
     auto* r = new engine::Registry;
     r->add_plugin("test", "test-stages", &register_test_stages);
-    engine::set_active_types(r);
     return r;
   }();
   return *registry;

@@ -74,9 +74,12 @@ class TestSource final : public Source {
   static void declare(Contract& c) {
     c.doc("Lists `count` items item000, item001, ...; each carries its index as value v.");
     c.output<Measurements>("value", "v = the item's index");
-    c.param("count", 10, "Number of items").range(0, 10000000);
+    c.param("count", &Settings::count, 10, "Number of items").range(0, 10000000);
   }
-  void open(const Params& p) override { count_ = p.get<int>("count"); }
+  struct Settings {
+    int count = 10;
+  };
+  void open(const Params& p) override { count_ = p.settings<Settings>().count; }
   std::vector<ItemSpec> enumerate() override {
     std::vector<ItemSpec> items;
     for (int i = 0; i < count_; ++i) {
@@ -104,13 +107,18 @@ class Add final : public Stage {
     c.input<Measurements>("value", "v");
     c.optional_input<Measurements>("offset", "Added to v too when connected");
     c.output<Measurements>("value", "v + add (+ offset)");
-    c.param("add", 1.0, "Added to v");
-    c.param("jitter_us", 0, "Maximum per-item delay in microseconds").range(0, 1000000);
+    c.param("add", &Settings::add, 1.0, "Added to v");
+    c.param("jitter_us", &Settings::jitter_us, 0, "Maximum per-item delay in microseconds").range(0, 1000000);
   }
+  struct Settings {
+    double add = 1;
+    int jitter_us = 0;
+  };
   Add() { ++counters().instances; }
   void open(const Params& p) override {
-    add_ = p.get<double>("add");
-    jitter_us_ = p.get<int>("jitter_us");
+    const Settings s = p.settings<Settings>();
+    add_ = s.add;
+    jitter_us_ = s.jitter_us;
   }
   void process(Context& ctx) override {
     if (busy_.exchange(true)) ++counters().concurrent_use;
@@ -164,9 +172,12 @@ class Fail final : public Stage {
     c.doc("Throws vp::Error for the item named `on`; passes v through otherwise.");
     c.input<Measurements>("value", "v");
     c.output<Measurements>("value", "v");
-    c.param("on", "", "Key of the item to fail");
+    c.param("on", &Settings::on, "", "Key of the item to fail");
   }
-  void open(const Params& p) override { on_ = p.get<std::string>("on"); }
+  struct Settings {
+    std::string on;
+  };
+  void open(const Params& p) override { on_ = p.settings<Settings>().on; }
   void process(Context& ctx) override {
     if (ctx.item().key == on_) throw Error("test failure for " + on_);
     pass_value(ctx);
@@ -182,9 +193,12 @@ class Crash final : public Stage {
     c.doc("Ends the process at once (as a kill would) when it reaches the item named `at`.");
     c.input<Measurements>("value", "v");
     c.output<Measurements>("value", "v");
-    c.param("at", "", "Key of the item to crash on; empty: never");
+    c.param("at", &Settings::at, "", "Key of the item to crash on; empty: never");
   }
-  void open(const Params& p) override { at_ = p.get<std::string>("at"); }
+  struct Settings {
+    std::string at;
+  };
+  void open(const Params& p) override { at_ = p.settings<Settings>().at; }
   void process(Context& ctx) override {
     if (!at_.empty() && ctx.item().key == at_) std::_Exit(99);
     pass_value(ctx);
@@ -200,10 +214,13 @@ class Record final : public Stage {
     c.doc("Appends each item's key to a file (to see which items a run processed).");
     c.input<Measurements>("value", "v");
     c.output<Measurements>("value", "v");
-    c.required_param("path", ParamType::string, "File to append keys to");
+    c.required_param("path", &Settings::path, "File to append keys to");
     c.serial();
   }
-  void open(const Params& p) override { path_ = p.get<std::string>("path"); }
+  struct Settings {
+    std::string path;
+  };
+  void open(const Params& p) override { path_ = p.settings<Settings>().path; }
   void process(Context& ctx) override {
     std::ofstream(path_, std::ios::app) << ctx.item().key << "\n";
     pass_value(ctx);
@@ -219,9 +236,12 @@ class Spin final : public Stage {
     c.doc("CPU-bound work: `iterations` xorshift rounds; outputs a checksum.");
     c.input<Measurements>("value", "v");
     c.output<Measurements>("value", "checksum");
-    c.param("iterations", 100000, "Rounds of work").range(0, 1e12);
+    c.param("iterations", &Settings::iterations, 100000, "Rounds of work").range(0, 1e12);
   }
-  void open(const Params& p) override { iterations_ = p.get<std::int64_t>("iterations"); }
+  struct Settings {
+    std::int64_t iterations = 100000;
+  };
+  void open(const Params& p) override { iterations_ = p.settings<Settings>().iterations; }
   void process(Context& ctx) override {
     // xorshift rounds: pure integer work, no memory traffic, so throughput is bound by cores only.
     std::uint64_t x = 88172645463325252ull + static_cast<std::uint64_t>(value_of(ctx, "value"));
@@ -253,9 +273,13 @@ class WrongOutput final : public Stage {
     c.doc("Breaks its contract: writes a vp.Image to a vp.Measurements output, or nothing.");
     c.input<Measurements>("value", "v");
     c.output<Measurements>("value", "never set correctly");
-    c.param("mode", "type", "type: write the wrong type; none: write nothing").one_of({"type", "none"});
+    c.param("mode", &Settings::mode, "type", "type: write the wrong type; none: write nothing")
+        .one_of({"type", "none"});
   }
-  void open(const Params& p) override { mode_ = p.get<std::string>("mode"); }
+  struct Settings {
+    std::string mode = "type";
+  };
+  void open(const Params& p) override { mode_ = p.settings<Settings>().mode; }
   void process(Context& ctx) override {
     if (mode_ == "type") ctx.out("value", Image{});
   }

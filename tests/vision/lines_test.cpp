@@ -302,28 +302,8 @@ TEST(Lines, AnyNonzeroValueIsAnEdge) {
   for (std::size_t i = 0; i < a.size(); ++i) EXPECT_TRUE(a[i].a == b[i].a && a[i].b == b[i].b);
 }
 
-TEST(Lines, BadSettingsAndImagesThrow) {
+TEST(Lines, BadImagesThrowAndZeroSettingsWork) {
   const cv::Mat edges = random_lines({50, 50}, 3, 1);
-  for (double bad : {-1.0, std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()}) {
-    FitSettings s;
-    s.min_length = bad;
-    EXPECT_THROW(fit_lines(edges, s), std::runtime_error);
-    s = {};
-    s.max_gap = bad;
-    EXPECT_THROW(fit_lines(edges, s), std::runtime_error);
-    s = {};
-    s.tolerance = bad;
-    EXPECT_THROW(fit_lines(edges, s), std::runtime_error);
-  }
-  FitSettings s;
-  s.tolerance = -0.5;
-  try {
-    fit_lines(edges, s);
-    ADD_FAILURE() << "no exception";
-  } catch (const std::exception& e) {
-    EXPECT_NE(std::string(e.what()).find("'tolerance' must be a finite number >= 0, got -0.5"), std::string::npos)
-        << e.what();
-  }
   EXPECT_THROW(fit_lines(cv::Mat::zeros(10, 10, CV_16U), {}), std::runtime_error);
   EXPECT_THROW(fit_lines(cv::Mat::zeros(10, 10, CV_8UC3), {}), std::runtime_error);
   FitSettings zero;

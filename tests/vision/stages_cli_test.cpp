@@ -11,6 +11,7 @@ namespace vp::test {
 namespace {
 
 using ::testing::HasSubstr;
+using ::testing::MatchesRegex;
 
 // A dark frame with a bright ring-shaped plate: the outer contour is the plate's outline, the
 // hole's edge is inside it.
@@ -195,9 +196,30 @@ TEST(EdgesContours, StageParametersAreCheckedBeforeAnythingRuns) {
   EXPECT_THAT(r.err, HasSubstr("rays"));
   r = vpipe({"run", pipeline_path("edges_contours.yaml"), "-i", (dir / "in").string(), "-o", (dir / "out").string(),
              "--set", "edges.median=4", "--quiet"});
-  EXPECT_NE(r.exit_code, 0);
-  EXPECT_THAT(r.err, HasSubstr("'median' must be odd"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr("stage 'edges (edges.Canny)': parameter 'median': must be odd or 0, got 4"));
   EXPECT_FALSE(fs::exists(dir / "out/results.jsonl"));
+}
+
+// A stage's own rules (odd sizes, ordered pairs) are part of its contract: `validate` reports them,
+// all at once, at the value in the file, as it reports a range.
+TEST(EdgesContours, ValidateRunsTheStagesRules) {
+  Scratch dir;
+  std::string text = slurp(pipeline_path("edges_contours.yaml"));
+  const std::string from = "params: {sigma: 1.4, median: 3, low: 40, high: 120}";
+  ASSERT_NE(text.find(from), std::string::npos);
+  text.replace(text.find(from), from.size(), "params: {sigma: 1.4, ksize: 4, median: 4, low: 200, high: 120}");
+  std::ofstream(dir / "bad.yaml") << text;
+  Result r = vpipe({"validate", (dir / "bad.yaml").string()});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, MatchesRegex("(.|\n)*bad.yaml:[0-9]+:[0-9]+: error: stage 'edges \\(edges.Canny\\)': parameter "
+                                  "'ksize': must be odd or 0, got 4(.|\n)*"));
+  EXPECT_THAT(r.err, HasSubstr("parameter 'median': must be odd or 0, got 4"));
+  EXPECT_THAT(r.err, HasSubstr("parameter 'low': 200 is above 'high' (120)"));
+  EXPECT_THAT(r.err, HasSubstr("3 error(s)"));
+  Result set = vpipe({"validate", pipeline_path("edges_contours.yaml"), "--set", "edges.low=200"});
+  EXPECT_EQ(set.exit_code, 2);
+  EXPECT_THAT(set.err, HasSubstr("<command line>: error: stage 'edges (edges.Canny)': parameter 'low': 200 is above"));
 }
 
 }  // namespace

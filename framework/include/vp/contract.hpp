@@ -1,10 +1,25 @@
 #pragma once
-// A stage's declared contract: its doc, typed ports, parameters and how it may be scheduled.
+// A stage's declared contract: its doc, typed ports, parameters (each bound to a member of the
+// stage's settings struct), the rules its settings must obey and how it may be scheduled.
 // Declared once per stage type in a static `declare(vp::Contract&)`; the host uses it to validate
 // pipelines before any image is read and to document the stage (`vpipe describe`).
+//
+//   struct Settings { int ksize = 0; double low = 50, high = 150; };
+//   static void declare(vp::Contract& c) {
+//     c.param("ksize", &Settings::ksize, 0, "Kernel size (odd); 0 = derived").range(0, 255);
+//     c.param("low", &Settings::low, 50.0, "Low threshold").range(0, 1e4);
+//     c.param("high", &Settings::high, 150.0, "High threshold").range(0, 1e4);
+//     c.rule<Settings>("ksize is odd or 0", [](const Settings& s) -> vp::ParamProblem {
+//       if (s.ksize % 2 == 0 && s.ksize != 0) return {"ksize", "must be odd or 0"};
+//       return {};
+//     });
+//   }
+//   void open(const vp::Params& p) override { settings_ = p.settings<Settings>(); }
 #include <deque>
+#include <functional>
 #include <string>
 #include <string_view>
+#include <typeinfo>
 #include <vector>
 #include <vp/export.hpp>
 #include <vp/params.hpp>
@@ -24,7 +39,21 @@ enum class Execution {
   serial,        // one instance; sees the items that reach it one at a time, in input order
   once_per_run,  // runs once before the items; its outputs are shared read-only by all of them
 };
-const char* to_string(Execution execution);
+VP_API const char* to_string(Execution execution);
+
+// What a rule found wrong: the parameter it is about (where `vpipe validate` points) and why.
+struct ParamProblem {
+  std::string param;
+  std::string message;  // empty: no problem
+  explicit operator bool() const { return !message.empty(); }
+};
+
+// A check over a stage's whole settings that ranges cannot express: odd sizes, ordered pairs,
+// parameters that need each other. `vpipe validate` runs it on every stage's settings.
+struct SettingsRule {
+  std::string doc;
+  std::function<ParamProblem(const Params& params)> check;
+};
 
 class VP_API Contract {
  public:
@@ -32,27 +61,61 @@ class VP_API Contract {
 
   template <PayloadType T>
   Contract& input(std::string name, std::string doc) {
-    return add_input({std::move(name), PayloadTraits<T>::name, std::move(doc), true});
+    return add_input({std::move(name), type_info_of<T>().name, std::move(doc), true});
   }
   template <PayloadType T>
   Contract& optional_input(std::string name, std::string doc) {
-    return add_input({std::move(name), PayloadTraits<T>::name, std::move(doc), false});
+    return add_input({std::move(name), type_info_of<T>().name, std::move(doc), false});
   }
   // Accept any number of inputs, of any type, under any port names (for sinks such as io.JsonLines).
   Contract& any_inputs(std::string doc);
 
   template <PayloadType T>
   Contract& output(std::string name, std::string doc) {
-    return add_output({std::move(name), PayloadTraits<T>::name, std::move(doc), true});
+    return add_output({std::move(name), type_info_of<T>().name, std::move(doc), true});
   }
 
-  // Parameters with a default; the type follows the default's C++ type.
-  ParamSpec& param(std::string name, bool default_value, std::string doc);
-  ParamSpec& param(std::string name, int default_value, std::string doc);
-  ParamSpec& param(std::string name, double default_value, std::string doc);
-  ParamSpec& param(std::string name, const char* default_value, std::string doc);
+  // A parameter with a default, bound to `member` of the stage's settings struct S; its type
+  // follows the member's (bool, an integer, a floating-point number or std::string).
+  template <class S, class T>
+  ParamSpec& param(std::string name, T S::*member, std::type_identity_t<T> default_value, std::string doc) {
+    ParamSpec& spec = bind(std::move(name), member, std::move(doc));
+    spec.default_value = stored(default_value);
+    return spec;
+  }
   // A parameter the pipeline must set.
-  ParamSpec& required_param(std::string name, ParamType type, std::string doc);
+  template <class S, class T>
+  ParamSpec& required_param(std::string name, T S::*member, std::string doc) {
+    return bind(std::move(name), member, std::move(doc));
+  }
+  // A string parameter naming one of `choices`, bound to a member holding the chosen value (an
+  // enum, a flag): c.choice("polarity", &S::polarity, Polarity::automatic, {{"auto", Polarity::automatic}, ...}, doc).
+  template <class S, class T>
+  ParamSpec& choice(std::string name, T S::*member, std::type_identity_t<T> default_value,
+                    std::vector<std::pair<std::string, T>> choices, std::string doc) {
+    ParamSpec spec;
+    spec.type = ParamType::string;
+    spec.doc = std::move(doc);
+    spec.settings_type = &typeid(S);
+    for (const auto& [text, value] : choices) {
+      spec.choices.push_back(text);
+      if (value == default_value && !spec.default_value) spec.default_value = ParamValue(text);
+    }
+    if (!spec.default_value) throw Error("parameter '" + name + "': its default is not among its choices");
+    spec.assign = [member, choices](void* settings, const ParamValue& value) {
+      for (const auto& [text, v] : choices) {
+        if (std::get<std::string>(value) == text) static_cast<S*>(settings)->*member = v;
+      }
+    };
+    spec.name = std::move(name);
+    return add_param(std::move(spec));
+  }
+
+  // A rule over the settings (see SettingsRule); `check` returns {} when they are sound.
+  template <class S, class F>
+  Contract& rule(std::string doc, F check) {
+    return add_rule({std::move(doc), [check](const Params& p) -> ParamProblem { return check(p.settings<S>()); }});
+  }
 
   Contract& serial();
   Contract& once_per_run();
@@ -62,6 +125,7 @@ class VP_API Contract {
   const std::vector<PortSpec>& inputs() const { return inputs_; }
   const std::vector<PortSpec>& outputs() const { return outputs_; }
   const std::deque<ParamSpec>& params() const { return params_; }
+  const std::vector<SettingsRule>& rules() const { return rules_; }
   Execution execution() const { return execution_; }
   bool accepts_any_inputs() const { return any_inputs_; }
   const std::string& any_inputs_doc() const { return any_inputs_doc_; }
@@ -70,14 +134,39 @@ class VP_API Contract {
   const ParamSpec* find_param(std::string_view name) const;
 
  private:
+  template <class S, class T>
+  ParamSpec& bind(std::string name, T S::*member, std::string doc) {
+    ParamSpec spec;
+    spec.type = param_type_of<T>();
+    spec.doc = std::move(doc);
+    spec.settings_type = &typeid(S);
+    spec.assign = [member, name](void* settings, const ParamValue& value) {
+      static_cast<S*>(settings)->*member = param_value_as<T>(value, name);
+    };
+    spec.name = std::move(name);
+    return add_param(std::move(spec));
+  }
+  template <class T>
+  static ParamValue stored(const T& value) {
+    if constexpr (std::is_same_v<T, bool> || std::is_same_v<T, std::string>) {
+      return ParamValue(value);
+    } else if constexpr (std::is_integral_v<T>) {
+      return ParamValue(static_cast<std::int64_t>(value));
+    } else {
+      return ParamValue(static_cast<double>(value));
+    }
+  }
+
   Contract& add_input(PortSpec port);
   Contract& add_output(PortSpec port);
   ParamSpec& add_param(ParamSpec spec);
+  Contract& add_rule(SettingsRule rule);
 
   std::string doc_;
   std::vector<PortSpec> inputs_;
   std::vector<PortSpec> outputs_;
   std::deque<ParamSpec> params_;  // deque: param() hands out references that later params keep valid
+  std::vector<SettingsRule> rules_;
   Execution execution_ = Execution::per_worker;
   bool any_inputs_ = false;
   std::string any_inputs_doc_;

@@ -12,7 +12,11 @@
 namespace vp {
 
 // Writes `bytes` to `path` atomically, creating parent folders. Throws vp::Error naming the file.
-void write_file_atomically(const std::filesystem::path& path, std::string_view bytes);
+VP_API void write_file_atomically(const std::filesystem::path& path, std::string_view bytes);
+
+// `dir / relative`, where `relative` comes from data (an item's key, a view's name): throws
+// vp::Error if it is absolute or climbs out of `dir` with "..". Keys with '/' make subfolders.
+VP_API std::filesystem::path path_inside(const std::filesystem::path& dir, const std::filesystem::path& relative);
 
 // A file written line by line (for streams of records) that only takes its final name on commit().
 // Until then it lives at `<path>.partial`, flushed after every write, so a crash leaves whole

@@ -20,8 +20,9 @@
 namespace vp {
 
 // Major: incompatible changes to the SDK's classes. Minor: additions a newer host can still load.
-inline constexpr std::uint32_t kAbiMajor = 1;
-inline constexpr std::uint32_t kAbiMinor = 1;  // 1.1 added drawable types (Registrar::add_type_drawing)
+// 2.0: payloads carry their type's description; parameters are bound to settings structs.
+inline constexpr std::uint32_t kAbiMajor = 2;
+inline constexpr std::uint32_t kAbiMinor = 0;
 
 using StageFactory = std::unique_ptr<Stage> (*)();
 using SourceFactory = std::unique_ptr<Source> (*)();
@@ -52,10 +53,10 @@ class VP_API Registrar {
     add_sink(
         std::move(type), &S::declare, +[]() -> std::unique_ptr<Sink> { return std::make_unique<S>(); });
   }
+  // Registers payload type T (and with it vp.Views<T>).
   template <PayloadType T>
   void type() {
     add_type(type_info_of<T>());
-    if constexpr (Drawable<T>) add_type_drawing(PayloadTraits<T>::name, draw_fn_of<T>());
   }
 
  protected:
@@ -64,8 +65,6 @@ class VP_API Registrar {
   virtual void add_sink(std::string type, DeclareFn declare, SinkFactory make) = 0;
   virtual void add_type(const TypeInfo& info) = 0;
   // New virtuals go last, so that the vtable of plugins built against an older minor is a prefix.
-  // Since 1.1: called after add_type for a type that has a to_image.
-  virtual void add_type_drawing(const char* type, DrawFn draw) = 0;
 };
 
 }  // namespace vp

@@ -12,6 +12,7 @@
 #include <vp/contract.hpp>
 #include <vp/export.hpp>
 #include <vp/item.hpp>
+#include <vp/log.hpp>
 #include <vp/params.hpp>
 #include <vp/payload.hpp>
 
@@ -23,6 +24,9 @@ class VP_API Context {
   virtual ~Context();
 
   virtual const ItemSpec& item() const = 0;
+  // The view being processed: inside a map over the item's views, that view; elsewhere the item's
+  // first (or only) view, empty for once-per-run stages. Where a stage's values came from.
+  virtual const View& view() const = 0;
   // The payload on an input port, or nullptr if the port is unconnected or its producer failed.
   virtual const Payload* find_input(std::string_view port) const = 0;
   // The names of the connected inputs (for stages and sinks that accept any inputs).
@@ -40,7 +44,7 @@ class VP_API Context {
     if (p == nullptr) throw Error("input '" + std::string(port) + "' is not connected");
     const T* value = p->get<T>();
     if (value == nullptr) {
-      throw Error("input '" + std::string(port) + "' carries " + p->type() + ", not " + PayloadTraits<T>::name);
+      throw Error("input '" + std::string(port) + "' carries " + p->type() + ", not " + PayloadTraits<T>::name());
     }
     return *value;
   }
@@ -68,7 +72,7 @@ class VP_API Source : public Stage {
 };
 
 enum class ItemStatus { ok, failed, resumed };
-const char* to_string(ItemStatus status);
+VP_API const char* to_string(ItemStatus status);
 
 struct StageTiming {
   std::string stage;
@@ -104,9 +108,5 @@ class VP_API Sink {
   // the sink must then leave nothing that looks like a complete result.
   virtual void close(bool complete);
 };
-
-// Messages for the user, through the host (which honours --quiet).
-void log_info(std::string_view message);
-void log_warning(std::string_view message);
 
 }  // namespace vp

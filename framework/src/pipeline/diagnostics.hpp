@@ -13,7 +13,7 @@ struct SourceLocation {
 };
 
 struct Diagnostic {
-  enum class Severity { error, warning };
+  enum class Severity { error, warning, note };
   Severity severity = Severity::error;
   SourceLocation where;
   std::string stage;  // "id (type)" or empty for pipeline-wide problems
@@ -26,6 +26,8 @@ class Diagnostics {
  public:
   void error(SourceLocation where, std::string stage, std::string message);
   void warning(SourceLocation where, std::string stage, std::string message);
+  // What a run will need that `vpipe validate` was not given (a required variable's value).
+  void note(SourceLocation where, std::string stage, std::string message);
 
   bool has_errors() const;
   std::size_t error_count() const;

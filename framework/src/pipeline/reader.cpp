@@ -2,6 +2,7 @@
 // with its location, and keeps going so that one run of `vpipe validate` shows them all.
 #include <yaml-cpp/yaml.h>
 
+#include <filesystem>
 #include <fstream>
 #include <regex>
 #include <set>
@@ -9,12 +10,46 @@
 
 #include "pipeline/document.hpp"
 #include "pipeline/suggest.hpp"
+#include "util/join.hpp"
 
 namespace vp::engine {
 
 namespace {
 
 const std::regex kIdPattern(R"([A-Za-z_][A-Za-z0-9_\-]*)");
+
+// Deeper flow nesting than this is not a pipeline (one needs 3 or 4 levels), and yaml-cpp's
+// recursive parser would only say "bad file" about it.
+constexpr int kMaxFlowDepth = 64;
+
+// Where flow collections ([ or {, outside quotes and comments) nest deeper than kMaxFlowDepth.
+std::optional<SourceLocation> too_deep(const std::string& text, const std::string& file) {
+  int depth = 0, line = 1, column = 0;
+  char quote = 0;
+  bool comment = false;
+  for (char c : text) {
+    ++column;
+    if (c == '\n') {
+      ++line;
+      column = 0;
+      comment = false;
+      continue;
+    }
+    if (comment) continue;
+    if (quote != 0) {
+      if (c == quote) quote = 0;
+    } else if (c == '"' || c == '\'') {
+      quote = c;
+    } else if (c == '#') {
+      comment = true;
+    } else if (c == '[' || c == '{') {
+      if (++depth > kMaxFlowDepth) return SourceLocation{file, line, column};
+    } else if ((c == ']' || c == '}') && depth > 0) {
+      --depth;
+    }
+  }
+  return std::nullopt;
+}
 
 class Reader {
  public:
@@ -23,6 +58,11 @@ class Reader {
 
   PipelineDocument read(const std::string& text) {
     doc_.file = file_;
+    if (auto deep = too_deep(text, file_)) {
+      diag_.error(*deep, "",
+                  "malformed YAML: collections nested more than " + std::to_string(kMaxFlowDepth) + " levels deep");
+      return doc_;
+    }
     YAML::Node root;
     try {
       root = YAML::Load(text);
@@ -45,12 +85,12 @@ class Reader {
     if (YAML::Node n = root["doc"]; n) doc_.doc = scalar(n, "", "doc");
 
     if (YAML::Node src = root["source"]; src && !src.IsNull()) {
-      doc_.source = read_node(src, NodeRole::source, 0);
+      doc_.source = read_node(src, NodeKind::source, 0, "");
     } else {
       diag_.error(at(root.Mark()), "", "no 'source:' (for example {type: io.ImageFolder, params: {dir: ${input}}})");
     }
-    read_list(root["stages"], NodeRole::stage, doc_.stages, "stages");
-    read_list(root["sinks"], NodeRole::sink, doc_.sinks, "sinks");
+    read_stages(root["stages"], "");
+    read_sinks(root["sinks"]);
     apply_overrides();
     return doc_;
   }
@@ -77,55 +117,141 @@ class Reader {
     return true;
   }
 
+  // `variables:` maps each name to a default (`scale: 0.5`), to nothing (a value the run must be
+  // given), or to {default, doc, required}. Defaults may use other variables.
   void read_variables(const YAML::Node& vars) {
-    if (vars && !vars.IsNull()) {
-      if (!vars.IsMap()) {
-        diag_.error(at(vars.Mark()), "", "'variables' must be a mapping of names to default values");
-      } else {
-        for (auto it = vars.begin(); it != vars.end(); ++it) {
-          std::string name = it->first.Scalar();
-          if (!it->second.IsScalar() && !it->second.IsNull()) {
-            diag_.error(at(it->second.Mark()), "", "variable '" + name + "' must have a scalar default");
-            continue;
-          }
-          declared_.insert(name);
-          variables_[name] = it->second.IsNull() ? std::string() : it->second.Scalar();
-        }
-      }
+    for (const char* builtin : {"input", "output"}) {
+      variables_[builtin] = Variable{{builtin, std::string("--") + builtin + " DIR", true, {}}, std::nullopt, {}};
     }
-    for (const auto& [key, value] : options_.set) {
-      if (key.find('.') == std::string::npos) variables_[key] = value;
+    if (!vars || vars.IsNull()) return;
+    if (!vars.IsMap()) {
+      diag_.error(at(vars.Mark()), "", "'variables' must map names to defaults or to {default, doc, required}");
+      return;
+    }
+    check_duplicates(vars, "", "variable");
+    for (auto it = vars.begin(); it != vars.end(); ++it) {
+      Variable v;
+      v.spec.name = it->first.Scalar();
+      v.spec.at = at(it->first.Mark());
+      const YAML::Node& value = it->second;
+      if (value.IsNull()) {
+        v.spec.required = true;
+      } else if (value.IsScalar()) {
+        v.default_text = value.Scalar();
+        v.default_at = at(value.Mark());
+      } else if (value.IsMap()) {
+        check_keys(value, {"default", "doc", "required"}, "");
+        if (YAML::Node d = value["doc"]; d && d.IsScalar()) v.spec.doc = d.Scalar();
+        if (YAML::Node d = value["default"]; d) {
+          if (d.IsScalar()) {
+            v.default_text = d.Scalar();
+            v.default_at = at(d.Mark());
+          } else {
+            diag_.error(at(d.Mark()), "", "variable '" + v.spec.name + "': 'default' must be a single value");
+          }
+        }
+        v.spec.required = !v.default_text;
+        if (YAML::Node r = value["required"]; r) {
+          bool required = r.IsScalar() && (r.Scalar() == "true" || r.Scalar() == "yes");
+          if (!required && !v.default_text) {
+            diag_.error(at(r.Mark()), "", "variable '" + v.spec.name + "' is not required but has no default");
+          }
+          if (required && v.default_text) {
+            diag_.error(at(r.Mark()), "", "variable '" + v.spec.name + "' is required but has a default");
+          }
+        }
+      } else {
+        diag_.error(at(value.Mark()), "",
+                    "variable '" + v.spec.name + "' must have a default value or {default, doc, required}");
+        continue;
+      }
+      doc_.variables.push_back(v.spec);
+      variables_[v.spec.name] = std::move(v);
     }
   }
 
-  void read_list(const YAML::Node& list, NodeRole role, std::vector<NodeSpec>& out, const char* what) {
+  void read_stages(const YAML::Node& list, const std::string& map) {
     if (!list || list.IsNull()) return;
     if (!list.IsSequence()) {
-      diag_.error(at(list.Mark()), "", std::string("'") + what + "' must be a list (each entry starting with '-')");
+      diag_.error(at(list.Mark()), "", "'stages' must be a list (each entry starting with '-')");
       return;
     }
     int index = 0;
     for (const YAML::Node& n : list) {
-      if (auto node = read_node(n, role, index++)) out.push_back(std::move(*node));
+      if (n.IsMap() && n["map"]) {
+        read_map(n, map);
+      } else if (auto node = read_node(n, NodeKind::stage, index, map)) {
+        doc_.stages.push_back(std::move(*node));
+      }
+      ++index;
     }
   }
 
-  std::optional<NodeSpec> read_node(const YAML::Node& n, NodeRole role, int index) {
+  void read_sinks(const YAML::Node& list) {
+    if (!list || list.IsNull()) return;
+    if (!list.IsSequence()) {
+      diag_.error(at(list.Mark()), "", "'sinks' must be a list (each entry starting with '-')");
+      return;
+    }
+    int index = 0;
+    for (const YAML::Node& n : list) {
+      if (auto node = read_node(n, NodeKind::sink, index++, "")) doc_.sinks.push_back(std::move(*node));
+    }
+  }
+
+  // `- {id: each_view, map: source.views, stages: [...]}`
+  void read_map(const YAML::Node& n, const std::string& outer) {
+    MapSpec m;
+    m.at = at(n.Mark());
+    check_keys(n, {"id", "map", "stages", "doc"}, "");
+    if (YAML::Node id = n["id"]; id) {
+      m.id = scalar(id, "", "id");
+      m.id_at = at(id.Mark());
+      if (!std::regex_match(m.id, kIdPattern)) {
+        diag_.error(m.id_at, "", "map id '" + m.id + "' must be a name of letters, digits, '_' and '-'");
+      }
+    } else {
+      diag_.error(m.at, "", "map has no 'id' (its stages take each view's value from '<id>.each')");
+    }
+    if (!outer.empty()) {
+      diag_.error(m.at, m.id, "a map cannot run inside another map ('" + outer + "'): map over the views once");
+      return;
+    }
+    YAML::Node over = n["map"];
+    m.over.port = "map";
+    m.over.port_at = at(over.Mark());
+    m.over.value_at = at(over.Mark());
+    std::string from = scalar(over, m.id, "map");
+    if (!split_reference(from, m.over)) {
+      diag_.error(m.over.value_at, m.id,
+                  "map: '" + from + "' is not of the form 'stage.port' (for example source.views)");
+    }
+    YAML::Node stages = n["stages"];
+    if (!stages || !stages.IsSequence() || stages.size() == 0) {
+      diag_.error(m.at, m.id, "a map needs a list of 'stages' to run once per view");
+    } else {
+      read_stages(stages, m.id);
+    }
+    doc_.maps.push_back(std::move(m));
+  }
+
+  std::optional<NodeSpec> read_node(const YAML::Node& n, NodeKind kind, int index, const std::string& map) {
     if (!n.IsMap()) {
       diag_.error(at(n.Mark()), "", "a stage must be a mapping with 'id', 'type', 'in' and 'params'");
       return std::nullopt;
     }
     NodeSpec node;
-    node.role = role;
+    node.kind = kind;
+    node.map = map;
     node.at = at(n.Mark());
-    switch (role) {
-      case NodeRole::source:
+    switch (kind) {
+      case NodeKind::source:
         check_keys(n, {"type", "params", "doc"}, "source");
         node.id = "source";
         node.id_at = node.at;
         break;
-      case NodeRole::stage: check_keys(n, {"id", "type", "in", "params", "doc"}, ""); break;
-      case NodeRole::sink:
+      case NodeKind::stage: check_keys(n, {"id", "type", "in", "params", "doc"}, ""); break;
+      case NodeKind::sink:
         check_keys(n, {"id", "type", "in", "params", "doc"}, "");
         node.id = "sink" + std::to_string(index + 1);
         node.id_at = node.at;
@@ -137,7 +263,7 @@ class Reader {
       if (!std::regex_match(node.id, kIdPattern)) {
         diag_.error(node.id_at, "", "stage id '" + node.id + "' must be a name of letters, digits, '_' and '-'");
       }
-    } else if (role == NodeRole::stage) {
+    } else if (kind == NodeKind::stage) {
       diag_.error(node.at, "", "stage has no 'id'");
     }
     node.type_at = node.at;  // an empty or missing type is reported by the validator
@@ -148,6 +274,14 @@ class Reader {
     read_inputs(n["in"], node);
     read_params(n["params"], node);
     return node;
+  }
+
+  static bool split_reference(const std::string& from, Wire& w) {
+    auto dot = from.find('.');
+    if (dot == std::string::npos || dot == 0 || dot + 1 == from.size()) return false;
+    w.from_node = from.substr(0, dot);
+    w.from_port = from.substr(dot + 1);
+    return true;
   }
 
   void read_inputs(const YAML::Node& in, NodeSpec& node) {
@@ -163,13 +297,10 @@ class Reader {
       w.port_at = at(it->first.Mark());
       w.value_at = at(it->second.Mark());
       std::string from = scalar(it->second, node.label(), "input '" + w.port + "'");
-      auto dot = from.find('.');
-      if (dot == std::string::npos || dot == 0 || dot + 1 == from.size()) {
+      if (!split_reference(from, w)) {
         diag_.error(w.value_at, node.label(), "input '" + w.port + "': '" + from + "' is not of the form 'stage.port'");
         continue;
       }
-      w.from_node = from.substr(0, dot);
-      w.from_port = from.substr(dot + 1);
       node.inputs.push_back(std::move(w));
     }
   }
@@ -187,7 +318,7 @@ class Reader {
       p.key_at = at(it->first.Mark());
       p.value_at = at(it->second.Mark());
       p.scalar = it->second.IsScalar();
-      if (p.scalar) p.text = substitute(it->second.Scalar(), p.value_at, node.label());
+      if (p.scalar) p.text = substitute(it->second.Scalar(), p.value_at, node.label(), &p.placeholder);
       node.params.push_back(std::move(p));
     }
   }
@@ -222,11 +353,13 @@ class Reader {
       diag_.error(at(n.Mark()), stage, what + " must be a single value");
       return {};
     }
-    return substitute(n.Scalar(), at(n.Mark()), stage);
+    return substitute(n.Scalar(), at(n.Mark()), stage, nullptr);
   }
 
-  // Replaces ${name} with the variable's value and $$ with $.
-  std::string substitute(const std::string& text, const SourceLocation& where, const std::string& stage) {
+  // Replaces ${name} with the variable's value and $$ with $. `placeholder` (if given) is set
+  // when a variable without a value was replaced by its placeholder.
+  std::string substitute(const std::string& text, const SourceLocation& where, const std::string& stage,
+                         bool* placeholder) {
     std::string out;
     std::size_t i = 0;
     while (i < text.size()) {
@@ -246,28 +379,63 @@ class Reader {
       }
       std::string name = text.substr(i + 2, close - i - 2);
       i = close + 1;
-      used_.insert(name);
-      if (auto v = variables_.find(name); v != variables_.end()) {
-        out += v->second;
-      } else if (options_.io_placeholders && (name == "input" || name == "output")) {
-        out += "<" + name + ">";
-      } else {
-        diag_.error(where, stage, undefined_message(name));
-      }
+      out += value_of(name, where, stage, placeholder);
     }
     return out;
   }
 
+  struct Variable {
+    VariableSpec spec;
+    std::optional<std::string> default_text;  // as written, variables not yet substituted
+    SourceLocation default_at;
+  };
+
+  std::string value_of(const std::string& name, const SourceLocation& where, const std::string& stage,
+                       bool* placeholder) {
+    used_.insert(name);
+    if (auto v = options_.set.find(name); v != options_.set.end()) return v->second;
+    auto var = variables_.find(name);
+    if (var == variables_.end()) {
+      diag_.error(where, stage, undefined_message(name));
+      return {};
+    }
+    const Variable& v = var->second;
+    if (v.default_text) {
+      if (std::find(expanding_.begin(), expanding_.end(), name) != expanding_.end()) {
+        diag_.error(
+            v.default_at, "",
+            "variable '" + name + "' is defined in terms of itself: " + join(expanding_, " -> ") + " -> " + name);
+        return {};
+      }
+      expanding_.push_back(name);
+      std::string value = substitute(*v.default_text, v.default_at, "", placeholder);
+      expanding_.pop_back();
+      return value;
+    }
+    std::string how = name == "input" || name == "output" ? "--" + name + " DIR" : "--set " + name + "=VALUE";
+    std::string what = v.spec.doc.empty() || name == "input" || name == "output" ? "" : " (" + v.spec.doc + ")";
+    if (!options_.placeholders) {
+      diag_.error(where, stage, "variable '${" + name + "}' has no value: pass " + how + what);
+      return {};
+    }
+    if (placeholder != nullptr) *placeholder = true;
+    if (name != "input" && name != "output" &&
+        std::none_of(doc_.needed.begin(), doc_.needed.end(), [&](const NeededVariable& n) { return n.name == name; })) {
+      doc_.needed.push_back({name, v.spec.doc, where});
+      diag_.note(where, "", "a run needs " + how + what);
+    }
+    return "<" + name + ">";
+  }
+
   std::string undefined_message(const std::string& name) const {
     std::string msg = "undefined variable '${" + name + "}'";
-    if (name == "input" || name == "output") return msg + " (pass --" + name + " DIR)";
     std::vector<std::string> known;
     for (const auto& [k, v] : variables_) known.push_back(k);
     std::string hint = did_you_mean(name, known);
-    return msg + (hint.empty() ? " (define it under 'variables:' or pass --set " + name + "=VALUE)" : hint);
+    return msg + (hint.empty() ? " (declare it under 'variables:' or pass --set " + name + "=VALUE)" : hint);
   }
 
-  // Applies `--set stage.param=value` and checks that every other --set names a variable in use.
+  // Applies `--set stage.param=value` and checks that every other --set names a variable.
   void apply_overrides() {
     const SourceLocation cli{"<command line>", 0, 0};
     std::vector<NodeSpec*> nodes;
@@ -278,11 +446,12 @@ class Reader {
       auto dot = key.find('.');
       if (dot == std::string::npos) {
         if (key == "input" || key == "output") {
-          if (!used_.count(key))
+          if (!used_.count(key)) {
             diag_.warning(cli, "", "--" + key + " is given but the pipeline does not use ${" + key + "}");
-        } else if (!used_.count(key) && !declared_.count(key)) {
+          }
+        } else if (!used_.count(key) && !variables_.count(key)) {
           std::vector<std::string> known(used_.begin(), used_.end());
-          known.insert(known.end(), declared_.begin(), declared_.end());
+          for (const auto& [k, v] : variables_) known.push_back(k);
           diag_.error(cli, "",
                       "--set " + key + ": the pipeline has no variable '" + key + "'" + did_you_mean(key, known));
         }
@@ -298,9 +467,10 @@ class Reader {
       }
       auto& params = (*it)->params;
       auto p = std::find_if(params.begin(), params.end(), [&](const ParamSetting& s) { return s.name == param; });
-      if (p == params.end()) p = params.insert(params.end(), ParamSetting{param, {}, true, cli, cli});
+      if (p == params.end()) p = params.insert(params.end(), ParamSetting{param, {}, true, false, cli, cli});
       p->text = value;
       p->scalar = true;
+      p->placeholder = false;
       p->key_at = p->value_at = cli;
     }
   }
@@ -309,8 +479,8 @@ class Reader {
   const ReadOptions& options_;
   Diagnostics& diag_;
   PipelineDocument doc_;
-  std::map<std::string, std::string> variables_;
-  std::set<std::string> declared_;
+  std::map<std::string, Variable> variables_;
+  std::vector<std::string> expanding_;  // variables whose defaults are being substituted, outermost first
   std::set<std::string> used_;
 };
 
@@ -322,11 +492,16 @@ PipelineDocument parse_pipeline(const std::string& text, const std::string& file
 }
 
 PipelineDocument read_pipeline_file(const std::string& path, const ReadOptions& options, Diagnostics& diagnostics) {
+  PipelineDocument doc;
+  doc.file = path;
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    diagnostics.error({path, 0, 0}, "", "is a folder, not a pipeline file (the shipped ones are in pipelines/)");
+    return doc;
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     diagnostics.error({path, 0, 0}, "", "cannot read the pipeline file (missing or unreadable)");
-    PipelineDocument doc;
-    doc.file = path;
     return doc;
   }
   std::stringstream text;

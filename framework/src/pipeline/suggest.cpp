@@ -29,6 +29,10 @@ std::string closest_match(std::string_view name, const std::vector<std::string>&
   std::size_t best_distance = 0;
   for (const std::string& c : candidates) {
     std::size_t d = edit_distance(name, c);
+    // "Canny" for "edges.Canny": a type named without its namespace.
+    if (std::size_t dot = c.rfind('.'); dot != std::string::npos && name.find('.') == std::string_view::npos) {
+      d = std::min(d, edit_distance(name, std::string_view(c).substr(dot + 1)));
+    }
     if (best.empty() || d < best_distance) {
       best = c;
       best_distance = d;

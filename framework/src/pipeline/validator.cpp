@@ -1,7 +1,9 @@
 #include "pipeline/validator.hpp"
 
 #include <algorithm>
+#include <filesystem>
 #include <map>
+#include <set>
 
 #include "pipeline/graph.hpp"
 #include "pipeline/param_values.hpp"
@@ -11,24 +13,6 @@
 namespace vp::engine {
 
 namespace {
-
-std::string role_name(NodeRole role) {
-  switch (role) {
-    case NodeRole::source: return "source";
-    case NodeRole::stage: return "stage";
-    case NodeRole::sink: return "sink";
-  }
-  return "?";
-}
-
-NodeKind kind_for(NodeRole role) {
-  switch (role) {
-    case NodeRole::source: return NodeKind::source;
-    case NodeRole::stage: return NodeKind::stage;
-    case NodeRole::sink: return NodeKind::sink;
-  }
-  return NodeKind::stage;
-}
 
 const char* where_listed(NodeKind kind) {
   switch (kind) {
@@ -45,6 +29,19 @@ std::vector<std::string> names_of(const auto& specs) {
   return out;
 }
 
+std::string views_of(const std::string& type) { return "vp.Views<" + type + ">"; }
+
+// Why `value` is not the path `kind` asks for, or "".
+std::string path_problem(PathKind kind, const std::string& value) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::file_status st = fs::status(value, ec);
+  if (!fs::exists(st)) return "'" + value + "' does not exist";
+  if (kind == PathKind::file && !fs::is_regular_file(st)) return "'" + value + "' is not a file";
+  if (kind == PathKind::folder && !fs::is_directory(st)) return "'" + value + "' is not a folder";
+  return {};
+}
+
 class Validator {
  public:
   Validator(const PipelineDocument& doc, const Registry& registry, Diagnostics& d)
@@ -54,42 +51,49 @@ class Validator {
     if (doc_.source) specs_.push_back(&*doc_.source);
     for (const NodeSpec& n : doc_.stages) specs_.push_back(&n);
     for (const NodeSpec& n : doc_.sinks) specs_.push_back(&n);
-
     nodes_.resize(specs_.size());
+    maps_.resize(doc_.maps.size());
+    map_of_.assign(specs_.size(), -1);
+
     check_ids();
     for (std::size_t i = 0; i < specs_.size(); ++i) resolve(i);
     for (std::size_t i = 0; i < specs_.size(); ++i) assign_outputs(i);
+    for (std::size_t m = 0; m < maps_.size(); ++m) resolve_map(m);
     for (std::size_t i = 0; i < specs_.size(); ++i) wire(i);
-    std::vector<std::size_t> order = order_stages();
+    std::vector<std::size_t> order = order_units();
+    if (!diag_.has_errors()) decide_runs_once(order);
     if (doc_.source && doc_.sinks.empty()) {
       diag_.warning(doc_.source->at, "", "the pipeline has no sinks: results are computed and then discarded");
     }
     if (diag_.has_errors()) return std::nullopt;
-    for (const PlanNode& n : nodes_) {
-      if (n.entry == nullptr) throw Error("internal error: node '" + n.id + "' has no type but no error was reported");
-    }
-
-    Plan plan;
-    plan.file = doc_.file;
-    plan.name = doc_.name;
-    plan.slot_types = slot_types_;
-    for (std::size_t i : order) plan.nodes.push_back(std::move(nodes_[i]));
-    for (std::size_t i = 0; i < specs_.size(); ++i) {
-      if (specs_[i]->role == NodeRole::sink) plan.sinks.push_back(std::move(nodes_[i]));
-    }
-    return plan;
+    return plan(order);
   }
 
  private:
+  bool is_map_unit(std::size_t unit) const { return unit >= specs_.size(); }
+  std::size_t unit_of(std::size_t node) const {
+    return map_of_[node] >= 0 ? specs_.size() + static_cast<std::size_t>(map_of_[node]) : node;
+  }
+  const std::string& unit_id(std::size_t unit) const {
+    return is_map_unit(unit) ? doc_.maps[unit - specs_.size()].id : specs_[unit]->id;
+  }
+
   void check_ids() {
-    std::map<std::string, const NodeSpec*> first;
-    for (const NodeSpec* s : specs_) {
-      if (s->id.empty()) continue;
-      auto [it, inserted] = first.emplace(s->id, s);
+    std::map<std::string, SourceLocation> first;
+    auto check = [&](const std::string& id, const SourceLocation& at, const std::string& label, bool is_source) {
+      if (id.empty()) return;
+      auto [it, inserted] = first.emplace(id, at);
       if (!inserted) {
-        std::string prior =
-            it->second->role == NodeRole::source ? "the source" : "line " + std::to_string(it->second->id_at.line);
-        diag_.error(s->id_at, s->label(), "duplicate stage id '" + s->id + "' (already used by " + prior + ")");
+        std::string prior = is_source ? "the source" : "line " + std::to_string(it->second.line);
+        diag_.error(at, label, "duplicate stage id '" + id + "' (already used by " + prior + ")");
+      }
+    };
+    for (const NodeSpec* s : specs_) check(s->id, s->id_at, s->label(), false);
+    for (const MapSpec& m : doc_.maps) check(m.id, m.id_at, m.id, false);
+    for (std::size_t i = 0; i < specs_.size(); ++i) {
+      if (specs_[i]->map.empty()) continue;
+      for (std::size_t m = 0; m < doc_.maps.size(); ++m) {
+        if (doc_.maps[m].id == specs_[i]->map) map_of_[i] = static_cast<int>(m);
       }
     }
   }
@@ -98,36 +102,36 @@ class Validator {
     const NodeSpec& s = *specs_[i];
     PlanNode& n = nodes_[i];
     n.id = s.id;
-    n.role = s.role;
+    n.map = map_of_[i];
     if (s.type.empty()) {
       diag_.error(s.type_at, s.id, "no 'type' given (`vpipe plugins` lists the types)");
       return;
     }
-    const StageEntry* e = registry_.find_stage(s.type);
-    NodeKind want = kind_for(s.role);
+    const NodeType* e = registry_.find_node_type(s.type);
     if (e == nullptr) {
       std::vector<std::string> same_kind;
-      for (const auto& [type, entry] : registry_.stages()) {
-        if (entry.kind == want) same_kind.push_back(type);
+      for (const auto& [type, entry] : registry_.node_types()) {
+        if (entry.kind == s.kind) same_kind.push_back(type);
       }
       std::string hint = did_you_mean(s.type, same_kind);
-      if (hint.empty()) hint = did_you_mean(s.type, registry_.stage_types());
+      if (hint.empty()) hint = did_you_mean(s.type, registry_.node_type_names());
       if (hint.empty()) hint = " (run `vpipe plugins` to list the stage types)";
-      diag_.error(s.type_at, s.id, "unknown " + role_name(s.role) + " type '" + s.type + "'" + hint);
+      diag_.error(s.type_at, s.id, std::string("unknown ") + to_string(s.kind) + " type '" + s.type + "'" + hint);
       return;
     }
-    if (e->kind != want) {
+    if (e->kind != s.kind) {
       diag_.error(s.type_at, s.id,
-                  "'" + s.type + "' is a " + to_string(e->kind) + ", not a " + role_name(s.role) + ": " +
+                  "'" + s.type + "' is a " + to_string(e->kind) + ", not a " + to_string(s.kind) + ": " +
                       where_listed(e->kind));
       return;
     }
-    n.entry = e;
+    n.type = e;
     n.params = read_params(s, e->contract);
   }
 
   Params read_params(const NodeSpec& s, const Contract& c) {
     std::map<std::string, ParamValue, std::less<>> values;
+    bool complete = true;  // every value known and sound: the stage's rules can judge them
     for (const ParamSetting& p : s.params) {
       const ParamSpec* spec = c.find_param(p.name);
       if (spec == nullptr) {
@@ -139,12 +143,25 @@ class Validator {
       if (!p.scalar) {
         diag_.error(p.value_at, s.label(),
                     "parameter '" + p.name + "' must be a single " + to_string(spec->type) + " value");
+        complete = false;
+        continue;
+      }
+      if (p.placeholder) {  // vpipe validate without the variable's value: judged when a run has it
+        complete = false;
+        if (spec->type == ParamType::string) values[p.name] = p.text;
         continue;
       }
       ParamValue v;
       if (std::string err = parse_param(*spec, p.text, v); !err.empty()) {
         diag_.error(p.value_at, s.label(), "parameter '" + p.name + "': " + err);
+        complete = false;
         continue;
+      }
+      if (spec->path != PathKind::none && !p.text.empty()) {
+        if (std::string why = path_problem(spec->path, p.text); !why.empty()) {
+          diag_.error(p.value_at, s.label(),
+                      "parameter '" + p.name + "': " + why + " (it must be " + to_string(spec->path) + ")");
+        }
       }
       values[p.name] = std::move(v);
     }
@@ -156,18 +173,51 @@ class Validator {
                               [&](const ParamSetting& p) { return p.name == spec.name; })) {
         diag_.error(s.at, s.label(),
                     "missing required parameter '" + spec.name + "' (" + to_string(spec.type) + ": " + spec.doc + ")");
+        complete = false;
       }
     }
-    return Params(std::move(values));
+    Params params(std::move(values), &c.params());
+    if (complete) check_rules(s, c, params);
+    return params;
+  }
+
+  // The stage's own rules over its settings, reported where the parameter they name is set.
+  void check_rules(const NodeSpec& s, const Contract& c, const Params& params) {
+    for (const SettingsRule& rule : c.rules()) {
+      ParamProblem problem;
+      try {
+        problem = rule.check(params);
+      } catch (const std::exception& e) {
+        problem = {"", "checking '" + rule.doc + "' failed: " + e.what()};
+      }
+      if (!problem) continue;
+      auto set = std::find_if(s.params.begin(), s.params.end(),
+                              [&](const ParamSetting& p) { return p.name == problem.param; });
+      SourceLocation where = set != s.params.end() ? set->value_at : s.at;
+      std::string what = problem.param.empty() ? "" : "parameter '" + problem.param + "': ";
+      diag_.error(where, s.label(), what + problem.message);
+    }
   }
 
   void assign_outputs(std::size_t i) {
     PlanNode& n = nodes_[i];
-    if (n.entry == nullptr) return;
-    for (const PortSpec& out : n.entry->contract.outputs()) {
+    if (n.type == nullptr) return;
+    for (const PortSpec& out : n.type->contract.outputs()) {
       int slot = static_cast<int>(slot_types_.size());
-      slot_types_.push_back(out.type);
-      n.outputs.push_back({out.name, slot});
+      if (n.map < 0) {
+        slot_types_.push_back(out.type);
+        n.outputs.push_back({out.name, slot, false});
+        continue;
+      }
+      // Inside a map: a slot per view, gathered after the views into the item's vp.Views<T>.
+      PlanMap& m = maps_[static_cast<std::size_t>(n.map)];
+      int local = static_cast<int>(m.local_types.size());
+      m.local_types.push_back(out.type);
+      slot_types_.push_back(views_of(out.type));
+      n.outputs.push_back({out.name, local, true});
+      const TypeEntry* element = registry_.find_payload_type(out.type);
+      m.gather.push_back({local, slot, element != nullptr ? element->info : nullptr});
+      gathered_[{i, out.name}] = slot;
     }
   }
 
@@ -177,74 +227,160 @@ class Validator {
     }
     return specs_.size();
   }
+  int find_map(const std::string& id) const {
+    for (std::size_t m = 0; m < doc_.maps.size(); ++m) {
+      if (doc_.maps[m].id == id) return static_cast<int>(m);
+    }
+    return -1;
+  }
+
+  // The item slot of a producer's output as seen from outside any map (gathered when it runs in
+  // one), its type, or nullopt after reporting why there is none.
+  struct Source {
+    std::size_t node;
+    const PortBinding* port;
+  };
+  std::optional<Source> producer_of(const Wire& w, const std::string& what, const std::string& label) {
+    std::size_t j = find_node(w.from_node);
+    if (j == specs_.size()) {
+      std::vector<std::string> ids;
+      for (const NodeSpec* o : specs_) {
+        if (o->kind != NodeKind::sink) ids.push_back(o->id);
+      }
+      for (const MapSpec& m : doc_.maps) ids.push_back(m.id);
+      diag_.error(w.value_at, label,
+                  what + ": unknown stage '" + w.from_node + "' in '" + w.from_node + "." + w.from_port + "'" +
+                      did_you_mean(w.from_node, ids));
+      return std::nullopt;
+    }
+    if (specs_[j]->kind == NodeKind::sink) {
+      diag_.error(w.value_at, label, what + ": '" + w.from_node + "' is a sink and has no outputs");
+      return std::nullopt;
+    }
+    const PlanNode& producer = nodes_[j];
+    if (producer.type == nullptr) return std::nullopt;  // its unknown type is reported already
+    auto out = std::find_if(producer.outputs.begin(), producer.outputs.end(),
+                            [&](const PortBinding& b) { return b.port == w.from_port; });
+    if (out == producer.outputs.end()) {
+      std::vector<std::string> outs;
+      for (const PortBinding& b : producer.outputs) outs.push_back(b.port);
+      std::string hint = did_you_mean(w.from_port, outs);
+      if (hint.empty()) hint = outs.empty() ? " (it has no outputs)" : " (its outputs: " + join(outs) + ")";
+      diag_.error(w.value_at, label,
+                  what + ": stage '" + producer.label() + "' has no output '" + w.from_port + "'" + hint);
+      return std::nullopt;
+    }
+    return Source{j, &*out};
+  }
+
+  void resolve_map(std::size_t m) {
+    const MapSpec& spec = doc_.maps[m];
+    PlanMap& map = maps_[m];
+    map.id = spec.id;
+    map.over_text = spec.over.from_node + "." + spec.over.from_port;
+    if (spec.over.from_node.empty()) return;  // reported by the reader
+    if (find_map(spec.over.from_node) >= 0) {
+      diag_.error(spec.over.value_at, spec.id, "map: a map cannot run over another map's views");
+      return;
+    }
+    auto from = producer_of(spec.over, "map", spec.id);
+    if (!from) return;
+    if (map_of_[from->node] == static_cast<int>(m)) {
+      diag_.error(spec.over.value_at, spec.id, "map: '" + map.over_text + "' runs inside this map");
+      return;
+    }
+    map.over = slot_of(*from);
+    const std::string& type = slot_types_[static_cast<std::size_t>(map.over)];
+    const TypeEntry* entry = registry_.find_payload_type(type);
+    if (entry == nullptr || entry->info->element == nullptr) {
+      diag_.error(spec.over.value_at, spec.id,
+                  "map: '" + map.over_text + "' provides " + type +
+                      ", not a set of views to map over (a vp.Views<...>, such as source.views)");
+      map.over = -1;
+      return;
+    }
+    map.each = static_cast<int>(map.local_types.size());
+    map.local_types.push_back(entry->info->element->name);
+    unit_edges_.push_back({unit_of(from->node), specs_.size() + m});
+    over_node_[m] = from->node;
+  }
+
+  // The item slot an output is read from outside its map (its gathered vp.Views<T> when it runs
+  // in one).
+  int slot_of(const Source& from) const {
+    if (!from.port->local) return from.port->slot;
+    return gathered_.at({from.node, from.port->port});
+  }
 
   void wire(std::size_t i) {
     const NodeSpec& s = *specs_[i];
     PlanNode& n = nodes_[i];
     for (const Wire& w : s.inputs) {
       const PortSpec* port = nullptr;
-      if (n.entry != nullptr) {
-        port = n.entry->contract.find_input(w.port);
-        if (port == nullptr && !n.entry->contract.accepts_any_inputs()) {
-          std::string hint = did_you_mean(w.port, names_of(n.entry->contract.inputs()));
-          if (hint.empty())
-            hint = " (its inputs: " +
-                   (n.entry->contract.inputs().empty() ? std::string("none")
-                                                       : join(names_of(n.entry->contract.inputs()))) +
-                   ")";
+      if (n.type != nullptr) {
+        const Contract& c = n.type->contract;
+        port = c.find_input(w.port);
+        if (port == nullptr && !c.accepts_any_inputs()) {
+          std::string hint = did_you_mean(w.port, names_of(c.inputs()));
+          if (hint.empty()) {
+            hint = " (its inputs: " + (c.inputs().empty() ? std::string("none") : join(names_of(c.inputs()))) + ")";
+          }
           diag_.error(w.port_at, s.label(), "'" + s.type + "' has no input '" + w.port + "'" + hint);
           continue;
         }
       }
-      std::size_t j = find_node(w.from_node);
-      if (j == specs_.size()) {
-        std::vector<std::string> ids;
-        for (const NodeSpec* o : specs_) {
-          if (o->role != NodeRole::sink) ids.push_back(o->id);
+      const std::string what = "input '" + w.port + "'";
+      PortBinding binding{w.port, -1, false};
+      std::string provided;
+      if (int m = find_map(w.from_node); m >= 0) {
+        const PlanMap& map = maps_[static_cast<std::size_t>(m)];
+        if (w.from_port != "each") {
+          diag_.error(w.value_at, s.label(),
+                      what + ": map '" + map.id + "' has one output, 'each' (each view's value)" +
+                          did_you_mean(w.from_port, {"each"}));
+          continue;
+        }
+        if (map_of_[i] != m) {
+          diag_.error(
+              w.value_at, s.label(),
+              what + ": '" + map.id + ".each' is only defined for the stages listed under map '" + map.id + "'");
+          continue;
+        }
+        if (map.each < 0) continue;  // the map's own problem is reported already
+        binding.slot = map.each;
+        binding.local = true;
+        provided = map.local_types[static_cast<std::size_t>(map.each)];
+        depends_on_each_.insert(i);
+      } else {
+        auto from = producer_of(w, what, s.label());
+        if (!from) continue;
+        bool same_map = map_of_[i] >= 0 && map_of_[from->node] == map_of_[i];
+        if (same_map) {
+          binding.slot = from->port->slot;
+          binding.local = true;
+          provided = maps_[static_cast<std::size_t>(map_of_[i])].local_types[static_cast<std::size_t>(binding.slot)];
+          inner_edges_.push_back({from->node, i});
+        } else {
+          binding.slot = slot_of(*from);
+          provided = slot_types_[static_cast<std::size_t>(binding.slot)];
+          if (s.kind != NodeKind::sink) unit_edges_.push_back({unit_of(from->node), unit_of(i)});
+        }
+        producers_[i].push_back(from->node);
+      }
+      if (port != nullptr && port->type != provided) {
+        std::string hint;
+        if (provided == views_of(port->type)) {
+          hint = " (one per view: '" + w.from_node + "' runs in a map, so outside it its output is a set of views)";
         }
         diag_.error(w.value_at, s.label(),
-                    "input '" + w.port + "': unknown stage '" + w.from_node + "' in '" + w.from_node + "." +
-                        w.from_port + "'" + did_you_mean(w.from_node, ids));
+                    "type mismatch: " + what + " expects " + port->type + " but '" + w.from_node + "." + w.from_port +
+                        "' provides " + provided + hint);
         continue;
       }
-      if (specs_[j]->role == NodeRole::sink) {
-        diag_.error(w.value_at, s.label(),
-                    "input '" + w.port + "': '" + w.from_node + "' is a sink and has no outputs");
-        continue;
-      }
-      const PlanNode& producer = nodes_[j];
-      if (producer.entry == nullptr) continue;  // its unknown type is reported already
-      auto out = std::find_if(producer.outputs.begin(), producer.outputs.end(),
-                              [&](const PortBinding& b) { return b.port == w.from_port; });
-      if (out == producer.outputs.end()) {
-        std::vector<std::string> outs;
-        for (const PortBinding& b : producer.outputs) outs.push_back(b.port);
-        std::string hint = did_you_mean(w.from_port, outs);
-        if (hint.empty()) hint = outs.empty() ? " (it has no outputs)" : " (its outputs: " + join(outs) + ")";
-        diag_.error(
-            w.value_at, s.label(),
-            "input '" + w.port + "': stage '" + producer.label() + "' has no output '" + w.from_port + "'" + hint);
-        continue;
-      }
-      const std::string& provided = slot_types_[out->slot];
-      if (port != nullptr && port->type != provided) {
-        diag_.error(w.value_at, s.label(),
-                    "type mismatch: input '" + w.port + "' expects " + port->type + " but '" + w.from_node + "." +
-                        w.from_port + "' provides " + provided);
-        continue;
-      }
-      if (n.entry != nullptr && n.execution() == Execution::once_per_run &&
-          producer.execution() != Execution::once_per_run) {
-        diag_.error(w.value_at, s.label(),
-                    "input '" + w.port + "': a stage that runs once per run cannot take per-item values from '" +
-                        producer.id + "'");
-        continue;
-      }
-      n.inputs.push_back({w.port, out->slot});
-      if (s.role != NodeRole::sink) edges_.push_back({j, i});
+      n.inputs.push_back(binding);
     }
-    if (n.entry == nullptr) return;
-    for (const PortSpec& p : n.entry->contract.inputs()) {
+    if (n.type == nullptr) return;
+    for (const PortSpec& p : n.type->contract.inputs()) {
       bool wired = std::any_of(s.inputs.begin(), s.inputs.end(), [&](const Wire& w) { return w.port == p.name; });
       if (p.required && !wired) {
         diag_.error(s.at, s.label(), "missing required input '" + p.name + "' (" + p.type + ": " + p.doc + ")");
@@ -252,20 +388,138 @@ class Validator {
     }
   }
 
-  std::vector<std::size_t> order_stages() {
+  // Units are the nodes outside maps and the maps (each with its stages); they are ordered first,
+  // then each map's stages among themselves. Returns the units in order.
+  std::vector<std::size_t> order_units() {
     std::vector<std::size_t> members;
     for (std::size_t i = 0; i < specs_.size(); ++i) {
-      if (specs_[i]->role != NodeRole::sink) members.push_back(i);
+      if (specs_[i]->kind != NodeKind::sink && map_of_[i] < 0) members.push_back(i);
     }
-    GraphOrder result = topological_order(members, edges_);
-    for (const std::vector<std::size_t>& cycle : result.cycles) {
-      std::string path;
-      for (std::size_t k : cycle) path += specs_[k]->id + " -> ";
-      path += specs_[cycle.front()]->id;
-      const NodeSpec& first = *specs_[*std::min_element(cycle.begin(), cycle.end())];
-      diag_.error(first.at, first.label(), "cycle between stages: " + path);
+    for (std::size_t m = 0; m < maps_.size(); ++m) members.push_back(specs_.size() + m);
+    GraphOrder top = topological_order(members, unit_edges_);
+    for (const std::vector<std::size_t>& cycle : top.cycles) report_cycle(cycle, [&](std::size_t u) { return u; });
+    inner_order_.resize(maps_.size());
+    for (std::size_t m = 0; m < maps_.size(); ++m) {
+      std::vector<std::size_t> inner;
+      for (std::size_t i = 0; i < specs_.size(); ++i) {
+        if (map_of_[i] == static_cast<int>(m)) inner.push_back(i);
+      }
+      GraphOrder order = topological_order(inner, inner_edges_);
+      for (const std::vector<std::size_t>& cycle : order.cycles) report_cycle(cycle, [](std::size_t u) { return u; });
+      inner_order_[m] = order.order;
     }
-    return result.order;
+    return top.order;
+  }
+
+  void report_cycle(const std::vector<std::size_t>& cycle, auto unit) {
+    std::string path;
+    for (std::size_t k : cycle) path += unit_id(unit(k)) + " -> ";
+    path += unit_id(unit(cycle.front()));
+    std::size_t first = *std::min_element(cycle.begin(), cycle.end());
+    if (is_map_unit(first)) {
+      const MapSpec& m = doc_.maps[first - specs_.size()];
+      diag_.error(m.at, m.id, "cycle between stages: " + path);
+    } else {
+      diag_.error(specs_[first]->at, specs_[first]->label(), "cycle between stages: " + path);
+    }
+  }
+
+  bool from_once(std::size_t producer) const {
+    return map_of_[producer] >= 0 ? maps_[static_cast<std::size_t>(map_of_[producer])].runs_once
+                                  : nodes_[producer].runs_once;
+  }
+
+  void decide_runs_once(const std::vector<std::size_t>& order) {
+    for (std::size_t unit : order) {
+      if (!is_map_unit(unit)) {
+        decide_node(unit);
+        continue;
+      }
+      const std::size_t m = unit - specs_.size();
+      PlanMap& map = maps_[m];
+      const MapSpec& spec = doc_.maps[m];
+      auto over = over_node_.find(m);
+      bool once = over != over_node_.end() && from_once(over->second);
+      for (std::size_t i : inner_order_[m]) {
+        for (std::size_t p : producers_[i]) {
+          if (map_of_[p] != static_cast<int>(m) && !from_once(p)) once = false;
+        }
+      }
+      map.runs_once = once;
+      for (std::size_t i : inner_order_[m]) {
+        PlanNode& n = nodes_[i];
+        const NodeSpec& s = *specs_[i];
+        n.runs_once = once;
+        if (n.execution() == Execution::serial) {
+          diag_.error(s.type_at, s.label(),
+                      "a serial stage cannot run in map '" + spec.id +
+                          "': it sees items in input order, and a map runs an item's views side by side");
+        } else if (n.execution() == Execution::once_per_run) {
+          diag_.error(s.type_at, s.label(),
+                      "a once-per-run stage cannot run in map '" + spec.id + "': list it outside the map");
+        }
+        // Stages of the map that need none of its views would run once per view for nothing.
+        bool uses_view = depends_on_each_.count(i) > 0;
+        for (std::size_t p : producers_[i]) {
+          if (map_of_[p] == static_cast<int>(m) && depends_on_each_.count(p)) uses_view = true;
+        }
+        if (uses_view) {
+          depends_on_each_.insert(i);
+        } else {
+          diag_.error(s.at, s.label(),
+                      "uses no view of map '" + spec.id + "' (neither '" + spec.id +
+                          ".each' nor a stage that does): list it outside the map");
+        }
+      }
+    }
+  }
+
+  void decide_node(std::size_t i) {
+    PlanNode& n = nodes_[i];
+    const NodeSpec& s = *specs_[i];
+    if (n.type == nullptr || s.kind != NodeKind::stage) return;
+    const bool all_once =
+        std::all_of(producers_[i].begin(), producers_[i].end(), [&](std::size_t p) { return from_once(p); });
+    if (n.execution() == Execution::once_per_run) {
+      n.runs_once = true;
+      for (std::size_t p : producers_[i]) {
+        if (from_once(p)) continue;
+        auto w =
+            std::find_if(s.inputs.begin(), s.inputs.end(), [&](const Wire& x) { return x.from_node == specs_[p]->id; });
+        diag_.error(w != s.inputs.end() ? w->value_at : s.at, s.label(),
+                    "input '" + (w != s.inputs.end() ? w->port : std::string("?")) +
+                        "': a stage that runs once per run cannot take per-item values from '" + specs_[p]->id + "'");
+      }
+      return;
+    }
+    n.runs_once = n.execution() == Execution::per_worker && !producers_[i].empty() && all_once;
+  }
+
+  Plan plan(const std::vector<std::size_t>& order) {
+    Plan plan;
+    plan.file = doc_.file;
+    plan.name = doc_.name;
+    plan.slot_types = slot_types_;
+    plan.needed = doc_.needed;
+    for (std::size_t unit : order) {
+      if (!is_map_unit(unit)) {
+        plan.nodes.push_back(std::move(nodes_[unit]));
+        continue;
+      }
+      const std::size_t m = unit - specs_.size();
+      for (std::size_t i : inner_order_[m]) {
+        maps_[m].nodes.push_back(plan.nodes.size());
+        plan.nodes.push_back(std::move(nodes_[i]));
+      }
+    }
+    plan.maps = std::move(maps_);
+    for (std::size_t i = 0; i < specs_.size(); ++i) {
+      if (specs_[i]->kind == NodeKind::sink) plan.sinks.push_back(std::move(nodes_[i]));
+    }
+    for (const PlanNode& n : plan.nodes) {
+      if (n.type == nullptr) throw Error("internal error: node '" + n.id + "' has no type but no error was reported");
+    }
+    return plan;
   }
 
   const PipelineDocument& doc_;
@@ -273,8 +527,15 @@ class Validator {
   Diagnostics& diag_;
   std::vector<const NodeSpec*> specs_;
   std::vector<PlanNode> nodes_;
+  std::vector<PlanMap> maps_;
+  std::vector<int> map_of_;  // by node: the map it runs in, or -1
   std::vector<std::string> slot_types_;
-  std::vector<Edge> edges_;
+  std::map<std::pair<std::size_t, std::string>, int> gathered_;  // (node, output) in a map -> its item slot
+  std::map<std::size_t, std::vector<std::size_t>> producers_;    // node -> the nodes it reads from
+  std::set<std::size_t> depends_on_each_;
+  std::map<std::size_t, std::size_t> over_node_;  // map -> the node whose views it runs over
+  std::vector<Edge> unit_edges_, inner_edges_;
+  std::vector<std::vector<std::size_t>> inner_order_;
 };
 
 }  // namespace

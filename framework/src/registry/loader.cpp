@@ -145,11 +145,11 @@ void load_plugin_files(Registry& registry, const std::vector<fs::path>& files) {
     record.loaded = why[i].empty();
     record.reason = why[i];
     if (record.loaded) {
-      for (const auto& [type, stage] : registry.stages()) {
-        if (stage.file == record.file) record.stage_types.push_back(type);
+      for (const auto& [type, node] : registry.node_types()) {
+        if (node.file == record.file) record.node_types.push_back(type);
       }
-      for (const auto& [name, type] : registry.types()) {
-        if (type.file == record.file) record.payload_types.push_back(name);
+      for (const auto& [name, type] : registry.payload_types()) {
+        if (type.file == record.file && type.info->views != nullptr) record.payload_types.push_back(name);
       }
     }
     registry.add_record(std::move(record));

@@ -1,15 +1,13 @@
 #include "registry/registry.hpp"
 
-#include "pipeline/param_values.hpp"
-
 #include <algorithm>
-#include <atomic>
-#include <cstring>
 #include <functional>
 #include <regex>
 #include <set>
 #include <vp/types/image.hpp>
 #include <vp/types/measurements.hpp>
+
+#include "pipeline/param_values.hpp"
 
 namespace vp::engine {
 
@@ -27,8 +25,8 @@ namespace {
 // Collects one plugin's declarations so that they can be checked before any is committed.
 class StagingRegistrar final : public Registrar {
  public:
-  std::vector<StageEntry> stages;
-  std::vector<TypeEntry> types;
+  std::vector<NodeType> nodes;
+  std::vector<const TypeInfo*> types;
 
  protected:
   void add_stage(std::string type, DeclareFn declare, StageFactory make) override {
@@ -40,17 +38,17 @@ class StagingRegistrar final : public Registrar {
   void add_sink(std::string type, DeclareFn declare, SinkFactory make) override {
     add(std::move(type), NodeKind::sink, declare).make_sink = make;
   }
-  void add_type(const TypeInfo& info) override { types.push_back(TypeEntry{info, nullptr, {}}); }
-  void add_type_drawing(const char* type, DrawFn draw) override {
-    auto it = std::find_if(types.begin(), types.end(),
-                           [&](const TypeEntry& t) { return std::strcmp(t.info.name, type) == 0; });
-    if (it == types.end()) throw Error(std::string("payload type '") + type + "' has a drawing but was not registered");
-    it->draw = draw;
+  void add_type(const TypeInfo& info) override {
+    if (info.views == nullptr) {
+      throw Error(std::string("payload type '") + info.name +
+                  "' is a set of views: register its element type, which brings it along");
+    }
+    types.push_back(&info);
   }
 
  private:
-  StageEntry& add(std::string type, NodeKind kind, DeclareFn declare) {
-    StageEntry e;
+  NodeType& add(std::string type, NodeKind kind, DeclareFn declare) {
+    NodeType e;
     e.type = std::move(type);
     e.kind = kind;
     static const std::regex kTypeName(R"([A-Za-z][A-Za-z0-9_]*(\.[A-Za-z][A-Za-z0-9_]*)+)");
@@ -62,13 +60,13 @@ class StagingRegistrar final : public Registrar {
     } catch (const std::exception& ex) {
       throw Error("declaring stage type '" + e.type + "' failed: " + ex.what());
     }
-    stages.push_back(std::move(e));
-    return stages.back();
+    nodes.push_back(std::move(e));
+    return nodes.back();
   }
 };
 
 // Empty when the contract is sound and every port's type is known.
-std::string contract_problem(const StageEntry& e, const std::function<bool(const std::string&)>& type_known) {
+std::string contract_problem(const NodeType& e, const std::function<bool(const std::string&)>& type_known) {
   auto where = [&](const std::string& what) { return "stage type '" + e.type + "': " + what; };
   for (const PortSpec& p : e.contract.inputs()) {
     if (!type_known(p.type)) return where("input '" + p.name + "' has unregistered type '" + p.type + "'");
@@ -78,12 +76,14 @@ std::string contract_problem(const StageEntry& e, const std::function<bool(const
   }
   if (e.kind == NodeKind::sink && !e.contract.outputs().empty()) return where("a sink cannot have outputs");
   if (e.kind == NodeKind::source && !e.contract.inputs().empty()) return where("a source cannot have inputs");
-  if (e.kind != NodeKind::stage && e.contract.execution() == Execution::once_per_run)
+  if (e.kind != NodeKind::stage && e.contract.execution() == Execution::once_per_run) {
     return where("only stages can run once per run");
+  }
   for (const ParamSpec& p : e.contract.params()) {
     if (p.min && p.max && *p.min > *p.max) return where("parameter '" + p.name + "' has an empty range");
-    if (!p.choices.empty() && p.type != ParamType::string)
-      return where("parameter '" + p.name + "' has choices but is not a string");
+    if ((!p.choices.empty() || p.path != PathKind::none) && p.type != ParamType::string) {
+      return where("parameter '" + p.name + "' has choices or names a path but is not a string");
+    }
     if (p.default_value) {
       ParamValue parsed;
       if (std::string err = parse_param(p, param_text(*p.default_value), parsed); !err.empty()) {
@@ -93,8 +93,6 @@ std::string contract_problem(const StageEntry& e, const std::function<bool(const
   }
   return {};
 }
-
-std::atomic<const Registry*> g_active_types{nullptr};
 
 }  // namespace
 
@@ -107,36 +105,34 @@ StagedPlugin stage_plugin(const std::string& name, const std::string& file, void
   } catch (...) {
     throw Error("registration threw a non-standard exception");
   }
-  return StagedPlugin{name, file, std::move(staging.stages), std::move(staging.types)};
+  return StagedPlugin{name, file, std::move(staging.nodes), std::move(staging.types)};
 }
 
 Registry::Registry() {
   add_plugin("vpipe", kBuiltIn, [](Registrar& r) {
     r.type<Image>();
-    r.type<ImageSet>();
     r.type<Measurements>();
   });
-}
-
-Registry::~Registry() {
-  const Registry* self = this;
-  g_active_types.compare_exchange_strong(self, nullptr);
 }
 
 std::vector<std::string> Registry::add_plugins(std::vector<StagedPlugin> plugins) {
   std::vector<std::string> why(plugins.size());
   // Payload types first: each name once, the first plugin (in load order) keeps it.
   std::map<std::string, std::size_t, std::less<>> type_owner;
+  auto owner_file = [&](std::string_view type) -> std::string {
+    if (const TypeEntry* old = find_payload_type(type)) return old->file;
+    auto o = type_owner.find(type);
+    return o == type_owner.end() ? std::string() : plugins[o->second].file;
+  };
   for (std::size_t i = 0; i < plugins.size(); ++i) {
     std::set<std::string, std::less<>> mine;
-    for (const TypeEntry& entry : plugins[i].types) {
-      const TypeInfo& t = entry.info;
-      if (const TypeEntry* old = find_type(t.name)) {
-        why[i] = std::string("payload type '") + t.name + "' is already registered by " + old->file;
-      } else if (auto o = type_owner.find(t.name); o != type_owner.end()) {
-        why[i] = std::string("payload type '") + t.name + "' is already registered by " + plugins[o->second].file;
-      } else if (!mine.insert(t.name).second) {
-        why[i] = std::string("payload type '") + t.name + "' registered twice";
+    for (const TypeInfo* t : plugins[i].types) {
+      if (std::string file = owner_file(t->name); !file.empty()) {
+        why[i] = std::string("payload type '") + t->name + "' is already registered by " + file;
+      } else if (const NodeType* node = find_node_type(t->name)) {
+        why[i] = std::string("payload type '") + t->name + "' has the name of a stage type of " + node->file;
+      } else if (!mine.insert(t->name).second) {
+        why[i] = std::string("payload type '") + t->name + "' registered twice";
       }
       if (!why[i].empty()) break;
     }
@@ -148,20 +144,27 @@ std::vector<std::string> Registry::add_plugins(std::vector<StagedPlugin> plugins
   // types, which may reject others, so repeat until nothing changes.
   for (bool changed = true; changed;) {
     changed = false;
-    std::map<std::string, std::size_t, std::less<>> stage_owner;
-    auto type_known = [&](const std::string& n) { return find_type(n) != nullptr || type_owner.count(n) > 0; };
+    std::map<std::string, std::size_t, std::less<>> node_owner;
+    auto type_known = [&](const std::string& name) {
+      // vp.Views<T> comes with T.
+      const std::string element =
+          name.starts_with("vp.Views<") && name.ends_with(">") ? name.substr(9, name.size() - 10) : name;
+      return find_payload_type(name) != nullptr || type_owner.count(element) > 0;
+    };
     for (std::size_t i = 0; i < plugins.size() && !changed; ++i) {
       if (!why[i].empty()) continue;
       std::string problem;
-      for (const StageEntry& e : plugins[i].stages) {
-        if (const StageEntry* old = find_stage(e.type)) {
+      for (const NodeType& e : plugins[i].nodes) {
+        if (const NodeType* old = find_node_type(e.type)) {
           problem = "stage type '" + e.type + "' is already registered by " + old->file;
-        } else if (auto o = stage_owner.find(e.type); o != stage_owner.end()) {
+        } else if (auto o = node_owner.find(e.type); o != node_owner.end()) {
           problem = o->second == i ? "stage type '" + e.type + "' registered twice"
                                    : "stage type '" + e.type + "' is already registered by " + plugins[o->second].file;
+        } else if (std::string file = owner_file(e.type); !file.empty()) {
+          problem = "stage type '" + e.type + "' has the name of a payload type of " + file;
         } else {
           problem = contract_problem(e, type_known);
-          stage_owner.emplace(e.type, i);
+          node_owner.emplace(e.type, i);
         }
         if (!problem.empty()) break;
       }
@@ -173,15 +176,16 @@ std::vector<std::string> Registry::add_plugins(std::vector<StagedPlugin> plugins
   }
   for (std::size_t i = 0; i < plugins.size(); ++i) {
     if (!why[i].empty()) continue;
-    for (TypeEntry& t : plugins[i].types) {
-      t.file = plugins[i].file;
-      types_.emplace(t.info.name, std::move(t));
+    for (const TypeInfo* t : plugins[i].types) {
+      types_.emplace(t->name, TypeEntry{t, plugins[i].file});
+      const TypeInfo& views = t->views();
+      types_.emplace(views.name, TypeEntry{&views, plugins[i].file});
     }
-    for (StageEntry& e : plugins[i].stages) {
+    for (NodeType& e : plugins[i].nodes) {
       e.plugin = plugins[i].name;
       e.file = plugins[i].file;
       std::string key = e.type;
-      stages_.emplace(std::move(key), std::move(e));
+      nodes_.emplace(std::move(key), std::move(e));
     }
   }
   return why;
@@ -194,26 +198,26 @@ void Registry::add_plugin(const std::string& name, const std::string& file, void
   if (!why.empty()) throw Error(why);
 }
 
-const StageEntry* Registry::find_stage(std::string_view type) const {
-  auto it = stages_.find(type);
-  return it == stages_.end() ? nullptr : &it->second;
+const NodeType* Registry::find_node_type(std::string_view type) const {
+  auto it = nodes_.find(type);
+  return it == nodes_.end() ? nullptr : &it->second;
 }
 
-const TypeEntry* Registry::find_type(std::string_view name) const {
+const TypeEntry* Registry::find_payload_type(std::string_view name) const {
   auto it = types_.find(name);
   return it == types_.end() ? nullptr : &it->second;
 }
 
-std::vector<std::string> Registry::stage_types() const {
+std::vector<std::string> Registry::node_type_names() const {
   std::vector<std::string> out;
-  for (const auto& [type, entry] : stages_) out.push_back(type);
+  for (const auto& [type, entry] : nodes_) out.push_back(type);
   return out;
 }
 
 std::vector<std::string> Registry::drawable_types() const {
   std::vector<std::string> out;
   for (const auto& [name, entry] : types_) {
-    if (entry.draw != nullptr) out.push_back(name);
+    if (entry.info->draw != nullptr) out.push_back(name);
   }
   return out;
 }
@@ -224,24 +228,4 @@ PluginRecord* Registry::find_plugin(std::string_view name) {
   return it == plugins_.end() ? nullptr : &*it;
 }
 
-void set_active_types(const Registry* registry) { g_active_types.store(registry); }
-
 }  // namespace vp::engine
-
-namespace vp {
-
-void write_json(const Payload& payload, JsonWriter& out) {
-  const engine::Registry* registry = engine::g_active_types.load();
-  const engine::TypeEntry* type = registry != nullptr ? registry->find_type(payload.type()) : nullptr;
-  if (payload.empty()) {
-    out.null();
-  } else if (type == nullptr) {
-    out.begin_object();
-    out.field("type", payload.type());
-    out.end_object();
-  } else {
-    type->info.to_json(payload.raw(), out);
-  }
-}
-
-}  // namespace vp

@@ -1,20 +1,21 @@
 #pragma once
-// The registry of payload types, stage types and the plugins that provided them (or were rejected).
+// The registry of payload types, node types (stages, sources, sinks) and the plugins that provided
+// them (or were rejected).
 #include <map>
 #include <memory>
 #include <string>
 #include <vector>
 #include <vp/plugin.hpp>
 
+#include "registry/node_kind.hpp"
+
 namespace vp::engine {
 
 // The `file` of what the host itself registers (the SDK's payload types).
 inline constexpr const char* kBuiltIn = "built-in";
 
-enum class NodeKind { stage, source, sink };
-const char* to_string(NodeKind kind);
-
-struct StageEntry {
+// A stage, source or sink type: its contract and how to make an instance.
+struct NodeType {
   std::string type;
   NodeKind kind = NodeKind::stage;
   Contract contract;
@@ -25,9 +26,9 @@ struct StageEntry {
   std::string file;                     // the .so it came from (kBuiltIn for the host's own)
 };
 
+// A registered payload type. Every type T comes with its vp.Views<T>, registered with it.
 struct TypeEntry {
-  TypeInfo info;
-  DrawFn draw = nullptr;  // null: the type has no to_image, so it cannot be tapped
+  const TypeInfo* info = nullptr;
   std::string file;
 };
 
@@ -37,15 +38,15 @@ struct PluginRecord {
   std::uint32_t abi_major = 0, abi_minor = 0;
   bool loaded = false;
   std::string reason;  // why it was rejected
-  std::vector<std::string> stage_types;
-  std::vector<std::string> payload_types;
+  std::vector<std::string> node_types;
+  std::vector<std::string> payload_types;  // without the vp.Views<T> that come with them
 };
 
 // One plugin's declarations, collected but not yet registered.
 struct StagedPlugin {
   std::string name, file;
-  std::vector<StageEntry> stages;
-  std::vector<TypeEntry> types;  // `file` is set when they are registered
+  std::vector<NodeType> nodes;
+  std::vector<const TypeInfo*> types;
 };
 
 // Runs a plugin's registration function into a StagedPlugin. Throws vp::Error if it throws or
@@ -56,7 +57,6 @@ class Registry {
  public:
   // A registry that knows the SDK's own payload types (vp.Image, vp.Measurements, ...).
   Registry();
-  ~Registry();
   Registry(const Registry&) = delete;
   Registry& operator=(const Registry&) = delete;
 
@@ -68,23 +68,19 @@ class Registry {
   void add_plugin(const std::string& name, const std::string& file, void (*register_fn)(Registrar&));
   void add_record(PluginRecord record) { plugins_.push_back(std::move(record)); }
 
-  const StageEntry* find_stage(std::string_view type) const;
-  const TypeEntry* find_type(std::string_view name) const;
-  std::vector<std::string> stage_types() const;
+  const NodeType* find_node_type(std::string_view type) const;
+  const TypeEntry* find_payload_type(std::string_view name) const;
+  std::vector<std::string> node_type_names() const;
   std::vector<std::string> drawable_types() const;
-  const std::map<std::string, StageEntry, std::less<>>& stages() const { return stages_; }
-  const std::map<std::string, TypeEntry, std::less<>>& types() const { return types_; }
+  const std::map<std::string, NodeType, std::less<>>& node_types() const { return nodes_; }
+  const std::map<std::string, TypeEntry, std::less<>>& payload_types() const { return types_; }
   const std::vector<PluginRecord>& plugins() const { return plugins_; }
   PluginRecord* find_plugin(std::string_view name);
 
  private:
-  std::map<std::string, StageEntry, std::less<>> stages_;
+  std::map<std::string, NodeType, std::less<>> nodes_;
   std::map<std::string, TypeEntry, std::less<>> types_;
   std::vector<PluginRecord> plugins_;
 };
-
-// The registry whose types write_json() uses. Set by the host when it builds its registry;
-// cleared when that registry is destroyed.
-void set_active_types(const Registry* registry);
 
 }  // namespace vp::engine

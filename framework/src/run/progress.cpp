@@ -5,7 +5,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "run/log.hpp"
+#include <vp/log.hpp>
 
 namespace vp::engine {
 
@@ -17,7 +17,7 @@ ProgressMode progress_mode_for_stderr(bool quiet_mode) {
 Progress::Progress(ProgressMode mode, std::size_t total)
     : mode_(mode), total_(total), start_(std::chrono::steady_clock::now()), last_draw_(start_) {
   next_line_at_ = std::max<std::size_t>(1, total_ / 10);
-  if (mode_ == ProgressMode::bar) set_progress_line_active(true);
+  if (mode_ == ProgressMode::bar) host_log::set_progress_line_active(true);
 }
 
 Progress::~Progress() { finish(); }
@@ -73,7 +73,7 @@ void Progress::finish() {
   finished_ = true;
   if (mode_ == ProgressMode::bar) {
     std::fputc('\n', stderr);
-    set_progress_line_active(false);
+    host_log::set_progress_line_active(false);
   }
 }
 

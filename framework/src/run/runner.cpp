@@ -2,20 +2,23 @@
 
 #include <tbb/global_control.h>
 #include <tbb/info.h>
+#include <tbb/parallel_for.h>
 #include <tbb/parallel_pipeline.h>
 #include <tbb/task_arena.h>
 
 #include <algorithm>
 #include <chrono>
+#include <map>
 #include <memory>
-#include <mutex>
 #include <optional>
 #include <set>
 #include <unordered_set>
+#include <vp/log.hpp>
 
+#include "run/instance_pool.hpp"
 #include "run/item_state.hpp"
-#include "run/log.hpp"
 #include "run/trace.hpp"
+#include "util/join.hpp"
 
 namespace vp::engine {
 
@@ -23,88 +26,44 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-// A maximal run of consecutive nodes (in topological order) that share a scheduling mode: one TBB
-// filter each, parallel for per-worker stages, serial in input order for serial ones.
-struct Segment {
-  bool serial = false;
-  std::vector<std::size_t> nodes;
+// What an item runs in one go: a node, or a map (its stages once per view).
+struct Step {
+  std::size_t node = 0;  // the node, or the map's first
+  int map = -1;
 };
 
-std::vector<Segment> segments_of(const Plan& plan) {
-  std::vector<Segment> out;
+// A maximal run of consecutive steps (in topological order) that share a scheduling mode: one
+// TBB filter each, parallel for per-worker stages and maps, serial in input order for serial ones.
+struct Segment {
+  bool serial = false;
+  std::vector<Step> steps;
+};
+
+// The steps of the nodes that run once per item (or, with `once`, once per run), in order.
+std::vector<Step> steps_of(const Plan& plan, bool once) {
+  std::vector<Step> out;
   for (std::size_t i = 0; i < plan.nodes.size(); ++i) {
-    Execution e = plan.nodes[i].execution();
-    if (e == Execution::once_per_run) continue;
-    bool serial = e == Execution::serial;
-    // A serial stage gets a filter of its own, so that only it waits for input order.
-    if (out.empty() || serial || out.back().serial) out.push_back({serial, {}});
-    out.back().nodes.push_back(i);
+    const PlanNode& n = plan.nodes[i];
+    if (n.runs_once != once) continue;
+    if (n.map < 0) {
+      out.push_back({i, -1});
+    } else if (plan.maps[static_cast<std::size_t>(n.map)].nodes.front() == i) {
+      out.push_back({i, n.map});
+    }
   }
   return out;
 }
 
-template <class T>
-T opened(const PlanNode& node, T instance) {
-  try {
-    instance->open(node.params);
-  } catch (const std::exception& e) {
-    throw Error("stage '" + node.label() + "' cannot start: " + e.what());
-  } catch (...) {
-    throw Error("stage '" + node.label() + "' cannot start: it threw a non-standard exception");
+std::vector<Segment> segments_of(const Plan& plan) {
+  std::vector<Segment> out;
+  for (const Step& step : steps_of(plan, false)) {
+    bool serial = step.map < 0 && plan.nodes[step.node].execution() == Execution::serial;
+    // A serial stage gets a filter of its own, so that only it waits for input order.
+    if (out.empty() || serial || out.back().serial) out.push_back({serial, {}});
+    out.back().steps.push_back(step);
   }
-  return instance;
+  return out;
 }
-
-std::unique_ptr<Stage> make_stage(const PlanNode& node) {
-  if (node.role == NodeRole::source) return node.entry->make_source();
-  return node.entry->make_stage();
-}
-
-// Per-worker stage instances. An item checks a set out for each parallel segment, so that no two
-// items ever share an instance, even when a thread waiting inside a stage's own parallel loop
-// picks up another item. One set per worker is opened before the run, so that a stage that cannot
-// open stops the run before any item; more are only made for such re-entrant items.
-class InstancePool {
- public:
-  using Set = std::vector<std::unique_ptr<Stage>>;  // by node index; null for other nodes
-
-  explicit InstancePool(const Plan& plan) : plan_(plan) {}
-
-  void prefill(int sets) {
-    for (int i = 0; i < sets; ++i) free_.push_back(make_set());
-  }
-
-  std::unique_ptr<Set> acquire() {
-    {
-      std::lock_guard lock(mutex_);
-      if (!free_.empty()) {
-        auto set = std::move(free_.back());
-        free_.pop_back();
-        return set;
-      }
-    }
-    return make_set();
-  }
-
-  void release(std::unique_ptr<Set> set) {
-    std::lock_guard lock(mutex_);
-    free_.push_back(std::move(set));
-  }
-
- private:
-  std::unique_ptr<Set> make_set() const {
-    auto set = std::make_unique<Set>(plan_.nodes.size());
-    for (std::size_t i = 0; i < plan_.nodes.size(); ++i) {
-      const PlanNode& n = plan_.nodes[i];
-      if (n.execution() == Execution::per_worker) (*set)[i] = opened(n, make_stage(n));
-    }
-    return set;
-  }
-
-  const Plan& plan_;
-  std::mutex mutex_;
-  std::vector<std::unique_ptr<Set>> free_;
-};
 
 struct OpenSink {
   const PlanNode* node;
@@ -118,7 +77,7 @@ class Runner {
       : plan_(plan),
         config_(config),
         jobs_(config.jobs > 0 ? config.jobs : tbb::info::default_concurrency()),
-        pool_(plan),
+        pool_(plan, false),
         start_(Clock::now()) {}
 
   RunSummary run() {
@@ -127,12 +86,10 @@ class Runner {
     tbb::global_control cap(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(jobs_));
     tbb::task_arena arena(jobs_);
     make_tap_folders(config_.taps);
+    if (!config_.trace_path.empty()) trace_.emplace(config_.trace_path);
     arena.execute([&] {
-      run_once_per_run_stages();
-      open_stages();
-      list_items();
+      start();
       open_sinks();
-      if (!config_.trace_path.empty()) trace_.emplace(config_.trace_path);
       progress_.emplace(config_.progress, items_.size());
       std::size_t tokens = config_.max_in_flight > 0 ? config_.max_in_flight : static_cast<std::size_t>(4 * jobs_);
       tbb::parallel_pipeline(tokens, build_filters());
@@ -149,57 +106,95 @@ class Runner {
   }
 
  private:
-  void run_once_per_run_stages() {
-    ItemState run_item;
-    run_item.spec.key = "(run)";
-    run_item.values.resize(plan_.slot_types.size());
-    for (std::size_t i = 0; i < plan_.nodes.size(); ++i) {
-      const PlanNode& n = plan_.nodes[i];
-      if (n.execution() != Execution::once_per_run) continue;
-      auto stage = opened(n, n.entry->make_stage());
-      run_node(i, *stage, run_item);
-      if (run_item.status == ItemStatus::failed) throw Error("stage '" + n.label() + "' failed: " + run_item.error);
+  // Everything that can stop the run before its first item, each failure reported with the
+  // others: the items are listed, the stages opened, the once-per-run stages run.
+  void start() {
+    std::vector<std::string> errors;
+    auto attempt = [&](auto&& what) {
+      try {
+        what();
+      } catch (const std::exception& e) {
+        errors.emplace_back(e.what());
+      }
+    };
+    attempt([&] { list_items(); });
+    attempt([&] { open_stages(); });
+    run_once_per_run_steps(errors);
+    if (!errors.empty()) {
+      if (trace_) trace_->abandon();
+      throw Error(join(errors, "\n"));
     }
-    for (const std::string& w : run_item.warnings) log_warning(w);
-    shared_values_ = std::move(run_item.values);
   }
 
-  void open_stages() {
-    for (std::size_t i = 0; i < plan_.nodes.size(); ++i) {
-      if (plan_.nodes[i].execution() == Execution::serial)
-        serial_[i] = opened(plan_.nodes[i], make_stage(plan_.nodes[i]));
-    }
-    pool_.prefill(jobs_);
-  }
-
-  // The source instance that will also load the items lists them.
   void list_items() {
     const PlanNode& src = plan_.nodes.front();
-    std::unique_ptr<InstancePool::Set> set;
-    Stage* source = serial_.count(0) ? serial_.at(0).get() : nullptr;
-    if (source == nullptr) {
-      set = pool_.acquire();
-      source = (*set)[0].get();
-    }
+    std::unique_ptr<Stage> source = open_stage(src);
     try {
       items_ = static_cast<Source&>(*source).enumerate();
     } catch (const std::exception& e) {
       throw Error("source '" + src.label() + "': " + e.what());
     }
-    if (set) pool_.release(std::move(set));
     std::unordered_set<std::string> keys;
     for (const ItemSpec& item : items_) {
-      if (!keys.insert(item.key).second)
+      if (!keys.insert(item.key).second) {
         throw Error("source '" + src.label() + "' listed item '" + item.key + "' twice");
+      }
     }
     summary_.items = items_.size();
+    // A serial source loads the items with the instance that listed them.
+    if (src.execution() == Execution::serial) serial_[0] = std::move(source);
   }
+
+  void open_stages() {
+    for (std::size_t i = 1; i < plan_.nodes.size(); ++i) {
+      const PlanNode& n = plan_.nodes[i];
+      if (n.execution() == Execution::serial && !n.runs_once) serial_[i] = open_stage(n);
+    }
+    pool_.prefill(jobs_);
+  }
+
+  // Runs every once-per-run step on the run's own item, whose values every item then starts
+  // from. A step whose inputs a failed step should have made is skipped, not reported again.
+  void run_once_per_run_steps(std::vector<std::string>& errors) {
+    ItemState run_item;
+    run_item.spec.key = "(run)";
+    run_item.values.resize(plan_.slot_types.size());
+    InstancePool once_pool(plan_, true);
+    for (const Step& step : steps_of(plan_, true)) {
+      const bool ready = step.map < 0 ? inputs_ready(plan_.nodes[step.node], run_item)
+                                      : !run_item.values[static_cast<std::size_t>(map(step).over)].empty();
+      if (!ready) continue;
+      run_item.status = ItemStatus::ok;
+      try {
+        if (step.map >= 0) {
+          run_map(map(step), run_item, once_pool);
+        } else {
+          run_node(step.node, *open_stage(plan_.nodes[step.node]), run_item, nullptr);
+        }
+      } catch (const std::exception& e) {
+        run_item.fail(plan_.nodes[step.node].label(), e.what());
+      }
+      if (run_item.status == ItemStatus::failed) {
+        errors.push_back("stage '" + run_item.failed_stage + "' failed: " + run_item.error);
+      }
+    }
+    for (const std::string& w : run_item.warnings) log_warning(w);
+    if (trace_) trace_->add(run_item.spec.key, run_item.trace);
+    shared_values_ = std::move(run_item.values);
+  }
+
+  bool inputs_ready(const PlanNode& node, const ItemState& item) const {
+    return std::all_of(node.inputs.begin(), node.inputs.end(),
+                       [&](const PortBinding& b) { return !item.values[static_cast<std::size_t>(b.slot)].empty(); });
+  }
+
+  const PlanMap& map(const Step& step) const { return plan_.maps[static_cast<std::size_t>(step.map)]; }
 
   void open_sinks() {
     RunOptions options{config_.resume};
     std::optional<std::set<std::string>> done;
     for (const PlanNode& n : plan_.sinks) {
-      std::unique_ptr<Sink> sink = n.entry->make_sink();
+      std::unique_ptr<Sink> sink = n.type->make_sink();
       std::vector<std::string> keys;
       bool keeps_records = false;
       try {
@@ -223,8 +218,9 @@ class Runner {
       sinks_.push_back({&n, std::move(sink), keeps_records});
     }
     std::stable_partition(sinks_.begin(), sinks_.end(), [](const OpenSink& s) { return !s.keeps_records; });
-    if (config_.resume && !done)
+    if (config_.resume && !done) {
       log_warning("--resume: no sink of this pipeline keeps per-item results, so every item runs");
+    }
     if (done) {
       done_.insert(done->begin(), done->end());
       std::size_t skip = 0;
@@ -265,51 +261,109 @@ class Runner {
   void run_segment(const Segment& seg, ItemState& item) {
     if (item.status != ItemStatus::ok) return;
     if (seg.serial) {
-      for (std::size_t i : seg.nodes) run_node(i, *serial_.at(i), item);
+      for (const Step& step : seg.steps) run_node(step.node, *serial_.at(step.node), item, nullptr);
       return;
     }
     std::unique_ptr<InstancePool::Set> set;
-    try {
-      set = pool_.acquire();
-    } catch (const std::exception& e) {
-      fail(item, plan_.nodes[seg.nodes.front()], e.what());
-      return;
+    for (const Step& step : seg.steps) {
+      if (step.map >= 0) {
+        // The views check instances out themselves; this item's set may serve one of them.
+        if (set) pool_.release(std::move(set));
+        run_map(map(step), item, pool_);
+        continue;
+      }
+      if (!set) {
+        try {
+          set = pool_.acquire();
+        } catch (const std::exception& e) {
+          fail(item, plan_.nodes[step.node].label(), e.what());
+          return;
+        }
+      }
+      run_node(step.node, *(*set)[step.node], item, nullptr);
     }
-    for (std::size_t i : seg.nodes) run_node(i, *(*set)[i], item);
-    pool_.release(std::move(set));
+    if (set) pool_.release(std::move(set));
   }
 
-  void run_node(std::size_t index, Stage& stage, ItemState& item) {
+  // A map's stages on every view of the set it maps over, the views side by side; then each
+  // stage output gathered into the item's vp.Views<T>, in view order.
+  void run_map(const PlanMap& map, ItemState& item, InstancePool& pool) {
     if (item.status != ItemStatus::ok) return;
+    const Payload& over = item.values[static_cast<std::size_t>(map.over)];
+    const ViewsBase& set = over.info()->as_views(over.raw());
+    std::vector<ViewState> views(set.size());
+    auto run_view = [&](std::size_t v) {
+      ViewState& view = views[v];
+      view.view = &set.view(v);
+      view.values.resize(map.local_types.size());
+      view.values[static_cast<std::size_t>(map.each)] = set.payload(v);
+      std::unique_ptr<InstancePool::Set> instances;
+      try {
+        instances = pool.acquire();
+      } catch (const std::exception& e) {
+        view.fail(plan_.nodes[map.nodes.front()].label(), e.what());
+        return;
+      }
+      for (std::size_t i : map.nodes) run_node(i, *(*instances)[i], item, &view);
+      pool.release(std::move(instances));
+    };
+    if (views.size() == 1) {
+      run_view(0);
+    } else {
+      tbb::parallel_for(std::size_t{0}, views.size(), run_view);
+    }
+    for (ViewState& view : views) {
+      std::move(view.warnings.begin(), view.warnings.end(), std::back_inserter(item.warnings));
+      std::move(view.timings.begin(), view.timings.end(), std::back_inserter(item.timings));
+      std::move(view.trace.begin(), view.trace.end(), std::back_inserter(item.trace));
+      if (view.status == ItemStatus::failed && item.status == ItemStatus::ok) {
+        fail(item, view.failed_stage, "view '" + view.view->name + "': " + view.error);
+      }
+    }
+    if (item.status != ItemStatus::ok) return;
+    for (const PlanMap::Gather& g : map.gather) {
+      std::vector<Payload> values;
+      values.reserve(views.size());
+      for (ViewState& view : views) values.push_back(std::move(view.values[static_cast<std::size_t>(g.local)]));
+      item.values[static_cast<std::size_t>(g.slot)] = g.element->collect(set.views(), std::move(values));
+    }
+  }
+
+  // One node on the item, or on one of its views (`view`, in a map).
+  void run_node(std::size_t index, Stage& stage, ItemState& item, ViewState* view) {
+    Outcome& outcome = view != nullptr ? static_cast<Outcome&>(*view) : item;
+    if (outcome.status != ItemStatus::ok) return;
     const PlanNode& node = plan_.nodes[index];
-    NodeContext ctx(node, item, plan_.slot_types);
+    NodeContext ctx(node, item, view, plan_);
     Clock::time_point t0 = Clock::now();
     try {
       stage.process(ctx);
       for (const PortBinding& out : node.outputs) {
-        if (item.values[static_cast<std::size_t>(out.slot)].empty()) {
+        const auto slot = static_cast<std::size_t>(out.slot);
+        if ((out.local ? view->values[slot] : item.values[slot]).empty()) {
           throw Error("stage finished without producing its output '" + out.port + "'");
         }
       }
     } catch (const std::exception& e) {
-      fail(item, node, e.what());
+      fail(outcome, node.label(), e.what());
     } catch (...) {
-      fail(item, node, "stage threw a non-standard exception");
+      fail(outcome, node.label(), "stage threw a non-standard exception");
     }
     Clock::time_point t1 = Clock::now();
-    item.timings.push_back({node.id, std::chrono::duration<double, std::milli>(t1 - t0).count()});
+    std::string name = ctx.stage_name();
+    outcome.timings.push_back({name, std::chrono::duration<double, std::milli>(t1 - t0).count()});
     if (trace_) {
       auto us = [&](Clock::time_point t) {
         return static_cast<std::uint64_t>(std::chrono::duration_cast<std::chrono::microseconds>(t - start_).count());
       };
-      item.trace.push_back({node.id, us(t0), us(t1) - us(t0), trace_thread_id()});
+      outcome.trace.push_back({std::move(name), us(t0), us(t1) - us(t0), trace_thread_id()});
     }
     // After the clock stops: drawing and writing taps is not the stage's time.
-    if (item.status == ItemStatus::ok) write_taps(config_.taps, index, item);
+    if (outcome.status == ItemStatus::ok) write_taps(config_.taps, index, item, view, outcome.warnings);
   }
 
-  void fail(ItemState& item, const PlanNode& node, std::string message) {
-    item.fail(node, std::move(message));
+  void fail(Outcome& outcome, std::string stage, std::string message) {
+    outcome.fail(std::move(stage), std::move(message));
     if (config_.fail_fast) halted_ = true;
   }
 
@@ -330,15 +384,16 @@ class Runner {
   void deliver(ItemState& item) {
     for (OpenSink& s : sinks_) {
       ItemReport report{item.spec, item.status, item.failed_stage, item.error, item.warnings, item.timings};
-      NodeContext ctx(*s.node, item, plan_.slot_types);
+      NodeContext ctx(*s.node, item, nullptr, plan_);
       try {
         s.sink->write(ctx, report);
       } catch (const std::exception& e) {
         // A sink that keeps the records --resume trusts cannot go on; any other sink's failure is
         // this item's failure, which the record-keeping sinks (written last) then record.
-        if (s.keeps_records)
+        if (s.keeps_records) {
           throw Error("sink '" + s.node->label() + "' failed on item '" + item.spec.key + "': " + e.what());
-        if (item.status != ItemStatus::failed) fail(item, *s.node, e.what());
+        }
+        if (item.status != ItemStatus::failed) fail(item, s.node->label(), e.what());
       }
     }
     switch (item.status) {
@@ -347,7 +402,7 @@ class Runner {
       case ItemStatus::failed:
         ++summary_.failed;
         if (!first_failure_) first_failure_ = item.index;
-        log_error("item '" + item.spec.key + "': stage '" + item.failed_stage + "': " + item.error);
+        host_log::error("item '" + item.spec.key + "': stage '" + item.failed_stage + "': " + item.error);
         break;
     }
     for (const std::string& w : item.warnings) log_warning("item '" + item.spec.key + "': " + w);
@@ -389,7 +444,7 @@ class Runner {
 }  // namespace
 
 RunSummary run_plan(const Plan& plan, const RunConfig& config) {
-  if (plan.nodes.empty() || plan.nodes.front().role != NodeRole::source) throw Error("the plan has no source");
+  if (plan.nodes.empty() || plan.nodes.front().kind() != NodeKind::source) throw Error("the plan has no source");
   return Runner(plan, config).run();
 }
 

@@ -18,14 +18,9 @@ std::string outputs_text(const std::vector<std::string>& names) {
   return names.empty() ? "it has no outputs" : "its outputs: " + join(names);
 }
 
-void write_tap(const Tap& tap, const ItemState& item) {
-  // Keys of recursive folder sources hold '/': they become subfolders, but never leave the folder.
-  fs::path name = item.spec.key + ".png";
-  if (name.is_absolute() || std::any_of(name.begin(), name.end(), [](const fs::path& part) { return part == ".."; })) {
-    throw Error("item name '" + item.spec.key + "' would write outside '" + tap.dir.string() + "'");
-  }
+void write_drawing(const Payload& value, const fs::path& file) {
   cv::Mat image;
-  tap.draw(item.values[static_cast<std::size_t>(tap.slot)].raw(), image);
+  value.info()->draw(value.raw(), image);
   if (image.empty()) throw Error("nothing was drawn");
   if (image.depth() != CV_8U || (image.channels() != 1 && image.channels() != 3)) {
     throw Error("to_image drew " + std::to_string(image.channels()) + " channel(s) of " + depth_name(image.depth()) +
@@ -33,7 +28,25 @@ void write_tap(const Tap& tap, const ItemState& item) {
   }
   std::vector<uchar> bytes;
   if (!cv::imencode(".png", image, bytes)) throw Error("cannot encode the drawing as PNG");
-  write_file_atomically(tap.dir / name, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
+  write_file_atomically(file, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
+}
+
+void write_tap(const Tap& tap, const ItemState& item, const ViewState* view) {
+  // Keys of recursive folder sources hold '/': they become subfolders, but never leave the folder.
+  if (tap.output.local) {
+    const Payload& value = view->values[static_cast<std::size_t>(tap.output.slot)];
+    write_drawing(value, path_inside(tap.dir, fs::path(item.spec.key) / (view->view->name + ".png")));
+    return;
+  }
+  const Payload& value = item.values[static_cast<std::size_t>(tap.output.slot)];
+  if (!tap.views) {
+    write_drawing(value, path_inside(tap.dir, item.spec.key + ".png"));
+    return;
+  }
+  const ViewsBase& set = value.info()->as_views(value.raw());
+  for (std::size_t i = 0; i < set.size(); ++i) {
+    write_drawing(set.payload(i), path_inside(tap.dir, fs::path(item.spec.key) / (set.view(i).name + ".png")));
+  }
 }
 
 }  // namespace
@@ -70,15 +83,21 @@ std::vector<Tap> resolve_taps(const Plan& plan, const Registry& registry, const 
       error(node->label(), "no output '" + port + "'" + did_you_mean(port, names) + " (" + outputs_text(names) + ")");
       continue;
     }
-    const std::string& type = plan.slot_types[static_cast<std::size_t>(out->slot)];
-    const TypeEntry* entry = registry.find_type(type);
-    if (entry == nullptr || entry->draw == nullptr) {
+    const std::string& type =
+        out->local ? plan.maps[static_cast<std::size_t>(node->map)].local_types[static_cast<std::size_t>(out->slot)]
+                   : plan.slot_types[static_cast<std::size_t>(out->slot)];
+    const TypeEntry* entry = registry.find_payload_type(type);
+    const TypeInfo* drawn = entry == nullptr                  ? nullptr
+                            : entry->info->element != nullptr ? entry->info->element
+                                                              : entry->info;
+    if (drawn == nullptr || drawn->draw == nullptr) {
       error(node->label(), "output '" + port + "' carries " + type +
                                ", which cannot be drawn (drawable types: " + join(registry.drawable_types()) + ")");
       continue;
     }
     if (std::any_of(taps.begin(), taps.end(), [&](const Tap& t) { return t.name == spec; })) continue;
-    taps.push_back({spec, static_cast<std::size_t>(node - plan.nodes.begin()), out->slot, entry->draw, dir / spec});
+    taps.push_back(
+        {spec, static_cast<std::size_t>(node - plan.nodes.begin()), *out, entry->info->element != nullptr, dir / spec});
   }
   return taps;
 }
@@ -91,15 +110,16 @@ void make_tap_folders(const std::vector<Tap>& taps) {
   }
 }
 
-void write_taps(const std::vector<Tap>& taps, std::size_t node, ItemState& item) {
+void write_taps(const std::vector<Tap>& taps, std::size_t node, const ItemState& item, ViewState* view,
+                std::vector<std::string>& warnings) {
   for (const Tap& tap : taps) {
     if (tap.node != node) continue;
     try {
-      write_tap(tap, item);
+      write_tap(tap, item, view);
     } catch (const std::exception& e) {
-      item.warnings.push_back("tap " + tap.name + ": " + e.what());
+      warnings.push_back("tap " + tap.name + ": " + e.what());
     } catch (...) {
-      item.warnings.push_back("tap " + tap.name + ": to_image threw a non-standard exception");
+      warnings.push_back("tap " + tap.name + ": to_image threw a non-standard exception");
     }
   }
 }

@@ -20,6 +20,8 @@ class TraceWriter {
   explicit TraceWriter(std::filesystem::path path);
   void add(const std::string& item, const std::vector<TraceEvent>& events);
   void finish();
+  // Leaves FILE.partial: the run did not start.
+  void abandon() { file_.abandon(); }
 
  private:
   PartialFile file_;

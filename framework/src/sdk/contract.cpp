@@ -45,26 +45,18 @@ Contract& Contract::add_output(PortSpec port) {
 
 ParamSpec& Contract::add_param(ParamSpec spec) {
   if (find_param(spec.name) != nullptr) throw Error("parameter '" + spec.name + "' declared twice");
+  for (const ParamSpec& other : params_) {
+    if (*other.settings_type != *spec.settings_type) {
+      throw Error("parameter '" + spec.name + "' is bound to another settings struct than '" + other.name + "'");
+    }
+  }
   params_.push_back(std::move(spec));
   return params_.back();
 }
 
-ParamSpec& Contract::param(std::string name, bool default_value, std::string doc) {
-  return add_param({std::move(name), ParamType::boolean, ParamValue(default_value), {}, {}, {}, std::move(doc)});
-}
-ParamSpec& Contract::param(std::string name, int default_value, std::string doc) {
-  return add_param(
-      {std::move(name), ParamType::integer, ParamValue(std::int64_t{default_value}), {}, {}, {}, std::move(doc)});
-}
-ParamSpec& Contract::param(std::string name, double default_value, std::string doc) {
-  return add_param({std::move(name), ParamType::real, ParamValue(default_value), {}, {}, {}, std::move(doc)});
-}
-ParamSpec& Contract::param(std::string name, const char* default_value, std::string doc) {
-  return add_param(
-      {std::move(name), ParamType::string, ParamValue(std::string(default_value)), {}, {}, {}, std::move(doc)});
-}
-ParamSpec& Contract::required_param(std::string name, ParamType type, std::string doc) {
-  return add_param({std::move(name), type, std::nullopt, {}, {}, {}, std::move(doc)});
+Contract& Contract::add_rule(SettingsRule rule) {
+  rules_.push_back(std::move(rule));
+  return *this;
 }
 
 Contract& Contract::serial() {

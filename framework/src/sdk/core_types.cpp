@@ -25,15 +25,7 @@ void to_json(const Image& image, JsonWriter& out) {
   out.field("height", image.pixels.rows);
   out.field("channels", image.pixels.channels());
   out.field("depth", depth_name(image.pixels.depth()));
-  if (!image.path.empty()) out.field("path", image.path);
-  if (!image.view.empty()) out.field("view", image.view);
   out.end_object();
-}
-
-void to_json(const ImageSet& set, JsonWriter& out) {
-  out.begin_array();
-  for (const Image& view : set.views) to_json(view, out);
-  out.end_array();
 }
 
 void to_image(const Image& image, cv::Mat& out) {

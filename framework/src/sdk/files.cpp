@@ -1,4 +1,5 @@
 #include <unistd.h>
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <vp/error.hpp>
@@ -46,6 +47,14 @@ void write_file_atomically(const fs::path& path, std::string_view bytes) {
     std::remove(tmp.c_str());
     throw Error("cannot write '" + path.string() + "': " + why);
   }
+}
+
+fs::path path_inside(const fs::path& dir, const fs::path& relative) {
+  if (relative.empty() || relative.is_absolute() ||
+      std::any_of(relative.begin(), relative.end(), [](const fs::path& part) { return part == ".."; })) {
+    throw Error("'" + relative.string() + "' would write outside '" + dir.string() + "'");
+  }
+  return dir / relative;
 }
 
 PartialFile::PartialFile(fs::path final_path) : final_(std::move(final_path)) {

@@ -27,10 +27,14 @@ std::string to_string(const ParamValue& value) {
   return std::visit(Printer{}, value);
 }
 
-const ParamValue& Params::find(std::string_view name) const {
-  auto it = values_.find(name);
-  if (it == values_.end()) throw Error("parameter '" + std::string(name) + "' is not declared by this stage");
-  return it->second;
+const char* to_string(PathKind kind) {
+  switch (kind) {
+    case PathKind::none: return "not a path";
+    case PathKind::file: return "an existing file";
+    case PathKind::folder: return "an existing folder";
+    case PathKind::file_or_folder: return "an existing file or folder";
+  }
+  return "?";
 }
 
 }  // namespace vp

@@ -3,6 +3,7 @@
 #include <string>
 #include <utility>
 #include <vector>
+#include <vp/export.hpp>
 #include <vp/payload.hpp>
 
 namespace vp {
@@ -16,7 +17,7 @@ struct Measurements {
   }
 };
 
-void to_json(const Measurements& m, JsonWriter& out);
+VP_API void to_json(const Measurements& m, JsonWriter& out);
 
 }  // namespace vp
 

@@ -14,8 +14,6 @@ struct Contour {
   std::vector<cv::Point> points;    // contour pixels, in row-major order
   std::vector<float> orientations;  // tangent angle in [0, π) of each point
   cv::Size size;                    // the image the points lie in
-  std::string path;                 // the image it was computed from, if any
-  std::string view;
 };
 
 // Why a contour is malformed (a negative size, not one finite orientation per point, a point
@@ -39,7 +37,6 @@ inline void to_json(const Contour& c, JsonWriter& out) {
   out.field("points", static_cast<std::int64_t>(c.points.size()));
   out.field("width", c.size.width);
   out.field("height", c.size.height);
-  if (!c.path.empty()) out.field("path", c.path);
   out.end_object();
 }
 

@@ -1,7 +1,9 @@
 #pragma once
 // vp.Detections: where templates were found in a query image, best first — what the chamfer
 // matcher reports and later stages (homography, viewpoint voting) refine.
+#include <cstdio>
 #include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
 #include <string>
 #include <vector>
 #include <vp/payload.hpp>
@@ -27,7 +29,6 @@ struct Detections {
   std::vector<Detection> detections;             // over all templates, best first, after suppression
   std::vector<TemplateDetections> per_template;  // each template's own best, in template order
   cv::Size size;                                 // the query image's size
-  std::string path, view;
 };
 
 inline void detection_to_json(const Detection& d, JsonWriter& out) {
@@ -66,8 +67,22 @@ inline void to_json(const Detections& all, JsonWriter& out) {
   out.end_array();
   out.field("width", all.size.width);
   out.field("height", all.size.height);
-  if (!all.path.empty()) out.field("path", all.path);
   out.end_object();
+}
+
+// The boxes on black, the query's size: the best in green, the others in orange, each with its
+// cost (fdcm.Draw draws the templates over the query itself).
+inline void to_image(const Detections& all, cv::Mat& out) {
+  if (all.size.width <= 0 || all.size.height <= 0) throw Error("the detections have no query size");
+  out = cv::Mat::zeros(all.size, CV_8UC3);
+  for (std::size_t i = all.detections.size(); i-- > 0;) {  // the best drawn last, on top
+    const Detection& d = all.detections[i];
+    const cv::Scalar colour = i == 0 ? cv::Scalar(60, 230, 60) : cv::Scalar(0, 140, 255);
+    cv::rectangle(out, d.box, colour, 2);
+    char label[32];
+    std::snprintf(label, sizeof label, "%.3f", d.cost);
+    cv::putText(out, label, d.box.tl() + cv::Point(3, 14), cv::FONT_HERSHEY_SIMPLEX, 0.45, colour, 1, cv::LINE_AA);
+  }
 }
 
 }  // namespace vp

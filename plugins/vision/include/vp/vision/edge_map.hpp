@@ -12,8 +12,6 @@ namespace vp {
 struct EdgeMap {
   cv::Mat edges;        // CV_8UC1: 255 on edge pixels, 0 elsewhere
   cv::Mat orientation;  // CV_32FC1, same size: tangent angle in [0, π) on edge pixels, 0 elsewhere
-  std::string path;     // the image it was computed from, if any
-  std::string view;
 };
 
 // Why an edge map is malformed (layouts, sizes, non-finite orientations), or "" when it is sound.
@@ -31,7 +29,6 @@ inline void to_json(const EdgeMap& e, JsonWriter& out) {
   out.field("width", e.edges.cols);
   out.field("height", e.edges.rows);
   out.field("edge_pixels", e.edges.empty() ? 0 : cv::countNonZero(e.edges));
-  if (!e.path.empty()) out.field("path", e.path);
   out.end_object();
 }
 

@@ -23,9 +23,7 @@ struct LineSegment {
 
 struct LineSet {
   std::vector<LineSegment> segments;
-  cv::Size size;     // the image the segments lie in
-  std::string path;  // the image they were fitted to, if any
-  std::string view;
+  cv::Size size;  // the image the segments lie in
 };
 
 inline double total_length(const LineSet& lines) {
@@ -52,7 +50,6 @@ inline void to_json(const LineSet& lines, JsonWriter& out) {
   out.field("total_length", total_length(lines));
   out.field("width", lines.size.width);
   out.field("height", lines.size.height);
-  if (!lines.path.empty()) out.field("path", lines.path);
   out.end_object();
 }
 

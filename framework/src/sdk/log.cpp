@@ -1,0 +1,32 @@
+#include <atomic>
+#include <cstdio>
+#include <mutex>
+#include <vp/log.hpp>
+
+namespace vp {
+
+namespace {
+std::atomic<bool> g_quiet{false};
+std::atomic<bool> g_bar{false};
+std::mutex g_mutex;
+
+void emit(const char* prefix, std::string_view message) {
+  std::lock_guard lock(g_mutex);
+  if (g_bar) std::fputs("\r\033[K", stderr);
+  std::fprintf(stderr, "%s%.*s\n", prefix, static_cast<int>(message.size()), message.data());
+}
+}  // namespace
+
+void log_info(std::string_view message) {
+  if (!g_quiet) emit("", message);
+}
+void log_warning(std::string_view message) { emit("warning: ", message); }
+
+namespace host_log {
+void set_quiet(bool quiet) { g_quiet = quiet; }
+bool quiet() { return g_quiet; }
+void set_progress_line_active(bool active) { g_bar = active; }
+void error(std::string_view message) { emit("error: ", message); }
+}  // namespace host_log
+
+}  // namespace vp
