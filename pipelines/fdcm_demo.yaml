@@ -2,8 +2,8 @@ vpipe: 1
 name: fdcm_demo
 doc: >
   Fast directional chamfer matching (Liu et al., CVPR 2010) with the reference demo's parameters,
-  on a folder of edge maps such as the demo's *_edges.pgm (any non-zero pixel is an edge; for
-  photos use fdcm_photos.yaml). The template is a line-segment file or a line drawing, or a
+  on a folder of edge maps named like the demo's *_edges.pgm (any non-zero pixel is an edge;
+  --set source.pattern=GLOB for other names; for photos use fdcm_photos.yaml). The template is a line-segment file or a line drawing, or a
   folder or manifest of them: --set template=FILE. Writes per image the detections under the
   threshold, best first (box, cost, template, scale, aspect, angle) to results.jsonl, and the
   matched templates drawn over the image to overlays/.

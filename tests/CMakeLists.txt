@@ -59,6 +59,7 @@ function(vp_test name)
   target_link_libraries(${name} PRIVATE vpipe_engine vp_test_support GTest::gmock GTest::gtest GTest::gtest_main opencv_imgcodecs opencv_imgproc)
   target_compile_definitions(${name} PRIVATE
     VP_TEST_VPIPE="$<TARGET_FILE:vpipe_cli>"
+    VP_TEST_MAKE_SHAPES="$<TARGET_FILE:vp_make_shapes>"
     VP_TEST_GOOD_PLUGINS="${VP_TEST_GOOD_PLUGINS}"
     VP_TEST_BAD_PLUGINS="${VP_TEST_BAD_PLUGINS}"
     VP_TEST_DEP_PLUGINS="${VP_TEST_DEP_PLUGINS}"
@@ -75,7 +76,7 @@ vp_test(vp_sdk_tests SOURCES engine/params_test.cpp engine/json_test.cpp engine/
 vp_test(vp_validate_tests SOURCES engine/validate_test.cpp LABELS unit)
 vp_test(vp_loader_tests SOURCES engine/loader_test.cpp LABELS unit)
 add_dependencies(vp_loader_tests test_stages bad_abi_major bad_abi_minor bad_build_tag bad_throws bad_duplicate bad_no_descriptor a_consumer b_provider engine_symbol)
-vp_test(vp_scheduler_tests SOURCES engine/scheduler_test.cpp LABELS unit)
+vp_test(vp_scheduler_tests SOURCES engine/scheduler_test.cpp engine/map_test.cpp LABELS unit)
 vp_test(vp_cli_tests SOURCES cli/cli_test.cpp cli/run_test.cpp cli/resume_test.cpp cli/tap_test.cpp LABELS cli)
 add_dependencies(vp_cli_tests vpipe_cli io image test_stages)
 vp_test(vp_realdata_tests SOURCES cli/realdata_test.cpp LABELS realdata)

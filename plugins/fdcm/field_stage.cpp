@@ -23,6 +23,7 @@ class FieldStage final : public Stage {
         "or from an edge map's own pixel orientations.");
     c.optional_input<LineSet>("lines", "Query line segments (each rasterised into the channel of its orientation)");
     c.optional_input<EdgeMap>("edges", "Or: query edge pixels, each in the channel of its own orientation");
+    c.exactly_one_of({"lines", "edges"});
     c.output<QueryField>("field", "The directional distance field");
     c.output<Measurements>("stats", "edge_pixels, megabytes");
     c.param("channels", &FieldSettings::channels, 60, "Orientation channels q over [0, pi)").range(1, 360);
@@ -36,7 +37,6 @@ class FieldStage final : public Stage {
   void open(const Params& p) override { settings_ = p.settings<FieldSettings>(); }
 
   void process(Context& ctx) override {
-    if (ctx.has("lines") == ctx.has("edges")) throw Error("connect exactly one of the inputs 'lines' and 'edges'");
     QueryField out;
     auto edges = std::make_shared<QueryEdges>();
     if (ctx.has("lines")) {

@@ -26,7 +26,7 @@ void write_house(const fs::path& dir) {
   cv::circle(query, {190, 120}, 30, 255);
   cv::line(query, {150, 180}, {250, 170}, 255);
   fs::create_directories(dir / "in");
-  cv::imwrite((dir / "in/query.pgm").string(), query);
+  cv::imwrite((dir / "in/query_edges.pgm").string(), query);
 }
 
 std::vector<std::string> demo(const Scratch& dir, const std::string& template_file,
@@ -58,7 +58,7 @@ TEST(FdcmCli, DemoPipelineFindsTheDrawnTemplate) {
   for (const char* key : {"scale", "aspect", "angle", "template_index"}) EXPECT_TRUE(found[0].contains(key)) << key;
   for (std::size_t i = 1; i < found.size(); ++i)
     EXPECT_LE(found[i - 1]["cost"].get<double>(), found[i]["cost"].get<double>()) << "sorted by cost";
-  const cv::Mat overlay = cv::imread((dir / "out/overlays/query_fdcm.png").string(), cv::IMREAD_COLOR);
+  const cv::Mat overlay = cv::imread((dir / "out/overlays/query_edges_fdcm.png").string(), cv::IMREAD_COLOR);
   ASSERT_EQ(overlay.size(), cv::Size(260, 200));
   cv::Mat green;
   cv::inRange(overlay, cv::Scalar(0, 150, 0), cv::Scalar(120, 255, 120), green);
@@ -102,7 +102,7 @@ TEST(FdcmCli, TemplateLargerThanTheQueryIsSaidAndFindsNothing) {
 TEST(FdcmCli, QueryWithoutEdgesWarnsAndFindsNothingUnderTheThreshold) {
   Scratch dir;
   write_house(dir.path());
-  cv::imwrite((dir / "in/query.pgm").string(), cv::Mat::zeros(120, 120, CV_8UC1));
+  cv::imwrite((dir / "in/query_edges.pgm").string(), cv::Mat::zeros(120, 120, CV_8UC1));
   Result r = vpipe(demo(dir, (dir / "house.txt").string()));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_THAT(r.err, HasSubstr("no edge pixels"));
@@ -118,6 +118,45 @@ TEST(FdcmCli, BadParametersAreRejectedBeforeTheRun) {
     EXPECT_EQ(r.exit_code, 2) << bad << "\n" << r.err;
     EXPECT_THAT(r.err, HasSubstr(bad.substr(bad.find('.') + 1, bad.find('=') - bad.find('.') - 1))) << bad;
   }
+}
+
+// What validate cannot know without reading files (a template that is malformed, a folder with no
+// images) is found when the run starts; both are reported, before any item runs.
+TEST(FdcmCli, StartUpErrorsAreReportedTogether) {
+  Scratch dir;
+  write_house(dir.path());
+  Result missing = vpipe({"run", pipeline_path("fdcm_photos.yaml"), "-i", (dir / "no_such_dir").string(), "-o",
+                          (dir / "out").string(), "--set", "template=" + (dir / "no_such_template.txt").string()});
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_THAT(missing.err, HasSubstr("parameter 'dir': '" + (dir / "no_such_dir").string() + "' does not exist"));
+  EXPECT_THAT(missing.err,
+              HasSubstr("parameter 'path': '" + (dir / "no_such_template.txt").string() + "' does not exist"));
+
+  fs::create_directories(dir / "empty");
+  std::ofstream(dir / "broken.txt") << "41 61\n2\n0 20 40 20\n";
+  Result found = vpipe({"run", pipeline_path("fdcm_photos.yaml"), "-i", (dir / "empty").string(), "-o",
+                        (dir / "out").string(), "--set", "template=" + (dir / "broken.txt").string()});
+  EXPECT_EQ(found.exit_code, 2);
+  EXPECT_THAT(found.err, HasSubstr("source 'source (io.ImageFolder)': no images matching"));
+  EXPECT_THAT(found.err, HasSubstr("stage 'templates (fdcm.Templates)' failed: "));
+  EXPECT_THAT(found.err, HasSubstr("broken.txt"));
+  EXPECT_FALSE(fs::exists(dir / "out/results.jsonl"));
+}
+
+// Once-per-run stages are in the trace, as the run's own item "(run)"; vp.Detections can be tapped.
+TEST(FdcmCli, TheTraceHoldsOncePerRunStagesAndDetectionsCanBeTapped) {
+  Scratch dir;
+  write_house(dir.path());
+  Result r = vpipe(
+      demo(dir, (dir / "house.txt").string(), {"--trace", (dir / "trace.json").string(), "--tap", "match.detections"}));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json trace = nlohmann::json::parse(slurp(dir / "trace.json"));
+  bool templates = false;
+  for (const nlohmann::json& e : trace["traceEvents"]) {
+    templates |= e["name"] == "templates" && e["args"]["item"] == "(run)";
+  }
+  EXPECT_TRUE(templates) << trace.dump();
+  EXPECT_TRUE(fs::exists(dir / "out/taps/match.detections/query_edges.png"));
 }
 
 TEST(FdcmCli, QueryScalesBeyondMemoryAreAClearError) {

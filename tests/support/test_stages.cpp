@@ -37,11 +37,13 @@ void Counters::reset() {
   concurrent_use = 0;
   closed = -1;
   once_runs = 0;
+  count_runs = 0;
   serial_order_errors = 0;
   live_items = 0;
   max_live_items = 0;
   std::lock_guard lock(mutex);
   collected.clear();
+  views_seen.clear();
 }
 
 Counters& counters() {
@@ -71,21 +73,32 @@ void jitter(const std::string& key, int max_us) {
 
 class TestSource final : public Source {
  public:
-  static void declare(Contract& c) {
-    c.doc("Lists `count` items item000, item001, ...; each carries its index as value v.");
-    c.output<Measurements>("value", "v = the item's index");
-    c.param("count", &Settings::count, 10, "Number of items").range(0, 10000000);
-  }
   struct Settings {
     int count = 10;
+    int views = 1;
+    std::string list_error;
   };
-  void open(const Params& p) override { count_ = p.settings<Settings>().count; }
+  static void declare(Contract& c) {
+    c.doc(
+        "Lists `count` items item000, item001, ...; each carries its index i as value v, and `views` views v0, v1, ... "
+        "whose values are 100 i + view.");
+    c.output<Measurements>("value", "v = the item's index");
+    c.output<Views<Measurements>>("views", "v = 100 * index + view, one per view");
+    c.param("count", &Settings::count, 10, "Number of items").range(0, 10000000);
+    c.param("views", &Settings::views, 1, "Views per item").range(1, 1000);
+    c.param("list_error", &Settings::list_error, "", "If set, listing the items fails with this message");
+  }
+  void open(const Params& p) override { s_ = p.settings<Settings>(); }
   std::vector<ItemSpec> enumerate() override {
+    if (!s_.list_error.empty()) throw Error(s_.list_error);
     std::vector<ItemSpec> items;
-    for (int i = 0; i < count_; ++i) {
+    for (int i = 0; i < s_.count; ++i) {
       char key[32];
       std::snprintf(key, sizeof key, "item%03d", i);
-      items.push_back({key, {View{key, ""}}});
+      ItemSpec item{key, {}};
+      for (int v = 0; v < s_.views; ++v)
+        item.views.push_back(View{"v" + std::to_string(v), std::string(key) + "/v" + std::to_string(v)});
+      items.push_back(std::move(item));
     }
     return items;
   }
@@ -93,11 +106,17 @@ class TestSource final : public Source {
     int live = ++counters().live_items;
     for (int m = counters().max_live_items; live > m && !counters().max_live_items.compare_exchange_weak(m, live);) {
     }
-    ctx.out("value", number(std::atof(ctx.item().key.c_str() + 4)));
+    const double index = std::atof(ctx.item().key.c_str() + 4);
+    ctx.out("value", number(index));
+    Views<Measurements> views;
+    for (std::size_t v = 0; v < ctx.item().views.size(); ++v) {
+      views.add(ctx.item().views[v], number(100 * index + static_cast<double>(v)));
+    }
+    ctx.out("views", std::move(views));
   }
 
  private:
-  int count_ = 0;
+  Settings s_;
 };
 
 class Add final : public Stage {
@@ -164,6 +183,69 @@ class Once final : public Stage {
     ++counters().once_runs;
     ctx.out("value", number(1000));
   }
+};
+
+class Count final : public Stage {
+ public:
+  static void declare(Contract& c) {
+    c.doc("Passes v through; counts its process() calls, and records the view it saw.");
+    c.input<Measurements>("value", "v");
+    c.output<Measurements>("value", "v");
+  }
+  void process(Context& ctx) override {
+    ++counters().count_runs;
+    {
+      std::lock_guard lock(counters().mutex);
+      counters().views_seen.push_back(ctx.item().key + "/" + ctx.view().name);
+    }
+    pass_value(ctx);
+  }
+};
+
+class Sum final : public Stage {
+ public:
+  static void declare(Contract& c) {
+    c.doc("Sums the values of a set of views; also lists them as v0;v1;... in the warning-free output 'order'.");
+    c.input<Views<Measurements>>("values", "one v per view");
+    c.output<Measurements>("value", "the sum of the views' v");
+  }
+  void process(Context& ctx) override {
+    double sum = 0;
+    for (auto [view, value] : ctx.in<Views<Measurements>>("values")) sum += value.values.front().second;
+    ctx.out("value", number(sum));
+  }
+};
+
+class FailOnce final : public Stage {
+ public:
+  static void declare(Contract& c) {
+    c.doc("Runs once per run and fails (a model file that cannot be read).");
+    c.output<Measurements>("value", "never made");
+    c.once_per_run();
+  }
+  void process(Context&) override { throw Error("the model file is corrupt"); }
+};
+
+class OnceViews final : public Stage {
+ public:
+  struct Settings {
+    int views = 3;
+  };
+  static void declare(Contract& c) {
+    c.doc("Runs once per run; outputs `views` views s0, s1, ... with v = the view's index (a view sphere).");
+    c.output<Views<Measurements>>("views", "v = index");
+    c.param("views", &Settings::views, 3, "How many views").range(0, 10000);
+    c.once_per_run();
+  }
+  void open(const Params& p) override { views_ = p.settings<Settings>().views; }
+  void process(Context& ctx) override {
+    Views<Measurements> set;
+    for (int v = 0; v < views_; ++v) set.add(View{"s" + std::to_string(v), ""}, number(v));
+    ctx.out("views", std::move(set));
+  }
+
+ private:
+  int views_ = 0;
 };
 
 class Fail final : public Stage {
@@ -332,12 +414,18 @@ class Collect final : public Sink {
  public:
   static void declare(Contract& c) {
     c.doc("Records what it receives in vp::test::counters() (in-process tests only).");
-    c.any_inputs("Any inputs; 'value' is recorded");
+    c.any_inputs("Any inputs; 'value' (vp.Measurements) and 'views' (vp.Views<vp.Measurements>) are recorded");
   }
   void write(const Context& ctx, const ItemReport& report) override {
     --counters().live_items;
     std::lock_guard lock(counters().mutex);
-    counters().collected.push_back({report.item.key, report.status, std::string(report.error), value_of(ctx, "value")});
+    std::vector<std::pair<std::string, double>> per_view;
+    if (const Payload* p = ctx.find_input("views"); p != nullptr && p->get<Views<Measurements>>() != nullptr) {
+      for (auto [view, value] : *p->get<Views<Measurements>>())
+        per_view.emplace_back(view.name, value.values.front().second);
+    }
+    counters().collected.push_back(
+        {report.item.key, report.status, std::string(report.error), value_of(ctx, "value"), std::move(per_view)});
   }
   void close(bool complete) override { counters().closed = complete ? 1 : 0; }
 };
@@ -350,7 +438,11 @@ void register_test_stages(Registrar& r) {
   r.stage<Add>("test.Add");
   r.stage<Serial>("test.Serial");
   r.stage<Once>("test.Once");
+  r.stage<Count>("test.Count");
+  r.stage<Sum>("test.Sum");
   r.stage<Fail>("test.Fail");
+  r.stage<FailOnce>("test.FailOnce");
+  r.stage<OnceViews>("test.OnceViews");
   r.stage<Crash>("test.Crash");
   r.stage<Record>("test.Record");
   r.stage<Spin>("test.Spin");

@@ -16,12 +16,14 @@ struct Collected {
   std::string key;
   ItemStatus status;
   std::string error;
-  double value;  // the "value" input's "v", or NaN when absent
+  double value;                                       // the "value" input's "v", or NaN when absent
+  std::vector<std::pair<std::string, double>> views;  // the "views" input's (view, v), in order
 };
 
 struct Counters {
   std::atomic<int> instances{0};            // test.Add instances created
   std::atomic<int> once_runs{0};            // test.Once process() calls
+  std::atomic<int> count_runs{0};           // test.Count process() calls
   std::atomic<int> serial_order_errors{0};  // test.Serial items seen out of input order
   std::atomic<int> concurrent_use{0};       // times a test.Add instance was entered by two items at once
   std::atomic<int> closed{-1};              // test.Collect's close(): -1 not called, else `complete`
@@ -29,6 +31,7 @@ struct Counters {
   std::atomic<int> max_live_items{0};
   std::mutex mutex;
   std::vector<Collected> collected;
+  std::vector<std::string> views_seen;  // "<item>/<view>" for each test.Count call
 
   void reset();
 };

@@ -201,6 +201,52 @@ TEST(EdgesContours, StageParametersAreCheckedBeforeAnythingRuns) {
   EXPECT_FALSE(fs::exists(dir / "out/results.jsonl"));
 }
 
+// The map over an item's views: multiview_contours on 2 items of 4 views gives, view by view, what
+// edges_contours gives on each photo alone, in view order, with --jobs 1 and 2; its taps, timings
+// and overlays are per view.
+TEST(MultiView, AMapGivesEachViewWhatASeparateRunGivesIt) {
+  Scratch dir;
+  Result made = run_script(quote(VP_TEST_MAKE_SHAPES) + " " + quote((dir / "in").string()) + " --count 2 --views 4");
+  ASSERT_EQ(made.exit_code, 0) << made.err;
+  ASSERT_EQ(vpipe({"run", pipeline_path("edges_contours.yaml"), "-i", (dir / "in").string(), "-o",
+                   (dir / "alone").string(), "--quiet"})
+                .exit_code,
+            0);
+  std::map<std::string, nlohmann::json> alone = by_item(read_jsonl(dir / "alone/results.jsonl"));
+  ASSERT_EQ(alone.size(), 8u);
+  for (const char* jobs : {"1", "2"}) {
+    const fs::path out = dir / (std::string("mapped") + jobs);
+    Result r = vpipe({"run", pipeline_path("multiview_contours.yaml"), "-i", (dir / "in").string(), "-o", out.string(),
+                      "--jobs", jobs, "--tap", "contour.contour", "--quiet"});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    std::vector<nlohmann::json> records = read_jsonl(out / "results.jsonl");
+    ASSERT_EQ(records.size(), 2u);
+    for (const nlohmann::json& record : records) {
+      const std::string item = record["item"];
+      ASSERT_EQ(record["outputs"]["edges"].size(), 4u) << item;
+      for (int v = 0; v < 4; ++v) {
+        const std::string view = item + "_cam" + std::to_string(v);
+        const nlohmann::json& edges = record["outputs"]["edges"][static_cast<std::size_t>(v)];
+        const nlohmann::json& contour = record["outputs"]["contour"][static_cast<std::size_t>(v)];
+        EXPECT_EQ(edges["view"], view) << "jobs " << jobs << ": views in order";
+        EXPECT_EQ(edges["value"], alone.at(view)["outputs"]["edges"]) << view;
+        EXPECT_EQ(contour["value"], alone.at(view)["outputs"]["contour"]) << view;
+        EXPECT_TRUE(record["timings_ms"].contains("edges/" + view)) << record["timings_ms"];
+        EXPECT_TRUE(fs::exists(out / "taps/contour.contour" / item / (view + ".png"))) << view;
+        EXPECT_TRUE(fs::exists(out / "overlays" / item / (view + ".png"))) << view;
+      }
+    }
+  }
+}
+
+TEST(MultiView, GraphDrawsTheMapAsACluster) {
+  Result r = vpipe({"graph", pipeline_path("multiview_contours.yaml")});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(r.out, HasSubstr("subgraph \"cluster_each_view\""));
+  EXPECT_THAT(r.out, HasSubstr("each_view: once per view of source.views"));
+  EXPECT_THAT(r.out, HasSubstr("\"edges\" -> \"sink1\" [label=\"stats → edges\\nvp.Views<vp.Measurements>\"]"));
+}
+
 // A stage's own rules (odd sizes, ordered pairs) are part of its contract: `validate` reports them,
 // all at once, at the value in the file, as it reports a range.
 TEST(EdgesContours, ValidateRunsTheStagesRules) {

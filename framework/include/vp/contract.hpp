@@ -69,6 +69,8 @@ class VP_API Contract {
   }
   // Accept any number of inputs, of any type, under any port names (for sinks such as io.JsonLines).
   Contract& any_inputs(std::string doc);
+  // Of these optional inputs, a pipeline connects exactly one (`vpipe validate` checks).
+  Contract& exactly_one_of(std::vector<std::string> inputs);
 
   template <PayloadType T>
   Contract& output(std::string name, std::string doc) {
@@ -126,6 +128,7 @@ class VP_API Contract {
   const std::vector<PortSpec>& outputs() const { return outputs_; }
   const std::deque<ParamSpec>& params() const { return params_; }
   const std::vector<SettingsRule>& rules() const { return rules_; }
+  const std::vector<std::vector<std::string>>& exclusive_inputs() const { return exclusive_inputs_; }
   Execution execution() const { return execution_; }
   bool accepts_any_inputs() const { return any_inputs_; }
   const std::string& any_inputs_doc() const { return any_inputs_doc_; }
@@ -167,6 +170,7 @@ class VP_API Contract {
   std::vector<PortSpec> outputs_;
   std::deque<ParamSpec> params_;  // deque: param() hands out references that later params keep valid
   std::vector<SettingsRule> rules_;
+  std::vector<std::vector<std::string>> exclusive_inputs_;
   Execution execution_ = Execution::per_worker;
   bool any_inputs_ = false;
   std::string any_inputs_doc_;

@@ -380,10 +380,17 @@ class Validator {
       n.inputs.push_back(binding);
     }
     if (n.type == nullptr) return;
+    auto wired = [&](const std::string& port) {
+      return std::any_of(s.inputs.begin(), s.inputs.end(), [&](const Wire& w) { return w.port == port; });
+    };
     for (const PortSpec& p : n.type->contract.inputs()) {
-      bool wired = std::any_of(s.inputs.begin(), s.inputs.end(), [&](const Wire& w) { return w.port == p.name; });
-      if (p.required && !wired) {
+      if (p.required && !wired(p.name)) {
         diag_.error(s.at, s.label(), "missing required input '" + p.name + "' (" + p.type + ": " + p.doc + ")");
+      }
+    }
+    for (const std::vector<std::string>& group : n.type->contract.exclusive_inputs()) {
+      if (std::count_if(group.begin(), group.end(), wired) != 1) {
+        diag_.error(s.at, s.label(), "connect exactly one of the inputs " + join(group, ", ", "'"));
       }
     }
   }

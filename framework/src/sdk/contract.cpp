@@ -31,6 +31,17 @@ Contract& Contract::any_inputs(std::string doc) {
   return *this;
 }
 
+Contract& Contract::exactly_one_of(std::vector<std::string> inputs) {
+  for (const std::string& name : inputs) {
+    const PortSpec* port = find_input(name);
+    if (port == nullptr || port->required) {
+      throw Error("exactly_one_of: '" + name + "' is not an optional input declared before it");
+    }
+  }
+  exclusive_inputs_.push_back(std::move(inputs));
+  return *this;
+}
+
 Contract& Contract::add_input(PortSpec port) {
   if (find_input(port.name) != nullptr) throw Error("input port '" + port.name + "' declared twice");
   inputs_.push_back(std::move(port));
