@@ -72,15 +72,17 @@ install(TARGETS vpipe EXPORT vpipeTargets
 install(TARGETS vpipe_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY include/vp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(EXPORT vpipeTargets NAMESPACE vpipe:: DESTINATION ${VP_CMAKE_DIR})
-configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/vpipeConfig.cmake.in ${PROJECT_BINARY_DIR}/vpipeConfig.cmake
+# The files to install are made in a folder of their own, where find_package never looks.
+set(VP_INSTALL_CONFIG ${PROJECT_BINARY_DIR}/install-config)
+configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/vpipeConfig.cmake.in ${VP_INSTALL_CONFIG}/vpipeConfig.cmake
   INSTALL_DESTINATION ${VP_CMAKE_DIR} PATH_VARS VP_PLUGIN_INSTALL_DIR)
-write_basic_package_version_file(${PROJECT_BINARY_DIR}/vpipeConfigVersion.cmake COMPATIBILITY SameMajorVersion)
-install(FILES ${PROJECT_BINARY_DIR}/vpipeConfig.cmake ${PROJECT_BINARY_DIR}/vpipeConfigVersion.cmake
+write_basic_package_version_file(${VP_INSTALL_CONFIG}/vpipeConfigVersion.cmake COMPATIBILITY SameMajorVersion)
+install(FILES ${VP_INSTALL_CONFIG}/vpipeConfig.cmake ${VP_INSTALL_CONFIG}/vpipeConfigVersion.cmake
   ${PROJECT_SOURCE_DIR}/cmake/VpipePlugin.cmake DESTINATION ${VP_CMAKE_DIR})
 
 set(VP_BUILD_CMAKE_DIR ${PROJECT_BINARY_DIR}/${VP_CMAKE_DIR})
 export(EXPORT vpipeTargets NAMESPACE vpipe:: FILE ${VP_BUILD_CMAKE_DIR}/vpipeTargets.cmake)
 configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/vpipeConfig.cmake.in ${VP_BUILD_CMAKE_DIR}/vpipeConfig.cmake
   INSTALL_DESTINATION ${VP_CMAKE_DIR} INSTALL_PREFIX ${PROJECT_BINARY_DIR} PATH_VARS VP_PLUGIN_INSTALL_DIR)
-configure_file(${PROJECT_BINARY_DIR}/vpipeConfigVersion.cmake ${VP_BUILD_CMAKE_DIR}/vpipeConfigVersion.cmake COPYONLY)
+configure_file(${VP_INSTALL_CONFIG}/vpipeConfigVersion.cmake ${VP_BUILD_CMAKE_DIR}/vpipeConfigVersion.cmake COPYONLY)
 configure_file(${PROJECT_SOURCE_DIR}/cmake/VpipePlugin.cmake ${VP_BUILD_CMAKE_DIR}/VpipePlugin.cmake COPYONLY)

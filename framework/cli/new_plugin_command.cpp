@@ -111,6 +111,7 @@ std::string own_prefix() {
   fs::path exe = fs::read_symlink("/proc/self/exe", ec);
   if (ec) return {};
   fs::path prefix = (exe.parent_path() / VP_BINDIR_TO_PREFIX).lexically_normal();
+  if (!prefix.has_filename()) prefix = prefix.parent_path();  // "/opt/vpipe/" -> "/opt/vpipe"
   return fs::exists(prefix / VP_CMAKE_CONFIG_DIR / "vpipeConfig.cmake", ec) ? prefix.string() : std::string();
 }
 

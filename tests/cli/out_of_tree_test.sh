@@ -32,12 +32,16 @@ template=$(ls "$work"/shapes/*.png | head -1)
 grep -m1 "$(basename "${template%.png}")" "$work/cm-out/results.jsonl" | grep -qE '"match":\{"score":(1|0\.99[0-9]*),"x":0,"y":0' \
   || fail "the template does not match itself: $(head -1 "$work/cm-out/results.jsonl")"
 
-step "vpipe new-plugin scaffold"
-"$vpipe" new-plugin demo --dir "$work" >/dev/null
-cmake -S "$work/demo" -B "$work/demo/build" -DCMAKE_PREFIX_PATH="$work/prefix" >"$work/demo.log" 2>&1 || fail "scaffold configure failed"
-cmake --build "$work/demo/build" -j2 >>"$work/demo.log" 2>&1 || fail "scaffold build failed: $(grep -m3 -i error "$work/demo.log")"
-export VP_PLUGIN_PATH=$work/demo/build
-"$vpipe" describe demo.Invert | grep -q "max_value" || fail "describe demo.Invert shows no parameter"
-"$vpipe" run "$work/demo/pipeline.yaml" --input "$work/shapes" --output "$work/demo-out" --quiet || fail "the scaffold's pipeline failed"
-[ "$(ls "$work/demo-out/inverted" | wc -l)" = 4 ] || fail "expected 4 inverted images"
+step "vpipe new-plugin scaffold, built with the command it prints (installed vpipe, then build tree)"
+for tree in installed build; do
+  if [ $tree = installed ]; then exe=$vpipe; else exe=$build/bin/vpipe; fi
+  printed=$("$exe" new-plugin demo_$tree --dir "$work" | sed -n 2p)
+  echo "$printed" | grep -q "CMAKE_PREFIX_PATH=/" || fail "new-plugin printed no CMAKE_PREFIX_PATH: $printed"
+  (eval "$printed") >"$work/demo_$tree.log" 2>&1 || fail "the printed build command failed: $printed: $(grep -m3 -i error "$work/demo_$tree.log")"
+  export VP_PLUGIN_PATH=$work/demo_$tree/build
+  "$exe" describe demo_$tree.Invert | grep -q "max_value" || fail "describe demo_$tree.Invert shows no parameter"
+  "$exe" run "$work/demo_$tree/pipeline.yaml" --input "$work/shapes" --output "$work/demo_$tree-out" --quiet \
+    || fail "the scaffold's pipeline failed"
+  [ "$(ls "$work/demo_$tree-out/inverted" | wc -l)" = 4 ] || fail "expected 4 inverted images"
+done
 echo "out-of-tree plugins OK"

@@ -227,5 +227,48 @@ TEST(Run, AnImageSinkFailureFailsTheItemAndTheRecordSaysWhy) {
   EXPECT_EQ(records[0]["error"]["message"], "the image of item 'item000' is empty; nothing to write");
 }
 
+// Photos, not the edge maps and templates beside them: .pgm/.ppm are not listed by default.
+TEST(Run, TheFolderSourceListsPhotosByDefault) {
+  Scratch dir;
+  write_images(dir / "in", 2);
+  cv::imwrite((dir / "in/img00_edges.pgm").string(), cv::Mat::zeros(8, 8, CV_8UC1));
+  Result r = vpipe({"run", pipeline_path("threshold_stats.yaml"), "-i", (dir / "in").string(), "-o",
+                    (dir / "out").string(), "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::vector<nlohmann::json> records = read_jsonl(dir / "out/results.jsonl");
+  ASSERT_EQ(records.size(), 2u);
+  EXPECT_EQ(records[0]["item"], "img00");
+  EXPECT_EQ(records[1]["item"], "img01");
+}
+
+// Several folders, or chosen files: a list file, one image or folder per line, relative to it.
+TEST(Run, TheFolderSourceReadsAListFile) {
+  Scratch dir;
+  write_images(dir / "a", 2);
+  write_images(dir / "b", 1);
+  std::ofstream(dir / "list.txt") << "# the photos of this run\na\n\nb/img00.png   \n";
+  Result r = vpipe({"run", pipeline_path("threshold_stats.yaml"), "-i", (dir / "list.txt").string(), "-o",
+                    (dir / "out").string(), "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::vector<nlohmann::json> records = read_jsonl(dir / "out/results.jsonl");
+  ASSERT_EQ(records.size(), 3u);
+  EXPECT_EQ(records[0]["item"], "a/img00");
+  EXPECT_EQ(records[1]["item"], "a/img01");
+  EXPECT_EQ(records[2]["item"], "b/img00");
+  std::ofstream(dir / "bad.txt") << "a\nmissing.png\n";
+  Result bad = vpipe({"run", pipeline_path("threshold_stats.yaml"), "-i", (dir / "bad.txt").string(), "-o",
+                      (dir / "out2").string(), "--quiet"});
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_THAT(bad.err, HasSubstr((dir / "bad.txt").string() + ":2: 'missing.png' is neither an image nor a folder"));
+}
+
+TEST(Run, AFolderGivenAsThePipelineIsNamedAsOne) {
+  Scratch dir;
+  fs::create_directories(dir / "pipelines");
+  Result r = vpipe({"run", (dir / "pipelines").string()});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr((dir / "pipelines").string() + ": error: is a folder, not a pipeline file"));
+}
+
 }  // namespace
 }  // namespace vp::test

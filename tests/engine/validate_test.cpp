@@ -230,5 +230,106 @@ TEST(Validate, ReportsEveryErrorAtOnce) {
   EXPECT_EQ(c.diagnostics.error_count(), 4u) << c.text();
 }
 
+// --- variables -------------------------------------------------------------------------------
+
+std::string record_at(const std::string& variables, const std::string& path) {
+  return "vpipe: 1\n" + variables +
+         "source: {type: test.Source}\nstages:\n  - {id: r, type: test.Record, in: {value: "
+         "source.value}, params: {path: \"" +
+         path + "\"}}\n";
+}
+
+TEST(Variables, DefaultsMayUseOtherVariables) {
+  Checked c = check(record_at("variables:\n  data: /srv/data\n  logs: \"${data}/logs\"\n", "${logs}/k"));
+  ASSERT_TRUE(c.plan) << c.text();
+  EXPECT_EQ(std::get<std::string>(c.plan->nodes[1].params.values().at("path")), "/srv/data/logs/k");
+  engine::ReadOptions options;
+  options.set["data"] = "/mnt";
+  Checked set = check(record_at("variables:\n  data: /srv/data\n  logs: \"${data}/logs\"\n", "${logs}/k"), options);
+  ASSERT_TRUE(set.plan) << set.text();
+  EXPECT_EQ(std::get<std::string>(set.plan->nodes[1].params.values().at("path")), "/mnt/logs/k")
+      << "a --set value flows into the defaults that use it";
+}
+
+TEST(Variables, AVariableDefinedInTermsOfItselfIsAnError) {
+  Checked c = check(record_at("variables:\n  a: \"${b}/x\"\n  b: \"${a}/y\"\n", "${a}"));
+  ASSERT_FALSE(c.plan);
+  EXPECT_THAT(c.text(), HasSubstr("t.yaml:3:6: error: variable 'a' is defined in terms of itself: a -> b -> a"));
+}
+
+TEST(Variables, ARequiredVariableWithoutAValueStopsARunNamingItsSet) {
+  const std::string yaml =
+      record_at("variables:\n  template: {doc: \"The part's drawing\", required: true}\n", "${template}");
+  Checked run_mode = check(yaml);
+  ASSERT_FALSE(run_mode.plan);
+  EXPECT_THAT(run_mode.text(), HasSubstr("t.yaml:6:74: error: stage 'r (test.Record)': variable '${template}' has no "
+                                         "value: pass --set template=VALUE (The part's drawing)"));
+  engine::ReadOptions validate;
+  validate.placeholders = true;
+  Checked checked = check(yaml, validate);
+  ASSERT_TRUE(checked.plan) << checked.text();
+  ASSERT_EQ(checked.plan->needed.size(), 1u);
+  EXPECT_EQ(checked.plan->needed[0].name, "template");
+  EXPECT_EQ(checked.plan->needed[0].doc, "The part's drawing");
+  EXPECT_THAT(checked.text(), HasSubstr("t.yaml:6:74: note: a run needs --set template=VALUE (The part's drawing)"));
+  EXPECT_EQ(std::get<std::string>(checked.plan->nodes[1].params.values().at("path")), "<template>");
+}
+
+TEST(Variables, ANullVariableIsRequiredAndARequiredOneHasNoDefault) {
+  Checked null = check(record_at("variables:\n  t:\n", "${t}"));
+  EXPECT_THAT(null.text(), HasSubstr("variable '${t}' has no value: pass --set t=VALUE"));
+  Checked both = check(record_at("variables:\n  t: {default: x, required: true}\n", "${t}"));
+  EXPECT_THAT(both.text(), HasSubstr("variable 't' is required but has a default"));
+}
+
+// A placeholder stands for a value validate does not have: nothing that depends on it is judged.
+TEST(Variables, APlaceholderSkipsTheChecksOfItsValueOnly) {
+  engine::ReadOptions validate;
+  validate.placeholders = true;
+  Checked c = check(
+      "vpipe: 1\nvariables:\n  n: {required: true}\nsource: {type: test.Source}\nstages:\n"
+      "  - {id: a, type: test.Add, in: {value: source.value}, params: {add: \"${n}\", jitter_us: -1}}\n",
+      validate);
+  ASSERT_FALSE(c.plan);
+  ASSERT_EQ(c.diagnostics.error_count(), 1u) << c.text();
+  EXPECT_THAT(c.text(), HasSubstr("parameter 'jitter_us': value -1 is out of range"));
+}
+
+// --- path parameters, rules and exclusive inputs -------------------------------------------------
+
+TEST(Validate, APathParameterMustNameWhatExists) {
+  Checked c = check(
+      "vpipe: 1\nsource: {type: test.Source}\nstages:\n"
+      "  - {id: f, type: test.ReadFile, params: {path: /no/such/file}}\n");
+  ASSERT_FALSE(c.plan);
+  EXPECT_THAT(c.text(),
+              HasSubstr("t.yaml:4:49: error: stage 'f (test.ReadFile)': parameter 'path': '/no/such/file' does "
+                        "not exist (it must be an existing file)"));
+  Checked folder = check(
+      "vpipe: 1\nsource: {type: test.Source}\nstages:\n"
+      "  - {id: f, type: test.ReadFile, params: {path: /tmp}}\n");
+  EXPECT_THAT(folder.text(), HasSubstr("'/tmp' is not a file"));
+}
+
+TEST(Validate, ExactlyOneOfTheExclusiveInputs) {
+  Checked none = check(std::string(kHeader) + "stages:\n  - {id: e, type: test.Either}\n");
+  EXPECT_THAT(none.text(),
+              HasSubstr("t.yaml:4:5: error: stage 'e (test.Either)': connect exactly one of the inputs 'a', 'b'"));
+  Checked both =
+      check(std::string(kHeader) + "stages:\n  - {id: e, type: test.Either, in: {a: source.value, b: source.value}}\n");
+  EXPECT_THAT(both.text(), HasSubstr("connect exactly one of the inputs 'a', 'b'"));
+  Checked one = check(std::string(kHeader) + "stages:\n  - {id: e, type: test.Either, in: {b: source.value}}\n");
+  EXPECT_TRUE(one.plan) << one.text();
+}
+
+// --- what users tripped over ---------------------------------------------------------------------
+
+TEST(Validate, DeepNestingIsNamedNotABadFile) {
+  std::string deep = "vpipe: 1\nname: " + std::string(3000, '[') + std::string(3000, ']') + "\n";
+  Checked c = check(deep);
+  ASSERT_FALSE(c.plan);
+  EXPECT_THAT(c.text(), HasSubstr("t.yaml:2:71: error: malformed YAML: collections nested more than 64 levels deep"));
+}
+
 }  // namespace
 }  // namespace vp::test

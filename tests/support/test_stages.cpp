@@ -248,6 +248,31 @@ class OnceViews final : public Stage {
   int views_ = 0;
 };
 
+class ReadFile final : public Stage {
+ public:
+  struct Settings {
+    std::string path;
+  };
+  static void declare(Contract& c) {
+    c.doc("Names a file that must exist (to test path parameters).");
+    c.output<Measurements>("value", "v = 1");
+    c.required_param("path", &Settings::path, "A file").must_exist(PathKind::file);
+  }
+  void process(Context& ctx) override { ctx.out("value", number(1)); }
+};
+
+class Either final : public Stage {
+ public:
+  static void declare(Contract& c) {
+    c.doc("Takes its value from exactly one of two inputs.");
+    c.optional_input<Measurements>("a", "v");
+    c.optional_input<Measurements>("b", "or v");
+    c.exactly_one_of({"a", "b"});
+    c.output<Measurements>("value", "v");
+  }
+  void process(Context& ctx) override { ctx.set_output("value", *ctx.find_input(ctx.has("a") ? "a" : "b")); }
+};
+
 class Fail final : public Stage {
  public:
   static void declare(Contract& c) {
@@ -442,6 +467,8 @@ void register_test_stages(Registrar& r) {
   r.stage<Sum>("test.Sum");
   r.stage<Fail>("test.Fail");
   r.stage<FailOnce>("test.FailOnce");
+  r.stage<ReadFile>("test.ReadFile");
+  r.stage<Either>("test.Either");
   r.stage<OnceViews>("test.OnceViews");
   r.stage<Crash>("test.Crash");
   r.stage<Record>("test.Record");
