@@ -12,6 +12,9 @@ else()
 endif()
 option(VP_WERROR "Treat warnings in the project's own code as errors" ${VP_WERROR_DEFAULT})
 option(VP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# The kernels' code for every machine only, as a build for ARM (Jetson, Raspberry Pi) has: no
+# x86 instruction-set extensions beyond the baseline, no run-time choice among them.
+option(VP_PORTABLE "Build only the portable kernels (no AVX2/AVX-512 code)" OFF)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -35,6 +38,9 @@ set(VP_PLUGIN_OUTPUT_DIR ${PROJECT_BINARY_DIR}/${VP_PLUGIN_INSTALL_DIR})
 # Installed executables find libvpipe relative to themselves ($ORIGIN/../lib).
 file(RELATIVE_PATH VP_LIB_RELDIR ${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_BINDIR} ${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR})
 
+if(VP_PORTABLE)
+  add_compile_definitions(VP_PORTABLE)
+endif()
 if(VP_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)

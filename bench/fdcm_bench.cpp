@@ -289,9 +289,11 @@ void bench_templates(const Query& q) {
   };
   double t1 = 0, t_many = 0;
   const RowKernel kernel = row_kernel(s.step);
-  if (kernel == RowKernel::avx512) {  // the AVX2 kernel too, in the same run
-    const RowKernel before = limit_row_kernel(RowKernel::avx2);
-    std::printf("extra templates, AVX2 kernel: %.3f ms per extra template\n", extra_template_ms(t1, t_many));
+  for (RowKernel narrower : {RowKernel::none, RowKernel::base, RowKernel::avx2}) {  // the others, in the same run
+    if (narrower >= kernel) break;
+    const RowKernel before = limit_row_kernel(narrower);
+    std::printf("extra templates, %s kernel: %.3f ms per extra template\n", to_string(narrower),
+                extra_template_ms(t1, t_many));
     limit_row_kernel(before);
   }
   const double per_template = extra_template_ms(t1, t_many);
@@ -306,7 +308,7 @@ void bench_templates(const Query& q) {
         std::min(plain_best, plain_search(plain, make_variants(one, s, field), scaled, s, kDemoField.truncation));
     plain_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   }
-  const char* kernel_name = kernel == RowKernel::avx512 ? "AVX-512" : kernel == RowKernel::avx2 ? "AVX2" : "scalar";
+  const char* kernel_name = to_string(kernel);
   std::printf(
       "extra templates (24 scale/aspect variants each, %s kernel): 1 template %.2f ms, %d templates %.2f ms -> %.3f ms "
       "per extra template "

@@ -2,18 +2,18 @@ vpipe: 1
 name: fdcm_demo
 doc: >
   Fast directional chamfer matching (Liu et al., CVPR 2010) with the reference demo's parameters,
-  on a folder of edge maps named like the demo's *_edges.pgm (any non-zero pixel is an edge;
-  --set source.pattern=GLOB for other names; for photos use fdcm_photos.yaml). The template is a line-segment file or a line drawing, or a
-  folder or manifest of them: --set template=FILE. Writes per image the detections under the
-  threshold, best first (box, cost, template, scale, aspect, angle) to results.jsonl, and the
-  matched templates drawn over the image to overlays/.
+  on a folder of edge maps such as the demo's *_edges.pgm (.pgm, .pbm and .png files; any
+  non-zero pixel is an edge; for photos use fdcm_photos.yaml). The template is a line-segment
+  file or a line drawing, or a folder or manifest of them: --set template=FILE. Writes per image
+  the detections under the threshold, best first (box, cost, template, scale, aspect, angle) to
+  results.jsonl, and the matched templates drawn over the image to overlays/.
 
 variables:
   template: {doc: "The template: a line-segment file (.txt), a line drawing, a folder of them or a manifest", required: true}
 
 source:
   type: io.ImageFolder
-  params: {dir: "${input}", pattern: "*_edges.*", mode: grayscale}   # the demo's edge maps, not its template drawing
+  params: {dir: "${input}", pattern: "*.pgm;*.pbm;*.png", mode: grayscale}   # edge maps, not photos
 
 stages:
   - id: templates

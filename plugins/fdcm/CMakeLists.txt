@@ -1,6 +1,15 @@
 # The matcher's kernels (field, search, template files) are a library of their own so that tests
 # and benchmarks call them directly.
-add_library(vp_fdcm_core STATIC channels.cpp field.cpp page_buffer.cpp match.cpp row_sums.cpp template_files.cpp)
+add_library(vp_fdcm_core STATIC channels.cpp field.cpp page_buffer.cpp match.cpp row_sums.cpp row_sums_base.cpp
+  template_files.cpp)
+# The row kernel built again for each x86 instruction set it has a width for; row_sums.cpp picks
+# one at run time. VP_PORTABLE builds the 16-byte kernel only, as on ARM.
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND NOT VP_PORTABLE)
+  target_sources(vp_fdcm_core PRIVATE row_sums_avx2.cpp row_sums_avx512.cpp)
+  set_source_files_properties(row_sums_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2")
+  set_source_files_properties(row_sums_avx512.cpp PROPERTIES COMPILE_OPTIONS "-mavx512f;-mavx512bw")
+  set_source_files_properties(row_sums.cpp PROPERTIES COMPILE_DEFINITIONS VP_ROW_KERNELS_X86)
+endif()
 set_target_properties(vp_fdcm_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(vp_fdcm_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(vp_fdcm_core PUBLIC vpipe vp_vision_types vp_lines_core vp_edges_core opencv_imgcodecs yaml-cpp TBB::tbb)

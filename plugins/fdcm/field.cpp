@@ -6,19 +6,19 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
 #include <string>
+#include <vp/simd.hpp>
 
 namespace vp::fdcm {
 
 namespace {
 
+namespace simd = vp::simd;
+
 using Fixed = std::int16_t;  // τ·unit + λ·unit stays below 2^15 (unit() keeps τ·unit <= 2048)
 
 // The hot loops are compiled twice, for AVX2 and for the x86-64 baseline, and picked at load time.
-#if defined(__x86_64__) && defined(__linux__) && !defined(VP_NO_CLONES)
+#if defined(__x86_64__) && defined(__linux__) && !defined(VP_PORTABLE)
 #define VP_HOT __attribute__((target_clones("avx2", "default")))
 #else
 #define VP_HOT
@@ -183,7 +183,7 @@ VP_HOT void prefix_row(const Fixed* __restrict d, const Prefix* __restrict above
 }
 
 // Prefix sums of an x-major channel, row by row: the predecessor of (x, y) is (x - sign, y - back[u])
-// (the same row or the one above, already summed). For rows left below the blocks of 16, and without SSE2.
+// (the same row or the one above, already summed). For the rows left below the blocks of 16.
 VP_HOT void prefix_rows_x_major(const ChannelLines& lines, const Fixed* __restrict d, std::size_t row_stride, int rows,
                                 Prefix* plane, std::ptrdiff_t stride, int y0, int width) {
   const int sign = lines.sign;
@@ -197,29 +197,36 @@ VP_HOT void prefix_rows_x_major(const ChannelLines& lines, const Fixed* __restri
   }
 }
 
-#if defined(__SSE2__)
+// 8 rows' or columns' worth of 16-bit lanes: SSE2 on x86-64, NEON on ARM.
+using Lanes8 = simd::vec<std::uint16_t, 16>;
+using Mask8 = simd::vec<std::int16_t, 16>;
+
 // The 8x8 block of 16-bit lanes whose rows are in[0..7], as its columns (out[c] lane r = in[r] lane c).
-[[gnu::always_inline]] inline void transpose8(const __m128i* in, __m128i* out) {
-  const __m128i t0 = _mm_unpacklo_epi16(in[0], in[1]), t1 = _mm_unpackhi_epi16(in[0], in[1]);
-  const __m128i t2 = _mm_unpacklo_epi16(in[2], in[3]), t3 = _mm_unpackhi_epi16(in[2], in[3]);
-  const __m128i t4 = _mm_unpacklo_epi16(in[4], in[5]), t5 = _mm_unpackhi_epi16(in[4], in[5]);
-  const __m128i t6 = _mm_unpacklo_epi16(in[6], in[7]), t7 = _mm_unpackhi_epi16(in[6], in[7]);
-  const __m128i u0 = _mm_unpacklo_epi32(t0, t2), u1 = _mm_unpackhi_epi32(t0, t2), u2 = _mm_unpacklo_epi32(t1, t3),
-                u3 = _mm_unpackhi_epi32(t1, t3);
-  const __m128i u4 = _mm_unpacklo_epi32(t4, t6), u5 = _mm_unpackhi_epi32(t4, t6), u6 = _mm_unpacklo_epi32(t5, t7),
-                u7 = _mm_unpackhi_epi32(t5, t7);
-  out[0] = _mm_unpacklo_epi64(u0, u4), out[1] = _mm_unpackhi_epi64(u0, u4), out[2] = _mm_unpacklo_epi64(u1, u5),
-  out[3] = _mm_unpackhi_epi64(u1, u5);
-  out[4] = _mm_unpacklo_epi64(u2, u6), out[5] = _mm_unpackhi_epi64(u2, u6), out[6] = _mm_unpacklo_epi64(u3, u7),
-  out[7] = _mm_unpackhi_epi64(u3, u7);
+[[gnu::always_inline]] inline void transpose8(const Lanes8* in, Lanes8* out) {
+  Lanes8 t[8], u[8];
+  for (int k = 0; k < 4; ++k) {  // pairs of rows interleaved
+    t[2 * k] = __builtin_shufflevector(in[2 * k], in[2 * k + 1], 0, 8, 1, 9, 2, 10, 3, 11);
+    t[2 * k + 1] = __builtin_shufflevector(in[2 * k], in[2 * k + 1], 4, 12, 5, 13, 6, 14, 7, 15);
+  }
+  for (int k = 0; k < 2; ++k) {  // then pairs of those, 32 bits at a time
+    for (int h = 0; h < 2; ++h) {
+      const Lanes8 a = t[4 * k + h], b = t[4 * k + h + 2];
+      u[4 * k + 2 * h] = __builtin_shufflevector(a, b, 0, 1, 8, 9, 2, 3, 10, 11);
+      u[4 * k + 2 * h + 1] = __builtin_shufflevector(a, b, 4, 5, 12, 13, 6, 7, 14, 15);
+    }
+  }
+  for (int c = 0; c < 4; ++c) {  // then the halves, 64 bits at a time
+    out[2 * c] = __builtin_shufflevector(u[c], u[c + 4], 0, 1, 2, 3, 8, 9, 10, 11);
+    out[2 * c + 1] = __builtin_shufflevector(u[c], u[c + 4], 4, 5, 6, 7, 12, 13, 14, 15);
+  }
 }
 
 // Prefix sums of an x-major channel for a block of 16 rows, column by column in the lines'
 // direction: the predecessor of (x, y) is (x - sign, y - back[u]), the same step for every row of
-// the column, so the 16 rows advance together, as two registers of 8 16-bit lanes (sums are
-// modulo 2^16 anyway). The previous column stays in registers: reading it back from memory right
-// after storing it, one row off, defeats store forwarding. Groups of 8 columns are transposed in
-// from the band's rows and back out to the plane's rows; the columns left over go row by row.
+// the column, so the 16 rows advance together, as two vectors of 8 16-bit lanes (sums are modulo
+// 2^16 anyway). The previous column stays in registers: reading it back from memory right after
+// storing it, one row off, defeats store forwarding. Groups of 8 columns are transposed in from
+// the band's rows and back out to the plane's rows; the columns left over go row by row.
 VP_HOT void prefix_band_x_major(const ChannelLines& lines, const Fixed* __restrict d, std::size_t row_stride,
                                 Prefix* plane, std::ptrdiff_t stride, int y0, int width) {
   constexpr int kRows = kXMajorRows;
@@ -227,34 +234,30 @@ VP_HOT void prefix_band_x_major(const ChannelLines& lines, const Fixed* __restri
   const int* back = lines.back.data();
   const int groups = width / 8;
   const Prefix* above = plane + static_cast<std::ptrdiff_t>(y0 - 1) * stride;  // the row above the band
-  __m128i p0 = _mm_setzero_si128(), p1 = p0;  // column u - 1, rows 0-7 and 8-15 (zeros outside the image)
+  Lanes8 p0{}, p1{};  // column u - 1, rows 0-7 and 8-15 (zeros outside the image)
   for (int g = 0; g < groups; ++g) {
     const int x_min = sign > 0 ? g * 8 : width - 8 - g * 8;
-    __m128i rows[8], top[8], bottom[8];
-    for (int r = 0; r < 8; ++r)
-      rows[r] = _mm_loadu_si128(reinterpret_cast<const __m128i*>(d + static_cast<std::size_t>(r) * row_stride + x_min));
+    Lanes8 rows[8], top[8], bottom[8];
+    for (int r = 0; r < 8; ++r) rows[r] = simd::load<Lanes8>(d + static_cast<std::size_t>(r) * row_stride + x_min);
     transpose8(rows, top);
-    for (int r = 0; r < 8; ++r)
-      rows[r] =
-          _mm_loadu_si128(reinterpret_cast<const __m128i*>(d + static_cast<std::size_t>(r + 8) * row_stride + x_min));
+    for (int r = 0; r < 8; ++r) rows[r] = simd::load<Lanes8>(d + static_cast<std::size_t>(r + 8) * row_stride + x_min);
     transpose8(rows, bottom);
     for (int k = 0; k < 8; ++k) {
       const int u = g * 8 + k, i = sign > 0 ? k : 7 - k, x = x_min + i;
-      const __m128i down = _mm_set1_epi16(static_cast<short>(-back[u]));  // all ones where the line steps down
-      const __m128i s0 = _mm_or_si128(_mm_slli_si128(p0, 2), _mm_cvtsi32_si128(above[x - sign]));
-      const __m128i s1 = _mm_or_si128(_mm_slli_si128(p1, 2), _mm_srli_si128(p0, 14));
-      p0 = _mm_add_epi16(_mm_or_si128(_mm_and_si128(down, s0), _mm_andnot_si128(down, p0)), top[i]);
-      p1 = _mm_add_epi16(_mm_or_si128(_mm_and_si128(down, s1), _mm_andnot_si128(down, p1)), bottom[i]);
+      const Mask8 down = simd::splat<Mask8>(-back[u]);  // all ones where the line steps down
+      // Stepping down, each row continues the one above it: the lanes move up by one, the first
+      // taking the band's row above.
+      Lanes8 s0 = __builtin_shufflevector(p0, p0, 0, 0, 1, 2, 3, 4, 5, 6);
+      s0[0] = above[x - sign];
+      const Lanes8 s1 = __builtin_shufflevector(p1, p0, 15, 0, 1, 2, 3, 4, 5, 6);
+      p0 = simd::select(down, p0, s0) + top[i];
+      p1 = simd::select(down, p1, s1) + bottom[i];
       top[i] = p0, bottom[i] = p1;
     }
     transpose8(top, rows);
-    for (int r = 0; r < 8; ++r)
-      _mm_storeu_si128(reinterpret_cast<__m128i*>(plane + static_cast<std::ptrdiff_t>(y0 + r) * stride + x_min),
-                       rows[r]);
+    for (int r = 0; r < 8; ++r) simd::store(plane + static_cast<std::ptrdiff_t>(y0 + r) * stride + x_min, rows[r]);
     transpose8(bottom, rows);
-    for (int r = 0; r < 8; ++r)
-      _mm_storeu_si128(reinterpret_cast<__m128i*>(plane + static_cast<std::ptrdiff_t>(y0 + 8 + r) * stride + x_min),
-                       rows[r]);
+    for (int r = 0; r < 8; ++r) simd::store(plane + static_cast<std::ptrdiff_t>(y0 + 8 + r) * stride + x_min, rows[r]);
   }
   for (int u = groups * 8; u < width; ++u) {
     const int x = sign > 0 ? u : width - 1 - u;
@@ -265,7 +268,6 @@ VP_HOT void prefix_band_x_major(const ChannelLines& lines, const Fixed* __restri
     }
   }
 }
-#endif
 
 }  // namespace
 
@@ -426,10 +428,8 @@ void DirectionalField::rebuild(const ChannelPixels& edges, cv::Size size) {
             Prefix* plane = prefix_.data() + static_cast<std::size_t>(c) * plane_size_ + stride_ + 1;
             if (lines.x_major) {
               int done = 0;
-#if defined(__SSE2__)
               for (; done + kXMajorRows <= rows; done += kXMajorRows)
                 prefix_band_x_major(lines, band_row(c, done), row_stride, plane, stride_, y0 + done, width);
-#endif
               prefix_rows_x_major(lines, band_row(c, done), row_stride, rows - done, plane, stride_, y0 + done, width);
               continue;
             }

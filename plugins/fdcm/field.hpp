@@ -32,6 +32,7 @@
 
 #include "channels.hpp"
 #include "page_buffer.hpp"
+#include "row_kernel.hpp"
 
 namespace vp::fdcm {
 
@@ -45,8 +46,6 @@ struct FieldSettings {
 
 // Why settings cannot build a field, or "".
 std::string field_settings_problem(const FieldSettings& s);
-
-using Prefix = std::uint16_t;
 
 // A query's edge pixels, split by orientation channel.
 struct ChannelPixels {
@@ -108,10 +107,9 @@ class DirectionalField {
     return prefix_.data() + static_cast<std::size_t>(c) * plane_size_ + stride_ + 1;
   }
   [[nodiscard]] std::ptrdiff_t stride() const { return stride_; }
-  // How far (pixels) the vector search may read past a row's last placement, for the lanes past
-  // it in the row's last step of 64 placements; the planes are followed by twice that, and two
-  // rows more as a margin.
-  static constexpr int kReadPastRow = 128;
+  // How far (pixels) the vector search may read past a row's last placement (row_kernel.hpp);
+  // the planes are followed by twice that, and two rows more as a margin.
+  static constexpr int kReadPastRow = kRowReadSlack;
 
  private:
   [[nodiscard]] std::size_t index(int c, int x, int y) const {

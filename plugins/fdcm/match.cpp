@@ -372,7 +372,8 @@ void search_band_by_rows(const DirectionalField& field, int variant, const Varia
   if (rows <= 0 || columns <= 0) return;
   const std::ptrdiff_t stride = field.stride();
   thread_local std::vector<RowRead> reads;
-  thread_local std::vector<std::pair<int, std::uint32_t>> under;
+  thread_local std::vector<RowUnder> under;  // grown, never shrunk: no zeroing per row
+  if (under.size() < static_cast<std::size_t>(columns)) under.resize(static_cast<std::size_t>(columns));
   reads = vs.first_row;
   for (int j = 0; j < rows; ++j) {
     const int y = range.y + (band.row_begin + j) * step;
@@ -388,11 +389,13 @@ void search_band_by_rows(const DirectionalField& field, int variant, const Varia
         r.before -= seg.sign * seg.back[row];
       }
     }
-    under.clear();
-    row_sums(vs.kernel, reads, range.x, columns, static_cast<std::uint32_t>(vs.budget), under);
+    const std::size_t n =
+        row_sums(vs.kernel, reads, range.x, columns, static_cast<std::uint32_t>(vs.budget), under.data());
     examined += static_cast<std::size_t>(columns);
-    for (const auto& [i, sum] : under)
+    for (std::size_t u = 0; u < n; ++u) {
+      const auto [i, sum] = under[u];
       found.push_back({static_cast<double>(sum) / vs.norm + vs.extra, scale_index, variant, range.x + i * step, y});
+    }
   }
 }
 

@@ -26,7 +26,7 @@ void write_house(const fs::path& dir) {
   cv::circle(query, {190, 120}, 30, 255);
   cv::line(query, {150, 180}, {250, 170}, 255);
   fs::create_directories(dir / "in");
-  cv::imwrite((dir / "in/query_edges.pgm").string(), query);
+  cv::imwrite((dir / "in/query.pgm").string(), query);
 }
 
 std::vector<std::string> demo(const Scratch& dir, const std::string& template_file,
@@ -58,7 +58,7 @@ TEST(FdcmCli, DemoPipelineFindsTheDrawnTemplate) {
   for (const char* key : {"scale", "aspect", "angle", "template_index"}) EXPECT_TRUE(found[0].contains(key)) << key;
   for (std::size_t i = 1; i < found.size(); ++i)
     EXPECT_LE(found[i - 1]["cost"].get<double>(), found[i]["cost"].get<double>()) << "sorted by cost";
-  const cv::Mat overlay = cv::imread((dir / "out/overlays/query_edges_fdcm.png").string(), cv::IMREAD_COLOR);
+  const cv::Mat overlay = cv::imread((dir / "out/overlays/query_fdcm.png").string(), cv::IMREAD_COLOR);
   ASSERT_EQ(overlay.size(), cv::Size(260, 200));
   cv::Mat green;
   cv::inRange(overlay, cv::Scalar(0, 150, 0), cv::Scalar(120, 255, 120), green);
@@ -102,7 +102,7 @@ TEST(FdcmCli, TemplateLargerThanTheQueryIsSaidAndFindsNothing) {
 TEST(FdcmCli, QueryWithoutEdgesWarnsAndFindsNothingUnderTheThreshold) {
   Scratch dir;
   write_house(dir.path());
-  cv::imwrite((dir / "in/query_edges.pgm").string(), cv::Mat::zeros(120, 120, CV_8UC1));
+  cv::imwrite((dir / "in/query.pgm").string(), cv::Mat::zeros(120, 120, CV_8UC1));
   Result r = vpipe(demo(dir, (dir / "house.txt").string()));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_THAT(r.err, HasSubstr("no edge pixels"));
@@ -156,7 +156,7 @@ TEST(FdcmCli, TheTraceHoldsOncePerRunStagesAndDetectionsCanBeTapped) {
     templates |= e["name"] == "templates" && e["args"]["item"] == "(run)";
   }
   EXPECT_TRUE(templates) << trace.dump();
-  EXPECT_TRUE(fs::exists(dir / "out/taps/match.detections/query_edges.png"));
+  EXPECT_TRUE(fs::exists(dir / "out/taps/match.detections/query.png"));
 }
 
 TEST(FdcmCli, QueryScalesBeyondMemoryAreAClearError) {

@@ -253,15 +253,16 @@ TEST_P(SearchAtStep, FindsEveryPlacementUnderTheThreshold) {
     std::sort(want.begin(), want.end(), order);
     // At step 2 every kernel this machine has, and the scalar search; at other steps the scalar search.
     const std::vector<RowKernel> kernels =
-        step == 2 ? std::vector{RowKernel::none, RowKernel::avx2, RowKernel::avx512} : std::vector{RowKernel::avx512};
+        step == 2 ? std::vector{RowKernel::none, RowKernel::base, RowKernel::avx2, RowKernel::avx512}
+                  : std::vector{RowKernel::avx512};
     for (RowKernel kernel : kernels) {
       limit_row_kernel(kernel);
       const RowKernel used = row_kernel(step);
       if (step == 2 && used != kernel) {
-        std::printf("(kernel %d does not run on this machine: not tested)\n", static_cast<int>(kernel));
+        std::printf("(the %s kernel does not run on this machine: not tested)\n", to_string(kernel));
         continue;
       }
-      SCOPED_TRACE("kernel " + std::to_string(static_cast<int>(used)));
+      SCOPED_TRACE(std::string("kernel ") + to_string(used));
       SearchScratch scratch;
       SearchStats stats;
       const Detections found = search(field, edges, set, variants, s, scratch, &stats);
@@ -309,7 +310,7 @@ TEST(Match, VectorKernelsAgreeWithTheScalarSearchOnNarrowQueries) {
     const TemplateSet set = one_template(shape);
     const std::vector<TemplateVariant> variants = make_variants(set, s, field);
     std::vector<std::vector<std::tuple<int, int, int, double>>> found;  // per kernel: x, y, width, cost
-    for (RowKernel kernel : {RowKernel::none, RowKernel::avx2, RowKernel::avx512}) {
+    for (RowKernel kernel : {RowKernel::none, RowKernel::base, RowKernel::avx2, RowKernel::avx512}) {
       limit_row_kernel(kernel);
       if (row_kernel(2) != kernel) continue;  // not on this machine
       SearchScratch scratch;
