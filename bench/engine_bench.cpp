@@ -1,10 +1,12 @@
 // Engine benchmarks, each measured against a baseline in the same run:
 //   overhead  — cost the engine adds per stage per item: a pipeline of N no-op stages against the
-//               same pipeline with none, slope over N (target < 2 us);
+//               same pipeline with none, slope over N (target < 0.2 us);
 //   scaling   — throughput of a CPU-bound stage with --jobs 2 against --jobs 1 (target >= 1.8x);
+//   map       — what a map over an item's views adds per view: the same source and views with
+//               and without the map (target < 1 us per view);
 //   memory    — peak RSS growth over a 100,000-item run against a 10,000-item one (flat means
 //               the scheduler keeps only the items in flight, not the whole run).
-// Usage: vp_engine_bench [overhead|scaling|memory]...   (default: all)
+// Usage: vp_engine_bench [overhead|map|scaling|memory]...   (default: all)
 #include <sys/resource.h>
 
 #include <algorithm>
@@ -89,8 +91,44 @@ void overhead() {
       slope_time = t - base;
     }
   }
-  std::printf("  => engine overhead per stage per item: %.3f us (target < 2 us)\n\n",
+  std::printf("  => engine overhead per stage per item: %.3f us (target < 0.2 us)\n\n",
               slope_time / slope_stages / kItems * 1e6);
+}
+
+// `views` views per item; with `mapped`, one no-op stage runs in a map over them; without, on the
+// item's value once (the baseline: the same source, making the same views).
+std::string views_pipeline(int items, int views, bool mapped) {
+  std::string y = "vpipe: 1\nsource: {type: test.Source, params: {count: " + std::to_string(items) +
+                  ", views: " + std::to_string(views) + "}}\nstages:\n";
+  if (mapped) {
+    y += "  - {id: m, map: source.views, stages: [{id: s, type: test.Noop, in: {value: m.each}}]}\n";
+  } else {
+    y += "  - {id: s, type: test.Noop, in: {value: source.value}}\n";
+  }
+  return y;
+}
+
+// What a map adds per view: its pipeline against the baseline with the same views, per item and
+// view, over 1 to 32 views (slope), less the one no-op stage each view runs.
+void map_overhead() {
+  constexpr int kViewsTotal = 320000;
+  const int views[] = {1, 4, 32};
+  std::printf("map: %d views in all, one no-op stage per view, --jobs 1, best of 5\n", kViewsTotal);
+  std::printf("  %-8s %-10s %-16s %-16s %s\n", "views", "items", "baseline (ms)", "mapped (ms)", "added per view (us)");
+  double first = 0, last = 0;
+  for (int v : views) {
+    const int items = kViewsTotal / v;
+    const double base = best_of(5, plan_of(views_pipeline(items, v, false)), 1);
+    const double mapped = best_of(5, plan_of(views_pipeline(items, v, true)), 1);
+    const double per_view = (mapped - base) / kViewsTotal * 1e6;
+    std::printf("  %-8d %-10d %-16.2f %-16.2f %.3f\n", v, items, base * 1e3, mapped * 1e3, per_view);
+    if (v == views[0]) first = per_view;
+    last = per_view;
+  }
+  std::printf(
+      "  => a map adds %.3f us per view with 32 views an item (%.3f with 1), its stage's run included "
+      "(target < 1 us)\n\n",
+      last, first);
 }
 
 void scaling() {
@@ -132,6 +170,7 @@ int main(int argc, char** argv) {
     return all;
   };
   if (want("overhead")) overhead();
+  if (want("map")) map_overhead();
   if (want("scaling")) scaling();
   if (want("memory")) memory();
   return 0;

@@ -271,17 +271,6 @@ VP_HOT void prefix_band_x_major(const ChannelLines& lines, const Fixed* __restri
 
 }  // namespace
 
-std::string field_settings_problem(const FieldSettings& s) {
-  if (s.channels < 1 || s.channels > 360) return "channels must be in 1..360, got " + std::to_string(s.channels);
-  if (!std::isfinite(s.truncation) || s.truncation <= 0 || s.truncation > FieldSettings::kMaxTruncation) {
-    return "truncation (tau) must be a number in (0, 127] pixels, got " + std::to_string(s.truncation);
-  }
-  if (!std::isfinite(s.direction_cost) || s.direction_cost < 0) {
-    return "direction_cost (lambda) must be a number >= 0, got " + std::to_string(s.direction_cost);
-  }
-  return "";
-}
-
 ChannelPixels rasterize(const std::vector<LineSegment>& segments, cv::Size size, const Channels& channels) {
   ChannelPixels out;
   out.pixels.resize(static_cast<std::size_t>(channels.count()));
@@ -346,7 +335,6 @@ ChannelPixels QueryEdges::at_scale(double sigma, const Channels& channels) const
 
 DirectionalField::DirectionalField(const ChannelPixels& edges, cv::Size size, const FieldSettings& settings)
     : settings_(settings), channels_(1, {1, 1}) {
-  if (std::string problem = field_settings_problem(settings); !problem.empty()) throw std::invalid_argument(problem);
   rebuild(edges, size);
 }
 

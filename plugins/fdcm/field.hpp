@@ -36,16 +36,15 @@
 
 namespace vp::fdcm {
 
+// Within fdcm.Field's declared ranges (channels 1..360, truncation (0, kMaxTruncation],
+// direction_cost >= 0): the field's windows and fixed-point steps are sized by them.
 struct FieldSettings {
-  static constexpr double kMaxTruncation = 127;  // the distances' 8-bit steps
+  static constexpr double kMaxTruncation = 127;
 
   int channels = 60;            // q
   double truncation = 30;       // τ, pixels; at most kMaxTruncation
   double direction_cost = 0.5;  // λ, pixels per channel step
 };
-
-// Why settings cannot build a field, or "".
-std::string field_settings_problem(const FieldSettings& s);
 
 // A query's edge pixels, split by orientation channel.
 struct ChannelPixels {

@@ -8,6 +8,7 @@
 #include <set>
 #include <sstream>
 #include <vp/error.hpp>
+#include <vp/files.hpp>
 
 #include "line_art.hpp"
 
@@ -20,17 +21,12 @@ namespace {
 const std::set<std::string> kImageExtensions = {".png",  ".pgm", ".pbm", ".ppm",  ".jpg",
                                                 ".jpeg", ".bmp", ".tif", ".tiff", ".webp"};
 
-std::string lower(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return s;
-}
-
 bool is_manifest(const fs::path& p) {
-  const std::string e = lower(p.extension().string());
+  const std::string e = lowercase_extension(p);
   return e == ".yaml" || e == ".yml" || e == ".json";
 }
 bool is_template_file(const fs::path& p) {
-  const std::string e = lower(p.extension().string());
+  const std::string e = lowercase_extension(p);
   return e == ".txt" || kImageExtensions.contains(e);
 }
 
@@ -84,7 +80,7 @@ LineTemplate read_template(const fs::path& file, const TemplateLoadSettings& set
   t.file = file.string();
   t.name = file.stem().string();
   if (!fs::is_regular_file(file)) fail(file, "no such file");
-  t.lines = lower(file.extension().string()) == ".txt" ? read_segment_file(file) : read_image_template(file, settings);
+  t.lines = lowercase_extension(file) == ".txt" ? read_segment_file(file) : read_image_template(file, settings);
   if (t.lines.segments.empty()) fail(file, "has no line segments: nothing to match");
   return t;
 }

@@ -159,6 +159,18 @@ TEST(FdcmCli, TheTraceHoldsOncePerRunStagesAndDetectionsCanBeTapped) {
   EXPECT_TRUE(fs::exists(dir / "out/taps/match.detections/query.png"));
 }
 
+// fdcm.Match's rule (each series from its first to its last) is checked by validate, as ranges are.
+TEST(FdcmCli, ValidateRefusesASeriesThatRunsBackwards) {
+  Result r = vpipe({"validate", pipeline_path("fdcm_demo.yaml"), "--set", "match.scale_from=1", "--set",
+                    "match.scale_to=0", "--set", "match.angle_from=10", "--set", "match.angle_to=-10"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr("error: stage 'match (fdcm.Match)': parameter 'scale_from': is above 'scale_to'"));
+  Result angles = vpipe(
+      {"validate", pipeline_path("fdcm_demo.yaml"), "--set", "match.angle_from=10", "--set", "match.angle_to=-10"});
+  EXPECT_EQ(angles.exit_code, 2);
+  EXPECT_THAT(angles.err, HasSubstr("parameter 'angle_from': is above 'angle_to'"));
+}
+
 TEST(FdcmCli, QueryScalesBeyondMemoryAreAClearError) {
   Scratch dir;
   write_house(dir.path());

@@ -108,20 +108,6 @@ TEST(Field, NoEdgesCostsTauEverywhere) {
   }
 }
 
-TEST(Field, RejectsBadSettings) {
-  const double nan = std::numeric_limits<double>::quiet_NaN();
-  for (const FieldSettings& s :
-       {FieldSettings{0, 30, 0.5}, FieldSettings{60, nan, 0.5}, FieldSettings{60, -1, 0.5}, FieldSettings{60, 200, 0.5},
-        FieldSettings{60, 30, nan}, FieldSettings{60, 30, -0.1}}) {
-    EXPECT_NE(field_settings_problem(s), "");
-    EXPECT_THROW(
-        DirectionalField(
-            ChannelPixels{std::vector<std::vector<cv::Point>>(static_cast<std::size_t>(std::max(s.channels, 1)))},
-            {8, 8}, s),
-        std::invalid_argument);
-  }
-}
-
 TEST(Channels, EveryPixelContinuesItsPredecessor) {
   const cv::Size size(31, 19);
   const Channels channels(60, size);

@@ -18,6 +18,9 @@ VP_API void write_file_atomically(const std::filesystem::path& path, std::string
 // vp::Error if it is absolute or climbs out of `dir` with "..". Keys with '/' make subfolders.
 VP_API std::filesystem::path path_inside(const std::filesystem::path& dir, const std::filesystem::path& relative);
 
+// The file's extension in lower case (".png" for "scan.PNG"), for choosing how to read it.
+VP_API std::string lowercase_extension(const std::filesystem::path& file);
+
 // A file written line by line (for streams of records) that only takes its final name on commit().
 // Until then it lives at `<path>.partial`, flushed after every write, so a crash leaves whole
 // records in a file whose name says it is incomplete.

@@ -1,5 +1,7 @@
 #include "pipeline/param_values.hpp"
 
+#include <strings.h>
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -10,11 +12,6 @@
 namespace vp::engine {
 
 namespace {
-
-std::string lower(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return s;
-}
 
 // Shortest text that reads back as the same number: 1048576, not 1.04858e+06.
 std::string number_text(double v) {
@@ -43,10 +40,10 @@ std::string parse_param(const ParamSpec& spec, const std::string& text, ParamVal
   const char* last = text.data() + text.size();
   switch (spec.type) {
     case ParamType::boolean: {
-      std::string t = lower(text);
-      if (t == "true" || t == "yes" || t == "on") {
+      auto is = [&](const char* word) { return ::strcasecmp(text.c_str(), word) == 0; };
+      if (is("true") || is("yes") || is("on")) {
         out = true;
-      } else if (t == "false" || t == "no" || t == "off") {
+      } else if (is("false") || is("no") || is("off")) {
         out = false;
       } else {
         return "expected true or false, got '" + text + "'";

@@ -1,5 +1,6 @@
 #include <unistd.h>
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cstring>
 #include <vp/error.hpp>
@@ -47,6 +48,12 @@ void write_file_atomically(const fs::path& path, std::string_view bytes) {
     std::remove(tmp.c_str());
     throw Error("cannot write '" + path.string() + "': " + why);
   }
+}
+
+std::string lowercase_extension(const fs::path& file) {
+  std::string e = file.extension().string();
+  std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return e;
 }
 
 fs::path path_inside(const fs::path& dir, const fs::path& relative) {
