@@ -13,7 +13,9 @@ namespace vp::cli {
 
 namespace {
 
-std::string value_text(const ParamSpec& p) { return p.default_value ? to_string(*p.default_value) : "(required)"; }
+std::string default_text(const ParamSpec& p) {
+  return p.default_value ? "default " + to_string(*p.default_value) : "required";
+}
 
 // Choices, numeric bounds or the kind of path, for the parameter table.
 std::string allowed_text(const ParamSpec& p) {
@@ -111,7 +113,7 @@ int describe_node(const engine::NodeType& e, bool json) {
   if (c.params().empty()) std::printf("  none\n");
   std::vector<std::vector<std::string>> rows;
   for (const ParamSpec& p : c.params()) {
-    rows.push_back({p.name, to_string(p.type), "default " + value_text(p), allowed_text(p), p.doc});
+    rows.push_back({p.name, to_string(p.type), default_text(p), allowed_text(p), p.doc});
   }
   print_table(rows);
   if (!c.rules().empty()) {

@@ -37,6 +37,8 @@ constexpr int kSumLanes = simd::lanes<Sums>;
 constexpr int kPlacements = kBytes == 16 ? 32 : 64;
 constexpr int kVectors = kPlacements / kSumLanes;
 static_assert(kRowReadSlack >= 2 * kPlacements, "the field's and the masks' slack cover a step's reads past a row");
+static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__,
+              "the placements are the 16-bit lanes at the low half of each 32");
 
 // Each cache line is asked for 128 pixels ahead: measured better than 256.
 constexpr int kAhead = 128;

@@ -234,7 +234,15 @@ class ImageFolder final : public Source {
                   "' do not match group '" + s_.group + "' and are skipped (first: '" + unmatched.front() + "')");
     }
     std::vector<ItemSpec> items;
-    for (auto& [key, item] : groups) items.push_back(std::move(item));
+    for (auto& [key, item] : groups) {
+      // Views are named by their files' stems; where two differ only by extension they keep it.
+      std::map<std::string, int> uses;
+      for (const View& v : item.views) ++uses[v.name];
+      for (View& v : item.views) {
+        if (uses[v.name] > 1) v.name = fs::path(v.path).filename().string();
+      }
+      items.push_back(std::move(item));
+    }
     if (items.empty()) throw Error("no file name in '" + s_.dir + "' matches group '" + s_.group + "'");
     return items;
   }

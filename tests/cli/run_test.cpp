@@ -138,6 +138,28 @@ TEST(Run, MultiViewItemsGroupFilesByRegex) {
   EXPECT_EQ(records[1]["outputs"]["views"][2]["view"], "table_cam2");
 }
 
+// Views are named by their files' stems, but two files that differ only by extension keep it, so
+// that nothing named by a view (taps, per-view images) is written twice.
+TEST(Run, ViewsOfOneStemKeepTheirExtensions) {
+  Scratch dir;
+  write_images(dir / "in", 1);
+  fs::copy_file(dir / "in/img00.png", dir / "in/chair_cam0.png");
+  cv::imwrite((dir / "in/chair_cam0.jpg").string(), cv::imread((dir / "in/img00.png").string()));
+  fs::remove(dir / "in/img00.png");
+  std::ofstream(dir / "views.yaml")
+      << "vpipe: 1\n"
+         "source: {type: io.ImageFolder, params: {dir: \"${input}\", group: \"(.*)_cam[0-9]\"}}\n"
+         "sinks:\n"
+         "  - {type: io.JsonLines, in: {views: source.views}, params: {path: \"${output}/r.jsonl\"}}\n";
+  Result r = vpipe(
+      {"run", (dir / "views.yaml").string(), "-i", (dir / "in").string(), "-o", (dir / "out").string(), "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::vector<nlohmann::json> records = read_jsonl(dir / "out/r.jsonl");
+  ASSERT_EQ(records.size(), 1u);
+  EXPECT_EQ(records[0]["outputs"]["views"][0]["view"], "chair_cam0.jpg");
+  EXPECT_EQ(records[0]["outputs"]["views"][1]["view"], "chair_cam0.png");
+}
+
 TEST(Run, TraceIsChromeTraceJsonWithEveryStage) {
   Scratch dir;
   write_images(dir / "in", 3);

@@ -252,6 +252,26 @@ TEST(MapValidation, MapsDoNotNest) {
   EXPECT_THAT(c.text(), HasSubstr("a map cannot run inside another map ('m')"));
 }
 
+TEST(MapValidation, AStageThatMakesASetOfViewsCannotRunInAMap) {
+  expect_error(source(1, 2) +
+                   "stages:\n  - id: m\n    map: source.views\n    stages:\n"
+                   "      - {id: v, type: test.MakeViews, in: {value: m.each}}\n",
+               7, 23, "output 'views' is vp.Views<vp.Measurements>, a set of views itself");
+}
+
+TEST(OncePerRun, EveryStageThatCannotOpenIsReported) {
+  try {
+    run(source(2, 1) +
+        "stages:\n"
+        "  - {id: a, type: test.FailOpen, in: {value: source.value}, params: {why: first}}\n"
+        "  - {id: b, type: test.FailOpen, in: {value: a.value}, params: {why: second}}\n");
+    FAIL() << "the run started";
+  } catch (const Error& e) {
+    EXPECT_THAT(e.what(), HasSubstr("stage 'a (test.FailOpen)' cannot start: first"));
+    EXPECT_THAT(e.what(), HasSubstr("stage 'b (test.FailOpen)' cannot start: second"));
+  }
+}
+
 TEST(MapValidation, ACycleThroughAMapIsACycle) {
   expect_error(source(1, 2) +
                    "stages:\n  - id: m\n    map: source.views\n    stages:\n"

@@ -109,6 +109,20 @@ TEST(Params, DeclaredTypesAndDefaultsFollowTheMembers) {
   EXPECT_FALSE(c.find_param("s")->default_value) << "required";
 }
 
+// What an int member can hold bounds its parameter until a range narrows it, so validate refuses
+// a value open() could not take.
+TEST(Params, AMembersTypeBoundsItsParameter) {
+  Contract c;
+  c.param("n", &Bound::n, 0, "an int");
+  const ParamSpec& n = *c.find_param("n");
+  ASSERT_TRUE(n.min && n.max);
+  EXPECT_EQ(*n.max, 2147483647.0);
+  ParamValue v;
+  EXPECT_THAT(parse_param(n, "5000000000", v), ::testing::HasSubstr("out of range [-2147483648, 2147483647]"));
+  c.param("big", &Bound::big, 0, "a 64-bit int");
+  EXPECT_FALSE(c.find_param("big")->max) << "an int64 member holds any integer";
+}
+
 TEST(Params, NoSilentNarrowing) {
   Contract c;
   c.param("n", &Bound::n, 0, "an int");

@@ -295,6 +295,15 @@ TEST(Variables, APlaceholderSkipsTheChecksOfItsValueOnly) {
   EXPECT_THAT(c.text(), HasSubstr("parameter 'jitter_us': value -1 is out of range"));
 }
 
+TEST(Variables, DefaultsOfDefaultsAreExpandedOnceAndBounded) {
+  std::string vars = "variables:\n  v0: abcdefgh\n";
+  for (int i = 1; i <= 40; ++i)
+    vars += "  v" + std::to_string(i) + ": \"${v" + std::to_string(i - 1) + "}${v" + std::to_string(i - 1) + "}\"\n";
+  Checked c = check(record_at(vars, "${v40}"));  // 8 * 2^40 characters, if nothing stopped it
+  ASSERT_FALSE(c.plan);
+  EXPECT_THAT(c.text(), HasSubstr("error: variable 'v14' expands to more than 65536 characters"));
+}
+
 // --- path parameters, rules and exclusive inputs -------------------------------------------------
 
 TEST(Validate, APathParameterMustNameWhatExists) {

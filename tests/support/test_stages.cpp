@@ -223,7 +223,41 @@ class FailOnce final : public Stage {
     c.output<Measurements>("value", "never made");
     c.once_per_run();
   }
-  void process(Context&) override { throw Error("the model file is corrupt"); }
+  // What it made before failing must not reach the stages after it.
+  void process(Context& ctx) override {
+    ctx.out("value", number(1));
+    throw Error("the model file is corrupt");
+  }
+};
+
+class FailOpen final : public Stage {
+ public:
+  struct Settings {
+    std::string why = "the device is busy";
+  };
+  static void declare(Contract& c) {
+    c.doc("Cannot open (a device that is busy), whatever its parameters.");
+    c.input<Measurements>("value", "v");
+    c.output<Measurements>("value", "v");
+    c.param("why", &Settings::why, "the device is busy", "What open() says");
+  }
+  void open(const Params& p) override { throw Error(p.settings<Settings>().why); }
+  void process(Context& ctx) override { pass_value(ctx); }
+};
+
+class MakeViews final : public Stage {
+ public:
+  static void declare(Contract& c) {
+    c.doc("Makes a set of two views from v (per item): v and v + 1.");
+    c.input<Measurements>("value", "v");
+    c.output<Views<Measurements>>("views", "two views");
+  }
+  void process(Context& ctx) override {
+    Views<Measurements> set;
+    set.add(View{"a", ""}, number(value_of(ctx, "value")));
+    set.add(View{"b", ""}, number(value_of(ctx, "value") + 1));
+    ctx.out("views", std::move(set));
+  }
 };
 
 class OnceViews final : public Stage {
@@ -468,6 +502,8 @@ void register_test_stages(Registrar& r) {
   r.stage<Fail>("test.Fail");
   r.stage<FailOnce>("test.FailOnce");
   r.stage<ReadFile>("test.ReadFile");
+  r.stage<FailOpen>("test.FailOpen");
+  r.stage<MakeViews>("test.MakeViews");
   r.stage<Either>("test.Either");
   r.stage<OnceViews>("test.OnceViews");
   r.stage<Crash>("test.Crash");

@@ -17,6 +17,7 @@
 //   void open(const vp::Params& p) override { settings_ = p.settings<Settings>(); }
 #include <deque>
 #include <functional>
+#include <limits>
 #include <string>
 #include <string_view>
 #include <typeinfo>
@@ -106,8 +107,12 @@ class VP_API Contract {
     if (!spec.default_value) throw Error("parameter '" + name + "': its default is not among its choices");
     spec.assign = [member, choices](void* settings, const ParamValue& value) {
       for (const auto& [text, v] : choices) {
-        if (std::get<std::string>(value) == text) static_cast<S*>(settings)->*member = v;
+        if (std::get<std::string>(value) == text) {
+          static_cast<S*>(settings)->*member = v;
+          return;
+        }
       }
+      throw Error("'" + std::get<std::string>(value) + "' is not among the values this parameter binds");
     };
     spec.name = std::move(name);
     return add_param(std::move(spec));
@@ -143,6 +148,13 @@ class VP_API Contract {
     spec.type = param_type_of<T>();
     spec.doc = std::move(doc);
     spec.settings_type = &typeid(S);
+    // What the member can hold bounds the value until a range narrows it.
+    if constexpr (std::is_integral_v<T> && !std::is_same_v<T, bool> && sizeof(T) < sizeof(std::int64_t)) {
+      spec.range(static_cast<double>(std::numeric_limits<T>::min()),
+                 static_cast<double>(std::numeric_limits<T>::max()));
+    } else if constexpr (std::is_same_v<T, float>) {
+      spec.range(-std::numeric_limits<float>::max(), std::numeric_limits<float>::max());
+    }
     spec.assign = [member, name](void* settings, const ParamValue& value) {
       static_cast<S*>(settings)->*member = param_value_as<T>(value, name);
     };

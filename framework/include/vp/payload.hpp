@@ -15,7 +15,9 @@
 //
 // A payload type is also drawable (so that `vpipe run --tap` can show it) when a `to_image` is
 // found the same way: `void to_image(const my::Blob& b, cv::Mat& out)`, writing an 8-bit image
-// with 1 channel or 3 (BGR). It may throw vp::Error to say why a value cannot be drawn.
+// with 1 channel or 3 (BGR). It may throw vp::Error to say why a value cannot be drawn. Declare it
+// in the header that defines the type, before VP_PAYLOAD_TYPE, so that every file sees the same
+// type: whether a type is drawable is decided where its description is made.
 //
 // Every payload type T comes with vp::Views<T> ("vp.Views<my.Blob>"): one value per view of a
 // multi-view item, which is what a map over an item's views hands to the stages after it.
@@ -154,22 +156,31 @@ class Views final : public ViewsBase {
   const T& operator[](std::size_t i) const { return *values_.at(i).template get<T>(); }
   Entry at(std::size_t i) const { return {view(i), (*this)[i]}; }
 
+  // Yields an Entry by value: `for (auto [view, value] : set)`.
   class iterator {
    public:
-    using iterator_category = std::forward_iterator_tag;
+    using iterator_category = std::input_iterator_tag;
     using value_type = Entry;
+    using reference = Entry;
+    using pointer = void;
     using difference_type = std::ptrdiff_t;
+    iterator() = default;
     iterator(const Views* set, std::size_t i) : set_(set), i_(i) {}
     Entry operator*() const { return set_->at(i_); }
     iterator& operator++() {
       ++i_;
       return *this;
     }
-    bool operator==(const iterator& other) const { return i_ == other.i_; }
+    iterator operator++(int) {
+      iterator before = *this;
+      ++i_;
+      return before;
+    }
+    bool operator==(const iterator& other) const { return set_ == other.set_ && i_ == other.i_; }
 
    private:
-    const Views* set_;
-    std::size_t i_;
+    const Views* set_ = nullptr;
+    std::size_t i_ = 0;
   };
   iterator begin() const { return {this, 0}; }
   iterator end() const { return {this, size()}; }
@@ -183,8 +194,9 @@ inline constexpr bool is_views_v<Views<T>> = true;
 template <class T>
 struct PayloadTraits<Views<T>> {
   static const char* name() {
-    static const std::string text = std::string("vp.Views<") + PayloadTraits<T>::name() + ">";
-    return text.c_str();
+    // Never freed: a type's name may be asked for while the process ends.
+    static const std::string* text = new std::string(std::string("vp.Views<") + PayloadTraits<T>::name() + ">");
+    return text->c_str();
   }
   static const char* doc() { return "One value per view of a multi-view item, in view order"; }
 };

@@ -13,8 +13,15 @@
 #include <type_traits>
 #include <utility>
 
+// The instruction set this file is built for, when it does not say: what the flags enable.
 #ifndef VP_SIMD_ISA
+#if defined(__AVX512BW__)
+#define VP_SIMD_ISA avx512
+#elif defined(__AVX2__)
+#define VP_SIMD_ISA avx2
+#else
 #define VP_SIMD_ISA base
+#endif
 #endif
 #if defined(__AVX2__) || defined(__AVX512BW__) || defined(__SSE4_1__)
 #include <immintrin.h>

@@ -22,6 +22,10 @@ const std::regex kIdPattern(R"([A-Za-z_][A-Za-z0-9_\-]*)");
 // recursive parser would only say "bad file" about it.
 constexpr int kMaxFlowDepth = 64;
 
+// Longer than any path or value a pipeline needs: defaults made of other defaults could otherwise
+// double at every level.
+constexpr std::size_t kMaxVariableLength = 65536;
+
 // Where flow collections ([ or {, outside quotes and comments) nest deeper than kMaxFlowDepth.
 std::optional<SourceLocation> too_deep(const std::string& text, const std::string& file) {
   int depth = 0, line = 1, column = 0;
@@ -133,7 +137,7 @@ class Reader {
       Variable v;
       v.spec.name = it->first.Scalar();
       v.spec.at = at(it->first.Mark());
-      const YAML::Node& value = it->second;
+      const YAML::Node value = it->second;  // a handle: it->second is a temporary
       if (value.IsNull()) {
         v.spec.required = true;
       } else if (value.IsScalar()) {
@@ -401,6 +405,10 @@ class Reader {
     }
     const Variable& v = var->second;
     if (v.default_text) {
+      if (auto done = expanded_.find(name); done != expanded_.end()) {  // once: defaults may use each other often
+        if (placeholder != nullptr && done->second.placeholder) *placeholder = true;
+        return done->second.value;
+      }
       if (std::find(expanding_.begin(), expanding_.end(), name) != expanding_.end()) {
         diag_.error(
             v.default_at, "",
@@ -408,9 +416,17 @@ class Reader {
         return {};
       }
       expanding_.push_back(name);
-      std::string value = substitute(*v.default_text, v.default_at, "", placeholder);
+      Expanded e;
+      e.value = substitute(*v.default_text, v.default_at, "", &e.placeholder);
       expanding_.pop_back();
-      return value;
+      if (e.value.size() > kMaxVariableLength) {
+        diag_.error(
+            v.default_at, "",
+            "variable '" + name + "' expands to more than " + std::to_string(kMaxVariableLength) + " characters");
+        e.value.clear();
+      }
+      if (placeholder != nullptr && e.placeholder) *placeholder = true;
+      return expanded_.emplace(name, std::move(e)).first->second.value;
     }
     std::string how = name == "input" || name == "output" ? "--" + name + " DIR" : "--set " + name + "=VALUE";
     std::string what = v.spec.doc.empty() || name == "input" || name == "output" ? "" : " (" + v.spec.doc + ")";
@@ -481,6 +497,11 @@ class Reader {
   PipelineDocument doc_;
   std::map<std::string, Variable> variables_;
   std::vector<std::string> expanding_;  // variables whose defaults are being substituted, outermost first
+  struct Expanded {
+    std::string value;
+    bool placeholder = false;
+  };
+  std::map<std::string, Expanded> expanded_;  // defaults already substituted
   std::set<std::string> used_;
 };
 

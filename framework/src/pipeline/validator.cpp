@@ -216,6 +216,11 @@ class Validator {
       slot_types_.push_back(views_of(out.type));
       n.outputs.push_back({out.name, local, true});
       const TypeEntry* element = registry_.find_payload_type(out.type);
+      if (element == nullptr || element->info->collect == nullptr) {
+        diag_.error(specs_[i]->type_at, specs_[i]->label(),
+                    "output '" + out.name + "' is " + out.type +
+                        ", a set of views itself: a stage that makes one cannot run in a map (maps do not nest)");
+      }
       m.gather.push_back({local, slot, element != nullptr ? element->info : nullptr});
       gathered_[{i, out.name}] = slot;
     }
@@ -236,11 +241,11 @@ class Validator {
 
   // The item slot of a producer's output as seen from outside any map (gathered when it runs in
   // one), its type, or nullopt after reporting why there is none.
-  struct Source {
+  struct Producer {
     std::size_t node;
     const PortBinding* port;
   };
-  std::optional<Source> producer_of(const Wire& w, const std::string& what, const std::string& label) {
+  std::optional<Producer> producer_of(const Wire& w, const std::string& what, const std::string& label) {
     std::size_t j = find_node(w.from_node);
     if (j == specs_.size()) {
       std::vector<std::string> ids;
@@ -270,7 +275,7 @@ class Validator {
                   what + ": stage '" + producer.label() + "' has no output '" + w.from_port + "'" + hint);
       return std::nullopt;
     }
-    return Source{j, &*out};
+    return Producer{j, &*out};
   }
 
   void resolve_map(std::size_t m) {
@@ -307,7 +312,7 @@ class Validator {
 
   // The item slot an output is read from outside its map (its gathered vp.Views<T> when it runs
   // in one).
-  int slot_of(const Source& from) const {
+  int slot_of(const Producer& from) const {
     if (!from.port->local) return from.port->slot;
     return gathered_.at({from.node, from.port->port});
   }

@@ -1,6 +1,7 @@
 #include "registry/registry.hpp"
 
 #include <algorithm>
+#include <cstring>
 #include <functional>
 #include <regex>
 #include <set>
@@ -39,6 +40,9 @@ class StagingRegistrar final : public Registrar {
     add(std::move(type), NodeKind::sink, declare).make_sink = make;
   }
   void add_type(const TypeInfo& info) override {
+    if (info.views != nullptr && std::strchr(info.name, '<') != nullptr) {
+      throw Error(std::string("payload type name '") + info.name + "' holds '<', which only vp.Views<T> names may");
+    }
     if (info.views == nullptr) {
       throw Error(std::string("payload type '") + info.name +
                   "' is a set of views: register its element type, which brings it along");

@@ -1,5 +1,7 @@
 #include "run/instance_pool.hpp"
 
+#include "util/join.hpp"
+
 namespace vp::engine {
 
 std::unique_ptr<Stage> open_stage(const PlanNode& node) {
@@ -42,12 +44,19 @@ void InstancePool::release(std::unique_ptr<Set> set) {
 
 std::unique_ptr<InstancePool::Set> InstancePool::make_set() const {
   auto set = std::make_unique<Set>(plan_.nodes.size());
+  std::vector<std::string> errors;  // every stage that cannot open, not only the first
   for (std::size_t i = 0; i < plan_.nodes.size(); ++i) {
     const PlanNode& n = plan_.nodes[i];
     // Once-per-run stages outside maps run on an instance of their own.
     bool mine = run_once_ ? n.runs_once && n.map >= 0 : !n.runs_once;
-    if (mine && n.execution() == Execution::per_worker) (*set)[i] = open_stage(n);
+    if (!mine || n.execution() != Execution::per_worker) continue;
+    try {
+      (*set)[i] = open_stage(n);
+    } catch (const std::exception& e) {
+      errors.emplace_back(e.what());
+    }
   }
+  if (!errors.empty()) throw Error(join(errors, "\n"));
   return set;
 }
 

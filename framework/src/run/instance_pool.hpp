@@ -27,6 +27,20 @@ class InstancePool {
   std::unique_ptr<Set> acquire();
   void release(std::unique_ptr<Set> set);
 
+  // A set checked out for as long as it lives, returned to the pool whatever happens.
+  class Lease {
+   public:
+    explicit Lease(InstancePool& pool) : pool_(pool), set_(pool.acquire()) {}
+    ~Lease() { pool_.release(std::move(set_)); }
+    Lease(const Lease&) = delete;
+    Lease& operator=(const Lease&) = delete;
+    Stage& operator[](std::size_t node) const { return *(*set_)[node]; }
+
+   private:
+    InstancePool& pool_;
+    std::unique_ptr<Set> set_;
+  };
+
  private:
   std::unique_ptr<Set> make_set() const;
 

@@ -139,6 +139,13 @@ class Runner {
       if (!keys.insert(item.key).second) {
         throw Error("source '" + src.label() + "' listed item '" + item.key + "' twice");
       }
+      // Views are named in results, taps and files: two of one name would overwrite each other.
+      std::unordered_set<std::string> views;
+      for (const View& v : item.views) {
+        if (!views.insert(v.name).second) {
+          throw Error("source '" + src.label() + "' listed view '" + v.name + "' twice in item '" + item.key + "'");
+        }
+      }
     }
     summary_.items = items_.size();
     // A serial source loads the items with the instance that listed them.
@@ -146,11 +153,20 @@ class Runner {
   }
 
   void open_stages() {
+    std::vector<std::string> errors;  // every stage that cannot open, not only the first
+    auto attempt = [&](auto&& open) {
+      try {
+        open();
+      } catch (const std::exception& e) {
+        errors.emplace_back(e.what());
+      }
+    };
     for (std::size_t i = 1; i < plan_.nodes.size(); ++i) {
       const PlanNode& n = plan_.nodes[i];
-      if (n.execution() == Execution::serial && !n.runs_once) serial_[i] = open_stage(n);
+      if (n.execution() == Execution::serial && !n.runs_once) attempt([&] { serial_[i] = open_stage(n); });
     }
-    pool_.prefill(jobs_);
+    attempt([&] { pool_.prefill(jobs_); });
+    if (!errors.empty()) throw Error(join(errors, "\n"));
   }
 
   // Runs every once-per-run step on the run's own item, whose values every item then starts
@@ -161,13 +177,11 @@ class Runner {
     run_item.values.resize(plan_.slot_types.size());
     InstancePool once_pool(plan_, true);
     for (const Step& step : steps_of(plan_, true)) {
-      const bool ready = step.map < 0 ? inputs_ready(plan_.nodes[step.node], run_item)
-                                      : !run_item.values[static_cast<std::size_t>(map(step).over)].empty();
-      if (!ready) continue;
+      if (!step_ready(step, run_item)) continue;
       run_item.status = ItemStatus::ok;
       try {
         if (step.map >= 0) {
-          run_map(map(step), run_item, once_pool);
+          run_map(map_of(step), run_item, once_pool);
         } else {
           run_node(step.node, *open_stage(plan_.nodes[step.node]), run_item, nullptr);
         }
@@ -176,6 +190,7 @@ class Runner {
       }
       if (run_item.status == ItemStatus::failed) {
         errors.push_back("stage '" + run_item.failed_stage + "' failed: " + run_item.error);
+        clear_outputs(step, run_item);  // what it made before failing is not for its dependents
       }
     }
     for (const std::string& w : run_item.warnings) log_warning(w);
@@ -183,12 +198,28 @@ class Runner {
     shared_values_ = std::move(run_item.values);
   }
 
-  bool inputs_ready(const PlanNode& node, const ItemState& item) const {
-    return std::all_of(node.inputs.begin(), node.inputs.end(),
-                       [&](const PortBinding& b) { return !item.values[static_cast<std::size_t>(b.slot)].empty(); });
+  // Whether every value a step takes from outside itself is there (not left out by a failed step).
+  bool step_ready(const Step& step, const ItemState& item) const {
+    auto ready = [&](const PlanNode& node) {
+      return std::all_of(node.inputs.begin(), node.inputs.end(), [&](const PortBinding& b) {
+        return b.local || !item.values[static_cast<std::size_t>(b.slot)].empty();
+      });
+    };
+    if (step.map < 0) return ready(plan_.nodes[step.node]);
+    const PlanMap& map = map_of(step);
+    return !item.values[static_cast<std::size_t>(map.over)].empty() &&
+           std::all_of(map.nodes.begin(), map.nodes.end(), [&](std::size_t i) { return ready(plan_.nodes[i]); });
   }
 
-  const PlanMap& map(const Step& step) const { return plan_.maps[static_cast<std::size_t>(step.map)]; }
+  void clear_outputs(const Step& step, ItemState& item) const {
+    if (step.map >= 0) {
+      for (const PlanMap::Gather& g : map_of(step).gather) item.values[static_cast<std::size_t>(g.slot)] = {};
+      return;
+    }
+    for (const PortBinding& out : plan_.nodes[step.node].outputs) item.values[static_cast<std::size_t>(out.slot)] = {};
+  }
+
+  const PlanMap& map_of(const Step& step) const { return plan_.maps[static_cast<std::size_t>(step.map)]; }
 
   void open_sinks() {
     RunOptions options{config_.resume};
@@ -258,31 +289,33 @@ class Runner {
     return item;
   }
 
+  // What the engine itself throws on the way (an instance that cannot open, memory) fails the item
+  // at the step it was in: nothing escapes into TBB, and every instance set goes back to its pool.
   void run_segment(const Segment& seg, ItemState& item) {
     if (item.status != ItemStatus::ok) return;
-    if (seg.serial) {
-      for (const Step& step : seg.steps) run_node(step.node, *serial_.at(step.node), item, nullptr);
-      return;
-    }
-    std::unique_ptr<InstancePool::Set> set;
-    for (const Step& step : seg.steps) {
-      if (step.map >= 0) {
-        // The views check instances out themselves; this item's set may serve one of them.
-        if (set) pool_.release(std::move(set));
-        run_map(map(step), item, pool_);
-        continue;
-      }
-      if (!set) {
-        try {
-          set = pool_.acquire();
-        } catch (const std::exception& e) {
-          fail(item, plan_.nodes[step.node].label(), e.what());
-          return;
+    const Step* current = seg.steps.data();
+    try {
+      if (seg.serial) {
+        for (const Step& step : seg.steps) {
+          current = &step;
+          run_node(step.node, *serial_.at(step.node), item, nullptr);
         }
+        return;
       }
-      run_node(step.node, *(*set)[step.node], item, nullptr);
+      std::optional<InstancePool::Lease> lease;
+      for (const Step& step : seg.steps) {
+        current = &step;
+        if (step.map >= 0) {
+          lease.reset();  // the views check instances out themselves; this set may serve one of them
+          run_map(map_of(step), item, pool_);
+          continue;
+        }
+        if (!lease) lease.emplace(pool_);
+        run_node(step.node, (*lease)[step.node], item, nullptr);
+      }
+    } catch (const std::exception& e) {
+      if (item.status == ItemStatus::ok) fail(item, plan_.nodes[current->node].label(), e.what());
     }
-    if (set) pool_.release(std::move(set));
   }
 
   // A map's stages on every view of the set it maps over, the views side by side; then each
@@ -295,17 +328,14 @@ class Runner {
     auto run_view = [&](std::size_t v) {
       ViewState& view = views[v];
       view.view = &set.view(v);
-      view.values.resize(map.local_types.size());
-      view.values[static_cast<std::size_t>(map.each)] = set.payload(v);
-      std::unique_ptr<InstancePool::Set> instances;
       try {
-        instances = pool.acquire();
+        view.values.resize(map.local_types.size());
+        view.values[static_cast<std::size_t>(map.each)] = set.payload(v);
+        InstancePool::Lease instances(pool);
+        for (std::size_t i : map.nodes) run_node(i, instances[i], item, &view);
       } catch (const std::exception& e) {
-        view.fail(plan_.nodes[map.nodes.front()].label(), e.what());
-        return;
+        if (view.status == ItemStatus::ok) view.fail(plan_.nodes[map.nodes.front()].label(), e.what());
       }
-      for (std::size_t i : map.nodes) run_node(i, *(*instances)[i], item, &view);
-      pool.release(std::move(instances));
     };
     if (views.size() == 1) {
       run_view(0);

@@ -1,5 +1,6 @@
 #include <unistd.h>
 #include <algorithm>
+#include <atomic>
 #include <cctype>
 #include <cerrno>
 #include <cstring>
@@ -28,7 +29,9 @@ void rename_or_throw(const fs::path& from, const fs::path& to) {
 void write_file_atomically(const fs::path& path, std::string_view bytes) {
   make_parent(path);
   fs::path tmp = path;
-  tmp += ".tmp" + std::to_string(::getpid());
+  // Unique per process and per call: the views of an item are written from several threads.
+  static std::atomic<unsigned> next{0};
+  tmp += ".tmp" + std::to_string(::getpid()) + "." + std::to_string(next++);
   std::FILE* f = std::fopen(tmp.c_str(), "wb");
   if (f == nullptr) throw Error("cannot write '" + path.string() + "': " + errno_text());
   // No fsync: the rename alone guarantees that a killed or interrupted run never leaves a
