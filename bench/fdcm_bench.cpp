@@ -288,15 +288,19 @@ void bench_templates(const Query& q) {
     return (t_many - t1) / (kMany - 1);
   };
   double t1 = 0, t_many = 0;
+  // The kernel that runs by default first, then the narrower ones: measured after them in the same
+  // process, it came out about 10 % slower than measured alone.
   const RowKernel kernel = row_kernel(s.step);
-  for (RowKernel narrower : {RowKernel::none, RowKernel::base, RowKernel::avx2}) {  // the others, in the same run
-    if (narrower >= kernel) break;
+  const double per_template = extra_template_ms(t1, t_many);
+  const double widest_t1 = t1, widest_many = t_many;
+  for (RowKernel narrower : {RowKernel::avx2, RowKernel::base, RowKernel::none}) {
+    if (narrower >= kernel) continue;
     const RowKernel before = limit_row_kernel(narrower);
     std::printf("extra templates, %s kernel: %.3f ms per extra template\n", to_string(narrower),
                 extra_template_ms(t1, t_many));
     limit_row_kernel(before);
   }
-  const double per_template = extra_template_ms(t1, t_many);
+  t1 = widest_t1, t_many = widest_many;
   double plain_ms = 0,
          plain_best = 1e9;  // exhaustive search of one template over the 8 scaled fields (builds not counted)
   for (double sigma : query_scales(s)) {

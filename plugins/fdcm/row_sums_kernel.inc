@@ -46,8 +46,9 @@ constexpr int kLinePixels = 64 / static_cast<int>(sizeof(Prefix));
 // Two pieces between checks of the budget: measured faster than after every one, or 3 to 6.
 constexpr std::size_t kCheckEvery = 2;
 
-[[gnu::always_inline]] inline void prefetch_step(const Prefix* at) {
-  for (int p = 0; p < 2 * kPlacements; p += kLinePixels) simd::prefetch(at + kAhead + p);
+// Vector v of a step starts a cache line: ask for the line 128 pixels on.
+[[gnu::always_inline]] inline void prefetch_line(const Prefix* at, int v) {
+  if ((v * kPixelLanes) % kLinePixels == 0) simd::prefetch(at + v * kPixelLanes + kAhead);
 }
 
 }  // namespace
@@ -73,10 +74,10 @@ std::size_t row_sums_kernel(const RowRead* reads, std::size_t n, int x0, int cou
         const RowRead& r = reads[k];
         const Prefix* end = r.end + x;
         const Prefix* before = r.before + x;
-        prefetch_step(end);
-        prefetch_step(before);
         if (r.end_mask == nullptr) {
           for (int v = 0; v < kVectors; ++v) {
+            prefetch_line(end, v);
+            prefetch_line(before, v);
             const Pixels sum = simd::load<Pixels>(end + v * kPixelLanes) - simd::load<Pixels>(before + v * kPixelLanes);
             sums[v] += simd::bits<Sums>(sum) & even;
           }
@@ -84,9 +85,11 @@ std::size_t row_sums_kernel(const RowRead* reads, std::size_t n, int x0, int cou
         }
         const Prefix* end_other = end + r.end_other;
         const Prefix* before_other = before + r.before_other;
-        prefetch_step(end_other);
-        prefetch_step(before_other);
         for (int v = 0; v < kVectors; ++v) {
+          prefetch_line(end, v);
+          prefetch_line(before, v);
+          prefetch_line(end_other, v);
+          prefetch_line(before_other, v);
           const int at = v * kPixelLanes;
           const Pixels e = simd::select(simd::load<PixelMask>(r.end_mask + x + at), simd::load<Pixels>(end + at),
                                         simd::load<Pixels>(end_other + at));
