@@ -8,6 +8,7 @@
 #include <random>
 
 #include "field.hpp"
+#include "field_payload.hpp"
 #include "match.hpp"
 
 namespace vp::fdcm {
@@ -95,6 +96,17 @@ TEST(Field, EdgePixelOutsideTheImageIsAnError) {
   ChannelPixels edges{std::vector<std::vector<cv::Point>>(4)};
   edges.pixels[1] = {{3, 3}, {20, 3}};
   EXPECT_THROW(DirectionalField(edges, {20, 10}, FieldSettings{4, 5.0, 0.5}), std::invalid_argument);
+}
+
+// The plugin's own payload type writes itself through the description it carries (no registry).
+TEST(Field, ThePayloadWritesItsJsonWithoutAGlobal) {
+  auto field = std::make_shared<const DirectionalField>(ChannelPixels{std::vector<std::vector<cv::Point>>(4)},
+                                                        cv::Size(20, 10), FieldSettings{4, 5.0, 0.5});
+  JsonText j;
+  write_json(Payload::make(QueryField{field, nullptr}), j);
+  const std::string text = j.str();
+  EXPECT_EQ(text.find("{\"width\":20,\"height\":10,\"channels\":4,\"truncation\":5,"), 0u) << text;
+  EXPECT_STREQ(type_info_of<QueryField>().name, "fdcm.DirectionalField");
 }
 
 TEST(Field, NoEdgesCostsTauEverywhere) {
