@@ -243,6 +243,17 @@ TEST(MapValidation, AStageThatUsesNoViewBelongsOutside) {
                8, 9, "uses no view of map 'm' (neither 'm.each' nor a stage that does): list it outside the map");
 }
 
+TEST(MapValidation, MapErrorsComeWithTheOthers) {
+  Checked c = check(source(1, 2) +
+                    "stages:\n  - id: m\n    map: source.views\n    stages:\n"
+                    "      - {id: s, type: test.Serial, in: {value: m.each}}\n"
+                    "  - {id: x, type: test.Ad, in: {value: source.value}}\n");
+  ASSERT_FALSE(c.plan);
+  EXPECT_EQ(c.diagnostics.error_count(), 2u) << c.text();
+  EXPECT_THAT(c.text(), HasSubstr("a serial stage cannot run in map 'm'"));
+  EXPECT_THAT(c.text(), HasSubstr("unknown stage type 'test.Ad'"));
+}
+
 TEST(MapValidation, MapsDoNotNest) {
   Checked c = check(source(1, 2) +
                     "stages:\n  - id: m\n    map: source.views\n    stages:\n"

@@ -58,7 +58,8 @@ class VP_API Context {
 class VP_API Stage {
  public:
   virtual ~Stage();
-  // Once per instance, before its first item. Throw vp::Error for a bad parameter combination.
+  // Once per instance, before its first item, with checked parameters (`params.settings<S>()`).
+  // Throw vp::Error for what only the environment can refuse (a device that is busy).
   virtual void open(const Params& params);
   // Once per item (once per run for once_per_run stages). Throw vp::Error on failure.
   virtual void process(Context& ctx) = 0;

@@ -61,7 +61,7 @@ class Validator {
     for (std::size_t m = 0; m < maps_.size(); ++m) resolve_map(m);
     for (std::size_t i = 0; i < specs_.size(); ++i) wire(i);
     std::vector<std::size_t> order = order_units();
-    if (!diag_.has_errors()) decide_runs_once(order);
+    decide_runs_once(order);  // its errors come with the others, all at once
     if (doc_.source && doc_.sinks.empty()) {
       diag_.warning(doc_.source->at, "", "the pipeline has no sinks: results are computed and then discarded");
     }
@@ -462,6 +462,7 @@ class Validator {
         PlanNode& n = nodes_[i];
         const NodeSpec& s = *specs_[i];
         n.runs_once = once;
+        if (n.type == nullptr) continue;  // its unknown type is reported already
         if (n.execution() == Execution::serial) {
           diag_.error(s.type_at, s.label(),
                       "a serial stage cannot run in map '" + spec.id +
@@ -477,7 +478,7 @@ class Validator {
         }
         if (uses_view) {
           depends_on_each_.insert(i);
-        } else {
+        } else if (map.each >= 0) {  // (a map whose set is wrong is reported already)
           diag_.error(s.at, s.label(),
                       "uses no view of map '" + spec.id + "' (neither '" + spec.id +
                           ".each' nor a stage that does): list it outside the map");
