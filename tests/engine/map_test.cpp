@@ -13,17 +13,6 @@ namespace {
 
 using ::testing::HasSubstr;
 
-std::vector<Collected> collected() {
-  std::lock_guard lock(counters().mutex);
-  return counters().collected;
-}
-
-engine::RunConfig jobs(int n) {
-  engine::RunConfig c;
-  c.jobs = n;
-  return c;
-}
-
 std::string source(int count, int views) {
   return "vpipe: 1\nsource: {type: test.Source, params: {count: " + std::to_string(count) +
          ", views: " + std::to_string(views) + "}}\n";

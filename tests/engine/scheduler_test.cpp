@@ -17,17 +17,6 @@ std::string pipeline(int count, const std::string& stages, const std::string& si
          "sinks:\n  - {type: test.Collect, in: {value: " + sink_input + "}}\n";
 }
 
-std::vector<Collected> collected() {
-  std::lock_guard lock(counters().mutex);
-  return counters().collected;
-}
-
-engine::RunConfig jobs(int n) {
-  engine::RunConfig c;
-  c.jobs = n;
-  return c;
-}
-
 const std::string kJittered =
     "  - {id: add, type: test.Add, in: {value: source.value}, params: {add: 0.5, jitter_us: 3000}}\n";
 

@@ -44,6 +44,18 @@ inline Checked check(const std::string& yaml, const engine::ReadOptions& options
   return c;
 }
 
+// What test.Collect received in the last run, in order.
+inline std::vector<Collected> collected() {
+  std::lock_guard lock(counters().mutex);
+  return counters().collected;
+}
+
+inline engine::RunConfig jobs(int n) {
+  engine::RunConfig c;
+  c.jobs = n;
+  return c;
+}
+
 inline engine::RunSummary run(const std::string& yaml, engine::RunConfig config = {}) {
   Checked c = check(yaml);
   if (!c.plan) throw Error("invalid test pipeline:\n" + c.text());
