@@ -39,13 +39,11 @@ std::string dot_of(const engine::Plan& plan) {
     const engine::PlanMap& map = plan.maps[m];
     local_producer[{static_cast<int>(m), map.each}] = {map.id, "each"};
     for (std::size_t i : map.nodes) {
-      for (const engine::PortBinding& b : plan.nodes[i].outputs) {
+      for (const engine::PortBinding& b : plan.nodes[i].outputs)
         local_producer[{static_cast<int>(m), b.slot}] = {plan.nodes[i].id, b.port};
-        for (const engine::PlanMap::Gather& g : map.gather) {
-          if (g.local == b.slot) producer[g.slot] = {plan.nodes[i].id, b.port};
-        }
-      }
     }
+    for (const engine::PlanMap::Gather& g : map.gather)
+      producer[g.slot] = local_producer.at({static_cast<int>(m), g.local});
   }
   std::ostringstream dot;
   dot << "digraph " << quoted(plan.name.empty() ? "pipeline" : plan.name) << " {\n"

@@ -16,11 +16,6 @@ namespace vp::edges {
 
 namespace {
 
-ParamProblem odd_or_zero(const char* param, int size) {
-  if (size != 0 && size % 2 == 0) return {param, "must be odd or 0, got " + std::to_string(size)};
-  return {};
-}
-
 class CannyStage final : public Stage {
  public:
   using Settings = CannySettings;

@@ -360,9 +360,9 @@ void DirectionalField::rebuild(const ChannelPixels& edges, cv::Size size) {
   stride_ = width + 2;
   plane_size_ = static_cast<std::size_t>(stride_) * static_cast<std::size_t>(height + 1);
   // Slack past the last plane: the vector search (row_sums.hpp) reads whole steps of placements,
-  // up to kReadPastRow pixels past a row's last one (two rows more as a margin).
+  // up to kRowReadSlack pixels past a row's last one (two rows more as a margin).
   const std::size_t volume = plane_size_ * static_cast<std::size_t>(q),
-                    slack = 2 * static_cast<std::size_t>(stride_) + 2 * kReadPastRow;
+                    slack = 2 * static_cast<std::size_t>(stride_) + 2 * kRowReadSlack;
   prefix_.reserve(volume + slack);
   std::fill(prefix_.data() + volume, prefix_.data() + volume + slack,
             Prefix{0});  // read, never used: defined all the same

@@ -106,9 +106,6 @@ class DirectionalField {
     return prefix_.data() + static_cast<std::size_t>(c) * plane_size_ + stride_ + 1;
   }
   [[nodiscard]] std::ptrdiff_t stride() const { return stride_; }
-  // How far (pixels) the vector search may read past a row's last placement (row_kernel.hpp);
-  // the planes are followed by twice that, and two rows more as a margin.
-  static constexpr int kReadPastRow = kRowReadSlack;
 
  private:
   [[nodiscard]] std::size_t index(int c, int x, int y) const {

@@ -15,7 +15,7 @@ const std::int16_t* RowMasks::end(int channel, int steps) {
   const int width = field_.size().width;
   const ChannelLines& lines = field_.channels().lines(channel);
   const int lowest = static_cast<int>(std::floor(steps * lines.slope));
-  mask.assign(static_cast<std::size_t>(width + kRowSlack), 0);
+  mask.assign(static_cast<std::size_t>(width + kRowReadSlack), 0);
   // Along the line u = x (or width - 1 - x); from u >= fits no piece fits the image. Loops without
   // branches: a template search asks for thousands of these.
   const int fits = std::clamp(static_cast<int>(lines.offset.size()) - steps, 0, width);
@@ -36,7 +36,7 @@ const std::int16_t* RowMasks::before(int channel) {
   if (!mask.empty()) return mask.data();
   const int width = field_.size().width;
   const ChannelLines& lines = field_.channels().lines(channel);
-  mask.assign(static_cast<std::size_t>(width + kRowSlack), 0);
+  mask.assign(static_cast<std::size_t>(width + kRowReadSlack), 0);
   for (int x = 0; x < width; ++x) {
     mask[static_cast<std::size_t>(x)] =
         static_cast<std::int16_t>(-lines.back[static_cast<std::size_t>(lines.sign > 0 ? x : width - 1 - x)]);

@@ -22,11 +22,10 @@ namespace vp::fdcm {
 
 // Per x-major channel and piece length, which start columns put a piece's ends on the other row,
 // for one field; each mask is built on first use, so not thread-safe: the matcher asks for every
-// mask it needs before it searches in parallel. Masks run `kRowSlack` columns past the image for
+// mask it needs before it searches in parallel. Masks run `kRowReadSlack` columns past the image for
 // the lanes of a row's last, partial step of 64 placements.
 class RowMasks {
  public:
-  static constexpr int kRowSlack = kRowReadSlack;
   explicit RowMasks(const DirectionalField& field);
   // All ones at start column X where the piece of `steps` steps from X ends one row below its
   // shortest rise, floor(steps · slope).

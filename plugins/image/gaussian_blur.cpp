@@ -24,10 +24,7 @@ class GaussianBlur final : public Stage {
     c.output<Image>("image", "The smoothed image");
     c.param("sigma", &Settings::sigma, 1.0, "Standard deviation of the kernel, in pixels").range(0.01, 100.0);
     c.param("ksize", &Settings::ksize, 0, "Kernel size (odd); 0 derives it from sigma").range(0, 255);
-    c.rule<Settings>("ksize is odd or 0", [](const Settings& s) -> ParamProblem {
-      if (s.ksize != 0 && s.ksize % 2 == 0) return {"ksize", "must be odd or 0, got " + std::to_string(s.ksize)};
-      return {};
-    });
+    c.rule<Settings>("ksize is odd or 0", [](const Settings& s) { return odd_or_zero("ksize", s.ksize); });
   }
 
   void open(const Params& p) override { s_ = p.settings<Settings>(); }

@@ -111,6 +111,17 @@ TEST(Run, WithoutInputTheRunSaysWhichFlagIsMissing) {
   EXPECT_THAT(r.err, HasSubstr("nothing was run"));
 }
 
+// Runs a pipeline that groups dir/in's files into items by `_cam<N>` and writes each item's views.
+Result run_views(const Scratch& dir) {
+  std::ofstream(dir / "views.yaml")
+      << "vpipe: 1\n"
+         "source: {type: io.ImageFolder, params: {dir: \"${input}\", group: \"(.*)_cam[0-9]\"}}\n"
+         "sinks:\n"
+         "  - {type: io.JsonLines, in: {views: source.views}, params: {path: \"${output}/r.jsonl\"}}\n";
+  return vpipe(
+      {"run", (dir / "views.yaml").string(), "-i", (dir / "in").string(), "-o", (dir / "out").string(), "--quiet"});
+}
+
 TEST(Run, MultiViewItemsGroupFilesByRegex) {
   Scratch dir;
   write_images(dir / "in", 1);
@@ -119,13 +130,7 @@ TEST(Run, MultiViewItemsGroupFilesByRegex) {
     fs::copy_file(dir / "in/img00.png", dir / "in" / name);
   }
   fs::remove(dir / "in/img00.png");
-  std::ofstream(dir / "views.yaml")
-      << "vpipe: 1\n"
-         "source: {type: io.ImageFolder, params: {dir: \"${input}\", group: \"(.*)_cam[0-9]\"}}\n"
-         "sinks:\n"
-         "  - {type: io.JsonLines, in: {views: source.views}, params: {path: \"${output}/r.jsonl\"}}\n";
-  Result r = vpipe(
-      {"run", (dir / "views.yaml").string(), "-i", (dir / "in").string(), "-o", (dir / "out").string(), "--quiet"});
+  Result r = run_views(dir);
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_THAT(r.err, HasSubstr("1 file(s) in '" + (dir / "in").string() +
                                "' do not match group '(.*)_cam[0-9]' and are skipped (first: 'stray.png')"));
@@ -146,13 +151,7 @@ TEST(Run, ViewsOfOneStemKeepTheirExtensions) {
   fs::copy_file(dir / "in/img00.png", dir / "in/chair_cam0.png");
   cv::imwrite((dir / "in/chair_cam0.jpg").string(), cv::imread((dir / "in/img00.png").string()));
   fs::remove(dir / "in/img00.png");
-  std::ofstream(dir / "views.yaml")
-      << "vpipe: 1\n"
-         "source: {type: io.ImageFolder, params: {dir: \"${input}\", group: \"(.*)_cam[0-9]\"}}\n"
-         "sinks:\n"
-         "  - {type: io.JsonLines, in: {views: source.views}, params: {path: \"${output}/r.jsonl\"}}\n";
-  Result r = vpipe(
-      {"run", (dir / "views.yaml").string(), "-i", (dir / "in").string(), "-o", (dir / "out").string(), "--quiet"});
+  Result r = run_views(dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   std::vector<nlohmann::json> records = read_jsonl(dir / "out/r.jsonl");
   ASSERT_EQ(records.size(), 1u);

@@ -105,6 +105,11 @@ TEST(Validate, DuplicateStageId) {
                5, 10, "duplicate stage id 'a' (already used by line 4)");
 }
 
+TEST(Validate, AStageNamedSourceClashesWithTheSource) {
+  expect_error(std::string(kHeader) + "stages:\n  - {id: source, type: test.Add, in: {value: source.value}}\n", 4, 10,
+               "duplicate stage id 'source' (already used by the source)");
+}
+
 TEST(Validate, ParameterOfTheWrongType) {
   expect_error(std::string(kHeader) +
                    "stages:\n  - {id: a, type: test.Add, in: {value: source.value}, params: {jitter_us: fast}}\n",

@@ -205,7 +205,7 @@ class Count final : public Stage {
 class Sum final : public Stage {
  public:
   static void declare(Contract& c) {
-    c.doc("Sums the values of a set of views; also lists them as v0;v1;... in the warning-free output 'order'.");
+    c.doc("Sums the values of a set of views.");
     c.input<Views<Measurements>>("values", "one v per view");
     c.output<Measurements>("value", "the sum of the views' v");
   }

@@ -49,6 +49,12 @@ struct ParamProblem {
   explicit operator bool() const { return !message.empty(); }
 };
 
+// The rule of kernel sizes: `size` of parameter `param` is odd, or 0 (derived from another setting).
+inline ParamProblem odd_or_zero(const char* param, int size) {
+  if (size != 0 && size % 2 == 0) return {param, "must be odd or 0, got " + std::to_string(size)};
+  return {};
+}
+
 // A check over a stage's whole settings that ranges cannot express: odd sizes, ordered pairs,
 // parameters that need each other. `vpipe validate` runs it on every stage's settings.
 struct SettingsRule {

@@ -53,19 +53,10 @@ struct MapSpec {
   Wire over;  // port "map"
 };
 
-// A variable the pipeline declares.
-struct VariableSpec {
-  std::string name;
-  std::string doc;
-  bool required = false;
-  SourceLocation at;
-};
-
 // A variable a run will need a value for (`vpipe validate` and `graph` draw a placeholder).
 struct NeededVariable {
   std::string name;
   std::string doc;
-  SourceLocation first_use;
 };
 
 struct PipelineDocument {
@@ -76,7 +67,6 @@ struct PipelineDocument {
   std::vector<NodeSpec> stages;  // in file order, those inside maps included
   std::vector<MapSpec> maps;
   std::vector<NodeSpec> sinks;
-  std::vector<VariableSpec> variables;
   std::vector<NeededVariable> needed;
 };
 

@@ -124,9 +124,8 @@ class Reader {
   // `variables:` maps each name to a default (`scale: 0.5`), to nothing (a value the run must be
   // given), or to {default, doc, required}. Defaults may use other variables.
   void read_variables(const YAML::Node& vars) {
-    for (const char* builtin : {"input", "output"}) {
-      variables_[builtin] = Variable{{builtin, std::string("--") + builtin + " DIR", true, {}}, std::nullopt, {}};
-    }
+    for (const char* builtin : {"input", "output"})
+      variables_[builtin] = Variable{};  // required, set by --input/--output
     if (!vars || vars.IsNull()) return;
     if (!vars.IsMap()) {
       diag_.error(at(vars.Mark()), "", "'variables' must map names to defaults or to {default, doc, required}");
@@ -134,69 +133,62 @@ class Reader {
     }
     check_duplicates(vars, "", "variable");
     for (auto it = vars.begin(); it != vars.end(); ++it) {
+      const std::string name = it->first.Scalar();
       Variable v;
-      v.spec.name = it->first.Scalar();
-      v.spec.at = at(it->first.Mark());
       const YAML::Node value = it->second;  // a handle: it->second is a temporary
-      if (value.IsNull()) {
-        v.spec.required = true;
-      } else if (value.IsScalar()) {
+      if (value.IsScalar()) {
         v.default_text = value.Scalar();
         v.default_at = at(value.Mark());
       } else if (value.IsMap()) {
         check_keys(value, {"default", "doc", "required"}, "");
-        if (YAML::Node d = value["doc"]; d && d.IsScalar()) v.spec.doc = d.Scalar();
+        if (YAML::Node d = value["doc"]; d && d.IsScalar()) v.doc = d.Scalar();
         if (YAML::Node d = value["default"]; d) {
           if (d.IsScalar()) {
             v.default_text = d.Scalar();
             v.default_at = at(d.Mark());
           } else {
-            diag_.error(at(d.Mark()), "", "variable '" + v.spec.name + "': 'default' must be a single value");
+            diag_.error(at(d.Mark()), "", "variable '" + name + "': 'default' must be a single value");
           }
         }
-        v.spec.required = !v.default_text;
         if (YAML::Node r = value["required"]; r) {
           bool required = r.IsScalar() && (r.Scalar() == "true" || r.Scalar() == "yes");
           if (!required && !v.default_text) {
-            diag_.error(at(r.Mark()), "", "variable '" + v.spec.name + "' is not required but has no default");
+            diag_.error(at(r.Mark()), "", "variable '" + name + "' is not required but has no default");
           }
           if (required && v.default_text) {
-            diag_.error(at(r.Mark()), "", "variable '" + v.spec.name + "' is required but has a default");
+            diag_.error(at(r.Mark()), "", "variable '" + name + "' is required but has a default");
           }
         }
-      } else {
+      } else if (!value.IsNull()) {  // null: required, no default
         diag_.error(at(value.Mark()), "",
-                    "variable '" + v.spec.name + "' must have a default value or {default, doc, required}");
+                    "variable '" + name + "' must have a default value or {default, doc, required}");
         continue;
       }
-      doc_.variables.push_back(v.spec);
-      variables_[v.spec.name] = std::move(v);
+      variables_[name] = std::move(v);
     }
   }
 
+  // Whether `list` has entries to read: false when there is none, or after saying it is no list.
+  bool has_entries(const YAML::Node& list, const char* what) {
+    if (!list || list.IsNull()) return false;
+    if (list.IsSequence()) return true;
+    diag_.error(at(list.Mark()), "", std::string("'") + what + "' must be a list (each entry starting with '-')");
+    return false;
+  }
+
   void read_stages(const YAML::Node& list, const std::string& map) {
-    if (!list || list.IsNull()) return;
-    if (!list.IsSequence()) {
-      diag_.error(at(list.Mark()), "", "'stages' must be a list (each entry starting with '-')");
-      return;
-    }
-    int index = 0;
+    if (!has_entries(list, "stages")) return;
     for (const YAML::Node& n : list) {
       if (n.IsMap() && n["map"]) {
         read_map(n, map);
-      } else if (auto node = read_node(n, NodeKind::stage, index, map)) {
+      } else if (auto node = read_node(n, NodeKind::stage, 0, map)) {
         doc_.stages.push_back(std::move(*node));
       }
-      ++index;
     }
   }
 
   void read_sinks(const YAML::Node& list) {
-    if (!list || list.IsNull()) return;
-    if (!list.IsSequence()) {
-      diag_.error(at(list.Mark()), "", "'sinks' must be a list (each entry starting with '-')");
-      return;
-    }
+    if (!has_entries(list, "sinks")) return;
     int index = 0;
     for (const YAML::Node& n : list) {
       if (auto node = read_node(n, NodeKind::sink, index++, "")) doc_.sinks.push_back(std::move(*node));
@@ -388,8 +380,9 @@ class Reader {
     return out;
   }
 
+  // A declared variable: required when it has no default.
   struct Variable {
-    VariableSpec spec;
+    std::string doc;
     std::optional<std::string> default_text;  // as written, variables not yet substituted
     SourceLocation default_at;
   };
@@ -428,16 +421,17 @@ class Reader {
       if (placeholder != nullptr && e.placeholder) *placeholder = true;
       return expanded_.emplace(name, std::move(e)).first->second.value;
     }
-    std::string how = name == "input" || name == "output" ? "--" + name + " DIR" : "--set " + name + "=VALUE";
-    std::string what = v.spec.doc.empty() || name == "input" || name == "output" ? "" : " (" + v.spec.doc + ")";
+    const bool io = name == "input" || name == "output";
+    const std::string how = io ? "--" + name + " DIR" : "--set " + name + "=VALUE";
+    const std::string what = v.doc.empty() ? "" : " (" + v.doc + ")";
     if (!options_.placeholders) {
       diag_.error(where, stage, "variable '${" + name + "}' has no value: pass " + how + what);
       return {};
     }
     if (placeholder != nullptr) *placeholder = true;
-    if (name != "input" && name != "output" &&
+    if (!io &&
         std::none_of(doc_.needed.begin(), doc_.needed.end(), [&](const NeededVariable& n) { return n.name == name; })) {
-      doc_.needed.push_back({name, v.spec.doc, where});
+      doc_.needed.push_back({name, v.doc});
       diag_.note(where, "", "a run needs " + how + what);
     }
     return "<" + name + ">";

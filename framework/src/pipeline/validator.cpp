@@ -56,6 +56,7 @@ class Validator {
     map_of_.assign(specs_.size(), -1);
 
     check_ids();
+    for (std::size_t i = 0; i < specs_.size(); ++i) map_of_[i] = find_map(specs_[i]->map);
     for (std::size_t i = 0; i < specs_.size(); ++i) resolve(i);
     for (std::size_t i = 0; i < specs_.size(); ++i) assign_outputs(i);
     for (std::size_t m = 0; m < maps_.size(); ++m) resolve_map(m);
@@ -79,23 +80,14 @@ class Validator {
   }
 
   void check_ids() {
-    std::map<std::string, SourceLocation> first;
+    std::map<std::string, std::string> first;  // id -> where it was first used, for the message
     auto check = [&](const std::string& id, const SourceLocation& at, const std::string& label, bool is_source) {
       if (id.empty()) return;
-      auto [it, inserted] = first.emplace(id, at);
-      if (!inserted) {
-        std::string prior = is_source ? "the source" : "line " + std::to_string(it->second.line);
-        diag_.error(at, label, "duplicate stage id '" + id + "' (already used by " + prior + ")");
-      }
+      auto [it, inserted] = first.emplace(id, is_source ? "the source" : "line " + std::to_string(at.line));
+      if (!inserted) diag_.error(at, label, "duplicate stage id '" + id + "' (already used by " + it->second + ")");
     };
-    for (const NodeSpec* s : specs_) check(s->id, s->id_at, s->label(), false);
+    for (const NodeSpec* s : specs_) check(s->id, s->id_at, s->label(), s->kind == NodeKind::source);
     for (const MapSpec& m : doc_.maps) check(m.id, m.id_at, m.id, false);
-    for (std::size_t i = 0; i < specs_.size(); ++i) {
-      if (specs_[i]->map.empty()) continue;
-      for (std::size_t m = 0; m < doc_.maps.size(); ++m) {
-        if (doc_.maps[m].id == specs_[i]->map) map_of_[i] = static_cast<int>(m);
-      }
-    }
   }
 
   void resolve(std::size_t i) {
@@ -222,7 +214,6 @@ class Validator {
                         ", a set of views itself: a stage that makes one cannot run in a map (maps do not nest)");
       }
       m.gather.push_back({local, slot, element != nullptr ? element->info : nullptr});
-      gathered_[{i, out.name}] = slot;
     }
   }
 
@@ -234,13 +225,12 @@ class Validator {
   }
   int find_map(const std::string& id) const {
     for (std::size_t m = 0; m < doc_.maps.size(); ++m) {
-      if (doc_.maps[m].id == id) return static_cast<int>(m);
+      if (!id.empty() && doc_.maps[m].id == id) return static_cast<int>(m);
     }
     return -1;
   }
 
-  // The item slot of a producer's output as seen from outside any map (gathered when it runs in
-  // one), its type, or nullopt after reporting why there is none.
+  // The node and output port a wire names, or nullopt after reporting why there is none.
   struct Producer {
     std::size_t node;
     const PortBinding* port;
@@ -314,7 +304,10 @@ class Validator {
   // in one).
   int slot_of(const Producer& from) const {
     if (!from.port->local) return from.port->slot;
-    return gathered_.at({from.node, from.port->port});
+    for (const PlanMap::Gather& g : maps_[static_cast<std::size_t>(map_of_[from.node])].gather) {
+      if (g.local == from.port->slot) return g.slot;
+    }
+    throw Error("internal error: an output in a map is not gathered");
   }
 
   void wire(std::size_t i) {
@@ -409,7 +402,7 @@ class Validator {
     }
     for (std::size_t m = 0; m < maps_.size(); ++m) members.push_back(specs_.size() + m);
     GraphOrder top = topological_order(members, unit_edges_);
-    for (const std::vector<std::size_t>& cycle : top.cycles) report_cycle(cycle, [&](std::size_t u) { return u; });
+    for (const std::vector<std::size_t>& cycle : top.cycles) report_cycle(cycle);
     inner_order_.resize(maps_.size());
     for (std::size_t m = 0; m < maps_.size(); ++m) {
       std::vector<std::size_t> inner;
@@ -417,16 +410,17 @@ class Validator {
         if (map_of_[i] == static_cast<int>(m)) inner.push_back(i);
       }
       GraphOrder order = topological_order(inner, inner_edges_);
-      for (const std::vector<std::size_t>& cycle : order.cycles) report_cycle(cycle, [](std::size_t u) { return u; });
+      for (const std::vector<std::size_t>& cycle : order.cycles) report_cycle(cycle);
       inner_order_[m] = order.order;
     }
     return top.order;
   }
 
-  void report_cycle(const std::vector<std::size_t>& cycle, auto unit) {
+  // `cycle` holds units: nodes, or maps (after the nodes).
+  void report_cycle(const std::vector<std::size_t>& cycle) {
     std::string path;
-    for (std::size_t k : cycle) path += unit_id(unit(k)) + " -> ";
-    path += unit_id(unit(cycle.front()));
+    for (std::size_t k : cycle) path += unit_id(k) + " -> ";
+    path += unit_id(cycle.front());
     std::size_t first = *std::min_element(cycle.begin(), cycle.end());
     if (is_map_unit(first)) {
       const MapSpec& m = doc_.maps[first - specs_.size()];
@@ -543,8 +537,7 @@ class Validator {
   std::vector<PlanMap> maps_;
   std::vector<int> map_of_;  // by node: the map it runs in, or -1
   std::vector<std::string> slot_types_;
-  std::map<std::pair<std::size_t, std::string>, int> gathered_;  // (node, output) in a map -> its item slot
-  std::map<std::size_t, std::vector<std::size_t>> producers_;    // node -> the nodes it reads from
+  std::map<std::size_t, std::vector<std::size_t>> producers_;  // node -> the nodes it reads from
   std::set<std::size_t> depends_on_each_;
   std::map<std::size_t, std::size_t> over_node_;  // map -> the node whose views it runs over
   std::vector<Edge> unit_edges_, inner_edges_;

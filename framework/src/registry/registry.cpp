@@ -141,7 +141,10 @@ std::vector<std::string> Registry::add_plugins(std::vector<StagedPlugin> plugins
       if (!why[i].empty()) break;
     }
     if (why[i].empty()) {
-      for (const std::string& t : mine) type_owner.emplace(t, i);
+      for (const TypeInfo* t : plugins[i].types) {
+        type_owner.emplace(t->name, i);
+        type_owner.emplace(t->views().name, i);  // vp.Views<T> comes with T
+      }
     }
   }
   // Then stages, against every type that will be registered; rejecting a plugin withdraws its
@@ -150,10 +153,7 @@ std::vector<std::string> Registry::add_plugins(std::vector<StagedPlugin> plugins
     changed = false;
     std::map<std::string, std::size_t, std::less<>> node_owner;
     auto type_known = [&](const std::string& name) {
-      // vp.Views<T> comes with T.
-      const std::string element =
-          name.starts_with("vp.Views<") && name.ends_with(">") ? name.substr(9, name.size() - 10) : name;
-      return find_payload_type(name) != nullptr || type_owner.count(element) > 0;
+      return find_payload_type(name) != nullptr || type_owner.count(name) > 0;
     };
     for (std::size_t i = 0; i < plugins.size() && !changed; ++i) {
       if (!why[i].empty()) continue;

@@ -52,9 +52,10 @@ class NodeContext final : public Context {
 
   // "edges", or "edges/cam0" in a map: how timings, traces and warnings name the stage.
   std::string stage_name() const;
+  // The value in a port's slot: the view's when the stage runs in a map, else the item's.
+  Payload& slot(const PortBinding& b) const;
 
  private:
-  Payload& slot(const PortBinding& b) const;
   const std::string& slot_type(const PortBinding& b) const;
 
   const PlanNode& node_;

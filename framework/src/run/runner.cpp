@@ -65,6 +65,16 @@ std::vector<Segment> segments_of(const Plan& plan) {
   return out;
 }
 
+// Runs `what`, adding what it throws to `errors` (start-up reports every failure together).
+template <class F>
+void collect_errors(std::vector<std::string>& errors, F&& what) {
+  try {
+    what();
+  } catch (const std::exception& e) {
+    errors.emplace_back(e.what());
+  }
+}
+
 struct OpenSink {
   const PlanNode* node;
   std::unique_ptr<Sink> sink;
@@ -110,15 +120,8 @@ class Runner {
   // others: the items are listed, the stages opened, the once-per-run stages run.
   void start() {
     std::vector<std::string> errors;
-    auto attempt = [&](auto&& what) {
-      try {
-        what();
-      } catch (const std::exception& e) {
-        errors.emplace_back(e.what());
-      }
-    };
-    attempt([&] { list_items(); });
-    attempt([&] { open_stages(); });
+    collect_errors(errors, [&] { list_items(); });
+    open_stages(errors);
     run_once_per_run_steps(errors);
     if (!errors.empty()) {
       if (trace_) trace_->abandon();
@@ -152,21 +155,15 @@ class Runner {
     if (src.execution() == Execution::serial) serial_[0] = std::move(source);
   }
 
-  void open_stages() {
-    std::vector<std::string> errors;  // every stage that cannot open, not only the first
-    auto attempt = [&](auto&& open) {
-      try {
-        open();
-      } catch (const std::exception& e) {
-        errors.emplace_back(e.what());
-      }
-    };
+  // Every stage that cannot open is reported, not only the first.
+  void open_stages(std::vector<std::string>& errors) {
     for (std::size_t i = 1; i < plan_.nodes.size(); ++i) {
       const PlanNode& n = plan_.nodes[i];
-      if (n.execution() == Execution::serial && !n.runs_once) attempt([&] { serial_[i] = open_stage(n); });
+      if (n.execution() == Execution::serial && !n.runs_once) {
+        collect_errors(errors, [&] { serial_[i] = open_stage(n); });
+      }
     }
-    attempt([&] { pool_.prefill(jobs_); });
-    if (!errors.empty()) throw Error(join(errors, "\n"));
+    collect_errors(errors, [&] { pool_.prefill(jobs_); });
   }
 
   // Runs every once-per-run step on the run's own item, whose values every item then starts
@@ -369,10 +366,7 @@ class Runner {
     try {
       stage.process(ctx);
       for (const PortBinding& out : node.outputs) {
-        const auto slot = static_cast<std::size_t>(out.slot);
-        if ((out.local ? view->values[slot] : item.values[slot]).empty()) {
-          throw Error("stage finished without producing its output '" + out.port + "'");
-        }
+        if (ctx.slot(out).empty()) throw Error("stage finished without producing its output '" + out.port + "'");
       }
     } catch (const std::exception& e) {
       fail(outcome, node.label(), e.what());
