@@ -5,6 +5,7 @@ add_library(vpipe SHARED
   src/sdk/core_types.cpp
   src/sdk/error.cpp
   src/sdk/files.cpp
+  src/sdk/image_files.cpp
   src/sdk/json_text.cpp
   src/sdk/log.cpp
   src/sdk/params.cpp
@@ -15,8 +16,17 @@ set_target_properties(vpipe PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 2 EX
 target_include_directories(vpipe
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(vpipe PUBLIC cxx_std_20)
-target_link_libraries(vpipe PUBLIC opencv_core PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(vpipe PUBLIC opencv_core PRIVATE nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
 vp_set_warnings(vpipe)
+
+# The image codecs module that libvpipe loads on the first image read or written
+# (vp/image_files.hpp): the only binary that links imgcodecs, in the vpipe folder beside libvpipe.
+add_library(vp_imgcodecs MODULE src/codecs/opencv_codecs.cpp)
+set_target_properties(vp_imgcodecs PROPERTIES PREFIX "" CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
+  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_LIBRARY_OUTPUT_DIRECTORY}/vpipe)
+target_link_libraries(vp_imgcodecs PRIVATE opencv_imgcodecs)
+vp_set_warnings(vp_imgcodecs)
+add_dependencies(vpipe vp_imgcodecs)
 
 # The engine: registry and plugin loader, pipeline reader and validator, scheduler. A static
 # library linked into the vpipe executable (and the tests, benchmarks and fuzzers), never exported
@@ -39,7 +49,7 @@ add_library(vpipe_engine STATIC
 target_include_directories(vpipe_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(vpipe_engine
   PUBLIC vpipe nlohmann_json::nlohmann_json
-  PRIVATE opencv_imgcodecs yaml-cpp TBB::tbb ${CMAKE_DL_LIBS} Threads::Threads)
+  PRIVATE yaml-cpp TBB::tbb ${CMAKE_DL_LIBS} Threads::Threads)
 file(RELATIVE_PATH VP_PLUGIN_RELDIR ${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_BINDIR} ${CMAKE_INSTALL_PREFIX}/${VP_PLUGIN_INSTALL_DIR})
 target_compile_definitions(vpipe_engine PRIVATE VP_PLUGIN_RELDIR="${VP_PLUGIN_RELDIR}")
 vp_set_warnings(vpipe_engine)
@@ -69,6 +79,7 @@ include(CMakePackageConfigHelpers)
 install(TARGETS vpipe EXPORT vpipeTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS vp_imgcodecs LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/vpipe)
 install(TARGETS vpipe_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY include/vp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(EXPORT vpipeTargets NAMESPACE vpipe:: DESTINATION ${VP_CMAKE_DIR})

@@ -12,7 +12,7 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND NOT VP_PORTABLE)
 endif()
 set_target_properties(vp_fdcm_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(vp_fdcm_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(vp_fdcm_core PUBLIC vpipe vp_vision_types vp_lines_core vp_edges_core opencv_imgcodecs yaml-cpp TBB::tbb)
+target_link_libraries(vp_fdcm_core PUBLIC vpipe vp_vision_types vp_lines_core vp_edges_core yaml-cpp TBB::tbb)
 vp_set_warnings(vp_fdcm_core)
 
 vp_plugin(fdcm SOURCES plugin.cpp templates_stage.cpp field_stage.cpp match_stage.cpp draw_stage.cpp LIBRARIES vp_fdcm_core)

@@ -4,11 +4,11 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
-#include <opencv2/imgcodecs.hpp>
 #include <set>
 #include <sstream>
 #include <vp/error.hpp>
 #include <vp/files.hpp>
+#include <vp/image_files.hpp>
 
 #include "line_art.hpp"
 
@@ -155,7 +155,7 @@ LineSet read_segment_file(const fs::path& file) {
 }
 
 LineSet read_image_template(const fs::path& file, const TemplateLoadSettings& settings) {
-  const cv::Mat gray = cv::imread(file.string(), cv::IMREAD_GRAYSCALE);
+  const cv::Mat gray = decode_image_file(file.string(), ReadMode::grayscale);
   if (gray.empty()) fail(file, "is not a readable image");
   const edges::LineArtResult art = edges::line_art_edges(gray, edges::LineArtSettings{});
   LineSet lines;

@@ -1,3 +1,3 @@
 vp_plugin(io
   SOURCES plugin.cpp image_folder.cpp image_file.cpp json_lines.cpp image_writer.cpp
-  LIBRARIES opencv_imgcodecs nlohmann_json::nlohmann_json)
+  LIBRARIES nlohmann_json::nlohmann_json)

@@ -14,22 +14,21 @@ class ImageFile final : public Stage {
  public:
   struct Settings {
     std::string path;
-    std::string mode = "color";
+    ReadMode mode = ReadMode::color;
   };
 
   static void declare(Contract& c) {
     c.doc("Reads one image file once per run; every item sees the same image (for templates, masks, references).");
     c.output<Image>("image", "The image");
     c.required_param("path", &Settings::path, "The image file").must_exist(PathKind::file);
-    c.param("mode", &Settings::mode, "color",
-            "How the image is read: color (8-bit BGR), grayscale (8-bit) or unchanged")
-        .one_of(kReadModes);
+    c.choice("mode", &Settings::mode, ReadMode::color, kReadModes,
+             "How the image is read: color (8-bit BGR), grayscale (8-bit) or unchanged");
     c.once_per_run();
   }
 
   void open(const Params& p) override { s_ = p.settings<Settings>(); }
 
-  void process(Context& ctx) override { ctx.out("image", read_image(s_.path, imread_flags(s_.mode))); }
+  void process(Context& ctx) override { ctx.out("image", read_image(s_.path, s_.mode)); }
 
  private:
   Settings s_;

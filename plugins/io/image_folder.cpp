@@ -12,7 +12,6 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <opencv2/imgcodecs.hpp>
 #include <optional>
 #include <regex>
 #include <set>
@@ -24,16 +23,10 @@ namespace vp::io {
 
 namespace fs = std::filesystem;
 
-int imread_flags(const std::string& mode) {
-  if (mode == "grayscale") return cv::IMREAD_GRAYSCALE;
-  if (mode == "unchanged") return cv::IMREAD_UNCHANGED;
-  return cv::IMREAD_COLOR;
-}
-
-Image read_image(const std::string& path, int flags) {
+Image read_image(const std::string& path, ReadMode mode) {
   std::error_code ec;
   if (!fs::is_regular_file(path, ec)) throw Error("image file '" + path + "' does not exist");
-  cv::Mat pixels = cv::imread(path, flags);
+  cv::Mat pixels = decode_image_file(path, mode);
   if (pixels.empty()) throw Error("cannot decode image '" + path + "': the file is corrupt, truncated or not an image");
   return Image{std::move(pixels)};
 }
@@ -68,7 +61,7 @@ class ImageFolder final : public Source {
     std::string pattern = kPhotoPatterns;
     bool recursive = false;
     std::string group;
-    std::string mode = "color";
+    ReadMode mode = ReadMode::color;
   };
 
   static void declare(Contract& c) {
@@ -88,8 +81,8 @@ class ImageFolder final : public Source {
     c.param("group", &Settings::group, "",
             "Regex over the file's path without extension; files sharing the first capture group form one "
             "multi-view item (e.g. (.*)_cam[0-9]). Empty: one item per file");
-    c.param("mode", &Settings::mode, "color", "How images are read: color (8-bit BGR), grayscale (8-bit) or unchanged")
-        .one_of(kReadModes);
+    c.choice("mode", &Settings::mode, ReadMode::color, kReadModes,
+             "How images are read: color (8-bit BGR), grayscale (8-bit) or unchanged");
     c.rule<Settings>("group is a regex with a capture group", [](const Settings& s) -> ParamProblem {
       std::string problem;
       if (!s.group.empty() && !group_regex(s.group, &problem)) return {"group", problem};
@@ -100,7 +93,6 @@ class ImageFolder final : public Source {
   void open(const Params& p) override {
     s_ = p.settings<Settings>();
     patterns_ = split_patterns(s_.pattern);
-    flags_ = imread_flags(s_.mode);
     std::string problem;
     if (!s_.group.empty()) group_ = group_regex(s_.group, &problem);
   }
@@ -122,7 +114,7 @@ class ImageFolder final : public Source {
 
   void process(Context& ctx) override {
     Views<Image> views;
-    for (const View& v : ctx.item().views) views.add(v, read_image(v.path, flags_));
+    for (const View& v : ctx.item().views) views.add(v, read_image(v.path, s_.mode));
     ctx.set_output("image", views.payload(0));
     ctx.out("views", std::move(views));
   }
@@ -249,7 +241,6 @@ class ImageFolder final : public Source {
 
   Settings s_;
   std::vector<std::string> patterns_;
-  int flags_ = cv::IMREAD_COLOR;
   std::optional<std::regex> group_;
   fs::path base_;
 };

@@ -8,7 +8,6 @@
 // views: <dir>/<item>/<view><suffix>.<format>), each file atomically (a temporary file renamed
 // into place), so an interrupted run never leaves a truncated image. An image it cannot write
 // fails that item (the results record says why); the run goes on.
-#include <opencv2/imgcodecs.hpp>
 
 #include "stages.hpp"
 
@@ -54,14 +53,12 @@ class ImageWriter final : public Sink {
   void write_image(const Image& image, const std::filesystem::path& path, const std::string& what) const {
     if (image.pixels.empty()) throw Error("the image of item '" + what + "' is empty; nothing to write");
     std::vector<uchar> bytes;
-    bool ok = false;
     try {
-      ok = cv::imencode("." + s_.format, image.pixels, bytes);
-    } catch (const cv::Exception& e) {
+      encode_image(image.pixels, "." + s_.format, bytes);
+    } catch (const Error& e) {
       throw Error("cannot encode the " + std::string(depth_name(image.pixels.depth())) + " image of item '" + what +
-                  "' as " + s_.format + ": " + e.err);
+                  "' as " + s_.format + ": " + e.what());
     }
-    if (!ok) throw Error("cannot encode the image of item '" + what + "' as " + s_.format);
     write_file_atomically(path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
   }
 

@@ -1,6 +1,8 @@
 #pragma once
 // The io plugin's node types; each source file registers its own.
 #include <string>
+#include <utility>
+#include <vector>
 #include <vp/vp.hpp>
 
 namespace vp::io {
@@ -10,9 +12,9 @@ void register_image_file(Registrar& r);
 void register_json_lines(Registrar& r);
 void register_image_writer(Registrar& r);
 
-// The imread flags for a `mode` parameter: color, grayscale or unchanged.
-int imread_flags(const std::string& mode);
-inline const std::vector<std::string> kReadModes{"color", "grayscale", "unchanged"};
+// The `mode` parameter's choices.
+inline const std::vector<std::pair<std::string, ReadMode>> kReadModes{
+    {"color", ReadMode::color}, {"grayscale", ReadMode::grayscale}, {"unchanged", ReadMode::unchanged}};
 
 // What io.ImageFolder lists by default: photos, not the .pgm/.ppm edge maps and templates that
 // often sit beside them (list those with `pattern`).
@@ -20,6 +22,6 @@ inline constexpr const char* kPhotoPatterns = "*.png;*.jpg;*.jpeg;*.bmp;*.tif;*.
 
 // Reads an image file; throws vp::Error naming the file when it is missing, unreadable or not a
 // decodable image.
-Image read_image(const std::string& path, int flags);
+Image read_image(const std::string& path, ReadMode mode);
 
 }  // namespace vp::io

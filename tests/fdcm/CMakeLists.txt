@@ -1,11 +1,11 @@
 # The matcher's kernels against their definitions, its template files, and its real-data parity.
 add_executable(vp_fdcm_tests field_test.cpp match_test.cpp template_files_test.cpp)
-target_link_libraries(vp_fdcm_tests PRIVATE vp_fdcm_core GTest::gtest GTest::gtest_main)
+target_link_libraries(vp_fdcm_tests PRIVATE vp_fdcm_core opencv_imgcodecs GTest::gtest GTest::gtest_main)
 vp_set_warnings(vp_fdcm_tests)
 gtest_discover_tests(vp_fdcm_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 30)
 
 add_executable(vp_fdcm_realdata_tests realdata_test.cpp)
-target_link_libraries(vp_fdcm_realdata_tests PRIVATE vp_fdcm_core vp_edges_core yaml-cpp GTest::gtest GTest::gtest_main)
+target_link_libraries(vp_fdcm_realdata_tests PRIVATE vp_fdcm_core vp_edges_core opencv_imgcodecs yaml-cpp GTest::gtest GTest::gtest_main)
 target_include_directories(vp_fdcm_realdata_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(vp_fdcm_realdata_tests PRIVATE VP_TEST_DATA_DIR="${VP_DATA_DIR}"
   VP_FDCM_LABELS="${CMAKE_CURRENT_SOURCE_DIR}/data/bottle_boxes.yaml")

@@ -1,8 +1,8 @@
 #include "run/taps.hpp"
 
 #include <algorithm>
-#include <opencv2/imgcodecs.hpp>
 #include <vp/files.hpp>
+#include <vp/image_files.hpp>
 #include <vp/types/image.hpp>
 
 #include "pipeline/suggest.hpp"
@@ -27,7 +27,7 @@ void write_drawing(const Payload& value, const fs::path& file) {
                 "; it must draw 8U with 1 or 3 channels");
   }
   std::vector<uchar> bytes;
-  if (!cv::imencode(".png", image, bytes)) throw Error("cannot encode the drawing as PNG");
+  encode_image(image, ".png", bytes);
   write_file_atomically(file, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
 }
 
