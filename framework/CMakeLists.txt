@@ -33,6 +33,7 @@ add_dependencies(vpipe vp_imgcodecs)
 # to plugins. Not installed.
 add_library(vpipe_engine STATIC
   src/registry/loader.cpp
+  src/registry/plugin_cache.cpp
   src/registry/registry.cpp
   src/pipeline/diagnostics.cpp
   src/pipeline/graph.cpp

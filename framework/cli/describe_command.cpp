@@ -146,7 +146,7 @@ int describe_payload(const engine::TypeEntry& t, bool json) {
 }  // namespace
 
 int describe_command(const std::string& type, bool json) {
-  auto registry = load_registry(!json);
+  auto registry = load_registry_for({type}, !json);
   if (const engine::NodeType* e = registry->find_node_type(type)) return describe_node(*e, json);
   if (const engine::TypeEntry* t = registry->find_payload_type(type)) return describe_payload(*t, json);
   std::vector<std::string> names = registry->node_type_names();

@@ -91,11 +91,10 @@ std::string dot_of(const engine::Plan& plan) {
 }  // namespace
 
 int graph_command(const PipelineArgs& args, const std::string& out_path) {
-  auto registry = load_registry(true);
   engine::Diagnostics diagnostics;
-  std::optional<engine::Plan> plan = load_plan(*registry, args, true, diagnostics, true);
-  if (!plan) return kInvalid;
-  std::string dot = dot_of(*plan);
+  LoadedPipeline loaded = load_pipeline(args, true, diagnostics, true);
+  if (!loaded.plan) return kInvalid;
+  std::string dot = dot_of(*loaded.plan);
   if (out_path.empty()) {
     std::fputs(dot.c_str(), stdout);
   } else {

@@ -12,19 +12,44 @@
 
 namespace vp::cli {
 
+namespace {
+
+void report_rejected_plugins(const engine::Registry& registry) {
+  for (const engine::PluginRecord& p : registry.plugins()) {
+    if (!p.loaded && p.reason.rfind("shadowed", 0) != 0) log_warning("plugin " + p.file + " rejected: " + p.reason);
+  }
+}
+
+// The stage, source and sink types the pipeline names.
+std::set<std::string, std::less<>> node_types_of(const engine::PipelineDocument& doc) {
+  std::set<std::string, std::less<>> types;
+  if (doc.source) types.insert(doc.source->type);
+  for (const engine::NodeSpec& n : doc.stages) types.insert(n.type);
+  for (const engine::NodeSpec& n : doc.sinks) types.insert(n.type);
+  types.erase("");
+  return types;
+}
+
+}  // namespace
+
 std::unique_ptr<engine::Registry> load_registry(bool report_rejected) {
   auto registry = std::make_unique<engine::Registry>();
   engine::load_plugins(*registry, engine::plugin_search_path());
-  if (report_rejected) {
-    for (const engine::PluginRecord& p : registry->plugins()) {
-      if (!p.loaded && p.reason.rfind("shadowed", 0) != 0) log_warning("plugin " + p.file + " rejected: " + p.reason);
-    }
-  }
+  if (report_rejected) report_rejected_plugins(*registry);
   return registry;
 }
 
-std::optional<engine::Plan> load_plan(const engine::Registry& registry, const PipelineArgs& args, bool placeholders,
-                                      engine::Diagnostics& diagnostics, bool print) {
+std::unique_ptr<engine::Registry> load_registry_for(const std::set<std::string, std::less<>>& names,
+                                                    bool report_rejected) {
+  auto registry = std::make_unique<engine::Registry>();
+  engine::PluginCache cache(engine::PluginCache::default_file());
+  engine::load_plugins_providing(*registry, engine::plugin_search_path(), names, cache);
+  if (report_rejected) report_rejected_plugins(*registry);
+  return registry;
+}
+
+LoadedPipeline load_pipeline(const PipelineArgs& args, bool placeholders, engine::Diagnostics& diagnostics,
+                             bool print) {
   engine::ReadOptions options;
   options.placeholders = placeholders;
   for (const std::string& kv : args.sets) {
@@ -39,7 +64,9 @@ std::optional<engine::Plan> load_plan(const engine::Registry& registry, const Pi
   if (args.output) options.set["output"] = *args.output;
 
   engine::PipelineDocument doc = engine::read_pipeline_file(args.path, options, diagnostics);
-  std::optional<engine::Plan> plan = engine::validate(doc, registry, diagnostics);
+  LoadedPipeline loaded;
+  loaded.registry = load_registry_for(node_types_of(doc), print);
+  loaded.plan = engine::validate(doc, *loaded.registry, diagnostics);
   if (print) {
     // In file order, so that the list reads top to bottom like the file.
     std::vector<engine::Diagnostic> sorted = diagnostics.all();
@@ -48,8 +75,8 @@ std::optional<engine::Plan> load_plan(const engine::Registry& registry, const Pi
     });
     for (const engine::Diagnostic& d : sorted) std::fprintf(stderr, "%s\n", d.format().c_str());
   }
-  if (diagnostics.has_errors()) return std::nullopt;
-  return plan;
+  if (diagnostics.has_errors()) loaded.plan.reset();
+  return loaded;
 }
 
 }  // namespace vp::cli

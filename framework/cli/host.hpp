@@ -4,6 +4,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -19,9 +20,14 @@ enum ExitCode : int {
   kInterrupted = 130  // stopped by SIGINT/SIGTERM
 };
 
-// Loads the plugins. Rejected plugins are reported on stderr unless `report_rejected` is false
-// (`vpipe plugins` lists them).
+// A registry with every plugin on the search path. Rejected plugins are reported on stderr unless
+// `report_rejected` is false (`vpipe plugins` lists them).
 std::unique_ptr<engine::Registry> load_registry(bool report_rejected);
+
+// A registry with only the plugins that `names` (stage or payload types) need, found through the
+// plugin cache; every plugin when one of the names is unknown.
+std::unique_ptr<engine::Registry> load_registry_for(const std::set<std::string, std::less<>>& names,
+                                                    bool report_rejected);
 
 struct PipelineArgs {
   std::string path;
@@ -29,9 +35,14 @@ struct PipelineArgs {
   std::vector<std::string> sets;  // "key=value"
 };
 
-// Reads and validates the pipeline, printing every diagnostic. Empty on error. With
-// `placeholders` (validate, graph), variables without a value are drawn as <name> and noted.
-std::optional<engine::Plan> load_plan(const engine::Registry& registry, const PipelineArgs& args, bool placeholders,
-                                      engine::Diagnostics& diagnostics, bool print);
+struct LoadedPipeline {
+  std::unique_ptr<engine::Registry> registry;  // the plugins its stages need; the plan points into it
+  std::optional<engine::Plan> plan;            // empty on error
+};
+
+// Reads the pipeline, loads the plugins its stages need and validates it, printing every
+// diagnostic (and rejected plugins) when `print`. With `placeholders` (validate, graph), variables
+// without a value are drawn as <name> and noted.
+LoadedPipeline load_pipeline(const PipelineArgs& args, bool placeholders, engine::Diagnostics& diagnostics, bool print);
 
 }  // namespace vp::cli

@@ -54,15 +54,15 @@ std::optional<std::vector<engine::Tap>> taps_for(const engine::Registry& registr
 
 int run_command(const RunArgs& args) {
   host_log::set_quiet(args.quiet);
-  auto registry = load_registry(true);
   engine::Diagnostics diagnostics;
-  std::optional<engine::Plan> plan = load_plan(*registry, args.pipeline, false, diagnostics, true);
+  LoadedPipeline loaded = load_pipeline(args.pipeline, false, diagnostics, true);
+  std::optional<engine::Plan>& plan = loaded.plan;
   if (!plan) {
     host_log::error(args.pipeline.path + ": " + std::to_string(diagnostics.error_count()) +
                     " error(s); nothing was run");
     return kInvalid;
   }
-  std::optional<std::vector<engine::Tap>> taps = taps_for(*registry, *plan, args);
+  std::optional<std::vector<engine::Tap>> taps = taps_for(*loaded.registry, *plan, args);
   if (!taps) return kInvalid;
   if (args.pipeline.output) {
     std::error_code ec;

@@ -6,9 +6,9 @@
 namespace vp::cli {
 
 int validate_command(const PipelineArgs& args, bool json) {
-  auto registry = load_registry(!json);
   engine::Diagnostics diagnostics;
-  std::optional<engine::Plan> plan = load_plan(*registry, args, true, diagnostics, !json);
+  const LoadedPipeline loaded = load_pipeline(args, true, diagnostics, !json);
+  const std::optional<engine::Plan>& plan = loaded.plan;
   if (json) {
     nlohmann::json out = {{"file", args.path}, {"valid", plan.has_value()}, {"diagnostics", nlohmann::json::array()}};
     for (const engine::Diagnostic& d : diagnostics.all()) {

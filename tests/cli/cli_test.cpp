@@ -108,6 +108,20 @@ TEST(Cli, RejectedPluginsAreNotSilentDuringARun) {
               HasSubstr("warning: plugin " + std::string(VP_TEST_BAD_PLUGINS) + "/vp_bad_build_tag.so rejected"));
 }
 
+// Commands load only the plugins the pipeline names (the shipped plugins: 7), and say so with VP_DEBUG.
+TEST(Cli, APipelineLoadsOnlyThePluginsOfItsStages) {
+  Scratch scratch;
+  const std::string cache = "VP_PLUGIN_CACHE=" + quote((scratch / "cache.json").string());
+  for (int pass = 0; pass < 2; ++pass) {  // the first fills the cache, the second reads it
+    Result r = vpipe({"validate", pipeline_path("threshold_stats.yaml")}, cache + " VP_DEBUG=1");
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_THAT(r.err, HasSubstr("debug: plugins loaded: image, io (2 of 7 on the search path)")) << "pass " << pass;
+    EXPECT_EQ(r.err.find("to learn what it provides") == std::string::npos, pass == 1) << r.err;
+  }
+  Result fdcm = vpipe({"validate", pipeline_path("fdcm_demo.yaml")}, cache + " VP_DEBUG=1");
+  EXPECT_THAT(fdcm.err, HasSubstr("debug: plugins loaded: edges, fdcm, io, lines (4 of 7 on the search path)"));
+}
+
 TEST(Cli, PluginsJson) {
   Result r = vpipe({"plugins", "--json"});
   nlohmann::json j = nlohmann::json::parse(r.out);

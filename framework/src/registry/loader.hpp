@@ -2,8 +2,11 @@
 // Finds and loads plugin shared libraries into a Registry. Every file that is not loaded is
 // recorded with the reason, so `vpipe plugins` can show it; nothing is dropped silently.
 #include <filesystem>
+#include <set>
+#include <string>
 #include <vector>
 
+#include "registry/plugin_cache.hpp"
 #include "registry/registry.hpp"
 
 namespace vp::engine {
@@ -11,10 +14,20 @@ namespace vp::engine {
 // VP_PLUGIN_PATH's folders (':'-separated), then the plugin folder of this vpipe installation.
 std::vector<std::filesystem::path> plugin_search_path();
 
-// Loads every `*.so` in `dirs`, in order (files sorted by name within a folder). The same file
-// reached twice is loaded once; a later plugin with the name of a loaded one is shadowed. All are
-// registered together, so a plugin may use payload types that a later one declares.
+// The `*.so` files of `dirs` in load order: folder by folder, sorted by name within one, each file
+// once however often it is reached.
+std::vector<std::filesystem::path> plugin_files(const std::vector<std::filesystem::path>& dirs);
+
+// Loads every plugin file of `dirs`. A later plugin with the name of a loaded one is shadowed. All
+// are registered together, so a plugin may use payload types that a later one declares.
 void load_plugins(Registry& registry, const std::vector<std::filesystem::path>& dirs);
+
+// Loads only what `names` (stage, source, sink or payload types) need: the plugins providing them
+// and, in turn, the plugins providing the payload types of their ports. What each file provides
+// comes from `cache`, or, for a file the cache does not know as it is now, from loading it. A name
+// no plugin provides loads every plugin, so that errors can list and suggest among them all.
+void load_plugins_providing(Registry& registry, const std::vector<std::filesystem::path>& dirs,
+                            const std::set<std::string, std::less<>>& names, PluginCache& cache);
 
 // Loads plugin files, recording each outcome in the registry.
 void load_plugin_files(Registry& registry, const std::vector<std::filesystem::path>& files);

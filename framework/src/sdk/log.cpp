@@ -1,5 +1,6 @@
 #include <atomic>
 #include <cstdio>
+#include <cstdlib>
 #include <mutex>
 #include <vp/log.hpp>
 
@@ -27,6 +28,16 @@ void set_quiet(bool quiet) { g_quiet = quiet; }
 bool quiet() { return g_quiet; }
 void set_progress_line_active(bool active) { g_bar = active; }
 void error(std::string_view message) { emit("error: ", message); }
+bool debug_enabled() {
+  static const bool enabled = [] {
+    const char* env = std::getenv("VP_DEBUG");
+    return env != nullptr && *env != '\0';
+  }();
+  return enabled;
+}
+void debug(std::string_view message) {
+  if (debug_enabled()) emit("debug: ", message);
+}
 }  // namespace host_log
 
 }  // namespace vp
