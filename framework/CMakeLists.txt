@@ -9,6 +9,7 @@ add_library(vpipe SHARED
   src/sdk/json_text.cpp
   src/sdk/log.cpp
   src/sdk/params.cpp
+  src/sdk/recycling_pool.cpp
   src/sdk/stage.cpp)
 add_library(vpipe::vpipe ALIAS vpipe)
 set_target_properties(vpipe PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 2 EXPORT_NAME vpipe

@@ -76,7 +76,7 @@ vp_test(vp_sdk_tests SOURCES engine/params_test.cpp engine/json_test.cpp engine/
 vp_test(vp_validate_tests SOURCES engine/validate_test.cpp LABELS unit)
 vp_test(vp_loader_tests SOURCES engine/loader_test.cpp engine/plugin_cache_test.cpp LABELS unit)
 add_dependencies(vp_loader_tests test_stages bad_abi_major bad_abi_minor bad_build_tag bad_throws bad_duplicate bad_no_descriptor a_consumer b_provider engine_symbol)
-vp_test(vp_scheduler_tests SOURCES engine/scheduler_test.cpp engine/map_test.cpp LABELS unit)
+vp_test(vp_scheduler_tests SOURCES engine/scheduler_test.cpp engine/map_test.cpp engine/pool_test.cpp LABELS unit)
 vp_test(vp_cli_tests SOURCES cli/cli_test.cpp cli/run_test.cpp cli/resume_test.cpp cli/tap_test.cpp LABELS cli)
 add_dependencies(vp_cli_tests vpipe_cli io image test_stages)
 vp_test(vp_realdata_tests SOURCES cli/realdata_test.cpp LABELS realdata)

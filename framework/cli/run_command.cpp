@@ -1,10 +1,13 @@
+#include <malloc.h>
+#include <sys/resource.h>
+
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <vp/error.hpp>
-#include <vp/stage.hpp>
-
 #include <vp/log.hpp>
+#include <vp/recycling_pool.hpp>
+#include <vp/stage.hpp>
 
 #include "commands.hpp"
 #include "run/runner.hpp"
@@ -25,6 +28,25 @@ void install_stop_handlers() {
   sigemptyset(&action.sa_mask);
   sigaction(SIGINT, &action, nullptr);
   sigaction(SIGTERM, &action, nullptr);
+}
+
+// Memory freed by one item is the next item's. glibc's allocator by default maps large blocks
+// afresh and unmaps them on free until its adaptive threshold has risen, and trims freed memory off
+// each arena's top, so items of a steady run paid page faults and zeroing for megabytes again
+// (34,600 faults for 50 FDCM items against 7,200). Blocks up to 32 MiB now come from the heap from
+// the start, and freed memory stays mapped for reuse: the process keeps at most what its peak used.
+// Larger blocks (a field's) are mapped, and their stages pool them. VP_POOLS=off keeps glibc's
+// defaults and turns the stages' pools off.
+void keep_memory_for_reuse() {
+  if (!pools_enabled()) return;
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);  // the most glibc's own adaptive threshold rises to
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
+}
+
+double peak_megabytes() {
+  struct rusage usage {};
+  getrusage(RUSAGE_SELF, &usage);
+  return static_cast<double>(usage.ru_maxrss) / 1024.0;  // kilobytes on Linux
 }
 
 // The --tap outputs, checked against the plan; nullopt, after printing why, if any is wrong.
@@ -54,6 +76,7 @@ std::optional<std::vector<engine::Tap>> taps_for(const engine::Registry& registr
 
 int run_command(const RunArgs& args) {
   host_log::set_quiet(args.quiet);
+  keep_memory_for_reuse();
   engine::Diagnostics diagnostics;
   LoadedPipeline loaded = load_pipeline(args.pipeline, false, diagnostics, true);
   std::optional<engine::Plan>& plan = loaded.plan;
@@ -90,8 +113,8 @@ int run_command(const RunArgs& args) {
 
   std::string already = s.resumed > 0 ? ", " + std::to_string(s.resumed) + " already done" : "";
   char line[256];
-  std::snprintf(line, sizeof line, "%zu items: %zu ok, %zu failed%s in %.2f s", s.items, s.ok, s.failed,
-                already.c_str(), s.seconds);
+  std::snprintf(line, sizeof line, "%zu items: %zu ok, %zu failed%s in %.2f s, peak memory %.0f MB", s.items, s.ok,
+                s.failed, already.c_str(), s.seconds, peak_megabytes());
   if (s.interrupted) {
     log_warning("interrupted after " + std::to_string(s.ok + s.failed + s.resumed) + " of " + std::to_string(s.items) +
                 " items; partial results are kept as *.partial: rerun with --resume to finish");

@@ -6,8 +6,6 @@
 //
 // The query's directional distance field, built once per image and shared by every template
 // the matcher tries (Liu et al., CVPR 2010, section 3; docs/fdcm.md).
-#include <atomic>
-
 #include "stages.hpp"
 
 namespace vp::fdcm {
@@ -51,15 +49,15 @@ class FieldStage final : public Stage {
     const cv::Size size = edges->size;
     if (size.width < 1 || size.height < 1) throw Error("the query image is empty");
     const ChannelPixels pixels = edges->at_scale(1.0, Channels(settings_.channels, size));
-    // The last query's field is rebuilt in place once nothing downstream holds it any more: its
+    // An earlier query's field is rebuilt in place once nothing downstream holds it any more: its
     // tens of megabytes are then touched again instead of fresh (first touches are what is slow).
-    if (last_ && last_.use_count() == 1) {
-      std::atomic_thread_fence(std::memory_order_acquire);  // the last reader's reads happen before the rebuild
-      last_->rebuild(pixels, size);
+    std::shared_ptr<DirectionalField> built = fields_.reusable();
+    if (built) {
+      built->rebuild(pixels, size);
     } else {
-      last_ = std::make_shared<DirectionalField>(pixels, size, settings_);
+      built = fields_.keep(std::make_shared<DirectionalField>(pixels, size, settings_));
     }
-    std::shared_ptr<const DirectionalField> field = last_;
+    std::shared_ptr<const DirectionalField> field = std::move(built);
     out.edges = std::move(edges);
     if (field->edge_pixels() == 0) ctx.warn("the query has no edge pixels: every placement costs the maximum (1)");
     ctx.out("stats", Measurements{}
@@ -71,7 +69,7 @@ class FieldStage final : public Stage {
 
  private:
   FieldSettings settings_;
-  std::shared_ptr<DirectionalField> last_;
+  RecyclingPool<DirectionalField> fields_;
 };
 
 }  // namespace

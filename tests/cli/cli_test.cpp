@@ -133,7 +133,7 @@ TEST(Cli, PluginsJson) {
 TEST(Cli, PluginsSayWhichPayloadTypesAreDrawable) {
   Result r = vpipe({"plugins"}, with_test_plugins());
   EXPECT_THAT(r.out, HasSubstr("built-in payload types: vp.Image (drawable), vp.Measurements"));
-  EXPECT_THAT(r.out, HasSubstr("types:   test.Swatch (drawable)"));
+  EXPECT_THAT(r.out, HasSubstr("types:   test.Buffer, test.Swatch (drawable)"));
   nlohmann::json j = nlohmann::json::parse(vpipe({"plugins", "--json"}, with_test_plugins()).out);
   std::vector<std::string> drawable = j["drawable_types"];
   EXPECT_THAT(drawable, ::testing::IsSupersetOf({"test.Swatch", "vp.Image"}));

@@ -4,6 +4,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <regex>
+
 #include "support/cli.hpp"
 
 namespace vp::test {
@@ -36,6 +38,60 @@ std::vector<std::string> demo(const Scratch& dir, const std::string& template_fi
                                 "--quiet"};
   args.insert(args.end(), extra.begin(), extra.end());
   return args;
+}
+
+// The peak memory a run reports on its summary line, in MB.
+double peak_megabytes(const std::string& err) {
+  std::smatch m;
+  const std::regex peak("peak memory ([0-9]+) MB");
+  if (!std::regex_search(err, m, peak)) throw std::runtime_error("no peak memory in: " + err);
+  return std::stod(m[1]);
+}
+
+// A folder of `count` items that are one query edge map (links to one file, made at once).
+fs::path linked_queries(const Scratch& dir, int count) {
+  const fs::path in = dir / ("in" + std::to_string(count));
+  fs::create_directories(in);
+  if (!fs::exists(dir / "query.pgm")) {
+    cv::Mat query = cv::Mat::zeros(300, 400, CV_8UC1);
+    for (int i = 0; i < 12; ++i) cv::line(query, {20 + 30 * i, 20}, {380 - 25 * i, 280}, 255);
+    cv::imwrite((dir / "query.pgm").string(), query);
+  }
+  for (int i = 0; i < count; ++i) {
+    char name[32];
+    std::snprintf(name, sizeof name, "q%04d.pgm", i);
+    fs::create_symlink(dir / "query.pgm", in / name);
+  }
+  return in;
+}
+
+// Stages reuse their fields and the allocator its memory from item to item, yet a run holds no
+// more at its peak than one that allocates every item afresh (VP_POOLS=off), and no more after
+// 1,000 items than after 100.
+TEST(FdcmCli, PoolsKeepPeakMemoryFlat) {
+  Scratch dir;
+  std::ofstream(dir / "field.yaml") << R"(vpipe: 1
+name: fields
+source: {type: io.ImageFolder, params: {dir: "${input}", pattern: "*.pgm", mode: grayscale}}
+stages:
+  - {id: edges, type: edges.FromLineArt, in: {image: source.image}, params: {polarity: bright_lines, threshold: 0, thin: false}}
+  - {id: field, type: fdcm.Field, in: {edges: edges.edges}}
+sinks:
+  - {type: io.JsonLines, in: {field: field.stats}, params: {path: "${output}/results.jsonl"}}
+)";
+  auto peak = [&](int items, const std::string& pools) {
+    const fs::path in = fs::exists(dir / ("in" + std::to_string(items))) ? dir / ("in" + std::to_string(items))
+                                                                         : linked_queries(dir, items);
+    Result r =
+        vpipe({"run", (dir / "field.yaml").string(), "-i", in.string(), "-o", (dir / "out").string(), "--jobs", "2"},
+              "VP_POOLS=" + pools);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_THAT(r.err, HasSubstr(std::to_string(items) + " items: " + std::to_string(items) + " ok"));
+    return peak_megabytes(r.err);
+  };
+  const double on = peak(1000, "on"), off = peak(1000, "off"), on_100 = peak(100, "on");
+  EXPECT_LE(on, off + 1) << "pools on " << on << " MB, off " << off << " MB (1 MB: the figures are rounded)";
+  EXPECT_LE(on, on_100 + 1) << "1,000 items " << on << " MB, 100 items " << on_100 << " MB";
 }
 
 TEST(FdcmCli, DemoPipelineFindsTheDrawnTemplate) {

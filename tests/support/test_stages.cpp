@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <memory>
 #include <thread>
 
 namespace vp::test {
@@ -31,6 +32,19 @@ void to_image(const Swatch& s, cv::Mat& out) {
 VP_PAYLOAD_TYPE(vp::test::Swatch, "test.Swatch", "A 16x8 patch of one grey level (drawable)");
 
 namespace vp::test {
+// A large buffer from a stage's pool, filled with one value.
+struct Buffer {
+  std::shared_ptr<const std::vector<int>> data;
+};
+void to_json(const Buffer& b, JsonWriter& j) {
+  j.begin_object();
+  j.field("size", static_cast<std::int64_t>(b.data ? b.data->size() : 0));
+  j.end_object();
+}
+}  // namespace vp::test
+VP_PAYLOAD_TYPE(vp::test::Buffer, "test.Buffer", "A pooled buffer of ints, all one value");
+
+namespace vp::test {
 
 void Counters::reset() {
   instances = 0;
@@ -41,6 +55,9 @@ void Counters::reset() {
   serial_order_errors = 0;
   live_items = 0;
   max_live_items = 0;
+  pool_reuses = 0;
+  max_pool_size = 0;
+  changed_while_held = 0;
   std::lock_guard lock(mutex);
   collected.clear();
   views_seen.clear();
@@ -469,6 +486,71 @@ class OnceWithInput final : public Stage {
   void process(Context& ctx) override { ctx.out("value", number(1)); }
 };
 
+// Fills a buffer from its pool with round(v): reused once no payload holds it.
+class PooledFill final : public Stage {
+ public:
+  static void declare(Contract& c) {
+    c.doc("A 64 K-int buffer from the stage's pool, every int round(v).");
+    c.input<Measurements>("value", "v");
+    c.output<Buffer>("buffer", "The filled buffer");
+  }
+  void process(Context& ctx) override {
+    std::shared_ptr<std::vector<int>> buffer = pool_.reusable();
+    if (buffer) {
+      ++counters().pool_reuses;
+    } else {
+      buffer = pool_.keep(std::make_shared<std::vector<int>>(1 << 16));
+    }
+    std::fill(buffer->begin(), buffer->end(), static_cast<int>(std::lround(value_of(ctx, "value"))));
+    counters().max_pool_size = std::max<int>(counters().max_pool_size, static_cast<int>(pool_.size()));
+    ctx.out("buffer", Buffer{std::move(buffer)});
+  }
+
+ private:
+  RecyclingPool<std::vector<int>> pool_;
+};
+
+class BufferValue final : public Stage {
+ public:
+  static void declare(Contract& c) {
+    c.doc("The value a buffer was filled with.");
+    c.input<Buffer>("buffer", "A buffer");
+    c.output<Measurements>("value", "Its first int");
+  }
+  void process(Context& ctx) override { ctx.out("value", number(ctx.in<Buffer>("buffer").data->front())); }
+};
+
+// Holds the last `keep` buffers it saw across items, and checks at every item that none of them
+// was refilled while held.
+class KeepBuffers final : public Stage {
+ public:
+  struct Settings {
+    int keep = 4;
+  };
+  static void declare(Contract& c) {
+    c.doc("Keeps the last `keep` buffers; counts those that changed while kept.");
+    c.input<Buffer>("buffer", "A buffer");
+    c.input<Measurements>("value", "The value it was filled with");
+    c.output<Measurements>("value", "v");
+    c.param("keep", &Settings::keep, 4, "Buffers held across items").range(1, 100);
+    c.serial();
+  }
+  void open(const Params& p) override { keep_ = p.settings<Settings>().keep; }
+  void process(Context& ctx) override {
+    kept_.push_back({ctx.in<Buffer>("buffer"), static_cast<int>(std::lround(value_of(ctx, "value")))});
+    if (kept_.size() > static_cast<std::size_t>(keep_)) kept_.erase(kept_.begin());
+    for (const auto& [buffer, fill] : kept_) {
+      if (std::any_of(buffer.data->begin(), buffer.data->end(), [&](int v) { return v != fill; }))
+        ++counters().changed_while_held;
+    }
+    pass_value(ctx);
+  }
+
+ private:
+  int keep_ = 4;
+  std::vector<std::pair<Buffer, int>> kept_;
+};
+
 class Collect final : public Sink {
  public:
   static void declare(Contract& c) {
@@ -493,6 +575,7 @@ class Collect final : public Sink {
 
 void register_test_stages(Registrar& r) {
   r.type<Swatch>();
+  r.type<Buffer>();
   r.source<TestSource>("test.Source");
   r.stage<Add>("test.Add");
   r.stage<Serial>("test.Serial");
@@ -515,6 +598,9 @@ void register_test_stages(Registrar& r) {
   r.stage<MakeSwatch>("test.MakeSwatch");
   r.stage<OnceSwatch>("test.OnceSwatch");
   r.stage<OnceWithInput>("test.OnceWithInput");
+  r.stage<PooledFill>("test.PooledFill");
+  r.stage<KeepBuffers>("test.KeepBuffers");
+  r.stage<BufferValue>("test.BufferValue");
   r.sink<Collect>("test.Collect");
 }
 

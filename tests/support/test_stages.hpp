@@ -29,6 +29,9 @@ struct Counters {
   std::atomic<int> closed{-1};              // test.Collect's close(): -1 not called, else `complete`
   std::atomic<int> live_items{0};           // items between test.Source and test.Collect
   std::atomic<int> max_live_items{0};
+  std::atomic<int> pool_reuses{0};         // test.PooledFill buffers taken back from its pool
+  std::atomic<int> max_pool_size{0};       // the most buffers a test.PooledFill pool held
+  std::atomic<int> changed_while_held{0};  // buffers test.KeepBuffers saw refilled while it held them
   std::mutex mutex;
   std::vector<Collected> collected;
   std::vector<std::string> views_seen;  // "<item>/<view>" for each test.Count call

@@ -3,5 +3,6 @@
 #include <vp/files.hpp>
 #include <vp/image_files.hpp>
 #include <vp/plugin.hpp>
+#include <vp/recycling_pool.hpp>
 #include <vp/types/image.hpp>
 #include <vp/types/measurements.hpp>

@@ -65,6 +65,50 @@ std::vector<Segment> segments_of(const Plan& plan) {
   return out;
 }
 
+// Per step (by its node), the item slots to release once it has run: those it is the last to read,
+// and its own outputs nobody reads. What sinks read stays to the end. Releasing early hands large
+// payloads (a query's field) back to their stage's pool for the next item, and bounds memory by
+// the stages running, not by the items waiting for their turn at a sink.
+std::vector<std::vector<std::size_t>> releases_of(const Plan& plan) {
+  constexpr std::size_t kNever = SIZE_MAX;
+  std::vector<std::size_t> last(plan.slot_types.size(), kNever - 1);  // kNever - 1: read by no one
+  const std::vector<Step> steps = steps_of(plan, false);
+  auto reads = [&](const PlanNode& n, std::size_t step) {
+    for (const PortBinding& b : n.inputs) {
+      if (!b.local) last[static_cast<std::size_t>(b.slot)] = step;
+    }
+  };
+  for (std::size_t k = 0; k < steps.size(); ++k) {
+    if (steps[k].map < 0) {
+      reads(plan.nodes[steps[k].node], k);
+      continue;
+    }
+    const PlanMap& map = plan.maps[static_cast<std::size_t>(steps[k].map)];
+    last[static_cast<std::size_t>(map.over)] = k;
+    for (std::size_t i : map.nodes) reads(plan.nodes[i], k);
+  }
+  for (const PlanNode& sink : plan.sinks) {
+    for (const PortBinding& b : sink.inputs) last[static_cast<std::size_t>(b.slot)] = kNever;
+  }
+  std::vector<std::vector<std::size_t>> release(plan.nodes.size());
+  for (std::size_t k = 0; k < steps.size(); ++k) {
+    const Step& step = steps[k];
+    std::vector<std::size_t>& mine = release[step.node];
+    auto made_here = [&](std::size_t slot) {
+      if (step.map >= 0) {
+        const auto& gather = plan.maps[static_cast<std::size_t>(step.map)].gather;
+        return std::any_of(gather.begin(), gather.end(), [&](const auto& g) { return std::size_t(g.slot) == slot; });
+      }
+      const auto& outs = plan.nodes[step.node].outputs;
+      return std::any_of(outs.begin(), outs.end(), [&](const auto& b) { return std::size_t(b.slot) == slot; });
+    };
+    for (std::size_t slot = 0; slot < last.size(); ++slot) {
+      if (last[slot] == k || (last[slot] == kNever - 1 && made_here(slot))) mine.push_back(slot);
+    }
+  }
+  return release;
+}
+
 // Runs `what`, adding what it throws to `errors` (start-up reports every failure together).
 template <class F>
 void collect_errors(std::vector<std::string>& errors, F&& what) {
@@ -88,6 +132,7 @@ class Runner {
         config_(config),
         jobs_(config.jobs > 0 ? config.jobs : tbb::info::default_concurrency()),
         pool_(plan, false),
+        release_after_(releases_of(plan)),
         start_(Clock::now()) {}
 
   RunSummary run() {
@@ -216,6 +261,10 @@ class Runner {
     for (const PortBinding& out : plan_.nodes[step.node].outputs) item.values[static_cast<std::size_t>(out.slot)] = {};
   }
 
+  void release_after(const Step& step, ItemState& item) const {
+    for (std::size_t slot : release_after_[step.node]) item.values[slot] = {};
+  }
+
   const PlanMap& map_of(const Step& step) const { return plan_.maps[static_cast<std::size_t>(step.map)]; }
 
   void open_sinks() {
@@ -296,6 +345,7 @@ class Runner {
         for (const Step& step : seg.steps) {
           current = &step;
           run_node(step.node, *serial_.at(step.node), item, nullptr);
+          release_after(step, item);
         }
         return;
       }
@@ -305,10 +355,11 @@ class Runner {
         if (step.map >= 0) {
           lease.reset();  // the views check instances out themselves; this set may serve one of them
           run_map(map_of(step), item, pool_);
-          continue;
+        } else {
+          if (!lease) lease.emplace(pool_);
+          run_node(step.node, (*lease)[step.node], item, nullptr);
         }
-        if (!lease) lease.emplace(pool_);
-        run_node(step.node, (*lease)[step.node], item, nullptr);
+        release_after(step, item);
       }
     } catch (const std::exception& e) {
       if (item.status == ItemStatus::ok) fail(item, plan_.nodes[current->node].label(), e.what());
@@ -364,7 +415,10 @@ class Runner {
     NodeContext ctx(node, item, view, plan_);
     Clock::time_point t0 = Clock::now();
     try {
-      stage.process(ctx);
+      // Isolated: a thread waiting inside the stage's own parallel loop works only on that loop,
+      // never on another item's stage, which would hold this item back and need another instance set
+      // (and its buffers) of every stage.
+      tbb::this_task_arena::isolate([&] { stage.process(ctx); });
       for (const PortBinding& out : node.outputs) {
         if (ctx.slot(out).empty()) throw Error("stage finished without producing its output '" + out.port + "'");
       }
@@ -450,6 +504,7 @@ class Runner {
   const RunConfig& config_;
   int jobs_;
   InstancePool pool_;
+  std::vector<std::vector<std::size_t>> release_after_;  // by step node: slots no later step reads
   Clock::time_point start_;
   std::map<std::size_t, std::unique_ptr<Stage>> serial_;
   std::vector<Payload> shared_values_;  // outputs of once-per-run stages, in their slots
