@@ -208,12 +208,16 @@ void bench_demo(const Query& q) {
   const SearchSettings s = demo_search();
   Detections found;
   SearchStats stats;
-  DirectionalField reused(ChannelPixels{std::vector<std::vector<cv::Point>>(60)}, q.edges.size(), kDemoField);
+  auto reused = std::make_shared<DirectionalField>(ChannelPixels{std::vector<std::vector<cv::Point>>(60)},
+                                                   q.edges.size(), kDemoField);
   SearchScratch scratch;
-  const double whole = median_ms([&] {  // what fdcm_demo does per query once its field memory exists
+  // What fdcm_demo does per query once its field memory exists: fit lines, then fdcm.Field prepares
+  // the native field and fdcm.Match builds it beside the scaled ones.
+  const double whole = median_ms([&] {
     const QueryEdges edges = QueryEdges::from_lines(lines::fit_lines(q.edges, kQueryFit), q.edges.size());
-    reused.rebuild(edges.at_scale(1.0, reused.channels()), q.edges.size());
-    found = search(reused, edges, bottle, make_variants(bottle, s, reused), s, scratch, &stats);
+    const LazyField native(reused, edges.at_scale(1.0, reused->channels()), q.edges.size());
+    found = search(native, edges, bottle, make_variants(bottle, s, native.channels(), native.max_line_pixels()), s,
+                   scratch, &stats);
   });
   const double fit = median_ms([&] { (void)lines::fit_lines(q.edges, kQueryFit); });
   const Channels channels(kDemoField.channels, q.edges.size());

@@ -338,6 +338,44 @@ DirectionalField::DirectionalField(const ChannelPixels& edges, cv::Size size, co
   rebuild(edges, size);
 }
 
+DirectionalField::DirectionalField(const FieldSettings& settings) : settings_(settings), channels_(1, {1, 1}) {}
+
+// The finest unit (at most 1/128 px) that still lets a 32-pixel stretch of line at τ fit 16 bits:
+// the longer the pieces the matcher may read, the fewer reads per placement (1/68 px at τ = 30).
+int DirectionalField::unit_for(const FieldSettings& settings) {
+  return std::clamp(static_cast<int>(65535.0 / (32.0 * settings.truncation)), 1, 128);
+}
+
+int DirectionalField::max_line_pixels_for(const FieldSettings& settings) {
+  return 65535 / static_cast<int>(std::lround(settings.truncation * unit_for(settings)));
+}
+
+std::size_t DirectionalField::bytes_for(cv::Size size, const FieldSettings& settings) {
+  return static_cast<std::size_t>(size.width + 2) * static_cast<std::size_t>(size.height + 1) *
+         static_cast<std::size_t>(settings.channels) * sizeof(Prefix);
+}
+
+LazyField::LazyField(std::shared_ptr<DirectionalField> storage, ChannelPixels edges, cv::Size size)
+    : storage_(std::move(storage)),
+      edges_(std::move(edges)),
+      size_(size),
+      settings_(storage_->settings()),
+      channels_(settings_.channels, size) {
+  for (const auto& list : edges_.pixels) edge_pixels_ += list.size();
+}
+
+LazyField::LazyField(std::shared_ptr<const DirectionalField> built)
+    : built_(std::move(built)),
+      size_(built_->size()),
+      settings_(built_->settings()),
+      channels_(built_->channels()),
+      edge_pixels_(built_->edge_pixels()) {}
+
+const DirectionalField& LazyField::get() const {
+  if (storage_) std::call_once(once_, [&] { storage_->rebuild(edges_, size_); });
+  return storage_ ? *storage_ : *built_;
+}
+
 void DirectionalField::rebuild(const ChannelPixels& edges, cv::Size size) {
   const FieldSettings& settings = settings_;
   if (size.width < 1 || size.height < 1) throw std::invalid_argument("directional field: empty query image");
@@ -352,9 +390,7 @@ void DirectionalField::rebuild(const ChannelPixels& edges, cv::Size size) {
   if (size != size_ || channels_.count() != settings.channels) channels_ = Channels(settings.channels, size);
   size_ = size;
   const int q = settings.channels, width = size.width, height = size.height;
-  // The finest unit (at most 1/128 px) that still lets a 32-pixel stretch of line at τ fit 16 bits:
-  // the longer the pieces the matcher may read, the fewer reads per placement (1/68 px at τ = 30).
-  unit_ = std::clamp(static_cast<int>(65535.0 / (32.0 * settings.truncation)), 1, 128);
+  unit_ = unit_for(settings);
   cap_ = static_cast<int>(std::lround(settings.truncation * unit_));
   max_line_pixels_ = 65535 / cap_;
   stride_ = width + 2;

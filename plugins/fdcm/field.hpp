@@ -26,6 +26,7 @@
 // column.
 #include <cstdint>
 #include <memory>
+#include <mutex>
 #include <opencv2/core.hpp>
 #include <vector>
 #include <vp/vision/line_set.hpp>
@@ -75,6 +76,8 @@ class DirectionalField {
  public:
   // Every edge pixel must lie inside `size` (std::invalid_argument otherwise).
   DirectionalField(const ChannelPixels& edges, cv::Size size, const FieldSettings& settings);
+  // An empty field with these settings, for rebuild() to fill.
+  explicit DirectionalField(const FieldSettings& settings);
   // Rebuilds for another query with the same settings, reusing the memory where it suffices.
   void rebuild(const ChannelPixels& edges, cv::Size size);
 
@@ -90,6 +93,11 @@ class DirectionalField {
   [[nodiscard]] int cap() const { return cap_; }
   // The longest stretch of line (pixels) whose summed cost fits the 16-bit sums.
   [[nodiscard]] int max_line_pixels() const { return max_line_pixels_; }
+
+  // What a field of `size` with `settings` has, without building it.
+  static int unit_for(const FieldSettings& settings);
+  static int max_line_pixels_for(const FieldSettings& settings);
+  static std::size_t bytes_for(cv::Size size, const FieldSettings& settings);
 
   // Prefix sum of channel c at (x, y), in fixed-point units modulo 2^16; 0 just outside the image
   // (x = -1 or width, y = -1), where lines start.
@@ -123,6 +131,38 @@ class DirectionalField {
   std::size_t plane_size_ = 0;  // stride * (height + 1): a zero row on top
   PageBuffer prefix_;
   std::vector<std::int16_t> band_;  // one band of rows' distances, every channel
+};
+
+// A query's field at its own scale, built by the first that asks for it (once, whoever asks): so
+// fdcm.Match can build it beside the scaled queries' fields, one build per core, which keeps two
+// cores busier than one build spread over both. What the search needs before that (the size,
+// settings, channels and longest piece) is known without building.
+class LazyField {
+ public:
+  // To be built into `storage` (its earlier contents discarded) from `edges`.
+  LazyField(std::shared_ptr<DirectionalField> storage, ChannelPixels edges, cv::Size size);
+  // One built already.
+  explicit LazyField(std::shared_ptr<const DirectionalField> built);
+
+  // The field, built on the first call; concurrent callers wait for that build.
+  [[nodiscard]] const DirectionalField& get() const;
+
+  [[nodiscard]] cv::Size size() const { return size_; }
+  [[nodiscard]] const FieldSettings& settings() const { return settings_; }
+  [[nodiscard]] const Channels& channels() const { return channels_; }
+  [[nodiscard]] int max_line_pixels() const { return DirectionalField::max_line_pixels_for(settings_); }
+  [[nodiscard]] std::size_t edge_pixels() const { return edge_pixels_; }
+  [[nodiscard]] std::size_t bytes() const { return DirectionalField::bytes_for(size_, settings_); }
+
+ private:
+  std::shared_ptr<DirectionalField> storage_;  // null when built from the start
+  std::shared_ptr<const DirectionalField> built_;
+  ChannelPixels edges_;
+  cv::Size size_;
+  FieldSettings settings_;
+  Channels channels_;
+  std::size_t edge_pixels_ = 0;
+  mutable std::once_flag once_;
 };
 
 }  // namespace vp::fdcm

@@ -1,7 +1,7 @@
 #pragma once
 // fdcm.DirectionalField: a query's directional distance field as it travels from the fdcm.Field
-// stage to fdcm.Match,
-// with the query's edges, from which the matcher builds the field of each scaled query.
+// stage to fdcm.Match, with the query's edges, from which the matcher builds the field of each
+// scaled query. The field itself is built by its first reader: fdcm.Match, beside the scaled ones.
 #include <memory>
 #include <opencv2/core.hpp>
 #include <string>
@@ -12,7 +12,7 @@
 namespace vp::fdcm {
 
 struct QueryField {
-  std::shared_ptr<const DirectionalField> field;  // at the query's own scale
+  std::shared_ptr<const LazyField> field;  // at the query's own scale, built by its first reader
   std::shared_ptr<const QueryEdges> edges;
 };
 
@@ -33,7 +33,7 @@ inline void to_json(const QueryField& f, JsonWriter& out) {
 // The field's cheapest channel at every pixel, 0 (black, on an edge) to τ (white).
 inline void to_image(const QueryField& f, cv::Mat& out) {
   if (!f.field) throw Error("empty directional field");
-  const DirectionalField& d = *f.field;
+  const DirectionalField& d = f.field->get();
   out.create(d.size(), CV_8UC1);
   const double cap = d.settings().truncation * d.unit();
   for (int y = 0; y < out.rows; ++y) {

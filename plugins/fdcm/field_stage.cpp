@@ -5,7 +5,9 @@
 //     params: {channels: 60, truncation: 30, direction_cost: 0.5}
 //
 // The query's directional distance field, built once per image and shared by every template
-// the matcher tries (Liu et al., CVPR 2010, section 3; docs/fdcm.md).
+// the matcher tries (Liu et al., CVPR 2010, section 3; docs/fdcm.md). This stage prepares it (the
+// query's pixels by channel); its first reader builds it: fdcm.Match does beside the fields of the
+// scaled queries, one build per core, which keeps two cores busier than one build on both.
 #include "stages.hpp"
 
 namespace vp::fdcm {
@@ -48,16 +50,12 @@ class FieldStage final : public Stage {
     }
     const cv::Size size = edges->size;
     if (size.width < 1 || size.height < 1) throw Error("the query image is empty");
-    const ChannelPixels pixels = edges->at_scale(1.0, Channels(settings_.channels, size));
-    // An earlier query's field is rebuilt in place once nothing downstream holds it any more: its
-    // tens of megabytes are then touched again instead of fresh (first touches are what is slow).
-    std::shared_ptr<DirectionalField> built = fields_.reusable();
-    if (built) {
-      built->rebuild(pixels, size);
-    } else {
-      built = fields_.keep(std::make_shared<DirectionalField>(pixels, size, settings_));
-    }
-    std::shared_ptr<const DirectionalField> field = std::move(built);
+    ChannelPixels pixels = edges->at_scale(1.0, Channels(settings_.channels, size));
+    // Built into an earlier query's field once nothing downstream holds it any more: its tens of
+    // megabytes are then touched again instead of fresh (first touches are what is slow).
+    std::shared_ptr<DirectionalField> storage = fields_.reusable();
+    if (!storage) storage = fields_.keep(std::make_shared<DirectionalField>(settings_));
+    auto field = std::make_shared<const LazyField>(std::move(storage), std::move(pixels), size);
     out.edges = std::move(edges);
     if (field->edge_pixels() == 0) ctx.warn("the query has no edge pixels: every placement costs the maximum (1)");
     ctx.out("stats", Measurements{}

@@ -237,7 +237,7 @@ TemplateVariant make_variant(const LineSet& lines, int template_index, double sc
 }
 
 std::vector<TemplateVariant> make_variants(const TemplateSet& templates, const SearchSettings& s,
-                                           const DirectionalField& field) {
+                                           const Channels& channels, int max_piece_pixels) {
   std::vector<TemplateVariant> out;
   for (std::size_t t = 0; t < templates.templates.size(); ++t) {
     for (int ai = s.aspect_from; ai <= s.aspect_to; ++ai) {
@@ -246,7 +246,7 @@ std::vector<TemplateVariant> make_variants(const TemplateSet& templates, const S
         const double angle = s.angle_from + k * s.angle_step;
         if (angle > s.angle_to + 1e-9) break;
         TemplateVariant v = make_variant(templates.templates[t].lines, static_cast<int>(t), s.template_scale, aspect,
-                                         angle, field.channels(), field.max_line_pixels());
+                                         angle, channels, max_piece_pixels);
         if (!v.segments.empty()) out.push_back(std::move(v));
       }
     }
@@ -485,6 +485,14 @@ void search_field(const DirectionalField& field, double sigma, int scale_index,
 Detections search(const DirectionalField& native, const QueryEdges& edges, const TemplateSet& templates,
                   const std::vector<TemplateVariant>& variants, const SearchSettings& s, SearchScratch& scratch,
                   SearchStats* stats) {
+  // Not owned: the caller's field outlives the search.
+  const LazyField built(std::shared_ptr<const DirectionalField>(&native, [](const DirectionalField*) {}));
+  return search(built, edges, templates, variants, s, scratch, stats);
+}
+
+Detections search(const LazyField& native, const QueryEdges& edges, const TemplateSet& templates,
+                  const std::vector<TemplateVariant>& variants, const SearchSettings& s, SearchScratch& scratch,
+                  SearchStats* stats) {
   const std::vector<double> sigmas = query_scales(s);
   double max_apparent = 1;  // over the variants that fit the query at some scale
   for (const TemplateVariant& v : variants) {
@@ -505,7 +513,7 @@ Detections search(const DirectionalField& native, const QueryEdges& edges, const
   std::vector<SearchStats> scale_counts(sigmas.size());
   auto build = [&](std::size_t k, std::unique_ptr<DirectionalField>& into) -> const DirectionalField* {
     const double sigma = sigmas[k];
-    if (std::abs(sigma - 1.0) <= 1e-12) return &native;
+    if (std::abs(sigma - 1.0) <= 1e-12) return &native.get();
     const cv::Size size = edges.scaled_size(sigma);
     const ChannelPixels pixels = edges.at_scale(sigma, Channels(native.settings().channels, size));
     const FieldSettings &want = native.settings(), *have = into ? &into->settings() : nullptr;

@@ -75,9 +75,14 @@ struct TemplateVariant {
 TemplateVariant make_variant(const LineSet& lines, int template_index, double scale, double aspect,
                              double angle_degrees, const Channels& channels, int max_piece_pixels);
 
-// Every variant the settings ask for (aspects and angles at template_scale), for every template.
+// Every variant the settings ask for (aspects and angles at template_scale), for every template,
+// for a field of these channels and longest piece.
 std::vector<TemplateVariant> make_variants(const TemplateSet& templates, const SearchSettings& s,
-                                           const DirectionalField& field);
+                                           const Channels& channels, int max_piece_pixels);
+inline std::vector<TemplateVariant> make_variants(const TemplateSet& templates, const SearchSettings& s,
+                                                  const DirectionalField& field) {
+  return make_variants(templates, s, field.channels(), field.max_line_pixels());
+}
 
 // The chamfer cost (without the object-size term) of one variant at one placement (top-left at
 // `at`) in `field`, without early termination; +infinity when it does not fit inside there.
@@ -102,8 +107,11 @@ struct SearchScratch {
   std::vector<std::unique_ptr<DirectionalField>> fields;
 };
 
-// Searches the query at every scale: `native` is its field at scale 1 (used as is), the other
-// scales are built into `scratch`.
+// Searches the query at every scale: `native` is its field at scale 1 (built, if it is not yet,
+// by the worker that takes that scale), the other scales are built into `scratch`.
+Detections search(const LazyField& native, const QueryEdges& edges, const TemplateSet& templates,
+                  const std::vector<TemplateVariant>& variants, const SearchSettings& s, SearchScratch& scratch,
+                  SearchStats* stats = nullptr);
 Detections search(const DirectionalField& native, const QueryEdges& edges, const TemplateSet& templates,
                   const std::vector<TemplateVariant>& variants, const SearchSettings& s, SearchScratch& scratch,
                   SearchStats* stats = nullptr);

@@ -76,7 +76,8 @@ class MatchStage final : public Stage {
     }
     check_field_memory(*query.edges, query.field->settings());
     const auto start = std::chrono::steady_clock::now();
-    const std::vector<TemplateVariant> variants = make_variants(templates, s_, *query.field);
+    const std::vector<TemplateVariant> variants =
+        make_variants(templates, s_, query.field->channels(), query.field->max_line_pixels());
     warn_about_misfits(ctx, templates, variants, *query.edges);
     SearchStats stats;
     Detections found = search(*query.field, *query.edges, templates, variants, s_, scratch_, &stats);

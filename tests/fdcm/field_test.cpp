@@ -3,6 +3,8 @@
 // and a placement's cost = Σ over its pixels of DT3 / (τ · N).
 #include <gtest/gtest.h>
 
+#include <thread>
+
 #include <cmath>
 #include <limits>
 #include <random>
@@ -100,13 +102,41 @@ TEST(Field, EdgePixelOutsideTheImageIsAnError) {
 
 // The plugin's own payload type writes itself through the description it carries (no registry).
 TEST(Field, ThePayloadWritesItsJsonWithoutAGlobal) {
-  auto field = std::make_shared<const DirectionalField>(ChannelPixels{std::vector<std::vector<cv::Point>>(4)},
-                                                        cv::Size(20, 10), FieldSettings{4, 5.0, 0.5});
+  auto field =
+      std::make_shared<const LazyField>(std::make_shared<DirectionalField>(FieldSettings{4, 5.0, 0.5}),
+                                        ChannelPixels{std::vector<std::vector<cv::Point>>(4)}, cv::Size(20, 10));
   JsonText j;
   write_json(Payload::make(QueryField{field, nullptr}), j);
   const std::string text = j.str();
   EXPECT_EQ(text.find("{\"width\":20,\"height\":10,\"channels\":4,\"truncation\":5,"), 0u) << text;
+  EXPECT_NE(text.find("\"bytes\":" + std::to_string(22 * 11 * 4 * 2)), std::string::npos) << text;
   EXPECT_STREQ(type_info_of<QueryField>().name, "fdcm.DirectionalField");
+}
+
+// Readers on several threads at once get one build, the same as a field built at once.
+TEST(Field, ALazyFieldIsBuiltOnceByItsFirstReaders) {
+  const cv::Size size(64, 40);
+  const FieldSettings s{8, 6.0, 0.5};
+  ChannelPixels edges{std::vector<std::vector<cv::Point>>(8)};
+  edges.pixels[2] = {{5, 5}, {6, 5}, {7, 5}, {30, 20}};
+  edges.pixels[6] = {{40, 30}, {40, 31}};
+  const DirectionalField eager(edges, size, s);
+  auto storage = std::make_shared<DirectionalField>(s);
+  const LazyField lazy(storage, edges, size);
+  EXPECT_EQ(lazy.edge_pixels(), 6u);
+  EXPECT_EQ(lazy.bytes(), eager.bytes());
+  EXPECT_EQ(lazy.max_line_pixels(), eager.max_line_pixels());
+  EXPECT_EQ(storage->size(), cv::Size()) << "not built before a reader asks";
+  std::vector<const DirectionalField*> got(4);
+  std::vector<std::thread> readers;
+  for (std::size_t i = 0; i < got.size(); ++i) readers.emplace_back([&, i] { got[i] = &lazy.get(); });
+  for (std::thread& t : readers) t.join();
+  for (const DirectionalField* f : got) EXPECT_EQ(f, storage.get());
+  for (int c = 0; c < 8; ++c) {
+    for (int y = 0; y < size.height; ++y) {
+      for (int x = 0; x < size.width; ++x) ASSERT_EQ(lazy.get().cost_at(c, x, y), eager.cost_at(c, x, y));
+    }
+  }
 }
 
 TEST(Field, NoEdgesCostsTauEverywhere) {
