@@ -10,6 +10,9 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND NOT VP_PORTABLE)
   set_source_files_properties(row_sums_avx512.cpp PROPERTIES COMPILE_OPTIONS "-mavx512f;-mavx512bw")
   set_source_files_properties(row_sums.cpp PROPERTIES COMPILE_DEFINITIONS VP_ROW_KERNELS_X86)
 endif()
+# field.cpp's hot loops are target clones (AVX2 and the baseline) over 32-byte vectors: GCC warns
+# that the baseline clone passes them differently, which only matters across a call (they are inlined).
+set_source_files_properties(field.cpp PROPERTIES COMPILE_OPTIONS "-Wno-psabi")
 set_target_properties(vp_fdcm_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(vp_fdcm_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(vp_fdcm_core PUBLIC vpipe vp_vision_types vp_lines_core vp_edges_core yaml-cpp TBB::tbb)

@@ -114,12 +114,41 @@ struct Disk {
   for (std::size_t i = 0; i < window.size(); i += kLanes) lower_lanes(row + i, window.data() + i);
 }
 
+// Which of a row's vectors of kLanes pixels (from x = 0) some stamp lowered: elsewhere every
+// channel holds τ, which the cross-orientation pass would leave as it is (τ + λ > τ).
+class TouchedVectors {
+ public:
+  void reset(int width) { bits_.assign(static_cast<std::size_t>((width + kLanes * 64 - 1) / (kLanes * 64)), 0); }
+  // Pixels x0..x1 (inclusive) were lowered; both may lie in the row's slack.
+  void mark(int x0, int x1) {
+    const int last = static_cast<int>(bits_.size()) * 64 - 1;
+    const int v0 = std::max(0, x0) / kLanes, v1 = std::min(last, std::max(0, x1) / kLanes);
+    for (int v = v0; v <= v1; ++v) bits_[static_cast<std::size_t>(v / 64)] |= std::uint64_t{1} << (v % 64);
+  }
+  // The first pixel of each touched vector below `width`, in order.
+  void offsets(int width, std::vector<int>& out) const {
+    out.clear();
+    for (std::size_t w = 0; w < bits_.size(); ++w) {
+      for (std::uint64_t b = bits_[w]; b != 0; b &= b - 1) {
+        const int x = (static_cast<int>(w) * 64 + __builtin_ctzll(b)) * kLanes;
+        if (x < width) out.push_back(x);
+      }
+    }
+  }
+
+ private:
+  std::vector<std::uint64_t> bits_;
+};
+
 // Stamps one run's truncated distances onto image row y (`row` has disk.pad pixels of slack each side).
-[[gnu::always_inline]] inline void stamp(const Run& run, bool horizontal, int y, const Disk& disk, Fixed* row) {
+[[gnu::always_inline]] inline void stamp(const Run& run, bool horizontal, int y, const Disk& disk, Fixed* row,
+                                         TouchedVectors& touched) {
   if (horizontal) {
     const int dy = std::abs(y - run.fixed);
     if (dy > disk.radius) return;
     const auto d = static_cast<std::size_t>(dy);
+    const int span = static_cast<int>(disk.window[d].size());
+    touched.mark(run.from + disk.from[d], run.to + disk.from[d] + span - 1);
     // Disk rows around both ends, and the row distance itself along the run.
     lower_window(row + run.from + disk.from[d], disk.window[d]);
     if (run.to == run.from) return;
@@ -132,36 +161,53 @@ struct Disk {
   const int dy = y < run.from ? run.from - y : (y > run.to ? y - run.to : 0);
   if (dy > disk.radius) return;
   const auto d = static_cast<std::size_t>(dy);
+  touched.mark(run.fixed + disk.from[d], run.fixed + disk.from[d] + static_cast<int>(disk.window[d].size()) - 1);
   lower_window(row + run.fixed + disk.from[d], disk.window[d]);
 }
 
 // Circular min-plus across channels, per pixel: D[i] = min_j D[j] + λ·steps(i, j). A value
 // travels at most q/2 steps the short way round (and no further than τ/λ before it cannot win),
-// so one round plus that many more channels each way settles it.
-[[gnu::always_inline]] inline void cross_orientation(Fixed* const* planes, int q, int width, Fixed lambda, Fixed cap) {
+// so one round plus that many more channels each way settles it. Eight vectors of pixels at a
+// time, so that their q rows stay in the L1 cache over the ~3q passes, each pass carrying the
+// channel before in registers (one load and one store per vector and pass). The vectors need not
+// be neighbours; a group of fewer repeats its last, which computes the same values twice.
+using Row = simd::vec<Fixed, kLanes * sizeof(Fixed)>;
+constexpr int kGroup = 8;
+
+[[gnu::always_inline]] inline void cross_orientation_group(Fixed* const* planes, int q, int reach, const int* x,
+                                                           Fixed lambda) {
+  const Row step = simd::splat<Row>(lambda);
+  Row carry[kGroup];
+  auto pass = [&](int k) {
+    Fixed* row = planes[k % q];
+    for (int v = 0; v < kGroup; ++v) {
+      const Row here = simd::load<Row>(row + x[v]), there = carry[v] + step;
+      carry[v] = here < there ? here : there;
+      simd::store(row + x[v], carry[v]);
+    }
+  };
+  for (int v = 0; v < kGroup; ++v) carry[v] = simd::load<Row>(planes[0] + x[v]);
+  for (int k = 1; k < q + reach; ++k) pass(k);
+  for (int k = q + reach - 2; k >= 0; --k) pass(k);  // the carry starts from the forward pass's last
+}
+
+// Over the vectors a stamp touched (whole vectors: a row's slack takes the last one's overhang).
+[[gnu::always_inline]] inline void cross_orientation(Fixed* const* planes, int q, Fixed lambda, Fixed cap,
+                                                     const std::vector<int>& vectors) {
   if (q < 2) return;
   const int reach = lambda > 0 ? std::min(q / 2, (cap + lambda - 1) / lambda) : q / 2;
-  // A chunk of columns at a time, so that its q rows stay in the L1 cache over the ~3q passes.
-  constexpr int kChunk = 128;
-  for (int x0 = 0; x0 < width; x0 += kChunk) {
-    const int n = std::min(kChunk, width - x0);
-    for (int k = 1; k < q + reach; ++k) {
-      const Fixed* __restrict prev = planes[(k - 1) % q] + x0;
-      Fixed* __restrict cur = planes[k % q] + x0;
-      for (int x = 0; x < n; ++x) cur[x] = std::min<Fixed>(cur[x], static_cast<Fixed>(prev[x] + lambda));
-    }
-    for (int k = q + reach - 2; k >= 0; --k) {
-      const Fixed* __restrict next = planes[(k + 1) % q] + x0;
-      Fixed* __restrict cur = planes[k % q] + x0;
-      for (int x = 0; x < n; ++x) cur[x] = std::min<Fixed>(cur[x], static_cast<Fixed>(next[x] + lambda));
-    }
+  for (std::size_t i = 0; i < vectors.size(); i += kGroup) {
+    int x[kGroup];
+    for (std::size_t v = 0; v < kGroup; ++v) x[v] = vectors[std::min(i + v, vectors.size() - 1)];
+    cross_orientation_group(planes, q, reach, x, lambda);
   }
 }
 
 // One row of every channel's distances, then the cross-orientation pass over them.
 VP_HOT void distance_row(const std::vector<ChannelRuns>& runs, const Disk& disk, int y, int width, Fixed lambda,
-                         Fixed* const* planes) {
+                         Fixed* const* planes, TouchedVectors& touched, std::vector<int>& vectors) {
   const int q = static_cast<int>(runs.size());
+  touched.reset(width);
   for (int c = 0; c < q; ++c) {
     Fixed* row = planes[c];
     std::fill(row, row + width, disk.cap);  // the slack either side is only ever written
@@ -171,9 +217,10 @@ VP_HOT void distance_row(const std::vector<ChannelRuns>& runs, const Disk& disk,
     auto it = std::lower_bound(cr.runs.begin(), cr.runs.end(), first_row,
                                [&](const Run& run, int v) { return (cr.horizontal ? run.fixed : run.from) < v; });
     for (; it != cr.runs.end() && (cr.horizontal ? it->fixed : it->from) <= y + disk.radius; ++it)
-      stamp(*it, cr.horizontal, y, disk, row);
+      stamp(*it, cr.horizontal, y, disk, row, touched);
   }
-  cross_orientation(planes, q, width, lambda, disk.cap);
+  touched.offsets(width, vectors);
+  cross_orientation(planes, q, lambda, disk.cap, vectors);
 }
 
 // Prefix sums of a y-major channel for one row: the predecessor of (x, y) is (x - shift, y - 1).
@@ -435,9 +482,11 @@ void DirectionalField::rebuild(const ChannelPixels& edges, cv::Size size) {
         tbb::blocked_range<int>(0, rows),
         [&](const tbb::blocked_range<int>& range) {
           std::vector<Fixed*> planes(static_cast<std::size_t>(q));
+          TouchedVectors touched;
+          std::vector<int> vectors;
           for (int r = range.begin(); r < range.end(); ++r) {
             for (int c = 0; c < q; ++c) planes[static_cast<std::size_t>(c)] = band_row(c, r);
-            distance_row(runs, disk, y0 + r, width, lambda, planes.data());
+            distance_row(runs, disk, y0 + r, width, lambda, planes.data(), touched, vectors);
           }
         },
         tbb::static_partitioner());

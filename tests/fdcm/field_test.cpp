@@ -70,7 +70,10 @@ INSTANTIATE_TEST_SUITE_P(
                       FieldCase{{1, 1}, {60, 30.0, 0.5}, 2}, FieldCase{{90, 3}, {30, 4.25, 1.0}, 4},
                       FieldCase{{3, 90}, {30, 4.25, 1.0}, 4}, FieldCase{{45, 45}, {1, 20.0, 0.5}, 3},
                       // stamp windows wider than the image; a last band holding one block of x-major rows and more
-                      FieldCase{{83, 52}, {20, 100.0, 3.0}, 6}));
+                      FieldCase{{83, 52}, {20, 100.0, 3.0}, 6},
+                      // small τ, few edges: most of each row far from every edge (its vectors skip the
+                      // cross-orientation pass); rows over 1,024 pixels (more than one word of them)
+                      FieldCase{{300, 40}, {30, 4.25, 1.0}, 2}, FieldCase{{1040, 8}, {4, 3.0, 0.5}, 2}));
 
 // A row run ending at the right border, on the last row of a full band, in the last channel,
 // with τ under one 16-pixel chunk: its last chunk of the run's own distance reaches furthest past
