@@ -145,9 +145,11 @@ class Runner {
     arena.execute([&] {
       start();
       open_sinks();
+      host_log::debug(std::to_string(items_.size()) + " items listed, stages and sinks open");
       progress_.emplace(config_.progress, items_.size());
       std::size_t tokens = config_.max_in_flight > 0 ? config_.max_in_flight : static_cast<std::size_t>(4 * jobs_);
       tbb::parallel_pipeline(tokens, build_filters());
+      host_log::debug("items done");
     });
     progress_->finish();
 

@@ -4,6 +4,7 @@
 #include <opencv2/imgcodecs.hpp>  // the IMREAD_* values only; nothing of imgcodecs is linked
 #include <vp/error.hpp>
 #include <vp/image_files.hpp>
+#include <vp/log.hpp>
 
 namespace vp {
 
@@ -28,6 +29,7 @@ std::filesystem::path module_path() {
 Codecs load_codecs() {
   Codecs codecs;
   const std::filesystem::path file = module_path();
+  host_log::debug("loading the image codecs (OpenCV imgcodecs) for the first image file");
   void* handle = ::dlopen(file.c_str(), RTLD_NOW | RTLD_LOCAL);  // never closed: used until exit
   if (handle == nullptr) {
     const char* err = ::dlerror();
@@ -39,6 +41,7 @@ Codecs load_codecs() {
   if (codecs.decode == nullptr || codecs.encode == nullptr) {
     codecs.problem = "the image codecs module '" + file.string() + "' lacks its functions";
   }
+  host_log::debug("image codecs loaded");
   return codecs;
 }
 

@@ -1,4 +1,5 @@
 #include <atomic>
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <mutex>
@@ -10,6 +11,8 @@ namespace {
 std::atomic<bool> g_quiet{false};
 std::atomic<bool> g_bar{false};
 std::mutex g_mutex;
+// When libvpipe was loaded, nearly when the process started (only its libraries load before).
+const std::chrono::steady_clock::time_point g_loaded = std::chrono::steady_clock::now();
 
 void emit(const char* prefix, std::string_view message) {
   std::lock_guard lock(g_mutex);
@@ -36,7 +39,12 @@ bool debug_enabled() {
   return enabled;
 }
 void debug(std::string_view message) {
-  if (debug_enabled()) emit("debug: ", message);
+  if (!debug_enabled()) return;
+  // The time since start-up, so that the lines show where it goes.
+  char prefix[48];
+  std::snprintf(prefix, sizeof prefix, "debug: [%.1f ms] ",
+                std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - g_loaded).count());
+  emit(prefix, message);
 }
 }  // namespace host_log
 
