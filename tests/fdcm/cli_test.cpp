@@ -69,6 +69,9 @@ fs::path linked_queries(const Scratch& dir, int count) {
 // more at its peak than one that allocates every item afresh (VP_POOLS=off), and no more after
 // 1,000 items than after 100.
 TEST(FdcmCli, PoolsKeepPeakMemoryFlat) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "AddressSanitizer holds freed memory in quarantine: peak memory grows with every allocation";
+#endif
   Scratch dir;
   std::ofstream(dir / "field.yaml") << R"(vpipe: 1
 name: fields
