@@ -115,11 +115,11 @@ TEST(Cli, APipelineLoadsOnlyThePluginsOfItsStages) {
   for (int pass = 0; pass < 2; ++pass) {  // the first fills the cache, the second reads it
     Result r = vpipe({"validate", pipeline_path("threshold_stats.yaml")}, cache + " VP_DEBUG=1");
     EXPECT_EQ(r.exit_code, 0) << r.err;
-    EXPECT_THAT(r.err, HasSubstr("debug: plugins loaded: image, io (2 of 7 on the search path)")) << "pass " << pass;
+    EXPECT_THAT(r.err, HasSubstr(" ms] plugins loaded: image, io (2 of 7 on the search path)")) << "pass " << pass;
     EXPECT_EQ(r.err.find("to learn what it provides") == std::string::npos, pass == 1) << r.err;
   }
   Result fdcm = vpipe({"validate", pipeline_path("fdcm_demo.yaml")}, cache + " VP_DEBUG=1");
-  EXPECT_THAT(fdcm.err, HasSubstr("debug: plugins loaded: edges, fdcm, io, lines (4 of 7 on the search path)"));
+  EXPECT_THAT(fdcm.err, HasSubstr(" ms] plugins loaded: edges, fdcm, io, lines (4 of 7 on the search path)"));
 }
 
 TEST(Cli, PluginsJson) {
