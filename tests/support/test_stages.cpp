@@ -539,8 +539,9 @@ class KeepBuffers final : public Stage {
   void process(Context& ctx) override {
     kept_.push_back({ctx.in<Buffer>("buffer"), static_cast<int>(std::lround(value_of(ctx, "value")))});
     if (kept_.size() > static_cast<std::size_t>(keep_)) kept_.erase(kept_.begin());
-    for (const auto& [buffer, fill] : kept_) {
-      if (std::any_of(buffer.data->begin(), buffer.data->end(), [&](int v) { return v != fill; }))
+    for (const auto& kept : kept_) {
+      const int fill = kept.second;
+      if (std::any_of(kept.first.data->begin(), kept.first.data->end(), [fill](int v) { return v != fill; }))
         ++counters().changed_while_held;
     }
     pass_value(ctx);
