@@ -209,14 +209,16 @@ void load_plugin_files(Registry& registry, const std::vector<fs::path>& files) {
   register_probes(registry, std::move(probes));
 }
 
-void load_plugins_providing(Registry& registry, const std::vector<fs::path>& dirs,
-                            const std::set<std::string, std::less<>>& names, PluginCache& cache) {
-  // Every file in load order with what it provides: from the cache, or by loading it.
-  struct Candidate {
-    fs::path file;
-    std::optional<CachedPlugin> provides;  // empty when it was rejected
-    std::optional<Probe> probe;            // when it was loaded to find out
-  };
+namespace {
+
+// A plugin file in load order with what it provides: from the cache, or from loading it.
+struct Candidate {
+  fs::path file;
+  std::optional<CachedPlugin> provides;  // empty when it was rejected
+  std::optional<Probe> probe;            // when it was loaded to find out
+};
+
+std::vector<Candidate> survey(const std::vector<fs::path>& dirs, PluginCache& cache) {
   std::vector<Candidate> candidates;
   for (const fs::path& file : plugin_files(dirs)) {
     const std::optional<FileStamp> stamp = stamp_of(file);
@@ -239,8 +241,14 @@ void load_plugins_providing(Registry& registry, const std::vector<fs::path>& dir
     candidates.push_back({file, std::move(provides), std::move(probe)});
   }
   cache.save();
+  return candidates;
+}
 
-  // The first plugin of a name on the search path provides its types; later ones are shadowed.
+// The candidates `names` need, with the providers of their port types in turn; nullopt when a
+// name is provided by none. The first plugin of a name on the search path provides its types;
+// later ones are shadowed.
+std::optional<std::set<std::size_t>> providers(const std::vector<Candidate>& candidates, const Registry& registry,
+                                               const std::set<std::string, std::less<>>& names) {
   std::map<std::string, std::size_t, std::less<>> node_provider, type_provider;
   std::set<std::string> plugin_names;
   for (std::size_t i = 0; i < candidates.size(); ++i) {
@@ -250,7 +258,6 @@ void load_plugins_providing(Registry& registry, const std::vector<fs::path>& dir
     for (const std::string& t : p->payload_types) type_provider.emplace(t, i);
   }
   std::set<std::size_t> wanted;
-  bool everything = false;
   std::vector<std::string> todo(names.begin(), names.end());
   while (!todo.empty()) {
     const std::string name = std::move(todo.back());
@@ -260,26 +267,34 @@ void load_plugins_providing(Registry& registry, const std::vector<fs::path>& dir
     auto type = type_provider.find(views_element(name));
     if (node == node_provider.end() && type == type_provider.end()) {
       host_log::debug("no plugin provides '" + name + "': loading every plugin");
-      everything = true;
-      break;
+      return std::nullopt;
     }
     const std::size_t i = node != node_provider.end() ? node->second : type->second;
     if (wanted.insert(i).second) {
       for (const std::string& t : candidates[i].provides->port_types) todo.push_back(t);
     }
   }
+  return wanted;
+}
 
-  std::vector<Probe> probes;
+}  // namespace
+
+void load_plugins_providing(Registry& registry, const std::vector<fs::path>& dirs,
+                            const std::set<std::string, std::less<>>& names, PluginCache& cache) {
+  std::vector<Candidate> candidates = survey(dirs, cache);
+  const std::optional<std::set<std::size_t>> wanted = providers(candidates, registry, names);
+  std::vector<Probe> probes;  // the wanted, and the rejected so that they are reported
   std::vector<std::string> loaded;
+  std::size_t usable = 0;
   for (std::size_t i = 0; i < candidates.size(); ++i) {
     Candidate& c = candidates[i];
-    if (c.provides && !everything && wanted.count(i) == 0) continue;
+    usable += c.provides.has_value();
+    if (c.provides && wanted && wanted->count(i) == 0) continue;
     if (c.provides) loaded.push_back(c.provides->name);
     probes.push_back(c.probe ? std::move(*c.probe) : probe_plugin(c.file));
   }
   host_log::debug("plugins loaded: " + (loaded.empty() ? std::string("none") : join(loaded)) + " (" +
-                  std::to_string(loaded.size()) + " of " + std::to_string(plugin_names.size()) +
-                  " on the search path)");
+                  std::to_string(loaded.size()) + " of " + std::to_string(usable) + " on the search path)");
   register_probes(registry, std::move(probes));
 }
 
