@@ -439,7 +439,6 @@ void DirectionalField::rebuild(const ChannelPixels& edges, cv::Size size) {
   const int q = settings.channels, width = size.width, height = size.height;
   unit_ = unit_for(settings);
   cap_ = static_cast<int>(std::lround(settings.truncation * unit_));
-  max_line_pixels_ = 65535 / cap_;
   stride_ = width + 2;
   plane_size_ = static_cast<std::size_t>(stride_) * static_cast<std::size_t>(height + 1);
   // Slack past the last plane: the vector search (row_sums.hpp) reads whole steps of placements,

@@ -85,17 +85,14 @@ class DirectionalField {
   [[nodiscard]] const FieldSettings& settings() const { return settings_; }
   [[nodiscard]] const Channels& channels() const { return channels_; }
   [[nodiscard]] std::size_t edge_pixels() const { return edge_pixels_; }
-  [[nodiscard]] std::size_t bytes() const {
-    return plane_size_ * static_cast<std::size_t>(settings_.channels) * sizeof(Prefix);
-  }
+  [[nodiscard]] std::size_t bytes() const { return bytes_for(size_, settings_); }
   // Fixed-point distance units per pixel, and τ in those units (what a pixel far from every edge costs).
   [[nodiscard]] int unit() const { return unit_; }
   [[nodiscard]] int cap() const { return cap_; }
   // The longest stretch of line (pixels) whose summed cost fits the 16-bit sums.
-  [[nodiscard]] int max_line_pixels() const { return max_line_pixels_; }
+  [[nodiscard]] int max_line_pixels() const { return max_line_pixels_for(settings_); }
 
   // What a field of `size` with `settings` has, without building it.
-  static int unit_for(const FieldSettings& settings);
   static int max_line_pixels_for(const FieldSettings& settings);
   static std::size_t bytes_for(cv::Size size, const FieldSettings& settings);
 
@@ -116,6 +113,7 @@ class DirectionalField {
   [[nodiscard]] std::ptrdiff_t stride() const { return stride_; }
 
  private:
+  static int unit_for(const FieldSettings& settings);
   [[nodiscard]] std::size_t index(int c, int x, int y) const {
     return static_cast<std::size_t>(c) * plane_size_ + static_cast<std::size_t>((y + 1) * stride_ + x + 1);
   }
@@ -126,7 +124,6 @@ class DirectionalField {
   std::size_t edge_pixels_ = 0;
   int unit_ = 128;
   int cap_ = 128;
-  int max_line_pixels_ = 1;
   std::ptrdiff_t stride_ = 0;   // width + 2: a zero column each side
   std::size_t plane_size_ = 0;  // stride * (height + 1): a zero row on top
   PageBuffer prefix_;

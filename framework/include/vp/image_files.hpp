@@ -14,8 +14,8 @@ namespace vp {
 enum class ReadMode { color, grayscale, unchanged };
 
 // The decoded pixels of an image file, or an empty matrix when the file is not a decodable image
-// (cv::imread's contract; JPEG EXIF orientation is applied). Throws vp::Error only when the
-// codecs cannot be loaded.
+// (cv::imread's contract; JPEG EXIF orientation is applied). Throws vp::Error, naming the file,
+// when OpenCV throws, and when the codecs cannot be loaded.
 VP_API cv::Mat decode_image_file(const std::string& path, ReadMode mode);
 
 // Encodes `image` in the format of `extension` (".png", ".jpg", ...) into `bytes`. Throws vp::Error

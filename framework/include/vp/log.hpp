@@ -20,7 +20,6 @@ VP_API void error(std::string_view message);
 // A line for whoever investigates the host (which plugins were loaded, why the plugin cache was
 // not used, when the image codecs were loaded), shown only when the environment variable VP_DEBUG
 // is set and not empty, with the milliseconds since libvpipe was loaded.
-VP_API bool debug_enabled();
 VP_API void debug(std::string_view message);
 }  // namespace host_log
 

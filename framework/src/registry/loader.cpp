@@ -141,15 +141,6 @@ void register_probes(Registry& registry, std::vector<Probe> probes) {
   }
 }
 
-// "T" for "vp.Views<T>", else the name itself.
-std::string views_element(const std::string& name) {
-  constexpr std::string_view kViews = "vp.Views<";
-  if (name.size() > kViews.size() + 1 && name.compare(0, kViews.size(), kViews) == 0 && name.back() == '>') {
-    return name.substr(kViews.size(), name.size() - kViews.size() - 1);
-  }
-  return name;
-}
-
 CachedPlugin what_it_provides(const StagedPlugin& plugin) {
   CachedPlugin c;
   c.name = plugin.name;
@@ -159,7 +150,10 @@ CachedPlugin what_it_provides(const StagedPlugin& plugin) {
     for (const PortSpec& p : node.contract.inputs()) ports.insert(p.type);
     for (const PortSpec& p : node.contract.outputs()) ports.insert(p.type);
   }
-  for (const TypeInfo* t : plugin.types) c.payload_types.emplace_back(t->name);
+  for (const TypeInfo* t : plugin.types) {
+    c.payload_types.emplace_back(t->name);
+    c.payload_types.emplace_back(t->views().name);  // registered with it
+  }
   c.port_types.assign(ports.begin(), ports.end());
   return c;
 }
@@ -264,7 +258,7 @@ std::optional<std::set<std::size_t>> providers(const std::vector<Candidate>& can
     todo.pop_back();
     if (registry.find_node_type(name) != nullptr || registry.find_payload_type(name) != nullptr) continue;
     auto node = node_provider.find(name);
-    auto type = type_provider.find(views_element(name));
+    auto type = type_provider.find(name);
     if (node == node_provider.end() && type == type_provider.end()) {
       host_log::debug("no plugin provides '" + name + "': loading every plugin");
       return std::nullopt;

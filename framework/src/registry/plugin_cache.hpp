@@ -27,7 +27,7 @@ struct CachedPlugin {
   FileStamp stamp;
   std::string name;                        // the plugin's name (the first on the search path wins)
   std::vector<std::string> node_types;     // stages, sources and sinks it registers
-  std::vector<std::string> payload_types;  // payload types it registers
+  std::vector<std::string> payload_types;  // payload types it registers, each with its vp.Views<T>
   std::vector<std::string> port_types;     // payload types its ports carry (others' included)
 };
 

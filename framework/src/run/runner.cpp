@@ -70,8 +70,8 @@ std::vector<Segment> segments_of(const Plan& plan) {
 // payloads (a query's field) back to their stage's pool for the next item, and bounds memory by
 // the stages running, not by the items waiting for their turn at a sink.
 std::vector<std::vector<std::size_t>> releases_of(const Plan& plan) {
-  constexpr std::size_t kNever = SIZE_MAX;
-  std::vector<std::size_t> last(plan.slot_types.size(), kNever - 1);  // kNever - 1: read by no one
+  constexpr std::size_t kUnread = SIZE_MAX - 1, kSinks = SIZE_MAX;  // else: the last step reading it
+  std::vector<std::size_t> last(plan.slot_types.size(), kUnread);
   const std::vector<Step> steps = steps_of(plan, false);
   auto reads = [&](const PlanNode& n, std::size_t step) {
     for (const PortBinding& b : n.inputs) {
@@ -88,22 +88,20 @@ std::vector<std::vector<std::size_t>> releases_of(const Plan& plan) {
     for (std::size_t i : map.nodes) reads(plan.nodes[i], k);
   }
   for (const PlanNode& sink : plan.sinks) {
-    for (const PortBinding& b : sink.inputs) last[static_cast<std::size_t>(b.slot)] = kNever;
+    for (const PortBinding& b : sink.inputs) last[static_cast<std::size_t>(b.slot)] = kSinks;
   }
   std::vector<std::vector<std::size_t>> release(plan.nodes.size());
-  for (std::size_t k = 0; k < steps.size(); ++k) {
-    const Step& step = steps[k];
-    std::vector<std::size_t>& mine = release[step.node];
-    auto made_here = [&](std::size_t slot) {
-      if (step.map >= 0) {
-        const auto& gather = plan.maps[static_cast<std::size_t>(step.map)].gather;
-        return std::any_of(gather.begin(), gather.end(), [&](const auto& g) { return std::size_t(g.slot) == slot; });
-      }
-      const auto& outs = plan.nodes[step.node].outputs;
-      return std::any_of(outs.begin(), outs.end(), [&](const auto& b) { return std::size_t(b.slot) == slot; });
+  for (std::size_t slot = 0; slot < last.size(); ++slot) {
+    if (last[slot] < steps.size()) release[steps[last[slot]].node].push_back(slot);
+  }
+  for (const Step& step : steps) {  // what a step makes and nobody reads goes right after it
+    auto if_unread = [&](int slot) {
+      if (last[static_cast<std::size_t>(slot)] == kUnread) release[step.node].push_back(static_cast<std::size_t>(slot));
     };
-    for (std::size_t slot = 0; slot < last.size(); ++slot) {
-      if (last[slot] == k || (last[slot] == kNever - 1 && made_here(slot))) mine.push_back(slot);
+    if (step.map >= 0) {
+      for (const PlanMap::Gather& g : plan.maps[static_cast<std::size_t>(step.map)].gather) if_unread(g.slot);
+    } else {
+      for (const PortBinding& out : plan.nodes[step.node].outputs) if_unread(out.slot);
     }
   }
   return release;

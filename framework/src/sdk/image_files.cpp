@@ -40,6 +40,7 @@ Codecs load_codecs() {
   codecs.encode = reinterpret_cast<EncodeFn>(::dlsym(handle, "vp_codecs_encode"));
   if (codecs.decode == nullptr || codecs.encode == nullptr) {
     codecs.problem = "the image codecs module '" + file.string() + "' lacks its functions";
+    return codecs;
   }
   host_log::debug("image codecs loaded");
   return codecs;

@@ -31,15 +31,12 @@ void set_quiet(bool quiet) { g_quiet = quiet; }
 bool quiet() { return g_quiet; }
 void set_progress_line_active(bool active) { g_bar = active; }
 void error(std::string_view message) { emit("error: ", message); }
-bool debug_enabled() {
+void debug(std::string_view message) {
   static const bool enabled = [] {
     const char* env = std::getenv("VP_DEBUG");
     return env != nullptr && *env != '\0';
   }();
-  return enabled;
-}
-void debug(std::string_view message) {
-  if (!debug_enabled()) return;
+  if (!enabled) return;
   // The time since start-up, so that the lines show where it goes.
   char prefix[48];
   std::snprintf(prefix, sizeof prefix, "debug: [%.1f ms] ",
