@@ -8,7 +8,9 @@
 //              plain build plus an exhaustive search without early termination;
 //   template — the cost of each extra template over those 24 scale/aspect combinations
 //              (target <= 0.5 ms; the reference about 11 ms), against the exhaustive search;
-//   memory   — bytes of the field per pixel and channel, with 1 and 16 templates.
+//   memory   — bytes of the field per pixel and channel, with 1 and 16 templates;
+//   rebuild  — only the field's rebuild, 40 times: the fastest and the median (no baseline; for
+//              profilers: `valgrind --tool=callgrind` counts its instructions, 41 builds).
 // Data from VP_DATA_DIR (default ../shared/data): fdcm_liu/ray_edges.pgm and handdrawn_bottle.txt.
 // Usage: vp_fdcm_bench [field|demo|template|memory]...   (default: all). Threads: VP_BENCH_THREADS
 // (default 2). `vp_fdcm_bench costmap FILE.png` draws docs/fdcm.md's cost map picture instead.
@@ -191,6 +193,19 @@ void bench_field(const Query& q) {
       "  ours %.2f ms (first build into fresh memory %.1f ms) | write floor %.2f ms (ours = %.1fx floor) | plain "
       "cv::distanceTransform build %.1f ms (%.0fx ours)\n",
       ours, cold, floor, ours / floor, plain, plain / ours);
+}
+
+void bench_rebuild(const Query& q) {
+  const ChannelPixels pixels = rasterize(q.lines, q.edges.size(), Channels(kDemoField.channels, q.edges.size()));
+  DirectionalField field(pixels, q.edges.size(), kDemoField);
+  std::vector<double> ms;
+  for (int i = 0; i < 40; ++i) {
+    const auto start = std::chrono::steady_clock::now();
+    field.rebuild(pixels, q.edges.size());
+    ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+  }
+  std::sort(ms.begin(), ms.end());
+  std::printf("field rebuild x40: fastest %.2f ms, median %.2f ms\n", ms.front(), ms[ms.size() / 2]);
 }
 
 void print_detections(const char* label, const Detections& found) {
@@ -405,8 +420,10 @@ int main(int argc, char** argv) {
       bench_templates(q);
     else if (w == "memory")
       bench_memory(q);
+    else if (w == "rebuild")
+      bench_rebuild(q);
     else {
-      std::fprintf(stderr, "unknown benchmark '%s' (field, demo, template, memory)\n", w.c_str());
+      std::fprintf(stderr, "unknown benchmark '%s' (field, demo, template, memory, rebuild)\n", w.c_str());
       return 2;
     }
   }

@@ -32,8 +32,8 @@ void install_stop_handlers() {
 
 // Memory freed by one item is the next item's. glibc's allocator by default maps large blocks
 // afresh and unmaps them on free until its adaptive threshold has risen, and trims freed memory off
-// each arena's top, so items of a steady run paid page faults and zeroing for megabytes again
-// (34,600 faults for 50 FDCM items against 7,200). Blocks up to 32 MiB now come from the heap from
+// each arena's top, so items of a steady run paid page faults and zeroing for megabytes again,
+// the more as values are released mid-item. Blocks up to 32 MiB now come from the heap from
 // the start, and freed memory stays mapped for reuse: the process keeps at most what its peak used.
 // Larger blocks (a field's) are mapped, and their stages pool them. VP_POOLS=off keeps glibc's
 // defaults and turns the stages' pools off.

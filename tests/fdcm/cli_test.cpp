@@ -4,6 +4,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <cstdio>
 #include <regex>
 
 #include "support/cli.hpp"
@@ -67,34 +69,51 @@ fs::path linked_queries(const Scratch& dir, int count) {
 
 // Stages reuse their fields and the allocator its memory from item to item, yet a run holds no
 // more at its peak than one that allocates every item afresh (VP_POOLS=off), and no more after
-// 1,000 items than after 100.
+// 1,000 items than after 100. The matcher, at one scale, is what builds each field.
 TEST(FdcmCli, PoolsKeepPeakMemoryFlat) {
 #if defined(__SANITIZE_ADDRESS__)
   GTEST_SKIP() << "AddressSanitizer holds freed memory in quarantine: peak memory grows with every allocation";
 #endif
   Scratch dir;
+  write_house(dir.path());
   std::ofstream(dir / "field.yaml") << R"(vpipe: 1
 name: fields
 source: {type: io.ImageFolder, params: {dir: "${input}", pattern: "*.pgm", mode: grayscale}}
 stages:
+  - {id: templates, type: fdcm.Templates, params: {path: ")" +
+                                           (dir / "house.txt").string() + R"("}}
   - {id: edges, type: edges.FromLineArt, in: {image: source.image}, params: {polarity: bright_lines, threshold: 0, thin: false}}
   - {id: field, type: fdcm.Field, in: {edges: edges.edges}}
+  - id: match
+    type: fdcm.Match
+    in: {field: field.field, templates: templates.templates}
+    params: {template_scale: 1, scale_from: 0, scale_to: 0, aspect_from: 0, aspect_to: 0}
 sinks:
-  - {type: io.JsonLines, in: {field: field.stats}, params: {path: "${output}/results.jsonl"}}
+  - {type: io.JsonLines, in: {field: field.stats, match: match.stats}, params: {path: "${output}/results.jsonl"}}
 )";
-  auto peak = [&](int items, const std::string& pools) {
+  struct Run {
+    double peak_mb, seconds;
+  };
+  auto run = [&](int items, const std::string& pools) {
     const fs::path in = fs::exists(dir / ("in" + std::to_string(items))) ? dir / ("in" + std::to_string(items))
                                                                          : linked_queries(dir, items);
+    const auto start = std::chrono::steady_clock::now();
     Result r =
         vpipe({"run", (dir / "field.yaml").string(), "-i", in.string(), "-o", (dir / "out").string(), "--jobs", "2"},
               "VP_POOLS=" + pools);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     EXPECT_EQ(r.exit_code, 0) << r.err;
     EXPECT_THAT(r.err, HasSubstr(std::to_string(items) + " items: " + std::to_string(items) + " ok"));
-    return peak_megabytes(r.err);
+    return Run{peak_megabytes(r.err), seconds};
   };
-  const double on = peak(1000, "on"), off = peak(1000, "off"), on_100 = peak(100, "on");
-  EXPECT_LE(on, off + 1) << "pools on " << on << " MB, off " << off << " MB (1 MB: the figures are rounded)";
-  EXPECT_LE(on, on_100 + 1) << "1,000 items " << on << " MB, 100 items " << on_100 << " MB";
+  const Run on = run(1000, "on"), off = run(1000, "off"), on_100 = run(100, "on");
+  // The figures docs/PERFORMANCE.md quotes.
+  std::printf("1,000 items, --jobs 2: pools on %.0f MB in %.2f s, off %.0f MB in %.2f s; 100 items, on: %.0f MB\n",
+              on.peak_mb, on.seconds, off.peak_mb, off.seconds, on_100.peak_mb);
+  EXPECT_LE(on.peak_mb, off.peak_mb + 1) << "pools on " << on.peak_mb << " MB, off " << off.peak_mb
+                                         << " MB (1 MB: the figures are rounded)";
+  EXPECT_LE(on.peak_mb, on_100.peak_mb + 1)
+      << "1,000 items " << on.peak_mb << " MB, 100 items " << on_100.peak_mb << " MB";
 }
 
 TEST(FdcmCli, DemoPipelineFindsTheDrawnTemplate) {
