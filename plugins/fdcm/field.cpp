@@ -1,5 +1,7 @@
 #include "field.hpp"
 
+#include "prefix_x_major.hpp"
+
 #include <oneapi/tbb/blocked_range.h>
 #include <oneapi/tbb/parallel_for.h>
 #include <oneapi/tbb/partitioner.h>
@@ -244,6 +246,21 @@ VP_HOT void prefix_rows_x_major(const ChannelLines& lines, const Fixed* __restri
   }
 }
 
+// Prefix sums of an x-major channel for a block of 16 rows, columns u_from .. width - 1 along the
+// lines, one pixel at a time: the columns the vector kernels leave over.
+void prefix_columns_x_major(const ChannelLines& lines, const Fixed* d, std::size_t row_stride, Prefix* plane,
+                            std::ptrdiff_t stride, int y0, int u_from, int width) {
+  const int sign = lines.sign;
+  for (int u = u_from; u < width; ++u) {
+    const int x = sign > 0 ? u : width - 1 - u;
+    for (int r = 0; r < kXMajorRows; ++r) {
+      Prefix* out = plane + static_cast<std::ptrdiff_t>(y0 + r) * stride + x;
+      *out = static_cast<Prefix>(d[static_cast<std::size_t>(r) * row_stride + static_cast<std::size_t>(x)] +
+                                 out[-sign - lines.back[static_cast<std::size_t>(u)] * stride]);
+    }
+  }
+}
+
 // 8 rows' or columns' worth of 16-bit lanes: SSE2 on x86-64, NEON on ARM.
 using Lanes8 = simd::vec<std::uint16_t, 16>;
 using Mask8 = simd::vec<std::int16_t, 16>;
@@ -274,9 +291,8 @@ using Mask8 = simd::vec<std::int16_t, 16>;
 // 2^16 anyway). The previous column stays in registers: reading it back from memory right after
 // storing it, one row off, defeats store forwarding. Groups of 8 columns are transposed in from
 // the band's rows and back out to the plane's rows; the columns left over go row by row.
-VP_HOT void prefix_band_x_major(const ChannelLines& lines, const Fixed* __restrict d, std::size_t row_stride,
-                                Prefix* plane, std::ptrdiff_t stride, int y0, int width) {
-  constexpr int kRows = kXMajorRows;
+void prefix_block_x_major_portable(const ChannelLines& lines, const Fixed* __restrict d, std::size_t row_stride,
+                                   Prefix* plane, std::ptrdiff_t stride, int y0, int width) {
   const int sign = lines.sign;
   const int* back = lines.back.data();
   const int groups = width / 8;
@@ -306,14 +322,22 @@ VP_HOT void prefix_band_x_major(const ChannelLines& lines, const Fixed* __restri
     transpose8(bottom, rows);
     for (int r = 0; r < 8; ++r) simd::store(plane + static_cast<std::ptrdiff_t>(y0 + 8 + r) * stride + x_min, rows[r]);
   }
-  for (int u = groups * 8; u < width; ++u) {
-    const int x = sign > 0 ? u : width - 1 - u;
-    for (int r = 0; r < kRows; ++r) {
-      Prefix* out = plane + static_cast<std::ptrdiff_t>(y0 + r) * stride + x;
-      *out = static_cast<Prefix>(d[static_cast<std::size_t>(r) * row_stride + static_cast<std::size_t>(x)] +
-                                 out[-sign - back[u] * stride]);
-    }
+  prefix_columns_x_major(lines, d, row_stride, plane, stride, y0, groups * 8, width);
+}
+
+// The block of 16 rows with the widest kernel this CPU has.
+void prefix_block_x_major(const ChannelLines& lines, const Fixed* d, std::size_t row_stride, Prefix* plane,
+                          std::ptrdiff_t stride, int y0, int width) {
+#if defined(VP_FDCM_X86_KERNELS)
+  static const bool avx2 = __builtin_cpu_supports("avx2");
+  if (avx2) {
+    const int summed =
+        avx2::prefix_block_x_major(lines.sign, lines.back.data(), d, row_stride, plane, stride, y0, width);
+    prefix_columns_x_major(lines, d, row_stride, plane, stride, y0, summed, width);
+    return;
   }
+#endif
+  prefix_block_x_major_portable(lines, d, row_stride, plane, stride, y0, width);
 }
 
 }  // namespace
@@ -501,7 +525,7 @@ void DirectionalField::rebuild(const ChannelPixels& edges, cv::Size size) {
             if (lines.x_major) {
               int done = 0;
               for (; done + kXMajorRows <= rows; done += kXMajorRows)
-                prefix_band_x_major(lines, band_row(c, done), row_stride, plane, stride_, y0 + done, width);
+                prefix_block_x_major(lines, band_row(c, done), row_stride, plane, stride_, y0 + done, width);
               prefix_rows_x_major(lines, band_row(c, done), row_stride, rows - done, plane, stride_, y0 + done, width);
               continue;
             }

@@ -49,7 +49,7 @@ std::atomic<RowKernel> widest_allowed{RowKernel::avx512};
 
 // The widest kernel built into this vpipe that this CPU runs.
 RowKernel widest_here() {
-#if defined(VP_ROW_KERNELS_X86)
+#if defined(VP_FDCM_X86_KERNELS)
   if (__builtin_cpu_supports("avx512bw")) return RowKernel::avx512;
   if (__builtin_cpu_supports("avx2")) return RowKernel::avx2;
 #endif
@@ -79,7 +79,7 @@ std::size_t row_sums(RowKernel kernel, const std::vector<RowRead>& reads, int x0
                      RowUnder* under) {
   switch (kernel) {
     case RowKernel::base: return base::row_sums_kernel(reads.data(), reads.size(), x0, count, budget, under);
-#if defined(VP_ROW_KERNELS_X86)
+#if defined(VP_FDCM_X86_KERNELS)
     case RowKernel::avx2: return avx2::row_sums_kernel(reads.data(), reads.size(), x0, count, budget, under);
     case RowKernel::avx512: return avx512::row_sums_kernel(reads.data(), reads.size(), x0, count, budget, under);
 #else
