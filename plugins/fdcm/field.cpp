@@ -109,11 +109,16 @@ struct Disk {
   }
 };
 
+using Row = simd::vec<Fixed, kLanes * sizeof(Fixed)>;
+
 [[gnu::always_inline]] inline void lower_lanes(Fixed* row, const Fixed* values) {
-  for (int i = 0; i < kLanes; ++i) row[i] = std::min(row[i], values[i]);
+  const Row here = simd::load<Row>(row), stamp = simd::load<Row>(values);
+  simd::store(row, here < stamp ? here : stamp);
 }
 [[gnu::always_inline]] inline void lower_window(Fixed* row, const std::vector<Fixed>& window) {
-  for (std::size_t i = 0; i < window.size(); i += kLanes) lower_lanes(row + i, window.data() + i);
+  const Fixed* values = window.data();
+  const std::size_t n = window.size();  // read once: the stores into row might otherwise change it
+  for (std::size_t i = 0; i < n; i += kLanes) lower_lanes(row + i, values + i);
 }
 
 // Which of a row's vectors of kLanes pixels (from x = 0) some stamp lowered: elsewhere every
@@ -125,7 +130,17 @@ class TouchedVectors {
   void mark(int x0, int x1) {
     const int last = static_cast<int>(bits_.size()) * 64 - 1;
     const int v0 = std::max(0, x0) / kLanes, v1 = std::min(last, std::max(0, x1) / kLanes);
-    for (int v = v0; v <= v1; ++v) bits_[static_cast<std::size_t>(v / 64)] |= std::uint64_t{1} << (v % 64);
+    if (v0 > v1) return;
+    constexpr std::uint64_t kAll = ~std::uint64_t{0};
+    const auto w0 = static_cast<std::size_t>(v0 / 64), w1 = static_cast<std::size_t>(v1 / 64);
+    const std::uint64_t from_v0 = kAll << (v0 % 64), to_v1 = kAll >> (63 - v1 % 64);
+    if (w0 == w1) {
+      bits_[w0] |= from_v0 & to_v1;
+      return;
+    }
+    bits_[w0] |= from_v0;
+    for (std::size_t w = w0 + 1; w < w1; ++w) bits_[w] = kAll;
+    bits_[w1] |= to_v1;
   }
   // The first pixel of each touched vector below `width`, in order.
   void offsets(int width, std::vector<int>& out) const {
@@ -173,7 +188,6 @@ class TouchedVectors {
 // time, so that their q rows stay in the L1 cache over the ~3q passes, each pass carrying the
 // channel before in registers (one load and one store per vector and pass). The vectors need not
 // be neighbours; a group of fewer repeats its last, which computes the same values twice.
-using Row = simd::vec<Fixed, kLanes * sizeof(Fixed)>;
 constexpr int kGroup = 8;
 
 [[gnu::always_inline]] inline void cross_orientation_group(Fixed* const* planes, int q, int reach, const int* x,
@@ -181,7 +195,7 @@ constexpr int kGroup = 8;
   const Row step = simd::splat<Row>(lambda);
   Row carry[kGroup];
   auto pass = [&](int k) {
-    Fixed* row = planes[k % q];
+    Fixed* row = planes[k < q ? k : k - q];  // k < 2q
     for (int v = 0; v < kGroup; ++v) {
       const Row here = simd::load<Row>(row + x[v]), there = carry[v] + step;
       carry[v] = here < there ? here : there;
