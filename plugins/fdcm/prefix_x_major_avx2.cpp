@@ -4,9 +4,10 @@
 // along the lines: a 16x16 block of distances is transposed so that one vector holds a column's
 // 16 rows, each column adds its distances to the previous column's sums (moved down one lane
 // where the line steps down, the first lane taking the row above the block), and the block is
-// transposed back. Here a column is one 32-byte vector, the mask a broadcast and the transposes
-// the four rounds of unpacks and half swaps (0.9 instructions a value against the portable
-// kernel's 3, callgrind).
+// transposed back. Here a column is one 32-byte vector, its mask a broadcast and the transposes
+// four rounds of unpacks and half swaps: 1.4 instructions a value against the portable kernel's
+// 3 (callgrind), which spills its columns. The lane-crossing shift (vperm2i128) is on each
+// column's chain; the next group's loads and transposes do not depend on it and fill its latency.
 #if !defined(__AVX2__)
 #error "prefix_x_major_avx2.cpp is built with -mavx2 (plugins/fdcm/CMakeLists.txt)"
 #endif
