@@ -1,0 +1,11 @@
+# The homography kernels are a library of their own so that tests call them directly.
+add_library(vp_geom_core STATIC homography_checks.cpp quadrant_points.cpp quadrant_homography.cpp
+  feature_homography.cpp)
+set_target_properties(vp_geom_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_include_directories(vp_geom_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(vp_geom_core PUBLIC vpipe vp_vision_types vp_shape_core opencv_imgproc opencv_features2d
+  opencv_calib3d)
+vp_set_warnings(vp_geom_core)
+
+vp_plugin(geom SOURCES plugin.cpp feature_homography_stage.cpp quadrant_homography_stage.cpp
+  draw_homography_stage.cpp LIBRARIES vp_geom_core)
