@@ -108,18 +108,24 @@ TEST(Cli, RejectedPluginsAreNotSilentDuringARun) {
               HasSubstr("warning: plugin " + std::string(VP_TEST_BAD_PLUGINS) + "/vp_bad_build_tag.so rejected"));
 }
 
-// Commands load only the plugins the pipeline names (the shipped plugins: 7), and say so with VP_DEBUG.
+// Commands load only the plugins the pipeline names (of all the shipped ones), and say so with VP_DEBUG.
 TEST(Cli, APipelineLoadsOnlyThePluginsOfItsStages) {
   Scratch scratch;
   const std::string cache = "VP_PLUGIN_CACHE=" + quote((scratch / "cache.json").string());
+  int shipped = 0;
+  for (const auto& e :
+       fs::directory_iterator(fs::path(VP_TEST_VPIPE).parent_path().parent_path() / "lib/vpipe/plugins"))
+    shipped += e.path().extension() == ".so";
+  ASSERT_GE(shipped, 7);
+  const std::string of_all = " of " + std::to_string(shipped) + " on the search path)";
   for (int pass = 0; pass < 2; ++pass) {  // the first fills the cache, the second reads it
     Result r = vpipe({"validate", pipeline_path("threshold_stats.yaml")}, cache + " VP_DEBUG=1");
     EXPECT_EQ(r.exit_code, 0) << r.err;
-    EXPECT_THAT(r.err, HasSubstr(" ms] plugins loaded: image, io (2 of 7 on the search path)")) << "pass " << pass;
+    EXPECT_THAT(r.err, HasSubstr(" ms] plugins loaded: image, io (2" + of_all)) << "pass " << pass;
     EXPECT_EQ(r.err.find("to learn what it provides") == std::string::npos, pass == 1) << r.err;
   }
   Result fdcm = vpipe({"validate", pipeline_path("fdcm_demo.yaml")}, cache + " VP_DEBUG=1");
-  EXPECT_THAT(fdcm.err, HasSubstr(" ms] plugins loaded: edges, fdcm, io, lines (4 of 7 on the search path)"));
+  EXPECT_THAT(fdcm.err, HasSubstr(" ms] plugins loaded: edges, fdcm, io, lines (4" + of_all));
 }
 
 TEST(Cli, PluginsJson) {
