@@ -383,11 +383,19 @@ QueryEdges QueryEdges::from_lines(std::vector<LineSegment> lines, cv::Size size)
 }
 
 QueryEdges QueryEdges::from_edge_map(const cv::Mat& edges, const cv::Mat& orientation) {
+  std::vector<cv::Point> pixels;
+  cv::findNonZero(edges, pixels);
+  std::vector<float> orientations;
+  orientations.reserve(pixels.size());
+  for (const cv::Point& p : pixels) orientations.push_back(orientation.at<float>(p));
+  return from_pixels(std::move(pixels), std::move(orientations), edges.size());
+}
+
+QueryEdges QueryEdges::from_pixels(std::vector<cv::Point> pixels, std::vector<float> orientations, cv::Size size) {
   QueryEdges q;
-  q.size = edges.size();
-  cv::findNonZero(edges, q.pixels);
-  q.orientations.reserve(q.pixels.size());
-  for (const cv::Point& p : q.pixels) q.orientations.push_back(orientation.at<float>(p));
+  q.size = size;
+  q.pixels = std::move(pixels);
+  q.orientations = std::move(orientations);
   return q;
 }
 

@@ -66,6 +66,8 @@ struct QueryEdges {
 
   static QueryEdges from_lines(std::vector<LineSegment> lines, cv::Size size);
   static QueryEdges from_edge_map(const cv::Mat& edges, const cv::Mat& orientation);
+  // Pixels with their tangent orientations (a contour's).
+  static QueryEdges from_pixels(std::vector<cv::Point> pixels, std::vector<float> orientations, cv::Size size);
   // The size of the query scaled by `sigma` (at least 1x1).
   [[nodiscard]] cv::Size scaled_size(double sigma) const;
   // The channel pixels of the query scaled by `sigma` (coordinates times sigma).

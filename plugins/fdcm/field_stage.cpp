@@ -1,7 +1,7 @@
 // Example config:
 //   - id: field
 //     type: fdcm.Field
-//     in: {lines: lines.lines}
+//     in: {lines: lines.lines}            # or {edges: edges.edges}, or {contour: contour.contour}
 //     params: {channels: 60, truncation: 30, direction_cost: 0.5}
 //
 // The query's directional distance field, built once per image and shared by every template
@@ -19,11 +19,12 @@ class FieldStage final : public Stage {
   static void declare(Contract& c) {
     c.doc(
         "Directional distance field of a query: q orientation channels, truncated distance per channel, circular "
-        "min-plus across orientations, prefix sums along each channel's lines. From fitted lines (as the reference) "
-        "or from an edge map's own pixel orientations.");
+        "min-plus across orientations, prefix sums along each channel's lines. From fitted lines (as the reference), "
+        "from an edge map's own pixel orientations, or from a contour's.");
     c.optional_input<LineSet>("lines", "Query line segments (each rasterised into the channel of its orientation)");
     c.optional_input<EdgeMap>("edges", "Or: query edge pixels, each in the channel of its own orientation");
-    c.exactly_one_of({"lines", "edges"});
+    c.optional_input<Contour>("contour", "Or: a contour's pixels, each in the channel of its tangent orientation");
+    c.exactly_one_of({"lines", "edges", "contour"});
     c.output<QueryField>("field", "The directional distance field");
     c.output<Measurements>("stats", "edge_pixels, megabytes");
     c.param("channels", &FieldSettings::channels, 60, "Orientation channels q over [0, pi)").range(1, 360);
@@ -43,6 +44,10 @@ class FieldStage final : public Stage {
       const LineSet& lines = ctx.in<LineSet>("lines");
       if (std::string problem = line_set_problem(lines); !problem.empty()) throw Error(problem);
       *edges = QueryEdges::from_lines(lines.segments, lines.size);
+    } else if (ctx.has("contour")) {
+      const Contour& contour = ctx.in<Contour>("contour");
+      if (std::string problem = contour_problem(contour); !problem.empty()) throw Error(problem);
+      *edges = QueryEdges::from_pixels(contour.points, contour.orientations, contour.size);
     } else {
       const EdgeMap& map = ctx.in<EdgeMap>("edges");
       if (std::string problem = edge_map_problem(map); !problem.empty()) throw Error(problem);

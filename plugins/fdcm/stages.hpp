@@ -1,5 +1,6 @@
 #pragma once
 // The fdcm plugin's stages; each source file registers its own.
+#include <vp/vision/contour.hpp>
 #include <vp/vision/detections.hpp>
 #include <vp/vision/edge_map.hpp>
 #include <vp/vision/line_set.hpp>

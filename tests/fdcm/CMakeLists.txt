@@ -14,4 +14,4 @@ gtest_discover_tests(vp_fdcm_realdata_tests PROPERTIES LABELS realdata DISCOVERY
 
 vp_test(vp_fdcm_cli_tests SOURCES cli_test.cpp LABELS cli)
 target_include_directories(vp_fdcm_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
-add_dependencies(vp_fdcm_cli_tests vpipe_cli io edges lines fdcm)
+add_dependencies(vp_fdcm_cli_tests vpipe_cli io edges lines contour fdcm)

@@ -144,6 +144,46 @@ TEST(FdcmCli, DemoPipelineFindsTheDrawnTemplate) {
       << "the matched template drawn in green on the house";
 }
 
+// fdcm.Field straight from a contour (its pixels and tangent orientations), with no drawing,
+// thresholding and thinning of it in between: the house's outer contour finds its outline.
+TEST(FdcmCli, AFieldOfAContourFindsTheTemplate) {
+  Scratch dir;
+  write_house(dir.path());
+  std::ofstream(dir / "outline.txt") << "41 61\n5\n0 20 20 0\n20 0 40 20\n40 20 40 60\n40 60 0 60\n0 60 0 20\n";
+  std::ofstream(dir / "contour.yaml") << R"(vpipe: 1
+name: contour_field
+source: {type: io.ImageFolder, params: {dir: "${input}", pattern: "*.pgm", mode: grayscale}}
+stages:
+  - {id: templates, type: fdcm.Templates, params: {path: ")" +
+                                             (dir / "outline.txt").string() + R"("}}
+  - {id: edges, type: edges.FromLineArt, in: {image: source.image}, params: {polarity: bright_lines, threshold: 0}}
+  - {id: contour, type: contour.RayCast, in: {edges: edges.edges}}
+  - {id: field, type: fdcm.Field, in: {contour: contour.contour}}
+  - id: match
+    type: fdcm.Match
+    in: {field: field.field, templates: templates.templates}
+    params: {template_scale: 1, scale_from: 0, scale_to: 0, aspect_from: 0, aspect_to: 0, threshold: 0.2}
+sinks:
+  - {type: io.JsonLines, in: {field: field.stats, match: match.detections}, params: {path: "${output}/results.jsonl"}}
+)";
+  // Only the house: its outer contour is what the ray casting keeps.
+  cv::Mat query = cv::imread((dir / "in/query.pgm").string(), cv::IMREAD_GRAYSCALE);
+  query(cv::Rect(120, 0, 140, 200)).setTo(0);
+  query(cv::Rect(0, 150, 120, 50)).setTo(0);
+  cv::imwrite((dir / "in/query.pgm").string(), query);
+  Result r = vpipe(
+      {"run", (dir / "contour.yaml").string(), "-i", (dir / "in").string(), "-o", (dir / "out").string(), "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto records = read_jsonl(dir / "out/results.jsonl");
+  ASSERT_EQ(records.size(), 1U);
+  EXPECT_GT(records[0]["outputs"]["field"]["edge_pixels"].get<double>(), 150);
+  const nlohmann::json& found = records[0]["outputs"]["match"]["detections"];
+  ASSERT_GE(found.size(), 1U) << records[0].dump();
+  EXPECT_NEAR(found[0]["x"].get<int>(), 60, 2);
+  EXPECT_NEAR(found[0]["y"].get<int>(), 40, 2);
+  EXPECT_LT(found[0]["cost"].get<double>(), 0.06);  // 0.035 measured: the contour is the line's outer pixels
+}
+
 TEST(FdcmCli, BadTemplatesAreErrorsNamingTheFile) {
   Scratch dir;
   write_house(dir.path());
