@@ -288,10 +288,12 @@ constexpr double kSkipRadius = 8.0;
 
 // What searching one variant in one field needs, worked out once for all its bands.
 struct VariantSearch {
+  int template_index = 0;
   std::vector<SegmentReader> segs;
   cv::Rect range;  // placements' top-left corners that keep it inside the field
   double norm = 1, extra = 0;
   bool hopeless = false;            // the object-size term alone passes the threshold
+  std::uint64_t most = 0;           // the largest sum any placement can have
   std::uint64_t budget = 0;         // the largest sum whose cost (sum / norm + extra) is within the threshold
   std::uint64_t enough = 0;         // a sum that proves kSkipRadius pixels around over the threshold
   double per_pixel = 1, slack = 0;  // the bound's change per pixel of shift, and its constant
@@ -303,28 +305,26 @@ struct VariantSearch {
 
   VariantSearch(const DirectionalField& field, const TemplateVariant& v, const SearchSettings& s, double sigma,
                 double max_apparent, RowMasks& row_masks)
-      : segs(readers(field, v, s.step)),
+      : template_index(v.template_index),
+        segs(readers(field, v, s.step)),
         range(placements(v, field.size())),
         norm(normaliser(field, v, s)),
         extra(size_term(v, sigma, s, max_apparent)),
-        hopeless(s.threshold - extra < 0) {
+        hopeless(!s.best_per_template && s.threshold - extra < 0),
+        most(static_cast<std::uint64_t>(v.pixels) * static_cast<std::uint64_t>(field.cap())) {
     if (hopeless) return;
-    // floor(threshold * norm) alone may round to just below a sum whose cost is exactly the threshold.
-    budget = static_cast<std::uint64_t>(std::floor((s.threshold - extra) * norm));
-    while (static_cast<double>(budget + 1) / norm + extra <= s.threshold) ++budget;
-    while (budget > 0 && static_cast<double>(budget) / norm + extra > s.threshold) --budget;
+    // A budget above every possible sum keeps every placement either way.
+    budget = s.best_per_template ? most : std::min(budget_for(s.threshold), most);
     per_pixel = static_cast<double>(v.pixels) * field.unit();
     slack = v.pixels + per_pixel;
-    enough = static_cast<std::uint64_t>(std::ceil(static_cast<double>(budget) + slack + per_pixel * kSkipRadius));
+    enough = enough_for(budget);
     // Its 32-bit lanes hold any sum plus the budget (a variant summing more is searched by the
     // scalar loop). Lanes past a row's end start over the budget and then add meaningless
     // differences: they are never reported, and only delay their step's stop if they wrap.
     constexpr std::uint64_t kLaneLimit = (std::uint64_t{1} << 31) - 2;
-    const std::uint64_t most = static_cast<std::uint64_t>(v.pixels) * static_cast<std::uint64_t>(field.cap());
     kernel = row_kernel(s.step);
-    by_rows = kernel != RowKernel::none && most + std::min(budget, most) < kLaneLimit;
+    by_rows = kernel != RowKernel::none && most + budget < kLaneLimit;
     if (!by_rows) return;
-    budget = std::min(budget, most);  // a budget above every possible sum keeps every placement either way
     // Most pixels per row read first: an x-major piece reads two rows per end, so it goes ahead of
     // a y-major one only if it is twice as long (fewer cache lines read before a group of
     // placements is over the budget than longest first).
@@ -351,7 +351,48 @@ struct VariantSearch {
       first_row.push_back(r);
     }
   }
+
+  // The largest sum whose cost is within `cost` (0 when none is), at most `most`.
+  [[nodiscard]] std::uint64_t budget_for(double cost) const {
+    if (cost - extra < 0) return 0;
+    const double limit = std::min((cost - extra) * norm, static_cast<double>(most));
+    // floor(cost * norm) alone may round to just below a sum whose cost is exactly `cost`.
+    auto b = static_cast<std::uint64_t>(std::floor(limit));
+    while (b < most && static_cast<double>(b + 1) / norm + extra <= cost) ++b;
+    while (b > 0 && static_cast<double>(b) / norm + extra > cost) --b;
+    return b;
+  }
+  [[nodiscard]] std::uint64_t enough_for(std::uint64_t b) const {
+    return static_cast<std::uint64_t>(std::ceil(static_cast<double>(b) + slack + per_pixel * kSkipRadius));
+  }
 };
+
+// With best_per_template: each template's lowest cost so far, shared by every band, variant and
+// scale, so that each search's budget is what would still beat it.
+class BestCosts {
+ public:
+  explicit BestCosts(std::size_t templates) : best_(templates) {
+    for (auto& b : best_) b.store(std::numeric_limits<double>::infinity(), std::memory_order_relaxed);
+  }
+  [[nodiscard]] double get(int t) const { return best_[static_cast<std::size_t>(t)].load(std::memory_order_relaxed); }
+  void lower(int t, double cost) {
+    auto& b = best_[static_cast<std::size_t>(t)];
+    for (double now = b.load(std::memory_order_relaxed); cost < now;) {
+      if (b.compare_exchange_weak(now, cost, std::memory_order_relaxed)) break;
+    }
+  }
+
+ private:
+  std::vector<std::atomic<double>> best_;
+};
+
+// The budget a search of `vs` has now: its own, or with best_per_template what still beats the
+// template's best so far.
+std::uint64_t budget_now(const VariantSearch& vs, const BestCosts* best) {
+  if (best == nullptr) return vs.budget;
+  const double cost = best->get(vs.template_index);
+  return std::isinf(cost) ? vs.budget : std::min(vs.budget, vs.budget_for(cost));
+}
 
 // One task: a band of placement rows [row_begin, row_end), searched for every variant in turn,
 // so that the part of the field the band reads may still be in the cache when the next template
@@ -363,7 +404,7 @@ constexpr int kBandRows = 24;
 
 // The vector search of one band: every placement, 64 of a row at a time.
 void search_band_by_rows(const DirectionalField& field, int variant, const VariantSearch& vs, const Band& band,
-                         int scale_index, const SearchSettings& s, std::vector<Candidate>& found,
+                         int scale_index, const SearchSettings& s, BestCosts* best, std::vector<Candidate>& found,
                          std::size_t& examined) {
   const int step = s.step;
   const cv::Rect& range = vs.range;
@@ -390,24 +431,26 @@ void search_band_by_rows(const DirectionalField& field, int variant, const Varia
       }
     }
     const std::size_t n =
-        row_sums(vs.kernel, reads, range.x, columns, static_cast<std::uint32_t>(vs.budget), under.data());
+        row_sums(vs.kernel, reads, range.x, columns, static_cast<std::uint32_t>(budget_now(vs, best)), under.data());
     examined += static_cast<std::size_t>(columns);
     for (std::size_t u = 0; u < n; ++u) {
       const auto [i, sum] = under[u];
-      found.push_back({static_cast<double>(sum) / vs.norm + vs.extra, scale_index, variant, range.x + i * step, y});
+      const double cost = static_cast<double>(sum) / vs.norm + vs.extra;
+      found.push_back({cost, scale_index, variant, range.x + i * step, y});
+      if (best != nullptr) best->lower(vs.template_index, cost);
     }
   }
 }
 
 void search_band(const DirectionalField& field, int variant, const VariantSearch& vs, const Band& band, int scale_index,
-                 const SearchSettings& s, std::vector<Candidate>& found, std::vector<std::uint8_t>& skipped,
-                 std::size_t& examined) {
+                 const SearchSettings& s, BestCosts* best, std::vector<Candidate>& found,
+                 std::vector<std::uint8_t>& skipped, std::size_t& examined) {
   if (vs.hopeless) return;
-  if (vs.by_rows) return search_band_by_rows(field, variant, vs, band, scale_index, s, found, examined);
+  if (vs.by_rows) return search_band_by_rows(field, variant, vs, band, scale_index, s, best, found, examined);
   const int width = field.size().width, step = s.step;
   const cv::Rect& range = vs.range;
   const std::vector<SegmentReader>& segs = vs.segs;
-  const std::uint64_t budget = vs.budget, enough = vs.enough;
+  std::uint64_t budget = budget_now(vs, best), enough = vs.enough_for(budget);
   const double norm = vs.norm, extra = vs.extra, per_pixel = vs.per_pixel, slack = vs.slack;
   const int rows = std::min(band.row_end, (range.height + step - 1) / step) - band.row_begin;
   const int columns = (range.width + step - 1) / step;
@@ -426,7 +469,12 @@ void search_band(const DirectionalField& field, int variant, const VariantSearch
         if (sum > enough) break;
       }
       if (sum <= budget) {
-        found.push_back({static_cast<double>(sum) / norm + extra, scale_index, variant, x, y});
+        const double cost = static_cast<double>(sum) / norm + extra;
+        found.push_back({cost, scale_index, variant, x, y});
+        if (best != nullptr) {
+          best->lower(vs.template_index, cost);
+          budget = budget_now(vs, best), enough = vs.enough_for(budget);
+        }
         continue;
       }
       // Every placement closer than `radius` pixels is over the budget too: skip those still ahead.
@@ -449,7 +497,7 @@ void search_band(const DirectionalField& field, int variant, const VariantSearch
 // Every placement of every variant in one field (the query at scale `sigma`) under the threshold.
 void search_field(const DirectionalField& field, double sigma, int scale_index,
                   const std::vector<TemplateVariant>& variants, const SearchSettings& s, double max_apparent,
-                  std::vector<std::vector<Candidate>>& by_template, SearchStats& stats) {
+                  BestCosts* best, std::vector<std::vector<Candidate>>& by_template, SearchStats& stats) {
   std::vector<VariantSearch> searches;
   RowMasks row_masks(field);
   int rows = 0;  // the tallest placement grid
@@ -467,8 +515,8 @@ void search_field(const DirectionalField& field, double sigma, int scale_index,
                     [&](const tbb::blocked_range<std::size_t>& range) {
                       for (std::size_t k = range.begin(); k < range.end(); ++k) {
                         for (std::size_t i = 0; i < searches.size(); ++i) {
-                          search_band(field, static_cast<int>(i), searches[i], bands[k], scale_index, s, found.local(),
-                                      skipped.local(), examined.local());
+                          search_band(field, static_cast<int>(i), searches[i], bands[k], scale_index, s, best,
+                                      found.local(), skipped.local(), examined.local());
                         }
                       }
                     });
@@ -526,10 +574,12 @@ Detections search(const LazyField& native, const QueryEdges& edges, const Templa
     return into.get();
   };
   std::atomic<std::size_t> next{0};
+  BestCosts best(templates.templates.size());
+  BestCosts* tracking = s.best_per_template ? &best : nullptr;
   tbb::parallel_for(std::size_t{0}, workers, [&](std::size_t w) {
     for (std::size_t k = next++; k < sigmas.size(); k = next++) {
-      search_field(*build(k, scratch.fields[w]), sigmas[k], static_cast<int>(k), variants, s, max_apparent, by_scale[k],
-                   scale_counts[k]);
+      search_field(*build(k, scratch.fields[w]), sigmas[k], static_cast<int>(k), variants, s, max_apparent, tracking,
+                   by_scale[k], scale_counts[k]);
     }
   });
   SearchStats counts;

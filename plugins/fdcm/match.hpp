@@ -41,6 +41,7 @@ struct SearchSettings {
   double angle_from = 0, angle_to = 0, angle_step = 10;  // in-plane turns, degrees
   int step = 2;                                          // translation grid, pixels
   double threshold = 0.12;                               // keep placements costing at most this
+  bool best_per_template = false;  // instead: each template's lowest cost, whatever it is (threshold unused)
   double size_bias = 1.0;
   double object_size_weight = 0.0;
   double nms_iou = 0.2;    // suppress a detection overlapping a better one by at least this IoU

@@ -31,7 +31,9 @@ class MatchStage final : public Stage {
         "threshold; IoU suppression.");
     c.input<QueryField>("field", "The query's directional distance field");
     c.input<TemplateSet>("templates", "The templates");
-    c.output<Detections>("detections", "Detections under the threshold, best first, and each template's own best");
+    c.output<Detections>("detections",
+                         "Detections under the threshold (or each template's best), best first, and per template its "
+                         "own best of those");
     c.output<Measurements>("stats", "variants, placements, candidates, detections, best_cost, search_ms");
     c.param("template_scale", &Settings::template_scale, 1.0, "Scale applied to every template first").range(1e-3, 1e3);
     c.param("scale_base", &Settings::scale_base, 1.2,
@@ -50,6 +52,9 @@ class MatchStage final : public Stage {
     c.param("threshold", &Settings::threshold, 0.12,
             "Keep placements costing at most this (cost scale: mean distance / tau)")
         .range(0.0, 100.0);
+    c.param("best_per_template", &Settings::best_per_template, false,
+            "Instead of the threshold: each template's lowest cost, whatever it is, the search budget of each "
+            "template falling as its best does (for ranking templates: a coarse stage's cost1)");
     c.param("size_bias", &Settings::size_bias, 1.0,
             "Cost divides the summed distances by tau * N^size_bias (N template pixels); < 1 favours larger templates")
         .range(0.0, 2.0);

@@ -192,6 +192,62 @@ TEST(Match, SearchAgreesWithAnExhaustiveScan) {
   EXPECT_TRUE(search(native, edges, set, variants, s, scratch).detections.empty());
 }
 
+// best_per_template: each template's lowest cost over every scale, aspect and placement of the
+// step grid, whatever it is, as an exhaustive scan finds it — with each vector kernel at step 2
+// and with the scalar search, whose budget tightens as the best so far falls.
+TEST(Match, BestPerTemplateIsEachTemplatesExhaustiveMinimum) {
+  std::mt19937 rng(17);
+  const cv::Size size(121, 97);
+  const LineSet query = random_template(rng, size, 30);
+  const QueryEdges edges = QueryEdges::from_lines(query.segments, size);
+  const FieldSettings fs{30, 10.0, 0.5};
+  const DirectionalField native(edges.at_scale(1.0, Channels(30, size)), size, fs);
+  TemplateSet set;
+  for (int t = 0; t < 3; ++t) {
+    set.templates.push_back(
+        one_template(random_template(rng, {21 + 6 * t, 33 - 4 * t}, 4 + t), "t" + std::to_string(t)).templates.front());
+  }
+  struct KernelLimitAgain {
+    RowKernel limit = limit_row_kernel(RowKernel::avx512);
+    ~KernelLimitAgain() { limit_row_kernel(limit); }
+  } restore;
+  for (const int step : {1, 2}) {
+    SearchSettings s;
+    s.scale_base = 1.25;
+    s.scale_from = -1;
+    s.scale_to = 0;
+    s.aspect_from = -1;
+    s.aspect_to = 1;
+    s.step = step;
+    s.threshold = 0.0;  // unused in this mode
+    s.best_per_template = true;
+    const std::vector<TemplateVariant> variants = make_variants(set, s, native);
+    std::vector<double> want(set.templates.size(), std::numeric_limits<double>::infinity());
+    for (double sigma : query_scales(s)) {
+      const cv::Size scaled = edges.scaled_size(sigma);
+      const DirectionalField field(edges.at_scale(sigma, Channels(30, scaled)), scaled, fs);
+      for (const TemplateVariant& v : variants) {
+        double& best = want[static_cast<std::size_t>(v.template_index)];
+        for (int y = -v.reach.y; y + v.reach.y + v.reach.height <= scaled.height; y += step) {
+          for (int x = -v.reach.x; x + v.reach.x + v.reach.width <= scaled.width; x += step)
+            best = std::min(best, placement_cost(field, v, {x, y}, s));
+        }
+      }
+    }
+    for (RowKernel kernel : {RowKernel::none, RowKernel::avx512}) {
+      limit_row_kernel(kernel);
+      SCOPED_TRACE("step " + std::to_string(step) + ", kernel " + to_string(row_kernel(step)));
+      SearchScratch scratch;
+      const Detections found = search(native, edges, set, variants, s, scratch);
+      ASSERT_EQ(found.per_template.size(), set.templates.size());
+      for (std::size_t t = 0; t < want.size(); ++t) {
+        ASSERT_FALSE(found.per_template[t].detections.empty()) << t;
+        EXPECT_NEAR(found.per_template[t].detections.front().cost, want[t], 1e-12) << t;
+      }
+    }
+  }
+}
+
 // Every placement of the step grid under the threshold is a detection, with its exact cost, at
 // every step: step 2 with each vector kernel (row_sums.hpp) the machine has — then every
 // placement is evaluated — and with the scalar search, which the other steps run, with its
