@@ -125,7 +125,8 @@ TEST(Cli, APipelineLoadsOnlyThePluginsOfItsStages) {
     EXPECT_EQ(r.err.find("to learn what it provides") == std::string::npos, pass == 1) << r.err;
   }
   Result fdcm = vpipe({"validate", pipeline_path("fdcm_demo.yaml")}, cache + " VP_DEBUG=1");
-  EXPECT_THAT(fdcm.err, HasSubstr(" ms] plugins loaded: edges, fdcm, io, lines (4" + of_all));
+  // contour too: it declares vp.Contour, the type of fdcm.Field's (unconnected) contour port.
+  EXPECT_THAT(fdcm.err, HasSubstr(" ms] plugins loaded: contour, edges, fdcm, io, lines (5" + of_all));
 }
 
 TEST(Cli, PluginsJson) {
