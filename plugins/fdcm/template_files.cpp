@@ -157,7 +157,9 @@ LineSet read_segment_file(const fs::path& file) {
 LineSet read_image_template(const fs::path& file, const TemplateLoadSettings& settings) {
   const cv::Mat gray = decode_image_file(file.string(), ReadMode::grayscale);
   if (gray.empty()) fail(file, "is not a readable image");
-  const edges::LineArtResult art = edges::line_art_edges(gray, edges::LineArtSettings{});
+  edges::LineArtSettings ink;
+  ink.threshold = settings.ink_threshold;
+  const edges::LineArtResult art = edges::line_art_edges(gray, ink);
   LineSet lines;
   lines.size = gray.size();
   lines.segments = lines::fit_lines(art.map.edges, settings.fit);

@@ -17,7 +17,8 @@
 namespace vp::fdcm {
 
 struct TemplateLoadSettings {
-  lines::FitSettings fit;  // for image templates
+  lines::FitSettings fit;   // for image templates
+  int ink_threshold = 128;  // image templates: a pixel darker than this (on a light page) is ink
 };
 
 TemplateSet load_templates(const std::filesystem::path& path, const TemplateLoadSettings& settings);

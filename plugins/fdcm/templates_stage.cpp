@@ -17,6 +17,7 @@ class TemplatesStage final : public Stage {
   struct Settings {
     std::string path;
     double min_length = 5, max_gap = 2, tolerance = 1;
+    int ink_threshold = 128;
   };
 
   static void declare(Contract& c) {
@@ -33,13 +34,17 @@ class TemplatesStage final : public Stage {
     c.param("tolerance", &Settings::tolerance, 1.0,
             "Image templates: farthest a line pixel may lie from its segment, pixels")
         .range(0.1, 100.0);
+    c.param("ink_threshold", &Settings::ink_threshold, 128,
+            "Image templates: grey level that separates ink from paper (darker lines on a light page, or brighter on "
+            "a dark one); colour drawings whose lines are lighter than mid-grey need it higher")
+        .range(1, 254);
     c.once_per_run();
   }
 
   void open(const Params& p) override { s_ = p.settings<Settings>(); }
 
   void process(Context& ctx) override {
-    const TemplateLoadSettings load{{s_.min_length, s_.max_gap, s_.tolerance}};
+    const TemplateLoadSettings load{{s_.min_length, s_.max_gap, s_.tolerance}, s_.ink_threshold};
     ctx.out("templates", load_templates(s_.path, load));
   }
 

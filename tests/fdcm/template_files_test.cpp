@@ -90,6 +90,25 @@ TEST_F(TemplateFiles, ImageTemplatesAreFittedToLines) {
   EXPECT_NEAR(length, 2 * (60 + 100), 20) << "the rectangle's perimeter";
 }
 
+// A colour drawing's lines can be lighter than mid-grey: at the default ink threshold they are
+// paper, at a higher one they are the drawing.
+TEST_F(TemplateFiles, TheInkThresholdKeepsLightLines) {
+  cv::Mat drawing(120, 80, CV_8UC1, cv::Scalar(255));
+  cv::rectangle(drawing, cv::Rect(10, 10, 60, 100), cv::Scalar(170), 2);  // light grey lines
+  cv::line(drawing, {10, 60}, {70, 60}, cv::Scalar(60), 2);               // one dark line
+  cv::imwrite((dir_ / "light.png").string(), drawing);
+  auto total_length = [&](int threshold) {
+    TemplateLoadSettings settings;
+    settings.ink_threshold = threshold;
+    const TemplateSet set = load_templates(dir_ / "light.png", settings);
+    double length = 0;
+    for (const LineSegment& s : set.templates.at(0).lines.segments) length += s.length();
+    return length;
+  };
+  EXPECT_NEAR(total_length(128), 60, 12) << "only the dark line";
+  EXPECT_NEAR(total_length(200), 2 * (60 + 100) + 60, 30) << "the rectangle and the line";
+}
+
 TEST_F(TemplateFiles, FolderWithSidecarMetadata) {
   write("a.txt", "10 10\n1\n0 0 9 9\n");
   write("b.txt", "10 10\n1\n0 9 9 0\n");
