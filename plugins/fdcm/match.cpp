@@ -114,6 +114,7 @@ Detection to_detection(const Candidate& c, const TemplateVariant& v, double sigm
   d.scale = v.scale / sigma;
   d.aspect = v.aspect;
   d.angle = v.angle;
+  d.mirrored = v.mirrored;
   d.to_query = v.to_placement;
   d.to_query(0, 2) += c.x;
   d.to_query(1, 2) += c.y;
@@ -144,16 +145,17 @@ ParamProblem search_settings_problem(const SearchSettings& s) {
 }
 
 TemplateVariant make_variant(const LineSet& lines, int template_index, double scale, double aspect,
-                             double angle_degrees, const Channels& channels, int max_piece_pixels) {
+                             double angle_degrees, const Channels& channels, int max_piece_pixels, bool mirrored) {
   TemplateVariant v;
   v.template_index = template_index;
   v.scale = scale;
   v.aspect = aspect;
   v.angle = angle_degrees;
+  v.mirrored = mirrored;
   const double a = angle_degrees * std::numbers::pi / 180.0, c = std::cos(a), s = std::sin(a);
-  // Stretch (x by scale·aspect, y by scale), then turn about the origin; shift so the turned
-  // template's extent starts at (0, 0).
-  const cv::Matx22d linear = cv::Matx22d(c, -s, s, c) * cv::Matx22d(scale * aspect, 0, 0, scale);
+  // Mirror (x negated), stretch (x by scale·aspect, y by scale), then turn about the origin;
+  // shift so the turned template's extent starts at (0, 0).
+  const cv::Matx22d linear = cv::Matx22d(c, -s, s, c) * cv::Matx22d((mirrored ? -1 : 1) * scale * aspect, 0, 0, scale);
   std::vector<std::pair<cv::Point2d, cv::Point2d>> ends;
   double min_x = std::numeric_limits<double>::infinity(), min_y = min_x, max_x = -min_x, max_y = -min_x;
   for (const LineSegment& seg : lines.segments) {
@@ -239,17 +241,39 @@ TemplateVariant make_variant(const LineSet& lines, int template_index, double sc
 std::vector<TemplateVariant> make_variants(const TemplateSet& templates, const SearchSettings& s,
                                            const Channels& channels, int max_piece_pixels) {
   std::vector<TemplateVariant> out;
+  const std::vector<double> angles = search_angles(s);
   for (std::size_t t = 0; t < templates.templates.size(); ++t) {
-    for (int ai = s.aspect_from; ai <= s.aspect_to; ++ai) {
-      const double aspect = std::pow(s.aspect_base, ai);
-      for (int k = 0;; ++k) {
-        const double angle = s.angle_from + k * s.angle_step;
-        if (angle > s.angle_to + 1e-9) break;
-        TemplateVariant v = make_variant(templates.templates[t].lines, static_cast<int>(t), s.template_scale, aspect,
-                                         angle, channels, max_piece_pixels);
-        if (!v.segments.empty()) out.push_back(std::move(v));
+    for (const bool mirrored : {false, true}) {
+      if (mirrored && !s.mirror) break;
+      for (int ai = s.aspect_from; ai <= s.aspect_to; ++ai) {
+        const double aspect = std::pow(s.aspect_base, ai);
+        for (const double angle : angles) {
+          TemplateVariant v = make_variant(templates.templates[t].lines, static_cast<int>(t), s.template_scale, aspect,
+                                           angle, channels, max_piece_pixels, mirrored);
+          if (!v.segments.empty()) out.push_back(std::move(v));
+        }
       }
     }
+  }
+  return out;
+}
+
+std::vector<double> search_angles(const SearchSettings& s) {
+  std::vector<double> out;
+  for (int k = 0;; ++k) {
+    const double angle = s.angle_from + k * s.angle_step;
+    if (angle > s.angle_to + 1e-9) break;
+    out.push_back(angle);
+  }
+  if (!s.half_turn) return out;
+  auto same_turn = [](double a, double b) {
+    const double d = std::fmod(std::abs(a - b), 360.0);
+    return std::min(d, 360.0 - d) < 1e-9;
+  };
+  const std::size_t series = out.size();
+  for (std::size_t i = 0; i < series; ++i) {
+    const double turned = out[i] + 180.0;
+    if (std::none_of(out.begin(), out.end(), [&](double a) { return same_turn(a, turned); })) out.push_back(turned);
   }
   return out;
 }

@@ -39,8 +39,10 @@ struct SearchSettings {
   double aspect_base = 1.1;  // width stretched by aspect_base^a, a = aspect_from..aspect_to
   int aspect_from = 0, aspect_to = 0;
   double angle_from = 0, angle_to = 0, angle_step = 10;  // in-plane turns, degrees
-  int step = 2;                                          // translation grid, pixels
-  double threshold = 0.12;                               // keep placements costing at most this
+  bool half_turn = false;          // every angle also turned by 180 degrees (a shape's axis has two senses)
+  bool mirror = false;             // every template also mirrored left to right
+  int step = 2;                    // translation grid, pixels
+  double threshold = 0.12;         // keep placements costing at most this
   bool best_per_template = false;  // instead: each template's lowest cost, whatever it is (threshold unused)
   double size_bias = 1.0;
   double object_size_weight = 0.0;
@@ -64,6 +66,7 @@ struct PlacedSegment {
 struct TemplateVariant {
   int template_index = 0;
   double scale = 1, aspect = 1, angle = 0;
+  bool mirrored = false;                // the template's x flipped before stretching and turning
   std::vector<PlacedSegment> segments;  // longest first, so hopeless placements stop early
   int pixels = 0;                       // N
   cv::Rect reach;                       // every pixel any placement can touch, relative to its top-left
@@ -74,10 +77,15 @@ struct TemplateVariant {
 // The variant of `lines` for one scale/aspect/angle; `channels` decides each segment's channel.
 // Segments are cut into pieces of at most `max_piece_pixels` (the field's max_line_pixels()).
 TemplateVariant make_variant(const LineSet& lines, int template_index, double scale, double aspect,
-                             double angle_degrees, const Channels& channels, int max_piece_pixels);
+                             double angle_degrees, const Channels& channels, int max_piece_pixels,
+                             bool mirrored = false);
 
-// Every variant the settings ask for (aspects and angles at template_scale), for every template,
-// for a field of these channels and longest piece.
+// The in-plane angles the settings ask for, degrees: angle_from.. angle_to by angle_step, and with
+// half_turn each of them plus 180 (those already in the series, modulo 360, once).
+std::vector<double> search_angles(const SearchSettings& s);
+
+// Every variant the settings ask for (aspects, angles and mirror images at template_scale), for
+// every template, for a field of these channels and longest piece.
 std::vector<TemplateVariant> make_variants(const TemplateSet& templates, const SearchSettings& s,
                                            const Channels& channels, int max_piece_pixels);
 inline std::vector<TemplateVariant> make_variants(const TemplateSet& templates, const SearchSettings& s,

@@ -48,6 +48,9 @@ class MatchStage final : public Stage {
         .range(-360.0, 360.0);
     c.param("angle_to", &Settings::angle_to, 0.0, "Last in-plane turn, degrees").range(-360.0, 360.0);
     c.param("angle_step", &Settings::angle_step, 10.0, "Turn between successive angles, degrees").range(0.01, 360.0);
+    c.param("half_turn", &Settings::half_turn, false,
+            "Every angle also turned by 180 degrees (a shape's fitted axis has two senses)");
+    c.param("mirror", &Settings::mirror, false, "Every template also mirrored left to right");
     c.param("step", &Settings::step, 2, "Translation grid step, pixels").range(1, 1000);
     c.param("threshold", &Settings::threshold, 0.12,
             "Keep placements costing at most this (cost scale: mean distance / tau)")

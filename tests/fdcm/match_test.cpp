@@ -151,6 +151,59 @@ TEST(Match, FindsAPlantedTemplateExactly) {
   EXPECT_EQ(found.per_template[0].detections.front().box, found.detections.front().box);
 }
 
+TEST(Match, HalfTurnsAddEachAnglePlus180Once) {
+  SearchSettings s;
+  s.angle_from = 0, s.angle_to = 30, s.angle_step = 10;
+  EXPECT_EQ(search_angles(s), (std::vector<double>{0, 10, 20, 30}));
+  s.half_turn = true;
+  EXPECT_EQ(search_angles(s), (std::vector<double>{0, 10, 20, 30, 180, 190, 200, 210}));
+  s.angle_from = -180, s.angle_to = 180, s.angle_step = 90;  // a full turn already: nothing twice
+  EXPECT_EQ(search_angles(s), (std::vector<double>{-180, -90, 0, 90, 180}));
+}
+
+// An asymmetric template (an L with a tick) drawn into the query mirrored, or turned a half turn:
+// found only with `mirror`, or `half_turn`, and reported so.
+TEST(Match, MirroredAndHalfTurnedTemplatesAreFoundWhenAskedFor) {
+  LineSet t;
+  t.size = {40, 60};
+  t.segments = {{{2, 2}, {2, 58}}, {{2, 58}, {38, 58}}, {{2, 20}, {14, 10}}};
+  const TemplateSet set = one_template(t);
+  const Channels probe(60, {1, 1});
+  struct Case {
+    bool mirrored;
+    double angle;
+  };
+  for (const Case c : {Case{true, 0.0}, Case{false, 180.0}}) {
+    const TemplateVariant seen = make_variant(t, 0, 1.0, 1.0, c.angle, probe, 17, c.mirrored);
+    const cv::Point at(31, 17);
+    LineSet query;
+    query.size = {120, 100};
+    for (const LineSegment& seg : t.segments) {
+      auto move = [&](cv::Point2f p) {
+        const cv::Vec2d q = seen.to_placement * cv::Vec3d(p.x, p.y, 1);
+        return cv::Point2f(static_cast<float>(q[0] + at.x), static_cast<float>(q[1] + at.y));
+      };
+      query.segments.push_back({move(seg.a), move(seg.b)});
+    }
+    const QueryEdges edges = QueryEdges::from_lines(query.segments, query.size);
+    const DirectionalField field(edges.at_scale(1.0, Channels(60, query.size)), query.size, {60, 30.0, 0.5});
+    SearchSettings s;
+    s.step = 1;
+    s.best_per_template = true;
+    SearchScratch scratch;
+    const double plain = search(field, edges, set, make_variants(set, s, field), s, scratch).detections.front().cost;
+    (c.mirrored ? s.mirror : s.half_turn) = true;
+    const Detections found = search(field, edges, set, make_variants(set, s, field), s, scratch);
+    ASSERT_FALSE(found.detections.empty());
+    const Detection& best = found.detections.front();
+    EXPECT_LT(best.cost, 0.02);
+    EXPECT_GT(plain, 5 * best.cost) << "without the option the template does not fit";
+    EXPECT_EQ(best.mirrored, c.mirrored);
+    EXPECT_EQ(best.angle, c.angle);
+    EXPECT_LE(cv::norm(best.box.tl() - at), 1.0) << "within a pixel: the flipped lines round the other way";
+  }
+}
+
 // The search with early termination keeps exactly the placements an exhaustive scan finds under
 // the threshold (checked through the best one at every query scale) and reports costs equal to it.
 TEST(Match, SearchAgreesWithAnExhaustiveScan) {

@@ -17,6 +17,7 @@ struct Detection {
   std::string template_name;
   double scale = 1, aspect = 1, angle = 0;  // the template's scale, width/height stretch, in-plane turn (degrees)
   cv::Matx23d to_query;                     // maps a template point (its own pixel frame) onto the query
+  bool mirrored = false;                    // the template was mirrored left to right first
 };
 
 struct TemplateDetections {
@@ -43,6 +44,7 @@ inline void detection_to_json(const Detection& d, JsonWriter& out) {
   out.field("scale", d.scale);
   out.field("aspect", d.aspect);
   out.field("angle", d.angle);
+  out.field("mirrored", d.mirrored);
   out.end_object();
 }
 
