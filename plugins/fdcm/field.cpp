@@ -6,6 +6,7 @@
 #include <oneapi/tbb/parallel_for.h>
 #include <oneapi/tbb/partitioner.h>
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -304,7 +305,7 @@ using Mask8 = simd::vec<std::int16_t, 16>;
 // the column, so the 16 rows advance together, as two vectors of 8 16-bit lanes (sums are modulo
 // 2^16 anyway). The previous column stays in registers: reading it back from memory right after
 // storing it, one row off, defeats store forwarding. Groups of 8 columns are transposed in from
-// the band's rows and back out to the plane's rows; the columns left over go row by row.
+// the band's rows and back out to the plane's rows; prefix_columns_x_major sums the columns left over.
 void prefix_block_x_major_portable(const ChannelLines& lines, const Fixed* __restrict d, std::size_t row_stride,
                                    Prefix* plane, std::ptrdiff_t stride, int y0, int width) {
   const int sign = lines.sign;
@@ -339,12 +340,14 @@ void prefix_block_x_major_portable(const ChannelLines& lines, const Fixed* __res
   prefix_columns_x_major(lines, d, row_stride, plane, stride, y0, groups * 8, width);
 }
 
+std::atomic<bool> avx2_allowed{true};
+
 // The block of 16 rows with the widest kernel this CPU has.
 void prefix_block_x_major(const ChannelLines& lines, const Fixed* d, std::size_t row_stride, Prefix* plane,
                           std::ptrdiff_t stride, int y0, int width) {
 #if defined(VP_FDCM_X86_KERNELS)
   static const bool avx2 = __builtin_cpu_supports("avx2");
-  if (avx2) {
+  if (avx2 && avx2_allowed.load(std::memory_order_relaxed)) {
     const int summed =
         avx2::prefix_block_x_major(lines.sign, lines.back.data(), d, row_stride, plane, stride, y0, width);
     prefix_columns_x_major(lines, d, row_stride, plane, stride, y0, summed, width);
@@ -355,6 +358,8 @@ void prefix_block_x_major(const ChannelLines& lines, const Fixed* d, std::size_t
 }
 
 }  // namespace
+
+bool allow_avx2_field_kernel(bool allowed) { return avx2_allowed.exchange(allowed); }
 
 ChannelPixels rasterize(const std::vector<LineSegment>& segments, cv::Size size, const Channels& channels) {
   ChannelPixels out;

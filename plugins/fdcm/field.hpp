@@ -74,6 +74,10 @@ struct QueryEdges {
   [[nodiscard]] ChannelPixels at_scale(double sigma, const Channels& channels) const;
 };
 
+// Whether fields may use the hand-written AVX2 kernel where the CPU has it (by default they do);
+// returns the previous setting. Tests and benchmarks turn it off to run the portable kernel.
+bool allow_avx2_field_kernel(bool allowed);
+
 class DirectionalField {
  public:
   // Every edge pixel must lie inside `size` (std::invalid_argument otherwise).

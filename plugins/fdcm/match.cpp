@@ -272,7 +272,7 @@ std::vector<double> search_angles(const SearchSettings& s) {
   };
   const std::size_t series = out.size();
   for (std::size_t i = 0; i < series; ++i) {
-    const double turned = out[i] + 180.0;
+    const double turned = out[i] > 0 ? out[i] - 180.0 : out[i] + 180.0;  // within a half turn of 0 either way
     if (std::none_of(out.begin(), out.end(), [&](double a) { return same_turn(a, turned); })) out.push_back(turned);
   }
   return out;
@@ -318,8 +318,7 @@ struct VariantSearch {
   double norm = 1, extra = 0;
   bool hopeless = false;            // the object-size term alone passes the threshold
   std::uint64_t most = 0;           // the largest sum any placement can have
-  std::uint64_t budget = 0;         // the largest sum whose cost (sum / norm + extra) is within the threshold
-  std::uint64_t enough = 0;         // a sum that proves kSkipRadius pixels around over the threshold
+  std::uint64_t budget = 0;         // the largest sum whose cost (sum / norm + extra) is within the threshold (or any)
   double per_pixel = 1, slack = 0;  // the bound's change per pixel of shift, and its constant
   // The vector search (row_sums.hpp), when it runs here: its kernel, and each piece's reads for
   // the placements at y = 0.
@@ -341,7 +340,6 @@ struct VariantSearch {
     budget = s.best_per_template ? most : std::min(budget_for(s.threshold), most);
     per_pixel = static_cast<double>(v.pixels) * field.unit();
     slack = v.pixels + per_pixel;
-    enough = enough_for(budget);
     // Its 32-bit lanes hold any sum plus the budget (a variant summing more is searched by the
     // scalar loop). Lanes past a row's end start over the budget and then add meaningless
     // differences: they are never reported, and only delay their step's stop if they wrap.
@@ -376,7 +374,7 @@ struct VariantSearch {
     }
   }
 
-  // The largest sum whose cost is within `cost` (0 when none is), at most `most`.
+  // The largest sum whose cost is within `cost`, at most `most` (0 when even a sum of 0 is over it).
   [[nodiscard]] std::uint64_t budget_for(double cost) const {
     if (cost - extra < 0) return 0;
     const double limit = std::min((cost - extra) * norm, static_cast<double>(most));
@@ -386,6 +384,7 @@ struct VariantSearch {
     while (b > 0 && static_cast<double>(b) / norm + extra > cost) --b;
     return b;
   }
+  // A sum that proves kSkipRadius pixels around over the budget `b`.
   [[nodiscard]] std::uint64_t enough_for(std::uint64_t b) const {
     return static_cast<std::uint64_t>(std::ceil(static_cast<double>(b) + slack + per_pixel * kSkipRadius));
   }
@@ -481,6 +480,7 @@ void search_band(const DirectionalField& field, int variant, const VariantSearch
   if (rows <= 0 || columns <= 0) return;
   skipped.assign(static_cast<std::size_t>(columns) * static_cast<std::size_t>(rows), 0);
   for (int j = 0; j < rows; ++j) {
+    if (best != nullptr) budget = budget_now(vs, best), enough = vs.enough_for(budget);  // other threads' finds too
     const int y = range.y + (band.row_begin + j) * step;
     std::uint8_t* skip_row = skipped.data() + static_cast<std::size_t>(j) * static_cast<std::size_t>(columns);
     for (int i = 0; i < columns; ++i) {
@@ -624,6 +624,13 @@ Detections search(const LazyField& native, const QueryEdges& edges, const Templa
   for (std::size_t t = 0; t < by_template.size(); ++t) {
     auto& list = by_template[t];
     std::sort(list.begin(), list.end(), better);
+    // What was found before a template's budget fell to its best depends on the threads' timing:
+    // only the placements at the best cost (every one of them is found) are the answer.
+    if (s.best_per_template && !list.empty()) {
+      const double lowest = list.front().cost;
+      list.erase(std::find_if(list.begin(), list.end(), [&](const Candidate& c) { return c.cost > lowest; }),
+                 list.end());
+    }
     std::vector<Detection> sorted;
     sorted.reserve(list.size());
     for (const Candidate& c : list) {

@@ -37,11 +37,15 @@ class DrawHomographyStage final : public Stage {
     else
       out.pixels = in.clone();
     const double w = h.from_size.width, ht = h.from_size.height;
+    // H and -H are the same map: the border is in front where w has the sign it has at the centre.
+    const double sense = (h.H * cv::Vec3d(w / 2, ht / 2, 1))[2] < 0 ? -1 : 1;
     std::vector<cv::Point> outline;
     for (const cv::Point2d corner : {cv::Point2d(0, 0), cv::Point2d(w, 0), cv::Point2d(w, ht), cv::Point2d(0, ht)}) {
-      const cv::Point2d p = apply(h, corner);
-      if (!std::isfinite(p.x) || !std::isfinite(p.y) || std::abs(p.x) > 1e6 || std::abs(p.y) > 1e6) {
-        throw Error("the homography sends the source's border to infinity: nothing to draw");
+      const cv::Vec3d q = h.H * cv::Vec3d(corner.x, corner.y, 1);
+      const cv::Point2d p(q[0] / q[2], q[1] / q[2]);
+      if (!(sense * q[2] > 0) || !std::isfinite(p.x) || !std::isfinite(p.y) || std::abs(p.x) > 1e6 ||
+          std::abs(p.y) > 1e6) {
+        throw Error("the homography sends the source's border behind its horizon or to infinity: nothing to draw");
       }
       outline.emplace_back(cvRound(p.x), cvRound(p.y));
     }

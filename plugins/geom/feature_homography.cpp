@@ -95,6 +95,11 @@ Homography feature_homography(const ImageFeatures& from, const ImageFeatures& to
     h.H = cv::Matx33d(refined);
   }
   h.H = h.H * (1.0 / h.H(2, 2));
+  h.inliers = 0;  // of the refined H
+  for (std::size_t i = 0; i < src.size(); ++i) {
+    const cv::Vec3d q = h.H * cv::Vec3d(src[i].x, src[i].y, 1);
+    h.inliers += std::hypot(q[0] / q[2] - dst[i].x, q[1] / q[2] - dst[i].y) <= settings.reprojection;
+  }
   if (std::string defect = homography_defect(h.H, cv::Rect2d(0, 0, from.size.width, from.size.height)); !defect.empty())
     throw Error("feature homography: " + defect + " (" + counts + ", " + std::to_string(h.inliers) + " inliers)");
   return h;

@@ -40,10 +40,11 @@ class FeatureHomographyStage final : public Stage {
 
   void process(Context& ctx) override {
     const cv::Mat& reference = ctx.in<Image>("reference").pixels;
-    // The reference is the same for every item: its features are found once per instance.
-    if (reference.data != reference_data_ || reference.size() != reference_features_.size) {
+    // A once-per-run reference is the same for every item: its features are found once per
+    // instance. Holding its pixels keeps their address from being reused by another image.
+    if (reference.data != reference_.data || reference.size() != reference_.size()) {
       reference_features_ = detect_features(reference, s_);
-      reference_data_ = reference.data;
+      reference_ = reference;
     }
     const ImageFeatures query = detect_features(ctx.in<Image>("image").pixels, s_);
     ctx.out("homography", feature_homography(reference_features_, query, s_));
@@ -51,7 +52,7 @@ class FeatureHomographyStage final : public Stage {
 
  private:
   FeatureSettings s_;
-  const std::uint8_t* reference_data_ = nullptr;
+  cv::Mat reference_;
   ImageFeatures reference_features_;
 };
 

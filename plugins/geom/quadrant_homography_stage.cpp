@@ -80,7 +80,7 @@ class QuadrantHomographyStage final : public Stage {
             "The warped shape's area against the reference's, either way, at most")
         .range(1.0, 1e6);
     c.param("max_anisotropy", &Settings::max_anisotropy, 4.0,
-            "Condition number of H's affine part (how much it squashes a direction), at most")
+            "Condition number of H's local linear map across the shape (how much it squashes a direction), at most")
         .range(1.0, 1e6);
     c.param("max_distortion", &Settings::max_distortion, 4.0,
             "Largest over smallest local area scale of H across the shape (perspective), at most")

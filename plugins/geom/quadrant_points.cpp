@@ -34,28 +34,28 @@ QuadrantPoints quadrant_points(const std::vector<cv::Point2f>& corners, cv::Poin
       return out;
     }
   }
-  // Four points no three of which are (nearly) on a line: each triangle at least 1 % of the
-  // square on the longest distance between them.
+  out.problem = four_points_problem(out.points);
+  return out;
+}
+
+std::string four_points_problem(const std::array<cv::Point2f, 4>& points) {
+  // No three (nearly) on a line: each triangle at least 1 % of the square on the longest
+  // distance between them.
   double spread = 0;
-  for (const cv::Point2f& a : out.points) {
-    for (const cv::Point2f& b : out.points) spread = std::max(spread, cv::norm(a - b));
+  for (const cv::Point2f& a : points) {
+    for (const cv::Point2f& b : points) spread = std::max(spread, cv::norm(a - b));
   }
-  if (spread < 2) {
-    out.problem = "the four corner points are repeated (all within 2 px)";
-    return out;
-  }
+  if (spread < 2) return "the four corner points are repeated (all within 2 px)";
   for (int skip = 0; skip < 4; ++skip) {
     cv::Point2f tri[3];
     for (int i = 0, n = 0; i < 4; ++i) {
-      if (i != skip) tri[n++] = out.points[static_cast<std::size_t>(i)];
+      if (i != skip) tri[n++] = points[static_cast<std::size_t>(i)];
     }
     const double twice_area = std::abs((tri[1] - tri[0]).cross(tri[2] - tri[0]));
-    if (twice_area < 0.02 * spread * spread) {
-      out.problem = "three of the four corner points are (nearly) collinear or repeated";
-      return out;
-    }
+    if (twice_area < 0.02 * spread * spread)
+      return "three of the four corner points are (nearly) collinear or repeated";
   }
-  return out;
+  return "";
 }
 
 void snap_to_extremes(QuadrantPoints& q, const std::vector<cv::Point>& outline, cv::Point2d centre, double radius) {

@@ -29,6 +29,9 @@ struct QuadrantPoints {
 
 QuadrantPoints quadrant_points(const std::vector<cv::Point2f>& corners, cv::Point2d centre, double axis_angle);
 
+// Why four match points give no homography (repeated, or three nearly on a line), or "".
+std::string four_points_problem(const std::array<cv::Point2f, 4>& points);
+
 // Each point moved to the outline pixel farthest from the centre within `radius` of it: a vertex
 // is the outline's local extreme, while Shi-Tomasi's response on a thin line peaks a pixel or two
 // inside it, by an amount that depends on the angle (so differently in the two views).

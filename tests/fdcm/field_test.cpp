@@ -51,6 +51,16 @@ TEST_P(FieldMatchesDefinition, AtEveryPixelAndChannel) {
   const Channels channels(fc.settings.channels, fc.size);
   const ChannelPixels edges = rasterize(random_segments(rng, fc.size, fc.segments, 5), fc.size, channels);
   const DirectionalField field(edges, fc.size, fc.settings);
+  // The portable x-major kernel gives the same sums as the AVX2 one (where this CPU runs that).
+  const bool allowed = allow_avx2_field_kernel(false);
+  const DirectionalField portable(edges, fc.size, fc.settings);
+  allow_avx2_field_kernel(allowed);
+  for (int c = 0; c < channels.count(); ++c) {
+    for (int y = -1; y < fc.size.height; ++y) {
+      for (int x = -1; x <= fc.size.width; ++x)
+        ASSERT_EQ(field.prefix(c, x, y), portable.prefix(c, x, y)) << "channel " << c << " at " << x << ", " << y;
+    }
+  }
   double worst = 0;
   for (int c = 0; c < channels.count(); ++c) {
     for (int y = 0; y < fc.size.height; ++y) {

@@ -156,7 +156,7 @@ TEST(Match, HalfTurnsAddEachAnglePlus180Once) {
   s.angle_from = 0, s.angle_to = 30, s.angle_step = 10;
   EXPECT_EQ(search_angles(s), (std::vector<double>{0, 10, 20, 30}));
   s.half_turn = true;
-  EXPECT_EQ(search_angles(s), (std::vector<double>{0, 10, 20, 30, 180, 190, 200, 210}));
+  EXPECT_EQ(search_angles(s), (std::vector<double>{0, 10, 20, 30, 180, -170, -160, -150}));
   s.angle_from = -180, s.angle_to = 180, s.angle_step = 90;  // a full turn already: nothing twice
   EXPECT_EQ(search_angles(s), (std::vector<double>{-180, -90, 0, 90, 180}));
 }
@@ -287,15 +287,23 @@ TEST(Match, BestPerTemplateIsEachTemplatesExhaustiveMinimum) {
         }
       }
     }
-    for (RowKernel kernel : {RowKernel::none, RowKernel::avx512}) {
+    const std::vector<RowKernel> kernels =
+        step == 2 ? std::vector{RowKernel::none, RowKernel::base, RowKernel::avx2, RowKernel::avx512}
+                  : std::vector{RowKernel::none};
+    for (RowKernel kernel : kernels) {
       limit_row_kernel(kernel);
-      SCOPED_TRACE("step " + std::to_string(step) + ", kernel " + to_string(row_kernel(step)));
+      const RowKernel used = row_kernel(step);
+      if (step == 2 && used != kernel) continue;  // not on this machine (SearchAtStep says which)
+      SCOPED_TRACE("step " + std::to_string(step) + ", kernel " + to_string(used));
       SearchScratch scratch;
-      const Detections found = search(native, edges, set, variants, s, scratch);
+      SearchStats stats;
+      const Detections found = search(native, edges, set, variants, s, scratch, &stats);
+      EXPECT_EQ(stats.kernel, used);
       ASSERT_EQ(found.per_template.size(), set.templates.size());
       for (std::size_t t = 0; t < want.size(); ++t) {
         ASSERT_FALSE(found.per_template[t].detections.empty()) << t;
-        EXPECT_NEAR(found.per_template[t].detections.front().cost, want[t], 1e-12) << t;
+        for (const Detection& d : found.per_template[t].detections)
+          EXPECT_NEAR(d.cost, want[t], 1e-12) << t << ": only placements at the best cost are reported";
       }
     }
   }

@@ -102,6 +102,14 @@ TEST(HomographyChecks, APlausibleViewChangePasses) {
   EXPECT_EQ(homography_problem(H, kBox, kBox, {}), "");
   EXPECT_EQ(homography_defect(H, kBox), "");
   EXPECT_EQ(homography_problem(H * -2.0, kBox, kBox, {}), "") << "H and a multiple of it are the same map";
+  // Orientation-preserving with a negative top-left entry: x' = (1000 - 0.5 x) / (1 - 0.0015 x)
+  // grows with x. Only the determinant, with w > 0 over the box, tells a mirror.
+  const cv::Matx33d far(-0.5, 0, 1000, 0, 1, 0, -0.0015, 0, 1);
+  const cv::Rect2d near_origin(0, 0, 200, 100);
+  EXPECT_EQ(homography_defect(far, near_origin), "");
+  HomographyLimits loose;
+  loose.max_area_ratio = loose.max_anisotropy = loose.max_distortion = 1e6;
+  EXPECT_EQ(homography_problem(far, near_origin, near_origin, loose), "");
 }
 
 TEST(HomographyChecks, EachDegenerateCaseIsNamed) {
@@ -112,7 +120,7 @@ TEST(HomographyChecks, EachDegenerateCaseIsNamed) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const Case cases[] = {
       {{1, 0, 0, 0, 1, 0, 0, nan, 1}, "not finite"},
-      {{1, 0, 0, 0, 1, 0, -0.005, 0, 1}, "horizon"},       // w = 0 at x = 200, inside the box
+      {{1, 0, 0, 0, 1, 0, -0.004, 0, 1}, "horizon"},       // w = 0 at x = 250, inside the box
       {{-1, 0, 500, 0, 1, 0, 0, 0, 1}, "mirrors"},         // a left-right flip
       {{1, 0, 0, 0, 0.2, 100, 0, 0, 1}, "squashes"},       // anisotropy 5
       {{3, 0, -300, 0, 3, -300, 0, 0, 1}, "blows up"},     // area ratio 9
