@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <opencv2/imgproc.hpp>
 #include <set>
 #include <sstream>
 #include <vp/error.hpp>
@@ -11,6 +12,7 @@
 #include <vp/image_files.hpp>
 
 #include "line_art.hpp"
+#include "thinning.hpp"
 
 namespace vp::fdcm {
 
@@ -75,12 +77,14 @@ YAML::Node load_yaml(const fs::path& file) {
   }
 }
 
-LineTemplate read_template(const fs::path& file, const TemplateLoadSettings& settings) {
+LineTemplate read_template(const fs::path& file, const TemplateLoadSettings& settings,
+                           std::vector<std::string>& warnings) {
   LineTemplate t;
   t.file = file.string();
   t.name = file.stem().string();
   if (!fs::is_regular_file(file)) fail(file, "no such file");
-  t.lines = lowercase_extension(file) == ".txt" ? read_segment_file(file) : read_image_template(file, settings);
+  t.lines =
+      lowercase_extension(file) == ".txt" ? read_segment_file(file) : read_image_template(file, settings, &warnings);
   if (t.lines.segments.empty()) fail(file, "has no line segments: nothing to match");
   return t;
 }
@@ -154,15 +158,47 @@ LineSet read_segment_file(const fs::path& file) {
   return lines;
 }
 
-LineSet read_image_template(const fs::path& file, const TemplateLoadSettings& settings) {
+LineSet read_image_template(const fs::path& file, const TemplateLoadSettings& settings,
+                            std::vector<std::string>* warnings) {
   const cv::Mat gray = decode_image_file(file.string(), ReadMode::grayscale);
   if (gray.empty()) fail(file, "is not a readable image");
   edges::LineArtSettings ink;
   ink.threshold = settings.ink_threshold;
-  const edges::LineArtResult art = edges::line_art_edges(gray, ink);
+  ink.thin = false;
+  const cv::Mat mask = edges::line_art_edges(gray, ink).map.edges;
+  // The ink's connected parts that are wider than a stroke somewhere are filled regions.
+  cv::Mat inside, labels;
+  cv::distanceTransform(mask, inside, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+  const int parts = cv::connectedComponents(mask, labels, 8, CV_32S);
+  std::vector<std::uint8_t> filled(static_cast<std::size_t>(parts), 0);
+  for (int y = 0; y < mask.rows; ++y) {
+    for (int x = 0; x < mask.cols; ++x) {
+      if (inside.at<float>(y, x) > kFilledRadius) filled[static_cast<std::size_t>(labels.at<int>(y, x))] = 1;
+    }
+  }
+  const int filled_parts = static_cast<int>(std::count(filled.begin() + 1, filled.end(), 1));
+  cv::Mat strokes = mask.clone(), regions = cv::Mat::zeros(mask.size(), CV_8U);
+  for (int y = 0; y < mask.rows; ++y) {
+    for (int x = 0; x < mask.cols; ++x) {
+      if (filled[static_cast<std::size_t>(labels.at<int>(y, x))] && mask.at<std::uint8_t>(y, x)) {
+        strokes.at<std::uint8_t>(y, x) = 0;
+        regions.at<std::uint8_t>(y, x) = 255;
+      }
+    }
+  }
+  cv::Mat lines_image = edges::zhang_suen_thinning(strokes);
+  if (filled_parts > 0) {
+    cv::Mat eroded;
+    cv::erode(regions, eroded, cv::Mat(), {-1, -1}, 1, cv::BORDER_CONSTANT, 0);
+    lines_image |= regions - eroded;  // each region's one-pixel outline
+    if (warnings != nullptr) {
+      warnings->push_back(file.string() + ": " + std::to_string(filled_parts) +
+                          " filled region(s) (a silhouette?) drawn as their outline, not thinned to a skeleton");
+    }
+  }
   LineSet lines;
   lines.size = gray.size();
-  lines.segments = lines::fit_lines(art.map.edges, settings.fit);
+  lines.segments = lines::fit_lines(lines_image, settings.fit);
   return lines;
 }
 
@@ -177,7 +213,7 @@ TemplateSet load_templates(const fs::path& path, const TemplateLoadSettings& set
     std::sort(files.begin(), files.end());
     if (files.empty()) fail(path, "the folder holds no template files (.txt segment files or images)");
     for (const fs::path& f : files) {
-      LineTemplate t = read_template(f, settings);
+      LineTemplate t = read_template(f, settings, set.warnings);
       apply_sidecar(t, f);
       set.templates.push_back(std::move(t));
     }
@@ -198,7 +234,7 @@ TemplateSet load_templates(const fs::path& path, const TemplateLoadSettings& set
         fail(path, "'file' must be a path (" + e.msg + ")", e.mark.line + 1);
       }
       if (file.is_relative()) file = path.parent_path() / file;
-      LineTemplate t = read_template(file, settings);
+      LineTemplate t = read_template(file, settings, set.warnings);
       apply_metadata(t, entry, path);
       set.templates.push_back(std::move(t));
     }
@@ -206,7 +242,7 @@ TemplateSet load_templates(const fs::path& path, const TemplateLoadSettings& set
   }
   if (!is_template_file(path))
     fail(path, "is neither a template file (.txt segments or an image), a folder, nor a .yaml/.json manifest");
-  LineTemplate t = read_template(path, settings);
+  LineTemplate t = read_template(path, settings, set.warnings);
   apply_sidecar(t, path);
   set.templates.push_back(std::move(t));
   return set;

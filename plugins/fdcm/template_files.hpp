@@ -26,7 +26,11 @@ TemplateSet load_templates(const std::filesystem::path& path, const TemplateLoad
 // One line-segment file. Throws vp::Error naming the file and line.
 LineSet read_segment_file(const std::filesystem::path& file);
 
-// One image template: its drawing's lines, fitted.
-LineSet read_image_template(const std::filesystem::path& file, const TemplateLoadSettings& settings);
+// One image template: its drawing's lines, fitted. Ink strokes are thinned to their centre lines;
+// a filled region (ink wider than kFilledRadius * 2 pixels somewhere, a silhouette) is outlined
+// instead, since its skeleton is no line the drawing has, and `warnings` (if given) says so.
+LineSet read_image_template(const std::filesystem::path& file, const TemplateLoadSettings& settings,
+                            std::vector<std::string>* warnings = nullptr);
+inline constexpr double kFilledRadius = 6.0;  // a stroke 8 px wide reaches 4·√2 at a square corner
 
 }  // namespace vp::fdcm

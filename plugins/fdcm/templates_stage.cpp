@@ -45,7 +45,9 @@ class TemplatesStage final : public Stage {
 
   void process(Context& ctx) override {
     const TemplateLoadSettings load{{s_.min_length, s_.max_gap, s_.tolerance}, s_.ink_threshold};
-    ctx.out("templates", load_templates(s_.path, load));
+    TemplateSet set = load_templates(s_.path, load);
+    for (const std::string& w : set.warnings) ctx.warn(w);
+    ctx.out("templates", std::move(set));
   }
 
  private:

@@ -109,6 +109,29 @@ TEST_F(TemplateFiles, TheInkThresholdKeepsLightLines) {
   EXPECT_NEAR(total_length(200), 2 * (60 + 100) + 60, 30) << "the rectangle and the line";
 }
 
+// A filled silhouette becomes its outline (its skeleton is no line of the drawing), with a
+// warning; strokes, even thick ones, are still thinned to their centre lines.
+TEST_F(TemplateFiles, AFilledSilhouetteIsOutlinedAndSaidSo) {
+  cv::Mat drawing(140, 100, CV_8UC1, cv::Scalar(255));
+  cv::rectangle(drawing, cv::Rect(20, 20, 60, 100), cv::Scalar(0), cv::FILLED);
+  cv::imwrite((dir_ / "solid.png").string(), drawing);
+  const TemplateSet solid = load_templates(dir_ / "solid.png", {});
+  double length = 0;
+  for (const LineSegment& s : solid.templates.at(0).lines.segments) length += s.length();
+  EXPECT_NEAR(length, 2 * (60 + 100), 25) << "the outline, not the skeleton (about 200 px)";
+  ASSERT_EQ(solid.warnings.size(), 1u);
+  EXPECT_NE(solid.warnings[0].find("solid.png: 1 filled region"), std::string::npos) << solid.warnings[0];
+
+  cv::Mat thick(140, 100, CV_8UC1, cv::Scalar(255));
+  cv::rectangle(thick, cv::Rect(20, 20, 60, 100), cv::Scalar(0), 5);  // strokes 7 px wide (OpenCV widens them)
+  cv::imwrite((dir_ / "thick.png").string(), thick);
+  const TemplateSet stroked = load_templates(dir_ / "thick.png", {});
+  length = 0;
+  for (const LineSegment& s : stroked.templates.at(0).lines.segments) length += s.length();
+  EXPECT_NEAR(length, 2 * (60 + 100), 25) << "one centre line per stroke, not both of its edges";
+  EXPECT_TRUE(stroked.warnings.empty());
+}
+
 TEST_F(TemplateFiles, FolderWithSidecarMetadata) {
   write("a.txt", "10 10\n1\n0 0 9 9\n");
   write("b.txt", "10 10\n1\n0 9 9 0\n");

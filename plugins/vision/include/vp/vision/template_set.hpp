@@ -26,7 +26,8 @@ struct LineTemplate {
 
 struct TemplateSet {
   std::vector<LineTemplate> templates;
-  std::string source;  // the folder, list or file they were loaded from
+  std::string source;                 // the folder, list or file they were loaded from
+  std::vector<std::string> warnings;  // what loading them noticed (a filled region outlined), file first
 };
 
 inline void to_json(const TemplateSet& set, JsonWriter& out) {
