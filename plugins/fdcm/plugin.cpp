@@ -8,4 +8,5 @@ VP_PLUGIN("fdcm", "0.1.0", "Fast directional chamfer matching of line templates 
   vp::fdcm::register_field(registrar);
   vp::fdcm::register_match(registrar);
   vp::fdcm::register_draw(registrar);
+  vp::fdcm::register_segment_file_writer(registrar);
 }

@@ -15,5 +15,6 @@ void register_templates(Registrar& r);
 void register_field(Registrar& r);
 void register_match(Registrar& r);
 void register_draw(Registrar& r);
+void register_segment_file_writer(Registrar& r);
 
 }  // namespace vp::fdcm

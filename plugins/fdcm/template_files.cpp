@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <opencv2/imgproc.hpp>
 #include <set>
@@ -156,6 +157,19 @@ LineSet read_segment_file(const fs::path& file) {
                               cv::Point2f(static_cast<float>(v[2]), static_cast<float>(v[3]))});
   }
   return lines;
+}
+
+std::string segment_file_text(const LineSet& lines) {
+  if (lines.size.width < 1 || lines.size.height < 1)
+    throw Error("a line set without an image size has no segment file");
+  std::string text = std::to_string(lines.size.width) + " " + std::to_string(lines.size.height) + "\n" +
+                     std::to_string(lines.segments.size()) + "\n";
+  char row[128];
+  for (const LineSegment& s : lines.segments) {
+    std::snprintf(row, sizeof row, "%.2f %.2f %.2f %.2f\n", s.a.x, s.a.y, s.b.x, s.b.y);
+    text += row;
+  }
+  return text;
 }
 
 LineSet read_image_template(const fs::path& file, const TemplateLoadSettings& settings,

@@ -26,6 +26,10 @@ TemplateSet load_templates(const std::filesystem::path& path, const TemplateLoad
 // One line-segment file. Throws vp::Error naming the file and line.
 LineSet read_segment_file(const std::filesystem::path& file);
 
+// The text of a line-segment file holding `lines` (the demo's format, which read_segment_file
+// reads back to the same segments within 0.005 px). Throws vp::Error for an empty image size.
+std::string segment_file_text(const LineSet& lines);
+
 // One image template: its drawing's lines, fitted. Ink strokes are thinned to their centre lines;
 // a filled region (ink wider than kFilledRadius * 2 pixels somewhere, a silhouette) is outlined
 // instead, since its skeleton is no line the drawing has, and `warnings` (if given) says so.

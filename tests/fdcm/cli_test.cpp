@@ -184,6 +184,39 @@ sinks:
   EXPECT_LT(found[0]["cost"].get<double>(), 0.06);  // 0.035 measured: the contour is the line's outer pixels
 }
 
+// A folder of drawings becomes a folder of segment-file templates, which fdcm.Templates loads.
+TEST(FdcmCli, DrawingsAreWrittenAsSegmentFileTemplates) {
+  Scratch dir;
+  fs::create_directories(dir / "drawings");
+  for (int i = 0; i < 3; ++i) {
+    cv::Mat drawing(120, 100, CV_8UC1, cv::Scalar(255));
+    cv::rectangle(drawing, cv::Rect(10 + 5 * i, 10, 60, 90 - 10 * i), cv::Scalar(0), 2);
+    cv::imwrite((dir / ("drawings/part" + std::to_string(i) + ".png")).string(), drawing);
+  }
+  std::ofstream(dir / "convert.yaml") << R"(vpipe: 1
+name: drawings_to_templates
+source: {type: io.ImageFolder, params: {dir: "${input}", mode: grayscale}}
+stages:
+  - {id: edges, type: edges.FromLineArt, in: {image: source.image}}
+  - {id: lines, type: lines.Fit, in: {edges: edges.edges}}
+sinks:
+  - {type: fdcm.SegmentFileWriter, in: {lines: lines.lines}, params: {dir: "${output}/templates"}}
+)";
+  Result r = vpipe({"run", (dir / "convert.yaml").string(), "-i", (dir / "drawings").string(), "-o",
+                    (dir / "out").string(), "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (int i = 0; i < 3; ++i) EXPECT_TRUE(fs::exists(dir / ("out/templates/part" + std::to_string(i) + ".txt")));
+  const std::string first = slurp(dir / "out/templates/part0.txt");
+  EXPECT_EQ(first.rfind("100 120\n", 0), 0u) << "width and height first: " << first;
+  // Back in as a template set: the demo pipeline loads the folder and matches every template.
+  Result back = vpipe({"run", pipeline_path("fdcm_demo.yaml"), "-i", (dir / "drawings").string(), "-o",
+                       (dir / "matched").string(), "--set", "template=" + (dir / "out/templates").string(), "--quiet"});
+  ASSERT_EQ(back.exit_code, 0) << back.err;
+  const auto records = read_jsonl(dir / "matched/results.jsonl");
+  ASSERT_EQ(records.size(), 3U);
+  EXPECT_EQ(records[0]["outputs"]["match"]["per_template"].size(), 3U) << "the three written templates";
+}
+
 TEST(FdcmCli, BadTemplatesAreErrorsNamingTheFile) {
   Scratch dir;
   write_house(dir.path());

@@ -132,6 +132,21 @@ TEST_F(TemplateFiles, AFilledSilhouetteIsOutlinedAndSaidSo) {
   EXPECT_TRUE(stroked.warnings.empty());
 }
 
+TEST_F(TemplateFiles, SegmentFilesWrittenReadBackTheSameSegments) {
+  LineSet lines;
+  lines.size = {321, 123};
+  lines.segments = {{{0.5f, 1.25f}, {320.f, 122.f}}, {{10.333f, 20.667f}, {11.f, 90.125f}}, {{7, 7}, {300, 7}}};
+  std::ofstream(dir_ / "written.txt") << segment_file_text(lines);
+  const LineSet back = read_segment_file(dir_ / "written.txt");
+  EXPECT_EQ(back.size, lines.size);
+  ASSERT_EQ(back.segments.size(), lines.segments.size());
+  for (std::size_t i = 0; i < lines.segments.size(); ++i) {
+    EXPECT_LE(cv::norm(back.segments[i].a - lines.segments[i].a), 0.0071) << i;
+    EXPECT_LE(cv::norm(back.segments[i].b - lines.segments[i].b), 0.0071) << i;
+  }
+  EXPECT_THROW((void)segment_file_text(LineSet{}), Error) << "no image size";
+}
+
 TEST_F(TemplateFiles, FolderWithSidecarMetadata) {
   write("a.txt", "10 10\n1\n0 0 9 9\n");
   write("b.txt", "10 10\n1\n0 9 9 0\n");
