@@ -19,5 +19,5 @@ target_include_directories(vp_fdcm_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(vp_fdcm_core PUBLIC vpipe vp_vision_types vp_lines_core vp_edges_core yaml-cpp TBB::tbb)
 vp_set_warnings(vp_fdcm_core)
 
-vp_plugin(fdcm SOURCES plugin.cpp templates_stage.cpp field_stage.cpp match_stage.cpp draw_stage.cpp
+vp_plugin(fdcm SOURCES plugin.cpp templates_stage.cpp templates_from_lines_stage.cpp field_stage.cpp match_stage.cpp draw_stage.cpp
   segment_file_writer.cpp LIBRARIES vp_fdcm_core)

@@ -12,6 +12,7 @@
 namespace vp::fdcm {
 
 void register_templates(Registrar& r);
+void register_templates_from_lines(Registrar& r);
 void register_field(Registrar& r);
 void register_match(Registrar& r);
 void register_draw(Registrar& r);

@@ -217,6 +217,57 @@ sinks:
   EXPECT_EQ(records[0]["outputs"]["match"]["per_template"].size(), 3U) << "the three written templates";
 }
 
+// A template made by a once-per-run chain of stages (a drawing read, its lines fitted) instead
+// of read from a file: it runs once per run and finds the house in the query.
+TEST(FdcmCli, ATemplateFromAChainOfStagesRunsOncePerRunAndMatches) {
+  Scratch dir;
+  write_house(dir.path());
+  cv::Mat drawing(70, 50, CV_8UC1, cv::Scalar(255));  // the house as a manual draws it: dark on white
+  const cv::Point o(4, 4);
+  for (const auto& [a, b] : std::vector<std::pair<cv::Point, cv::Point>>{{{0, 20}, {40, 20}},
+                                                                         {{40, 20}, {40, 60}},
+                                                                         {{40, 60}, {0, 60}},
+                                                                         {{0, 60}, {0, 20}},
+                                                                         {{0, 20}, {20, 0}},
+                                                                         {{20, 0}, {40, 20}},
+                                                                         {{15, 60}, {15, 40}}})
+    cv::line(drawing, o + a, o + b, cv::Scalar(0));
+  cv::imwrite((dir / "drawing.png").string(), drawing);
+  std::ofstream(dir / "chain.yaml") << R"(vpipe: 1
+name: template_chain
+source: {type: io.ImageFolder, params: {dir: "${input}", pattern: "*.pgm", mode: grayscale}}
+stages:
+  - {id: drawing, type: io.ImageFile, params: {path: ")" +
+                                           (dir / "drawing.png").string() + R"(", mode: grayscale}}
+  - {id: drawing_edges, type: edges.FromLineArt, in: {image: drawing.image}}
+  - {id: drawing_lines, type: lines.Fit, in: {edges: drawing_edges.edges}}
+  - {id: templates, type: fdcm.TemplatesFromLines, in: {lines: drawing_lines.lines}, params: {name: house, part: "7"}}
+  - {id: edges, type: edges.FromLineArt, in: {image: source.image}, params: {polarity: bright_lines, threshold: 0, thin: false}}
+  - {id: lines, type: lines.Fit, in: {edges: edges.edges}}
+  - {id: field, type: fdcm.Field, in: {lines: lines.lines}}
+  - id: match
+    type: fdcm.Match
+    in: {field: field.field, templates: templates.templates}
+    params: {template_scale: 1, scale_from: 0, scale_to: 0}
+sinks:
+  - {type: io.JsonLines, in: {match: match.detections}, params: {path: "${output}/results.jsonl"}}
+)";
+  Result r = vpipe({"run", (dir / "chain.yaml").string(), "-i", (dir / "in").string(), "-o", (dir / "out").string(),
+                    "--trace", (dir / "trace.json").string(), "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json trace = nlohmann::json::parse(slurp(dir / "trace.json"));
+  int runs = 0;
+  for (const nlohmann::json& e : trace["traceEvents"]) runs += e["name"] == "templates" && e["args"]["item"] == "(run)";
+  EXPECT_EQ(runs, 1) << "the template chain runs once per run";
+  const auto records = read_jsonl(dir / "out/results.jsonl");
+  ASSERT_EQ(records.size(), 1U);
+  const nlohmann::json& found = records[0]["outputs"]["match"]["detections"];
+  ASSERT_GE(found.size(), 1U) << records[0].dump();
+  EXPECT_EQ(found[0]["template"], "house");
+  EXPECT_NEAR(found[0]["x"].get<int>(), 60, 2) << "the box is the drawn lines' extent, where the query has them";
+  EXPECT_NEAR(found[0]["y"].get<int>(), 40, 2);
+}
+
 TEST(FdcmCli, BadTemplatesAreErrorsNamingTheFile) {
   Scratch dir;
   write_house(dir.path());
