@@ -10,5 +10,6 @@ void register_gaussian_blur(Registrar& r);
 void register_resize(Registrar& r);
 void register_threshold(Registrar& r);
 void register_stats(Registrar& r);
+void register_cut_out(Registrar& r);
 
 }  // namespace vp::image

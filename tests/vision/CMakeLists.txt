@@ -23,4 +23,4 @@ gtest_discover_tests(vp_vision_realdata_tests PROPERTIES LABELS realdata DISCOVE
 
 vp_test(vp_vision_cli_tests SOURCES stages_cli_test.cpp LABELS cli)
 target_include_directories(vp_vision_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
-add_dependencies(vp_vision_cli_tests vpipe_cli io edges contour shape vp_make_shapes)
+add_dependencies(vp_vision_cli_tests vpipe_cli io image edges contour shape vp_make_shapes)

@@ -268,5 +268,56 @@ TEST(EdgesContours, ValidateRunsTheStagesRules) {
   EXPECT_THAT(set.err, HasSubstr("<command line>: error: stage 'edges (edges.Canny)': parameter 'low': 200 is above"));
 }
 
+// image.CutOut: one colour's region of a page, cropped, the rest the background; a colour that is
+// not hex is a validation error, and a region the mask lacks fails the item with the colour.
+TEST(CutOut, ARegionOfAColourMaskIsCutOutOfThePage) {
+  Scratch dir;
+  fs::create_directories(dir / "in");
+  cv::Mat page(100, 150, CV_8UC1, cv::Scalar(200));
+  cv::line(page, {0, 50}, {149, 50}, cv::Scalar(0), 3);  // a line across both regions
+  cv::imwrite((dir / "in/page.png").string(), page);
+  cv::Mat mask(100, 150, CV_8UC3, cv::Scalar(0, 0, 0));
+  mask(cv::Rect(10, 20, 40, 60)).setTo(cv::Scalar(74, 255, 0));   // 00FF4A as BGR
+  mask(cv::Rect(80, 10, 50, 80)).setTo(cv::Scalar(0, 223, 255));  // FFDF00
+  cv::imwrite((dir / "mask.png").string(), mask);
+  auto pipeline = [&](const std::string& colour) {
+    std::ofstream(dir / "cut.yaml") << R"(vpipe: 1
+name: cut
+source: {type: io.ImageFolder, params: {dir: "${input}", mode: grayscale}}
+stages:
+  - {id: regions, type: io.ImageFile, params: {path: ")" +
+                                           (dir / "mask.png").string() + R"(", mode: color}}
+  - {id: drawing, type: image.CutOut, in: {image: source.image, mask: regions.image}, params: {colour: ")" +
+                                           colour + R"(", margin: 2, background: 255}}
+sinks:
+  - {type: io.JsonLines, in: {region: drawing.region}, params: {path: "${output}/results.jsonl"}}
+  - {type: io.ImageWriter, in: {image: drawing.image}, params: {dir: "${output}/cut"}}
+)";
+    fs::remove_all(dir / "out");
+    return vpipe(
+        {"run", (dir / "cut.yaml").string(), "-i", (dir / "in").string(), "-o", (dir / "out").string(), "--quiet"});
+  };
+  Result r = pipeline("#00FF4A");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json region = read_jsonl(dir / "out/results.jsonl").at(0)["outputs"]["region"];
+  EXPECT_EQ(region["x"], 8);
+  EXPECT_EQ(region["y"], 18);
+  EXPECT_EQ(region["width"], 44);
+  EXPECT_EQ(region["height"], 64);
+  EXPECT_EQ(region["pixels"], 40 * 60);
+  const cv::Mat cut = cv::imread((dir / "out/cut/page.png").string(), cv::IMREAD_GRAYSCALE);
+  ASSERT_EQ(cut.size(), cv::Size(44, 64));
+  EXPECT_EQ(cut.at<uchar>(1, 1), 255) << "the margin is background";
+  EXPECT_EQ(cut.at<uchar>(50 - 18, 20), 0) << "the line inside the region is kept";
+  EXPECT_EQ(cut.at<uchar>(10, 20), 200) << "the page inside the region is kept";
+
+  Result bad = pipeline("green");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_THAT(bad.err, HasSubstr("parameter 'colour': must be six hex digits"));
+  Result missing = pipeline("123456");
+  EXPECT_NE(missing.exit_code, 0);
+  EXPECT_THAT(slurp(dir / "out/results.jsonl"), HasSubstr("the mask has no pixel of the region 123456"));
+}
+
 }  // namespace
 }  // namespace vp::test
