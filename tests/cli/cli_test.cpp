@@ -92,7 +92,7 @@ TEST(Cli, PluginsListsLoadedAndRejectedWithVersionsAndFiles) {
   Result r = vpipe({"plugins"}, "VP_PLUGIN_PATH=" + quote(VP_TEST_BAD_PLUGINS));
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_THAT(r.out, HasSubstr("io 0.1.0  (ABI 2.0)"));
-  EXPECT_THAT(r.out, HasSubstr("stages:  image.GaussianBlur"));
+  EXPECT_THAT(r.out, HasSubstr("stages:  image.CutOut, image.GaussianBlur"));
   EXPECT_THAT(r.out, HasSubstr("    sources: io.ImageFolder\n    stages:  io.ImageFile\n    sinks:   io.ImageWriter, "
                                "io.JsonLines\n"))
       << "sources and sinks are not listed as stages";
