@@ -71,5 +71,55 @@ TEST(GeomCli, AMissingReferenceIsAValidationErrorNamingIt) {
   EXPECT_FALSE(fs::exists(dir / "out/results.jsonl"));
 }
 
+// geom.QuadrantHomography through the CLI: a part's outline seen from another view, its ray-cast
+// contour turned back onto the template's; the warped contour lands on the template's outline.
+TEST(GeomCli, TheQuadrantHomographyTurnsAViewBackOntoTheTemplate) {
+  Scratch dir;
+  fs::create_directories(dir / "in");
+  const std::vector<cv::Point> part = {{90, 120}, {330, 95}, {350, 230}, {110, 270}};
+  auto drawing = [](const std::vector<cv::Point>& outline) {
+    cv::Mat image(400, 480, CV_8UC1, cv::Scalar(255));
+    cv::polylines(image, outline, true, cv::Scalar(0), 2);
+    return image;
+  };
+  cv::imwrite((dir / "template.png").string(), drawing(part));
+  const cv::Matx33d view(0.95, 0.08, 15, -0.06, 1.02, 10, 0.0002, -0.0001, 1);
+  std::vector<cv::Point> seen;
+  for (const cv::Point& p : part) {
+    const cv::Vec3d q = view * cv::Vec3d(p.x, p.y, 1);
+    seen.emplace_back(cvRound(q[0] / q[2]), cvRound(q[1] / q[2]));
+  }
+  cv::imwrite((dir / "in/view.png").string(), drawing(seen));
+  std::ofstream(dir / "turn.yaml") << R"(vpipe: 1
+name: turn
+source: {type: io.ImageFolder, params: {dir: "${input}", mode: grayscale}}
+stages:
+  - {id: drawing, type: io.ImageFile, params: {path: ")" +
+                                          (dir / "template.png").string() + R"(", mode: grayscale}}
+  - {id: template_edges, type: edges.FromLineArt, in: {image: drawing.image}}
+  - {id: template_contour, type: contour.RayCast, in: {edges: template_edges.edges}}
+  - {id: edges, type: edges.FromLineArt, in: {image: source.image}}
+  - {id: contour, type: contour.RayCast, in: {edges: edges.edges}}
+  - {id: turn, type: geom.QuadrantHomography, in: {contour: contour.contour, reference: template_contour.contour}}
+sinks:
+  - {type: io.JsonLines, in: {homography: turn.homography, warped: turn.warped}, params: {path: "${output}/results.jsonl"}}
+)";
+  const Result r = vpipe(
+      {"run", (dir / "turn.yaml").string(), "-i", (dir / "in").string(), "-o", (dir / "out").string(), "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json record = read_jsonl(dir / "out/results.jsonl").at(0);
+  const nlohmann::json& h = record["outputs"]["homography"];
+  ASSERT_EQ(h["method"], "quadrant corners") << record.dump();
+  std::vector<double> H;
+  for (const auto& v : h["H"]) H.push_back(v.get<double>());
+  for (std::size_t k = 0; k < part.size(); ++k) {
+    const double x = seen[k].x, y = seen[k].y, w = H[6] * x + H[7] * y + H[8];
+    EXPECT_NEAR((H[0] * x + H[1] * y + H[2]) / w, part[k].x, 3.0) << "vertex " << k;
+    EXPECT_NEAR((H[3] * x + H[4] * y + H[5]) / w, part[k].y, 3.0) << "vertex " << k;
+  }
+  EXPECT_GT(record["outputs"]["warped"]["points"].get<int>(), 600) << "the warped contour, in the template's image";
+  EXPECT_EQ(record["outputs"]["warped"]["width"], 480);
+}
+
 }  // namespace
 }  // namespace vp::test
