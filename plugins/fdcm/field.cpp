@@ -246,32 +246,19 @@ VP_HOT void prefix_row(const Fixed* __restrict d, const Prefix* __restrict above
   for (int x = 0; x < width; ++x) out[x] = static_cast<Prefix>(d[x] + above[x - shift]);
 }
 
-// Prefix sums of an x-major channel, row by row: the predecessor of (x, y) is (x - sign, y - back[u])
-// (the same row or the one above, already summed). For the rows left below the blocks of 16.
-VP_HOT void prefix_rows_x_major(const ChannelLines& lines, const Fixed* __restrict d, std::size_t row_stride, int rows,
-                                Prefix* plane, std::ptrdiff_t stride, int y0, int width) {
+// Prefix sums of an x-major channel, row by row, over `rows` rows from y0 and the columns from
+// u_from on along the lines: the predecessor of (x, y) is (x - sign, y - back[u]) (the same row
+// or the one above, already summed). For what the vector kernels leave over: the rows below the
+// blocks of 16, and a block's last columns.
+VP_HOT void prefix_x_major_scalar(const ChannelLines& lines, const Fixed* __restrict d, std::size_t row_stride,
+                                  int rows, Prefix* plane, std::ptrdiff_t stride, int y0, int u_from, int width) {
   const int sign = lines.sign;
   for (int r = 0; r < rows; ++r) {
     const Fixed* row = d + static_cast<std::size_t>(r) * row_stride;
     Prefix* out = plane + static_cast<std::ptrdiff_t>(y0 + r) * stride;
-    for (int u = 0; u < width; ++u) {
+    for (int u = u_from; u < width; ++u) {
       const int x = sign > 0 ? u : width - 1 - u;
       out[x] = static_cast<Prefix>(row[x] + out[x - sign - lines.back[static_cast<std::size_t>(u)] * stride]);
-    }
-  }
-}
-
-// Prefix sums of an x-major channel for a block of 16 rows, columns u_from .. width - 1 along the
-// lines, one pixel at a time: the columns the vector kernels leave over.
-void prefix_columns_x_major(const ChannelLines& lines, const Fixed* d, std::size_t row_stride, Prefix* plane,
-                            std::ptrdiff_t stride, int y0, int u_from, int width) {
-  const int sign = lines.sign;
-  for (int u = u_from; u < width; ++u) {
-    const int x = sign > 0 ? u : width - 1 - u;
-    for (int r = 0; r < kXMajorRows; ++r) {
-      Prefix* out = plane + static_cast<std::ptrdiff_t>(y0 + r) * stride + x;
-      *out = static_cast<Prefix>(d[static_cast<std::size_t>(r) * row_stride + static_cast<std::size_t>(x)] +
-                                 out[-sign - lines.back[static_cast<std::size_t>(u)] * stride]);
     }
   }
 }
@@ -305,7 +292,7 @@ using Mask8 = simd::vec<std::int16_t, 16>;
 // the column, so the 16 rows advance together, as two vectors of 8 16-bit lanes (sums are modulo
 // 2^16 anyway). The previous column stays in registers: reading it back from memory right after
 // storing it, one row off, defeats store forwarding. Groups of 8 columns are transposed in from
-// the band's rows and back out to the plane's rows; prefix_columns_x_major sums the columns left over.
+// the band's rows and back out to the plane's rows; prefix_x_major_scalar sums the columns left over.
 void prefix_block_x_major_portable(const ChannelLines& lines, const Fixed* __restrict d, std::size_t row_stride,
                                    Prefix* plane, std::ptrdiff_t stride, int y0, int width) {
   const int sign = lines.sign;
@@ -337,7 +324,7 @@ void prefix_block_x_major_portable(const ChannelLines& lines, const Fixed* __res
     transpose8(bottom, rows);
     for (int r = 0; r < 8; ++r) simd::store(plane + static_cast<std::ptrdiff_t>(y0 + 8 + r) * stride + x_min, rows[r]);
   }
-  prefix_columns_x_major(lines, d, row_stride, plane, stride, y0, groups * 8, width);
+  prefix_x_major_scalar(lines, d, row_stride, kXMajorRows, plane, stride, y0, groups * 8, width);
 }
 
 std::atomic<bool> avx2_allowed{true};
@@ -350,7 +337,7 @@ void prefix_block_x_major(const ChannelLines& lines, const Fixed* d, std::size_t
   if (avx2 && avx2_allowed.load(std::memory_order_relaxed)) {
     const int summed =
         avx2::prefix_block_x_major(lines.sign, lines.back.data(), d, row_stride, plane, stride, y0, width);
-    prefix_columns_x_major(lines, d, row_stride, plane, stride, y0, summed, width);
+    prefix_x_major_scalar(lines, d, row_stride, kXMajorRows, plane, stride, y0, summed, width);
     return;
   }
 #endif
@@ -553,7 +540,8 @@ void DirectionalField::rebuild(const ChannelPixels& edges, cv::Size size) {
               int done = 0;
               for (; done + kXMajorRows <= rows; done += kXMajorRows)
                 prefix_block_x_major(lines, band_row(c, done), row_stride, plane, stride_, y0 + done, width);
-              prefix_rows_x_major(lines, band_row(c, done), row_stride, rows - done, plane, stride_, y0 + done, width);
+              prefix_x_major_scalar(lines, band_row(c, done), row_stride, rows - done, plane, stride_, y0 + done, 0,
+                                    width);
               continue;
             }
             for (int r = 0; r < rows; ++r) {

@@ -80,14 +80,11 @@ Homography feature_homography(const ImageFeatures& from, const ImageFeatures& to
   // Least squares and Levenberg-Marquardt over the inliers, then again over those within half
   // the threshold of that fit: the estimator's inliers still hold matches a pixel or two off.
   h.H = cv::Matx33d(H);
+  auto error_of = [&](std::size_t i) { return cv::norm(apply(h, src[i]) - cv::Point2d(dst[i])); };  // under h.H
   for (const double threshold : {settings.reprojection, settings.reprojection / 2}) {
     std::vector<cv::Point2f> fit_src, fit_dst;
     for (std::size_t i = 0; i < src.size(); ++i) {
-      const cv::Vec3d q = h.H * cv::Vec3d(src[i].x, src[i].y, 1);
-      if (std::hypot(q[0] / q[2] - dst[i].x, q[1] / q[2] - dst[i].y) <= threshold) {
-        fit_src.push_back(src[i]);
-        fit_dst.push_back(dst[i]);
-      }
+      if (error_of(i) <= threshold) fit_src.push_back(src[i]), fit_dst.push_back(dst[i]);
     }
     if (static_cast<int>(fit_src.size()) < settings.min_inliers) break;
     const cv::Mat refined = cv::findHomography(fit_src, fit_dst, 0);
@@ -96,10 +93,7 @@ Homography feature_homography(const ImageFeatures& from, const ImageFeatures& to
   }
   h.H = h.H * (1.0 / h.H(2, 2));
   h.inliers = 0;  // of the refined H
-  for (std::size_t i = 0; i < src.size(); ++i) {
-    const cv::Vec3d q = h.H * cv::Vec3d(src[i].x, src[i].y, 1);
-    h.inliers += std::hypot(q[0] / q[2] - dst[i].x, q[1] / q[2] - dst[i].y) <= settings.reprojection;
-  }
+  for (std::size_t i = 0; i < src.size(); ++i) h.inliers += error_of(i) <= settings.reprojection;
   if (std::string defect = homography_defect(h.H, cv::Rect2d(0, 0, from.size.width, from.size.height)); !defect.empty())
     throw Error("feature homography: " + defect + " (" + counts + ", " + std::to_string(h.inliers) + " inliers)");
   return h;

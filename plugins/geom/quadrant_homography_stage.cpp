@@ -17,11 +17,15 @@ namespace vp::geom {
 
 namespace {
 
-// The contour's pixels through H, in the reference's image (points that land outside it dropped).
+// The contour's pixels through H, in the reference's image (points that land outside it dropped),
+// row-major with one orientation per pixel, as a vp.Contour holds them.
 Contour warp_contour(const Contour& c, const Homography& h) {
-  Contour out;
-  out.size = h.to_size;
-  const cv::Rect bounds({0, 0}, out.size);
+  struct Warped {
+    cv::Point pixel;
+    float orientation;
+  };
+  std::vector<Warped> warped;
+  const cv::Rect bounds({0, 0}, h.to_size);
   const double tangent_step = 2.0;  // pixels along the tangent: where the orientation is read after warping
   for (std::size_t i = 0; i < c.points.size(); ++i) {
     const cv::Point2d p(c.points[i]);
@@ -32,24 +36,20 @@ Contour warp_contour(const Contour& c, const Homography& h) {
     double angle = std::atan2(b.y - a.y, b.x - a.x);
     if (angle < 0) angle += CV_PI;
     if (angle >= CV_PI) angle -= CV_PI;
-    out.points.push_back(pixel);
-    out.orientations.push_back(static_cast<float>(angle));
+    warped.push_back({pixel, static_cast<float>(angle)});
   }
-  // Row-major and one orientation per pixel, as a vp.Contour holds them.
-  std::vector<std::size_t> order(out.points.size());
-  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-    const cv::Point &p = out.points[a], &q = out.points[b];
-    return p.y != q.y ? p.y < q.y : p.x < q.x;
-  });
-  Contour sorted;
-  sorted.size = out.size;
-  for (std::size_t i : order) {
-    if (!sorted.points.empty() && sorted.points.back() == out.points[i]) continue;
-    sorted.points.push_back(out.points[i]);
-    sorted.orientations.push_back(out.orientations[i]);
+  auto row_major = [](const Warped& a, const Warped& b) {
+    return a.pixel.y != b.pixel.y ? a.pixel.y < b.pixel.y : a.pixel.x < b.pixel.x;
+  };
+  std::stable_sort(warped.begin(), warped.end(), row_major);
+  Contour out;
+  out.size = h.to_size;
+  for (const Warped& w : warped) {
+    if (!out.points.empty() && out.points.back() == w.pixel) continue;  // the first to land on a pixel keeps it
+    out.points.push_back(w.pixel);
+    out.orientations.push_back(w.orientation);
   }
-  return sorted;
+  return out;
 }
 
 class QuadrantHomographyStage final : public Stage {

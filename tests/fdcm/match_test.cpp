@@ -118,6 +118,18 @@ TEST(Match, VariantPixelsFollowTheTemplateSegments) {
 }
 
 // A query made of a template's own segments, moved: the template is found there at cost 0.
+// A query of `size` holding the template's segments placed as variant `v` places them, top-left at `at`.
+LineSet planted(const LineSet& t, const TemplateVariant& v, cv::Point at, cv::Size size) {
+  LineSet query;
+  query.size = size;
+  auto move = [&](cv::Point2f p) {
+    const cv::Vec2d q = v.to_placement * cv::Vec3d(p.x, p.y, 1);
+    return cv::Point2f(static_cast<float>(q[0] + at.x), static_cast<float>(q[1] + at.y));
+  };
+  for (const LineSegment& seg : t.segments) query.segments.push_back({move(seg.a), move(seg.b)});
+  return query;
+}
+
 TEST(Match, FindsAPlantedTemplateExactly) {
   LineSet t;
   t.size = {30, 60};
@@ -129,15 +141,7 @@ TEST(Match, FindsAPlantedTemplateExactly) {
   const Channels probe(60, {1, 1});
   const TemplateVariant v = make_variant(t, 0, 1.0, 1.0, 0.0, probe, 17);
   const cv::Point at(37, 21);
-  LineSet query;
-  query.size = {120, 100};
-  for (const LineSegment& seg : t.segments) {
-    auto move = [&](cv::Point2f p) {
-      const cv::Vec2d q = v.to_placement * cv::Vec3d(p.x, p.y, 1);
-      return cv::Point2f(static_cast<float>(q[0] + at.x), static_cast<float>(q[1] + at.y));
-    };
-    query.segments.push_back({move(seg.a), move(seg.b)});
-  }
+  const LineSet query = planted(t, v, at, {120, 100});
   const QueryEdges edges = QueryEdges::from_lines(query.segments, query.size);
   const FieldSettings fs{60, 30.0, 0.5};
   const DirectionalField field(edges.at_scale(1.0, Channels(60, query.size)), query.size, fs);
@@ -176,15 +180,7 @@ TEST(Match, MirroredAndHalfTurnedTemplatesAreFoundWhenAskedFor) {
   for (const Case c : {Case{true, 0.0}, Case{false, 180.0}}) {
     const TemplateVariant seen = make_variant(t, 0, 1.0, 1.0, c.angle, probe, 17, c.mirrored);
     const cv::Point at(31, 17);
-    LineSet query;
-    query.size = {120, 100};
-    for (const LineSegment& seg : t.segments) {
-      auto move = [&](cv::Point2f p) {
-        const cv::Vec2d q = seen.to_placement * cv::Vec3d(p.x, p.y, 1);
-        return cv::Point2f(static_cast<float>(q[0] + at.x), static_cast<float>(q[1] + at.y));
-      };
-      query.segments.push_back({move(seg.a), move(seg.b)});
-    }
+    const LineSet query = planted(t, seen, at, {120, 100});
     const QueryEdges edges = QueryEdges::from_lines(query.segments, query.size);
     const DirectionalField field(edges.at_scale(1.0, Channels(60, query.size)), query.size, {60, 30.0, 0.5});
     SearchSettings s;

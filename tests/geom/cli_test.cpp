@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "support/cli.hpp"
+#include "written_homography.hpp"
 
 namespace vp::test {
 namespace {
@@ -43,14 +44,12 @@ TEST(GeomCli, TheReferenceIsFoundAndBadQueriesFailTheirItemsOnly) {
   ASSERT_EQ(records.size(), 3u);
   ASSERT_EQ(records[0]["status"], "ok") << records[0].dump();
   const nlohmann::json& h = records[0]["outputs"]["homography"];
-  std::vector<double> H;
-  for (const auto& v : h["H"]) H.push_back(v.get<double>());
-  ASSERT_EQ(H.size(), 9u);
+  const Homography found = written_homography(h);
   for (const cv::Point2d c : {cv::Point2d(0, 0), cv::Point2d(300, 0), cv::Point2d(300, 220), cv::Point2d(0, 220)}) {
     const cv::Vec3d want = truth * cv::Vec3d(c.x, c.y, 1);
-    const double w = H[6] * c.x + H[7] * c.y + H[8];
-    EXPECT_NEAR((H[0] * c.x + H[1] * c.y + H[2]) / w, want[0] / want[2], 1.5) << "corner " << c;
-    EXPECT_NEAR((H[3] * c.x + H[4] * c.y + H[5]) / w, want[1] / want[2], 1.5) << "corner " << c;
+    const cv::Point2d got = apply(found, c);
+    EXPECT_NEAR(got.x, want[0] / want[2], 1.5) << "corner " << c;
+    EXPECT_NEAR(got.y, want[1] / want[2], 1.5) << "corner " << c;
   }
   EXPECT_EQ(h["method"], "akaze+magsac");
   EXPECT_TRUE(fs::exists(dir / "out/overlays/a_warped_homography.png"));
@@ -110,12 +109,11 @@ sinks:
   const nlohmann::json record = read_jsonl(dir / "out/results.jsonl").at(0);
   const nlohmann::json& h = record["outputs"]["homography"];
   ASSERT_EQ(h["method"], "quadrant corners") << record.dump();
-  std::vector<double> H;
-  for (const auto& v : h["H"]) H.push_back(v.get<double>());
+  const Homography turn = written_homography(h);
   for (std::size_t k = 0; k < part.size(); ++k) {
-    const double x = seen[k].x, y = seen[k].y, w = H[6] * x + H[7] * y + H[8];
-    EXPECT_NEAR((H[0] * x + H[1] * y + H[2]) / w, part[k].x, 3.0) << "vertex " << k;
-    EXPECT_NEAR((H[3] * x + H[4] * y + H[5]) / w, part[k].y, 3.0) << "vertex " << k;
+    const cv::Point2d back = apply(turn, cv::Point2d(seen[k]));
+    EXPECT_NEAR(back.x, part[k].x, 3.0) << "vertex " << k;
+    EXPECT_NEAR(back.y, part[k].y, 3.0) << "vertex " << k;
   }
   EXPECT_GT(record["outputs"]["warped"]["points"].get<int>(), 600) << "the warped contour, in the template's image";
   EXPECT_EQ(record["outputs"]["warped"]["width"], 480);

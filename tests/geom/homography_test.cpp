@@ -2,6 +2,7 @@
 // estimator; and the checks that tell a plausible H from a degenerate one.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <opencv2/imgproc.hpp>
 #include <vp/error.hpp>
 
@@ -62,8 +63,10 @@ TEST_P(FeatureHomographyRecovers, KnownWarpsWithinOnePixelAtTheCorners) {
     // Every corner within a pixel, but AKAZE's at the 0.7 shrink: its keypoints, found at other
     // octaves in the two images, sit apart by a fraction of a pixel (1.17 px at the corners).
     const bool akaze_shrink = s.features == Features::akaze && truth(0, 0) < 0.8;
-    EXPECT_LE(corner_error(h.H, truth, reference.size()), akaze_shrink ? 1.5 : 1.0)
-        << h.method << ", " << h.inliers << " inliers";
+    const double error = corner_error(h.H, truth, reference.size());
+    std::printf("%s, warp with scale %.2f: worst corner %.2f px, %d inliers\n", h.method.c_str(), truth(0, 0), error,
+                h.inliers);  // the figures docs/stages.md quotes
+    EXPECT_LE(error, akaze_shrink ? 1.5 : 1.0) << h.method << ", " << h.inliers << " inliers";
     EXPECT_GE(h.inliers, s.min_inliers);
     EXPECT_LE(h.inliers, h.matches);
     EXPECT_EQ(h.from_size, reference.size());

@@ -7,6 +7,7 @@
 
 #include "support/cli.hpp"
 #include "support/real_data.hpp"
+#include "written_homography.hpp"
 
 namespace vp::test {
 namespace {
@@ -23,20 +24,16 @@ TEST(GeomRealData, HomographyMapsTheBoxOntoTheSceneWithinThreePixelsOfTheLabels)
   const std::vector<nlohmann::json> records = read_jsonl(dir / "out/results.jsonl");
   ASSERT_EQ(records.size(), 1u);
   const nlohmann::json& h = records[0]["outputs"]["homography"];
-  ASSERT_EQ(h["H"].size(), 9u) << records[0].dump();
-  std::vector<double> H;
-  for (const auto& v : h["H"]) H.push_back(v.get<double>());
+  const Homography found = written_homography(h);
   EXPECT_GE(h["inliers"].get<int>(), 12);
   EXPECT_TRUE(fs::exists(dir / "out/overlays/box_in_scene_homography.png"));
 
   const YAML::Node labels = YAML::LoadFile(VP_SOURCE_DIR "/tests/geom/data/box_in_scene_points.yaml");
   double worst = 0;
   for (const YAML::Node& p : labels["points"]) {
-    const double x = p["reference"][0].as<double>(), y = p["reference"][1].as<double>();
-    const double w = H[6] * x + H[7] * y + H[8];
-    const double u = (H[0] * x + H[1] * y + H[2]) / w, v = (H[3] * x + H[4] * y + H[5]) / w;
-    const double error = std::hypot(u - p["scene"][0].as<double>(), v - p["scene"][1].as<double>());
-    EXPECT_LE(error, 3.0) << p["name"].as<std::string>() << " lands at (" << u << ", " << v << ")";
+    const cv::Point2d lands = apply(found, {p["reference"][0].as<double>(), p["reference"][1].as<double>()});
+    const double error = cv::norm(lands - cv::Point2d(p["scene"][0].as<double>(), p["scene"][1].as<double>()));
+    EXPECT_LE(error, 3.0) << p["name"].as<std::string>() << " lands at " << lands;
     worst = std::max(worst, error);
   }
   std::printf("box in scene: %s, %d inliers, worst labelled point %.2f px\n", h["method"].get<std::string>().c_str(),
