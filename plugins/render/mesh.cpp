@@ -1,0 +1,138 @@
+#include "mesh.hpp"
+
+#include <vtkAlgorithm.h>
+#include <vtkCallbackCommand.h>
+#include <vtkCellData.h>
+#include <vtkCleanPolyData.h>
+#include <vtkCommand.h>
+#include <vtkDataArray.h>
+#include <vtkExecutive.h>
+#include <vtkOBJReader.h>
+#include <vtkOBJWriter.h>
+#include <vtkPLYReader.h>
+#include <vtkPolyDataNormals.h>
+#include <vtkSTLReader.h>
+#include <vtkTriangleFilter.h>
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <vp/error.hpp>
+
+namespace vp::render {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// Collects what a VTK algorithm reports as errors instead of letting it print them.
+class ErrorCollector {
+ public:
+  explicit ErrorCollector(vtkAlgorithm* algorithm) {
+    callback_->SetClientData(this);
+    callback_->SetCallback([](vtkObject*, unsigned long, void* self, void* message) {
+      auto* collector = static_cast<ErrorCollector*>(self);
+      if (collector->text_.empty() && message != nullptr) collector->text_ = static_cast<const char*>(message);
+    });
+    // The executive reports the algorithm's failure again, on its own object.
+    for (vtkObject* source : {static_cast<vtkObject*>(algorithm), static_cast<vtkObject*>(algorithm->GetExecutive())}) {
+      source->AddObserver(vtkCommand::ErrorEvent, callback_);
+      source->AddObserver(vtkCommand::WarningEvent, callback_);
+    }
+  }
+  const std::string& text() const { return text_; }
+
+ private:
+  vtkNew<vtkCallbackCommand> callback_;
+  std::string text_;
+};
+
+std::string lower_extension(const std::string& path) {
+  std::string ext = fs::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  return ext;
+}
+
+template <class Reader>
+vtkSmartPointer<vtkPolyData> read_with(const std::string& path) {
+  vtkNew<Reader> reader;
+  ErrorCollector errors(reader);
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  vtkSmartPointer<vtkPolyData> surface = reader->GetOutput();
+  if (!errors.text().empty() && (surface == nullptr || surface->GetNumberOfPolys() == 0)) {
+    std::string why = errors.text();
+    while (!why.empty() && (why.back() == '\n' || why.back() == ' ')) why.pop_back();
+    throw Error("cannot read mesh '" + path + "': " + why.substr(why.rfind('\n') + 1));
+  }
+  return surface;
+}
+
+}  // namespace
+
+Mesh read_mesh(const std::string& path) {
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec)) throw Error("mesh file '" + path + "' does not exist");
+  const std::string ext = lower_extension(path);
+  vtkSmartPointer<vtkPolyData> surface;
+  if (ext == ".obj") {
+    surface = read_with<vtkOBJReader>(path);
+  } else if (ext == ".ply") {
+    surface = read_with<vtkPLYReader>(path);
+  } else if (ext == ".stl") {
+    surface = read_with<vtkSTLReader>(path);
+  } else {
+    throw Error("mesh file '" + path + "' is not .obj, .ply or .stl");
+  }
+  if (surface == nullptr || surface->GetNumberOfPolys() + surface->GetNumberOfStrips() == 0) {
+    throw Error("mesh file '" + path + "' holds no surface (no faces parsed): it is empty, corrupt or not a mesh");
+  }
+  try {
+    return prepare_mesh(surface, fs::path(path).stem().string());
+  } catch (const Error& e) {
+    throw Error("mesh file '" + path + "': " + e.what());
+  }
+}
+
+Mesh prepare_mesh(vtkSmartPointer<vtkPolyData> surface, std::string name) {
+  vtkNew<vtkTriangleFilter> triangles;
+  triangles->SetInputData(surface);
+  triangles->PassLinesOff();
+  triangles->PassVertsOff();
+  vtkNew<vtkCleanPolyData> clean;  // drops zero-area triangles and merges duplicate points
+  clean->SetInputConnection(triangles->GetOutputPort());
+  clean->ConvertPolysToLinesOff();
+  vtkNew<vtkPolyDataNormals> normals;
+  normals->SetInputConnection(clean->GetOutputPort());
+  normals->ComputeCellNormalsOn();
+  normals->ComputePointNormalsOff();
+  normals->SplittingOff();
+  normals->ConsistencyOff();  // keep the file's winding: a mesh with open seams must not be flipped
+  normals->Update();
+
+  Mesh mesh;
+  mesh.name = std::move(name);
+  mesh.triangles = normals->GetOutput();
+  if (mesh.triangles->GetNumberOfPolys() == 0) throw Error("the surface has no triangle with an area");
+  double b[6];
+  mesh.triangles->GetBounds(b);
+  for (double v : b) {
+    if (!std::isfinite(v)) throw Error("the surface has a vertex that is not a finite number");
+  }
+  mesh.centre = {(b[0] + b[1]) / 2, (b[2] + b[3]) / 2, (b[4] + b[5]) / 2};
+  mesh.radius =
+      0.5 * std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) + (b[5] - b[4]) * (b[5] - b[4]));
+  if (!(mesh.radius > 0)) throw Error("the surface has no extent (all its vertices are one point)");
+  return mesh;
+}
+
+void write_obj(const Mesh& mesh, const std::string& path) {
+  vtkNew<vtkOBJWriter> writer;
+  ErrorCollector errors(writer);
+  writer->SetInputData(mesh.triangles);
+  writer->SetFileName(path.c_str());
+  if (writer->Write() != 1 || !errors.text().empty()) {
+    throw Error("cannot write mesh '" + path + "'" + (errors.text().empty() ? "" : ": " + errors.text()));
+  }
+}
+
+}  // namespace vp::render

@@ -1,0 +1,30 @@
+#pragma once
+// A part's surface as the renderer draws it: triangles with one normal per triangle (so that a
+// flat face is one colour in the normal pass, and a crease is a colour change), and the bounding
+// sphere the cameras look at.
+#include <vtkPolyData.h>
+#include <vtkSmartPointer.h>
+#include <Eigen/Core>
+#include <string>
+
+namespace vp::render {
+
+struct Mesh {
+  vtkSmartPointer<vtkPolyData> triangles;            // with cell normals ("Normals")
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();  // of the bounding box
+  double radius = 0;                                 // of the bounding sphere about `centre`
+  std::string name;                                  // the file's stem, or the generator's name
+};
+
+// Reads an OBJ, PLY or STL file (by extension). Throws vp::Error naming the file when it does
+// not exist, has another extension, does not parse, or holds no surface.
+Mesh read_mesh(const std::string& path);
+
+// Triangulates `surface`, computes its cell normals and its bounding sphere. Throws when it has no
+// triangle with an area.
+Mesh prepare_mesh(vtkSmartPointer<vtkPolyData> surface, std::string name);
+
+// Writes the mesh as OBJ (what the kit generator ships); throws naming the file on failure.
+void write_obj(const Mesh& mesh, const std::string& path);
+
+}  // namespace vp::render

@@ -1,0 +1,21 @@
+#pragma once
+// A photo-like image of a shaded view: the part over a background (plain, or cluttered with random
+// shapes and a lighting gradient, out of focus), with sensor noise. Deterministic for a seed.
+#include <cstdint>
+#include <opencv2/core.hpp>
+
+#include "offscreen_renderer.hpp"
+
+namespace vp::render {
+
+struct PhotoStyle {
+  bool clutter = true;      // false: a plain light background
+  int clutter_shapes = 25;  // shapes in a cluttered background
+  double noise = 3;         // standard deviation of the added Gaussian noise, grey levels
+  std::uint64_t seed = 1;
+};
+
+// CV_8UC3 BGR. `view.shaded` must have been rendered.
+cv::Mat photo(const RenderedView& view, const PhotoStyle& style);
+
+}  // namespace vp::render

@@ -1,0 +1,14 @@
+# The renderer's kernels: cameras, mesh files, and renders of a cube at known poses. They need an X
+# server: the whole program runs under one `xvfb-run -a` when there is one (CI installs xvfb);
+# without xvfb-run or a DISPLAY the render cases skip, saying why (and fail when CI is set).
+add_executable(vp_render_tests render_test.cpp mesh_test.cpp)
+target_link_libraries(vp_render_tests PRIVATE vp_render_core GTest::gtest GTest::gtest_main)
+target_compile_definitions(vp_render_tests PRIVATE VP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+vp_set_warnings(vp_render_tests)
+find_program(VP_XVFB_RUN xvfb-run)
+if(VP_XVFB_RUN)
+  add_test(NAME vp_render_tests COMMAND ${VP_XVFB_RUN} -a $<TARGET_FILE:vp_render_tests>)
+else()
+  add_test(NAME vp_render_tests COMMAND vp_render_tests)
+endif()
+set_tests_properties(vp_render_tests PROPERTIES LABELS "unit;render")

@@ -1,0 +1,127 @@
+// Mesh files (every bad file a clear error naming it), viewpoint lists and look-at cameras.
+#include <gtest/gtest.h>
+
+#include <vtkCubeSource.h>
+#include <Eigen/Core>
+#include <Eigen/LU>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <vp/error.hpp>
+
+#include "camera.hpp"
+#include "mesh.hpp"
+
+namespace vp::render {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path scratch(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("vp_render_mesh_test_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  return dir / name;
+}
+
+void write(const fs::path& path, const std::string& bytes) { std::ofstream(path, std::ios::binary) << bytes; }
+
+std::string error_of(const fs::path& path) {
+  try {
+    read_mesh(path.string());
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(MeshFile, BadFilesAreErrorsNamingTheFile) {
+  const fs::path missing = scratch("missing.obj");
+  EXPECT_NE(error_of(missing).find("missing.obj' does not exist"), std::string::npos) << error_of(missing);
+
+  const fs::path text = scratch("part.txt");
+  write(text, "v 0 0 0\n");
+  EXPECT_NE(error_of(text).find("is not .obj, .ply or .stl"), std::string::npos) << error_of(text);
+
+  for (const char* name : {"garbage.obj", "garbage.ply", "garbage.stl", "empty.obj"}) {
+    const fs::path bad = scratch(name);
+    write(bad, std::string(name) == "empty.obj" ? "" : "solid nonsense \x01\x02\x03 not a mesh at all\n");
+    const std::string message = error_of(bad);
+    EXPECT_NE(message.find(name), std::string::npos) << message;
+    EXPECT_FALSE(message.empty()) << name << " was read as a mesh";
+  }
+
+  // Faces whose vertices are all one point have no area.
+  const fs::path flat = scratch("point.obj");
+  write(flat, "v 1 1 1\nv 1 1 1\nv 1 1 1\nf 1 2 3\n");
+  EXPECT_NE(error_of(flat).find("point.obj"), std::string::npos) << error_of(flat);
+}
+
+TEST(MeshFile, WrittenCubeReadsBackWithItsBoundingSphere) {
+  vtkNew<vtkCubeSource> cube;
+  cube->SetXLength(2);
+  cube->SetYLength(4);
+  cube->SetZLength(4);
+  cube->SetCenter(1, 2, 3);
+  cube->Update();
+  const Mesh made = prepare_mesh(cube->GetOutput(), "cube");
+  const fs::path file = scratch("cube.obj");
+  write_obj(made, file.string());
+  const Mesh read = read_mesh(file.string());
+  EXPECT_EQ(read.name, "cube");
+  EXPECT_EQ(read.triangles->GetNumberOfPolys(), 12);
+  EXPECT_NEAR(read.radius, 3.0, 1e-6);  // half the diagonal of 2 x 4 x 4
+  EXPECT_NEAR((read.centre - Eigen::Vector3d(1, 2, 3)).norm(), 0, 1e-6);
+}
+
+TEST(Viewpoints, ParseAndRejectWithTheEntry) {
+  const std::vector<Viewpoint> v = parse_viewpoints("30,25; 120 , 25, 10 ;0,90");
+  ASSERT_EQ(v.size(), 3u);
+  EXPECT_DOUBLE_EQ(v[1].theta, 120);
+  EXPECT_DOUBLE_EQ(v[1].psi, 10);
+  EXPECT_DOUBLE_EQ(v[2].phi, 90);
+  EXPECT_THROW(parse_viewpoints(""), Error);
+  EXPECT_THROW(parse_viewpoints("30"), Error);
+  EXPECT_THROW(parse_viewpoints("30,x"), Error);
+  EXPECT_THROW(parse_viewpoints("1,2,3,4"), Error);
+  try {
+    parse_viewpoints("30,25; 40,2q");
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("40,2q"), std::string::npos) << e.what();
+  }
+}
+
+Eigen::Vector2d project(const Camera& c, const Eigen::Vector3d& X) {
+  const Eigen::Vector3d p = c.K * (c.R * X + c.t);
+  return p.head<2>() / p.z();
+}
+
+TEST(LookAt, LooksAtTheCentreWithTheModelsUpUp) {
+  const Eigen::Vector3d centre(1, -2, 0.5);
+  for (const Viewpoint v : {Viewpoint{0, 0, 0}, Viewpoint{75, 30, 0}, Viewpoint{200, -20, 0}, Viewpoint{10, 90, 0}}) {
+    const Camera c = look_at(centre, v, 5, 300, 400, 300);
+    EXPECT_NEAR((c.R * c.R.transpose() - Eigen::Matrix3d::Identity()).norm(), 0, 1e-12);
+    EXPECT_NEAR(c.R.determinant(), 1, 1e-12);
+    EXPECT_NEAR((c.centre() - centre).norm(), 5, 1e-9);
+    EXPECT_NEAR((project(c, centre) - Eigen::Vector2d(200, 150)).norm(), 0, 1e-9);
+    if (v.phi < 89) {  // a point above the centre is higher in the image (smaller y)
+      EXPECT_LT(project(c, centre + Eigen::Vector3d(0, 0, 0.1)).y(), 150);
+    }
+  }
+  // The camera at θ = 0, φ = 0 sits on the +x axis; at φ = 90 above.
+  EXPECT_NEAR((look_at(centre, {0, 0, 0}, 5, 300, 400, 300).centre() - centre - Eigen::Vector3d(5, 0, 0)).norm(), 0,
+              1e-9);
+  EXPECT_NEAR((look_at(centre, {0, 90, 0}, 5, 300, 400, 300).centre() - centre - Eigen::Vector3d(0, 0, 5)).norm(), 0,
+              1e-9);
+  // A roll of ψ turns the image about the principal point.
+  const Camera upright = look_at(centre, {40, 20, 0}, 5, 300, 400, 300);
+  const Camera rolled = look_at(centre, {40, 20, 90}, 5, 300, 400, 300);
+  const Eigen::Vector3d above = centre + Eigen::Vector3d(0, 0, 0.5);
+  const Eigen::Vector2d a = project(upright, above) - Eigen::Vector2d(200, 150);
+  const Eigen::Vector2d b = project(rolled, above) - Eigen::Vector2d(200, 150);
+  EXPECT_NEAR(a.norm(), b.norm(), 1e-9);
+  EXPECT_NEAR(a.dot(b), 0, 1e-6 * a.squaredNorm());
+}
+
+}  // namespace
+}  // namespace vp::render
