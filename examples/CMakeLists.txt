@@ -5,3 +5,10 @@ set_target_properties(vp_make_shapes PROPERTIES INSTALL_RPATH "$ORIGIN/${VP_LIB_
 vp_set_warnings(vp_make_shapes)
 install(TARGETS vp_make_shapes RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # examples/custom_matcher is built out of tree against an installed vpipe (see its README).
+
+# vp_make_kit: the part kit (meshes) the detection demo renders and runs on.
+add_executable(vp_make_kit make_kit.cpp)
+target_link_libraries(vp_make_kit PRIVATE vp_render_core)
+set_target_properties(vp_make_kit PROPERTIES INSTALL_RPATH "$ORIGIN/${VP_LIB_RELDIR}")
+vp_set_warnings(vp_make_kit)
+install(TARGETS vp_make_kit RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

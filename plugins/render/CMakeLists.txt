@@ -1,6 +1,6 @@
 # The renderer: VTK 9 offscreen (through GLX, so under an X server such as xvfb-run). Its kernels are
 # a library of their own so that tests and the kit generator call them directly.
-find_package(VTK 9 REQUIRED COMPONENTS CommonCore CommonDataModel FiltersCore FiltersGeneral FiltersModeling
+find_package(VTK 9 REQUIRED COMPONENTS CommonComputationalGeometry CommonCore CommonDataModel FiltersCore FiltersGeneral FiltersModeling
   FiltersSources IOGeometry IOPLY RenderingCore RenderingOpenGL2)
 find_package(X11 REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)

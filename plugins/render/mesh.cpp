@@ -106,7 +106,7 @@ Mesh prepare_mesh(vtkSmartPointer<vtkPolyData> surface, std::string name) {
   normals->ComputeCellNormalsOn();
   normals->ComputePointNormalsOff();
   normals->SplittingOff();
-  normals->ConsistencyOff();  // keep the file's winding: a mesh with open seams must not be flipped
+  normals->ConsistencyOff();  // the file's winding is kept: the normal pass turns each triangle to the camera
   normals->Update();
 
   Mesh mesh;
@@ -126,13 +126,18 @@ Mesh prepare_mesh(vtkSmartPointer<vtkPolyData> surface, std::string name) {
 }
 
 void write_obj(const Mesh& mesh, const std::string& path) {
+  const std::string partial = path + ".partial";  // renamed once whole, so no half file looks complete
   vtkNew<vtkOBJWriter> writer;
   ErrorCollector errors(writer);
   writer->SetInputData(mesh.triangles);
-  writer->SetFileName(path.c_str());
+  writer->SetFileName(partial.c_str());
+  std::error_code ec;
   if (writer->Write() != 1 || !errors.text().empty()) {
+    fs::remove(partial, ec);
     throw Error("cannot write mesh '" + path + "'" + (errors.text().empty() ? "" : ": " + errors.text()));
   }
+  fs::rename(partial, path, ec);
+  if (ec) throw Error("cannot write mesh '" + path + "': " + ec.message());
 }
 
 }  // namespace vp::render

@@ -4,11 +4,13 @@
 
 #include <vtkActor.h>
 #include <vtkCamera.h>
+#include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
 #include <vtkFloatArray.h>
 #include <vtkLight.h>
 #include <vtkNew.h>
+#include <vtkPoints.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkPolyDataNormals.h>
 #include <vtkProperty.h>
@@ -64,18 +66,28 @@ void place(vtkCamera& vtk, const Camera& camera, const Mesh& mesh) {
   vtk.SetClippingRange(near, std::max(along + 1.05 * mesh.radius, near * 1.01));
 }
 
-// The mesh's triangles coloured by their normals in the camera's frame.
+// The mesh's triangles coloured by their normals in the camera's frame, each turned to face the
+// camera: a file's winding need not be consistent, and a flat face must stay one colour.
 vtkSmartPointer<vtkPolyData> normal_coloured(const Mesh& mesh, const Camera& camera) {
   vtkDataArray* normals = mesh.triangles->GetCellData()->GetNormals();
+  vtkPoints* points = mesh.triangles->GetPoints();
+  vtkCellArray* triangles = mesh.triangles->GetPolys();
+  const Eigen::Vector3d eye = camera.centre();
   vtkNew<vtkUnsignedCharArray> colours;
   colours->SetNumberOfComponents(3);
   colours->SetNumberOfTuples(normals->GetNumberOfTuples());
-  for (vtkIdType i = 0; i < normals->GetNumberOfTuples(); ++i) {
-    double n[3];
-    normals->GetTuple(i, n);
-    const Eigen::Vector3d nc = camera.R * Eigen::Vector3d(n[0], n[1], n[2]);
-    for (int k = 0; k < 3; ++k)
-      colours->SetValue(3 * i + k, static_cast<unsigned char>(std::lround((nc[k] + 1) * 127.5)));
+  vtkIdType cell = 0, count = 0;
+  const vtkIdType* ids = nullptr;
+  for (triangles->InitTraversal(); triangles->GetNextCell(count, ids); ++cell) {
+    double n[3], p[3];
+    normals->GetTuple(cell, n);
+    points->GetPoint(ids[0], p);
+    Eigen::Vector3d normal(n[0], n[1], n[2]);
+    if (normal.dot(Eigen::Vector3d(p[0], p[1], p[2]) - eye) > 0) normal = -normal;
+    const Eigen::Vector3d nc = camera.R * normal;
+    for (int k = 0; k < 3; ++k) {
+      colours->SetValue(3 * cell + k, static_cast<unsigned char>(std::lround((nc[k] + 1) * 127.5)));
+    }
   }
   vtkNew<vtkPolyData> coloured;
   coloured->ShallowCopy(mesh.triangles);

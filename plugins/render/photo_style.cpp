@@ -7,7 +7,8 @@ namespace vp::render {
 namespace {
 
 cv::Mat background(cv::Size size, const PhotoStyle& style, cv::RNG& rng) {
-  const cv::Scalar base(rng.uniform(150, 235), rng.uniform(150, 235), rng.uniform(150, 235));
+  const double grey = rng.uniform(130.0, 215.0);  // a table or floor, tinted
+  const cv::Scalar base(grey + rng.uniform(-20, 20), grey + rng.uniform(-20, 20), grey + rng.uniform(-20, 20));
   cv::Mat out(size, CV_8UC3, base);
   if (!style.clutter) return out;
   // A gradient, as from a lamp to one side.
@@ -20,7 +21,10 @@ cv::Mat background(cv::Size size, const PhotoStyle& style, cv::RNG& rng) {
     }
   }
   for (int i = 0; i < style.clutter_shapes; ++i) {
-    const cv::Scalar colour(rng.uniform(40, 250), rng.uniform(40, 250), rng.uniform(40, 250));
+    // Things on a table: of the table's hue, within ±contrast of its brightness.
+    const double shift = rng.uniform(-style.contrast, style.contrast);
+    const cv::Scalar colour =
+        base + cv::Scalar(shift + rng.uniform(-15, 15), shift + rng.uniform(-15, 15), shift + rng.uniform(-15, 15));
     const cv::Point a(rng.uniform(0, size.width), rng.uniform(0, size.height));
     const int extent = rng.uniform(size.width / 20 + 2, size.width / 4 + 3);
     switch (rng.uniform(0, 3)) {
@@ -37,7 +41,7 @@ cv::Mat background(cv::Size size, const PhotoStyle& style, cv::RNG& rng) {
                  colour, rng.uniform(1, 4));
     }
   }
-  cv::GaussianBlur(out, out, {0, 0}, 2.0);  // out of focus behind the part
+  cv::GaussianBlur(out, out, {0, 0}, 2.5);  // out of focus behind the part
   cv::Mat lit;
   out.convertTo(lit, CV_32FC3);
   cv::Mat ramp3;

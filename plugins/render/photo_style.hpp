@@ -10,7 +10,8 @@ namespace vp::render {
 
 struct PhotoStyle {
   bool clutter = true;      // false: a plain light background
-  int clutter_shapes = 25;  // shapes in a cluttered background
+  int clutter_shapes = 12;  // shapes in a cluttered background
+  double contrast = 60;     // their largest difference in brightness from the background, grey levels
   double noise = 3;         // standard deviation of the added Gaussian noise, grey levels
   std::uint64_t seed = 1;
 };

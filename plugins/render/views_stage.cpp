@@ -47,6 +47,8 @@ class Views final : public Stage {
     double crease_angle = 30, depth_jump = 0.02;
     int line_width = 2;
     bool clutter = true;
+    int clutter_shapes = 12;
+    double contrast = 60;
     double noise = 3, jitter = 0;
     int seed = 1;
   };
@@ -85,6 +87,10 @@ class Views final : public Stage {
         .range(0.0001, 10);
     c.param("line_width", &Settings::line_width, 2, "Drawing: line width, pixels").range(1, 20);
     c.param("clutter", &Settings::clutter, true, "Photo: a cluttered background (else a plain one)");
+    c.param("clutter_shapes", &Settings::clutter_shapes, 12, "Photo: shapes in a cluttered background").range(0, 10000);
+    c.param("contrast", &Settings::contrast, 60.0,
+            "Photo: the clutter's largest difference in brightness from the background, grey levels")
+        .range(0, 255);
     c.param("noise", &Settings::noise, 3.0, "Photo: sensor noise, standard deviation in grey levels").range(0, 100);
     c.param("jitter", &Settings::jitter, 0.0, "Random change of each viewpoint's angles, up to this many degrees")
         .range(0, 180);
@@ -135,7 +141,7 @@ class Views final : public Stage {
       const RenderedView view = renderer_->render(mesh, camera, photo_style ? &lighting : nullptr);
       Image image;
       if (photo_style) {
-        image.pixels = photo(view, {s_.clutter, 25, s_.noise, rng()});
+        image.pixels = photo(view, {s_.clutter, s_.clutter_shapes, s_.contrast, s_.noise, rng()});
       } else {
         image.pixels = line_drawing(view, {s_.crease_angle, s_.depth_jump, s_.line_width});
       }

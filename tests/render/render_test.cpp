@@ -129,7 +129,8 @@ TEST(Render, PhotosAreReproducibleBySeed) {
   const RenderedView view = renderer->render(cube, camera, &light);
   ASSERT_FALSE(view.shaded.empty());
   // Lit faces: the three visible faces differ in brightness.
-  const cv::Mat a = photo(view, {true, 25, 3, 7}), b = photo(view, {true, 25, 3, 7}), c = photo(view, {true, 25, 3, 8});
+  const cv::Mat a = photo(view, {true, 12, 60, 3, 7}), b = photo(view, {true, 12, 60, 3, 7}),
+                c = photo(view, {true, 12, 60, 3, 8});
   EXPECT_EQ(cv::norm(a, b, cv::NORM_INF), 0);
   EXPECT_GT(cv::norm(a, c, cv::NORM_L1), 0);
   // The part is drawn where the mask is: its pixels are the shaded view's, up to the noise.
