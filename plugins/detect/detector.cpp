@@ -1,0 +1,269 @@
+#include "detector.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numeric>
+#include <opencv2/imgproc.hpp>
+#include <vp/error.hpp>
+
+namespace vp::detect {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double ms_since(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+// A small similarity about a frame's centre: the local search's step.
+struct Nudge {
+  double dx = 0, dy = 0, angle = 0, log_scale = 0;
+
+  [[nodiscard]] cv::Matx33d matrix(cv::Point2d c) const {
+    const double s = std::exp(log_scale), ca = std::cos(angle) * s, sa = std::sin(angle) * s;
+    return {ca, -sa, c.x + dx - (ca * c.x - sa * c.y), sa, ca, c.y + dy - (sa * c.x + ca * c.y), 0, 0, 1};
+  }
+};
+
+// Two shapes in their frames and a map M from the query's frame into the template's: the query's
+// points mapped once (their tangents exactly), the template's points with their tangents as the
+// query's frame sees them. A nudge D in the template's frame then costs lookups only.
+class Pairing {
+ public:
+  Pairing(const ShapeFrame& query, const ShapeFrame& templ, const cv::Matx33d& M)
+      : query_(query), templ_(templ), M_(M), M_inv_(M.inv()) {
+    query_in_template_ = map_points(query.points(), M);
+    template_seen_from_query_.points = templ.points().points;
+    template_seen_from_query_.orientations = map_points(templ.points(), M_inv_).orientations;
+    const double det = M(0, 0) * M(1, 1) - M(0, 1) * M(1, 0);
+    turn_sense_ = det < 0 ? 1.0 : -1.0;
+  }
+
+  // The chamfer cost both ways, the query's frame nudged by D within the template's.
+  [[nodiscard]] double cost(const Nudge& n) const {
+    const cv::Matx33d D = n.matrix(templ_.centre());
+    const double forward = directional_cost(query_in_template_, D, n.angle, templ_.field());
+    const double backward =
+        directional_cost(template_seen_from_query_, M_inv_ * D.inv(), turn_sense_ * n.angle, query_.field());
+    return 0.5 * (forward + backward);
+  }
+
+  // Coordinate descent over the nudge's four numbers, halving the steps when none helps.
+  [[nodiscard]] std::pair<double, Nudge> refine(double shift_step, double angle_step, double scale_step) const {
+    Nudge best;
+    double best_cost = cost(best);
+    double steps[4] = {shift_step, shift_step, angle_step, scale_step};
+    for (int halvings = 0; halvings < 4;) {
+      bool improved = false;
+      for (int k = 0; k < 4; ++k) {
+        for (double sign : {1.0, -1.0}) {
+          Nudge trial = best;
+          double* field[4] = {&trial.dx, &trial.dy, &trial.angle, &trial.log_scale};
+          *field[k] += sign * steps[k];
+          const double c = cost(trial);
+          if (c < best_cost - 1e-9) {
+            best_cost = c;
+            best = trial;
+            improved = true;
+          }
+        }
+      }
+      if (!improved) {
+        for (double& s : steps) s /= 2;
+        ++halvings;
+      }
+    }
+    return {best_cost, best};
+  }
+
+  [[nodiscard]] const cv::Matx33d& map() const { return M_; }
+
+ private:
+  const ShapeFrame& query_;
+  const ShapeFrame& templ_;
+  cv::Matx33d M_, M_inv_;
+  OrientedPoints query_in_template_, template_seen_from_query_;
+  double turn_sense_ = -1;
+};
+
+cv::Matx33d turn_about(cv::Point2d c, double angle, bool mirror) {
+  const double ca = std::cos(angle), sa = std::sin(angle), m = mirror ? -1.0 : 1.0;
+  // R(angle) · diag(1, m) about c: mirror across the frame's axis line first.
+  return {ca, -sa * m, c.x - (ca * c.x - sa * m * c.y), sa, ca * m, c.y - (sa * c.x + ca * m * c.y), 0, 0, 1};
+}
+
+struct Aligned {
+  double cost = 1;
+  cv::Matx33d map = cv::Matx33d::eye();  // the query's frame -> the template's
+};
+
+// cost1: the query's outline turned onto the template's axis (both senses, and mirrored if asked;
+// all round when either axis is ambiguous), the best start refined.
+Aligned coarse_align(const QueryView& view, const PartTemplate& t, const DetectSettings& s) {
+  const ShapeFrame& q = *view.coarse;
+  const ShapeFrame& f = *t.coarse;
+  std::vector<double> turns{0, M_PI};
+  if (view.shape.ambiguous_axis || t.shape.ambiguous_axis) {
+    turns.clear();
+    for (int k = 0; k < 12; ++k) turns.push_back(k * M_PI / 6);
+  }
+  std::vector<Pairing> starts;
+  for (bool mirror : {false, true}) {
+    if (mirror && !s.mirror) continue;
+    for (double turn : turns) starts.emplace_back(q, f, turn_about(f.centre(), turn, mirror));
+  }
+  std::vector<double> at_start;
+  for (const Pairing& p : starts) at_start.push_back(p.cost({}));
+  const std::size_t first =
+      static_cast<std::size_t>(std::min_element(at_start.begin(), at_start.end()) - at_start.begin());
+  // The two best starts are refined: a half turn's costs are often close before alignment.
+  std::vector<std::size_t> order(starts.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return at_start[a] < at_start[b]; });
+  Aligned best{at_start[first], starts[first].map()};
+  const double side = f.size();
+  for (std::size_t i = 0; i < std::min<std::size_t>(2, order.size()); ++i) {
+    const auto [cost, nudge] = starts[order[i]].refine(0.03 * side, 0.1, 0.06);
+    if (cost < best.cost) best = {cost, nudge.matrix(f.centre()) * starts[order[i]].map()};
+  }
+  return best;
+}
+
+Contour outline_contour(const PartShape& shape) {
+  Contour c;
+  c.size = shape.size;
+  for (std::size_t i = 0; i < shape.outline.size(); ++i) {
+    const cv::Point p(static_cast<int>(std::lround(shape.outline.points[i].x)),
+                      static_cast<int>(std::lround(shape.outline.points[i].y)));
+    c.points.push_back(p);
+    c.orientations.push_back(shape.outline.orientations[i]);
+  }
+  return c;
+}
+
+struct Fine {
+  double cost = 1;
+  Homography homography;  // the view's image onto the drawing's, refined
+};
+
+// cost2: the view's edges warped by the quadrant-corner homography into the template's fine frame,
+// aligned again, costed both ways.
+Fine fine_align(const QueryView& view, const PartTemplate& t, const DetectSettings& s) {
+  Homography h = geom::quadrant_homography(outline_contour(view.shape), outline_contour(t.shape), s.quadrant);
+  const ShapeFrame& q = *view.fine;
+  const ShapeFrame& f = *t.fine;
+  const cv::Matx33d M = f.from_image() * h.H * q.from_image().inv();
+  const Pairing pairing(q, f, M);
+  const auto [cost, nudge] = pairing.refine(0.02 * f.size(), 0.05, 0.04);
+  h.H = f.from_image().inv() * nudge.matrix(f.centre()) * M * q.from_image();
+  h.H *= 1.0 / h.H(2, 2);
+  return {cost, h};
+}
+
+double region_iou(const QueryView& view, const PartTemplate& t, const Homography& h) {
+  cv::Mat warped;
+  cv::warpPerspective(view.shape.mask, warped, cv::Mat(h.H), t.shape.mask.size(), cv::INTER_NEAREST);
+  const double both = cv::countNonZero(warped & t.shape.mask), either = cv::countNonZero(warped | t.shape.mask);
+  return either > 0 ? both / either : 0.0;
+}
+
+double fused(const std::vector<double>& per_view, Fusion fusion, int* best_view) {
+  double lowest = std::numeric_limits<double>::infinity(), sum = 0;
+  int n = 0;
+  for (std::size_t v = 0; v < per_view.size(); ++v) {
+    if (std::isnan(per_view[v])) continue;
+    sum += per_view[v];
+    ++n;
+    if (per_view[v] < lowest) {
+      lowest = per_view[v];
+      *best_view = static_cast<int>(v);
+    }
+  }
+  if (n == 0) return kNotComputed;
+  return fusion == Fusion::best_view ? lowest : sum / n;
+}
+
+}  // namespace
+
+QueryView frame_view(std::string name, PartShape shape, const PartTemplates& templates) {
+  QueryView view{std::move(name), std::move(shape), nullptr, nullptr};
+  view.coarse = std::make_shared<const ShapeFrame>(view.shape, view.shape.outline, templates.coarse);
+  view.fine = std::make_shared<const ShapeFrame>(view.shape, view.shape.edges, templates.fine);
+  return view;
+}
+
+Decision detect(const std::vector<QueryView>& views, const PartTemplates& templates, const DetectSettings& s) {
+  if (views.empty()) throw Error("no view of the query set has a usable outline");
+  if (templates.templates.empty()) throw Error("no templates to choose among");
+  const std::size_t n_templates = templates.templates.size(), n_views = views.size();
+  Decision d;
+  d.direct = s.direct;
+  for (const QueryView& v : views) d.views.push_back(v.name);
+
+  // Coarse: cost1 for every (view, template); the candidates by fused cost1.
+  std::vector<std::vector<double>> cost1(n_templates, std::vector<double>(n_views, kNotComputed));
+  std::vector<std::size_t> candidates(n_templates);
+  std::iota(candidates.begin(), candidates.end(), 0);
+  const Clock::time_point coarse_start = Clock::now();
+  if (!s.direct) {
+    std::vector<double> fused_cost1(n_templates);
+    for (std::size_t t = 0; t < n_templates; ++t) {
+      for (std::size_t v = 0; v < n_views; ++v) cost1[t][v] = coarse_align(views[v], templates.templates[t], s).cost;
+      int unused = -1;
+      fused_cost1[t] = fused(cost1[t], s.fusion, &unused);
+    }
+    std::sort(candidates.begin(), candidates.end(),
+              [&](std::size_t a, std::size_t b) { return fused_cost1[a] < fused_cost1[b]; });
+    candidates.resize(std::min<std::size_t>(candidates.size(), static_cast<std::size_t>(std::max(1, s.candidates))));
+  }
+  d.coarse_ms = ms_since(coarse_start);
+
+  // Fine: cost2 and the combined cost for every (view, candidate).
+  const Clock::time_point fine_start = Clock::now();
+  for (std::size_t t : candidates) {
+    const PartTemplate& templ = templates.templates[t];
+    std::vector<double> cost2(n_views, kNotComputed), cost(n_views, kNotComputed);
+    std::vector<Homography> homographies(n_views);
+    for (std::size_t v = 0; v < n_views; ++v) {
+      const Fine fine = fine_align(views[v], templ, s);
+      cost2[v] = fine.cost;
+      homographies[v] = fine.homography;
+      cost[v] = s.direct ? fine.cost : s.alpha * cost1[t][v] + s.beta * fine.cost;
+    }
+    Score score;
+    score.template_index = static_cast<int>(t);
+    score.cost = fused(cost, s.fusion, &score.view);
+    int unused = -1;
+    if (s.fusion == Fusion::best_view) {
+      score.cost1 = cost1[t][static_cast<std::size_t>(score.view)];
+      score.cost2 = cost2[static_cast<std::size_t>(score.view)];
+    } else {
+      score.cost1 = s.direct ? kNotComputed : fused(cost1[t], Fusion::mean, &unused);
+      score.cost2 = fused(cost2, Fusion::mean, &unused);
+    }
+    score.homography = homographies[static_cast<std::size_t>(score.view)];
+    d.ranked.push_back(score);
+  }
+  std::sort(d.ranked.begin(), d.ranked.end(), [](const Score& a, const Score& b) { return a.cost < b.cost; });
+  for (Score& score : d.ranked) {
+    score.iou = region_iou(views[static_cast<std::size_t>(score.view)],
+                           templates.templates[static_cast<std::size_t>(score.template_index)], score.homography);
+  }
+  d.fine_ms = ms_since(fine_start);
+
+  d.best = d.ranked.front();
+  if (d.ranked.size() > 1) d.robustness = (d.ranked[1].cost - d.best.cost) / std::max(1e-9, d.best.cost);
+  d.part = templates.templates[static_cast<std::size_t>(d.best.template_index)].part;
+  if (d.best.cost > s.max_cost) {
+    d.unknown_reason = "its cost " + std::to_string(d.best.cost) + " is over max_cost " + std::to_string(s.max_cost);
+  } else if (d.robustness < s.min_robustness) {
+    d.unknown_reason = "its robustness " + std::to_string(d.robustness) + " is under min_robustness " +
+                       std::to_string(s.min_robustness);
+  }
+  if (!d.unknown_reason.empty()) d.part = "unknown";
+  return d;
+}
+
+}  // namespace vp::detect

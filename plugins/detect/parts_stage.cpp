@@ -1,0 +1,101 @@
+// Example config:
+//   - id: detect
+//     type: detect.Parts
+//     in: {edges: edges.edges, contours: contour.contour, templates: templates.templates}   # per view, gathered
+//     params: {mode: candidates, candidates: 3, alpha: 0.6, beta: 0.4, fusion: best_view}
+//
+// Which manual drawing a query set of photos shows: paper 000's two-stage matching (coarse cost1
+// on outlines → k candidates → fine cost2 after the quadrant-corner homography; cost =
+// α·cost1 + β·cost2) over every view of the set, the views fused. `mode: direct` runs the fine
+// stage against every template instead (the paper's Table I). A view whose outline is not closed
+// is left out (and named); the item fails only when no view is usable.
+#include "stages.hpp"
+
+namespace vp::detect {
+
+namespace {
+
+class Parts final : public Stage {
+ public:
+  struct Settings {
+    bool direct = false;
+    int candidates = 3;
+    double alpha = 0.6, beta = 0.4;
+    Fusion fusion = Fusion::best_view;
+    bool mirror = false;
+    double max_cost = 0.3, min_robustness = 0.05;
+  };
+
+  static void declare(Contract& c) {
+    c.doc(
+        "Decides which template (manual drawing) a query set of views shows, or 'unknown': coarse chamfer costs on "
+        "outlines pick k candidates, the fine stage warps each view onto each candidate by the quadrant-corner "
+        "homography and costs all edges; cost = alpha*cost1 + beta*cost2, fused over the views.");
+    c.input<vp::Views<EdgeMap>>("edges", "Every view's edges (a map over the set's views)");
+    c.input<vp::Views<Contour>>("contours", "Every view's outer contour, in the same order");
+    c.input<PartTemplates>("templates", "The drawings to choose among (detect.Templates)");
+    c.output<PartDetection>("detection", "The decision, its costs, robustness, IoU, candidates and deciding view");
+    c.choice("mode", &Settings::direct, false, {{"candidates", false}, {"direct", true}},
+             "candidates: coarse stage, then the fine stage on the k best (Table II); direct: the fine stage on "
+             "every template (Table I)");
+    c.param("candidates", &Settings::candidates, 3, "k: templates the coarse stage passes on").range(1, 1000);
+    c.param("alpha", &Settings::alpha, 0.6, "Weight of cost1 (coarse) in the cost").range(0, 1);
+    c.param("beta", &Settings::beta, 0.4, "Weight of cost2 (fine) in the cost").range(0, 1);
+    c.choice("fusion", &Settings::fusion, Fusion::best_view, {{"best_view", Fusion::best_view}, {"mean", Fusion::mean}},
+             "How the views' costs of a template are fused: the lowest, or the mean");
+    c.param("mirror", &Settings::mirror, false, "Also match each view mirrored (for parts made in mirror pairs)");
+    c.param("max_cost", &Settings::max_cost, 0.3, "A decision costing more is 'unknown'").range(0, 10);
+    c.param("min_robustness", &Settings::min_robustness, 0.05,
+            "A decision whose runner-up costs less than (1 + this) times as much is 'unknown'")
+        .range(0, 100);
+  }
+
+  void open(const Params& p) override {
+    const Settings s = p.settings<Settings>();
+    settings_.direct = s.direct;
+    settings_.candidates = s.candidates;
+    settings_.alpha = s.alpha;
+    settings_.beta = s.beta;
+    settings_.fusion = s.fusion;
+    settings_.mirror = s.mirror;
+    settings_.max_cost = s.max_cost;
+    settings_.min_robustness = s.min_robustness;
+  }
+
+  void process(Context& ctx) override {
+    const auto& edges = ctx.in<vp::Views<EdgeMap>>("edges");
+    const auto& contours = ctx.in<vp::Views<Contour>>("contours");
+    const PartTemplates& templates = ctx.in<PartTemplates>("templates");
+    if (edges.size() != contours.size()) {
+      throw Error("detect.Parts: " + std::to_string(edges.size()) + " views of edges but " +
+                  std::to_string(contours.size()) + " of contours");
+    }
+    PartDetection out;
+    std::vector<QueryView> views;
+    for (std::size_t i = 0; i < edges.size(); ++i) {
+      const std::string& name = edges.view(i).name;
+      try {
+        views.push_back(frame_view(name, part_shape(edges[i], contours[i]), templates));
+      } catch (const Error& e) {
+        out.view_errors.push_back(edges.view(i).path + ": " + e.what());
+      }
+    }
+    if (views.empty()) {
+      std::string why;
+      for (const std::string& e : out.view_errors) why += "\n  " + e;
+      throw Error("no view of the query set has a usable outline:" + why);
+    }
+    out.decision = detect(views, templates, settings_);
+    for (const PartTemplate& t : templates.templates) out.parts.push_back(t.part);
+    ctx.out("detection", std::move(out));
+  }
+
+ private:
+  DetectSettings settings_;
+};
+
+}  // namespace
+
+void register_parts(Registrar& r) { r.stage<Parts>("detect.Parts"); }
+
+}  // namespace vp::detect

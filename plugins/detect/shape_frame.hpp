@@ -1,0 +1,53 @@
+#pragma once
+// A part shape in a square frame of its own: turned so that its principal axis runs along x,
+// scaled so that its length fills a fixed share of the frame, centred — the paper's contour
+// "turned to the template's orientation and scaled to about 150 px" (coarse) or 400 px (fine).
+// The frame holds the directional distance field (fdcm) of the shape's points, so that another
+// shape's points, mapped into the frame, are costed by lookups: the chamfer cost both ways at one
+// shared placement.
+#include <memory>
+#include <opencv2/core.hpp>
+
+#include "field.hpp"
+#include "part_shape.hpp"
+
+namespace vp::detect {
+
+struct FrameSettings {
+  int size = 150;            // the frame's side, pixels
+  double fill = 0.8;         // the shape's length over the side
+  int channels = 30;         // orientation channels of the field
+  double truncation = 0.06;  // τ as a share of the side
+  double direction_cost = 0.5;
+  int max_points = 300;  // points kept to be costed in other frames (evenly thinned)
+};
+
+class ShapeFrame {
+ public:
+  // `points` are the shape's (its outline or its edges), in its image's coordinates.
+  ShapeFrame(const PartShape& shape, const OrientedPoints& points, const FrameSettings& settings);
+
+  [[nodiscard]] const cv::Matx33d& from_image() const { return from_image_; }  // image -> frame
+  [[nodiscard]] const fdcm::DirectionalField& field() const { return *field_; }
+  [[nodiscard]] const OrientedPoints& points() const { return points_; }  // thinned, in frame coordinates
+  [[nodiscard]] int size() const { return settings_.size; }
+  [[nodiscard]] cv::Point2d centre() const { return {settings_.size / 2.0, settings_.size / 2.0}; }
+
+ private:
+  FrameSettings settings_;
+  cv::Matx33d from_image_;
+  OrientedPoints points_;
+  std::shared_ptr<const fdcm::DirectionalField> field_;
+};
+
+// Points mapped by the homography H, each tangent by H's local linear map there.
+OrientedPoints map_points(const OrientedPoints& points, const cv::Matx33d& H);
+
+// The mean truncated directional chamfer distance of `points` (coordinates mapped by M, their
+// orientations — already in the field's sense — turned by `turn` radians) in `field`, over its
+// truncation: 0 when every point lies on a like-oriented edge, 1 when none is within τ. A point
+// mapped outside the field costs 1.
+double directional_cost(const OrientedPoints& points, const cv::Matx33d& M, double turn,
+                        const fdcm::DirectionalField& field);
+
+}  // namespace vp::detect
