@@ -12,3 +12,10 @@ target_link_libraries(vp_make_kit PRIVATE vp_render_core)
 set_target_properties(vp_make_kit PROPERTIES INSTALL_RPATH "$ORIGIN/${VP_LIB_RELDIR}")
 vp_set_warnings(vp_make_kit)
 install(TARGETS vp_make_kit RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# vp_detection_table: the detection demo's table, in the form of paper 000's Tables I and II.
+find_package(nlohmann_json 3 REQUIRED)
+add_executable(vp_detection_table detection_table.cpp)
+target_link_libraries(vp_detection_table PRIVATE nlohmann_json::nlohmann_json)
+vp_set_warnings(vp_detection_table)
+install(TARGETS vp_detection_table RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -107,7 +107,7 @@ vtkSmartPointer<vtkPolyData> joined(std::vector<vtkSmartPointer<vtkPolyData>> pa
 // A plank length × width × thickness (cm) with `holes` holes along its middle line.
 vtkSmartPointer<vtkPolyData> plank(double length, double width, double thickness, int holes) {
   std::vector<Loop> loops{rectangle(0, 0, length, width)};
-  for (int i = 0; i < holes; ++i) loops.push_back(circle(length * (i + 0.5) / holes, width / 2, 0.6));
+  for (int i = 0; i < holes; ++i) loops.push_back(circle(length * (i + 0.5) / holes, width / 2, 1.0));
   return extrude(loops, thickness);
 }
 

@@ -148,18 +148,34 @@ struct Fine {
   Homography homography;  // the view's image onto the drawing's, refined
 };
 
-// cost2: the view's edges warped by the quadrant-corner homography into the template's fine frame,
-// aligned again, costed both ways.
-Fine fine_align(const QueryView& view, const PartTemplate& t, const DetectSettings& s) {
-  Homography h = geom::quadrant_homography(outline_contour(view.shape), outline_contour(t.shape), s.quadrant);
+// cost2: the view's edges warped into the template's fine frame — by the quadrant-corner
+// homography, and (when the coarse stage aligned them) by the coarse alignment's similarity, the
+// better of the two — aligned again and costed both ways.
+Fine fine_align(const QueryView& view, const PartTemplate& t, const std::optional<cv::Matx33d>& coarse_map,
+                const DetectSettings& s) {
   const ShapeFrame& q = *view.fine;
   const ShapeFrame& f = *t.fine;
-  const cv::Matx33d M = f.from_image() * h.H * q.from_image().inv();
-  const Pairing pairing(q, f, M);
-  const auto [cost, nudge] = pairing.refine(0.02 * f.size(), 0.05, 0.04);
-  h.H = f.from_image().inv() * nudge.matrix(f.centre()) * M * q.from_image();
-  h.H *= 1.0 / h.H(2, 2);
-  return {cost, h};
+  std::vector<Homography> starts{
+      geom::quadrant_homography(outline_contour(view.shape), outline_contour(t.shape), s.quadrant)};
+  if (coarse_map) {
+    Homography similar = starts.front();
+    similar.H = t.coarse->from_image().inv() * *coarse_map * view.coarse->from_image();
+    similar.method = "coarse alignment";
+    similar.fallback.clear();
+    starts.push_back(similar);
+  }
+  Fine best;
+  for (const Homography& start : starts) {
+    const cv::Matx33d M = f.from_image() * start.H * q.from_image().inv();
+    const Pairing pairing(q, f, M);
+    const auto [cost, nudge] = pairing.refine(0.02 * f.size(), 0.05, 0.04);
+    if (cost >= best.cost && !best.homography.method.empty()) continue;
+    best.cost = cost;
+    best.homography = start;
+    best.homography.H = f.from_image().inv() * nudge.matrix(f.centre()) * M * q.from_image();
+    best.homography.H *= 1.0 / best.homography.H(2, 2);
+  }
+  return best;
 }
 
 double region_iou(const QueryView& view, const PartTemplate& t, const Homography& h) {
@@ -204,13 +220,19 @@ Decision detect(const std::vector<QueryView>& views, const PartTemplates& templa
 
   // Coarse: cost1 for every (view, template); the candidates by fused cost1.
   std::vector<std::vector<double>> cost1(n_templates, std::vector<double>(n_views, kNotComputed));
+  std::vector<std::vector<std::optional<cv::Matx33d>>> coarse_maps(n_templates,
+                                                                    std::vector<std::optional<cv::Matx33d>>(n_views));
   std::vector<std::size_t> candidates(n_templates);
   std::iota(candidates.begin(), candidates.end(), 0);
   const Clock::time_point coarse_start = Clock::now();
   if (!s.direct) {
     std::vector<double> fused_cost1(n_templates);
     for (std::size_t t = 0; t < n_templates; ++t) {
-      for (std::size_t v = 0; v < n_views; ++v) cost1[t][v] = coarse_align(views[v], templates.templates[t], s).cost;
+      for (std::size_t v = 0; v < n_views; ++v) {
+        const Aligned aligned = coarse_align(views[v], templates.templates[t], s);
+        cost1[t][v] = aligned.cost;
+        coarse_maps[t][v] = aligned.map;
+      }
       int unused = -1;
       fused_cost1[t] = fused(cost1[t], s.fusion, &unused);
     }
@@ -227,7 +249,7 @@ Decision detect(const std::vector<QueryView>& views, const PartTemplates& templa
     std::vector<double> cost2(n_views, kNotComputed), cost(n_views, kNotComputed);
     std::vector<Homography> homographies(n_views);
     for (std::size_t v = 0; v < n_views; ++v) {
-      const Fine fine = fine_align(views[v], templ, s);
+      const Fine fine = fine_align(views[v], templ, coarse_maps[t][v], s);
       cost2[v] = fine.cost;
       homographies[v] = fine.homography;
       cost[v] = s.direct ? fine.cost : s.alpha * cost1[t][v] + s.beta * fine.cost;

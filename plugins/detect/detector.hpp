@@ -32,7 +32,7 @@ struct DetectSettings {
   Fusion fusion = Fusion::best_view;
   bool mirror = false;           // also try each view mirrored (a part and its mirror image are one)
   double max_cost = 0.3;         // above: unknown
-  double min_robustness = 0.05;  // below: unknown
+  double min_robustness = 0;     // below: unknown (look-alike parts are legitimately close: off by default)
   geom::QuadrantSettings quadrant;
 };
 
