@@ -1,10 +1,12 @@
-// vp_detection_table RESULTS.jsonl [RESULTS.jsonl ...]
+// vp_detection_table [--require-accuracy A] [--require-rejection R] RESULTS.jsonl [RESULTS.jsonl ...]
 //
 // Scores detect_parts runs on query sets named <part>_<k> (as render_query_sets.yaml names them),
 // in the form of paper 000's Tables I and II: per part, the share of sets decided right, the mean
 // robustness and the detector's time per set, for each results file side by side. A set whose
 // part is no decision's template (a distractor) is right when it comes out `unknown`; the last
-// rows count false decisions.
+// rows count false decisions. With --require-*, exits 3 when the first file's share of part sets
+// decided right is under A, or its share of distractor sets answered unknown under R (a gate for
+// tests and CI).
 #include <cstdio>
 #include <fstream>
 #include <map>
@@ -73,23 +75,33 @@ Run read_run(const std::string& file) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc < 2) {
-    std::fprintf(stderr, "usage: vp_detection_table RESULTS.jsonl [RESULTS.jsonl ...]\n");
-    return 2;
-  }
+  double require_accuracy = 0, require_rejection = 0;
   std::vector<Run> runs;
   try {
-    for (int i = 1; i < argc; ++i) runs.push_back(read_run(argv[i]));
+    for (int i = 1; i < argc; ++i) {
+      const std::string a = argv[i];
+      if ((a == "--require-accuracy" || a == "--require-rejection") && i + 1 < argc) {
+        (a == "--require-accuracy" ? require_accuracy : require_rejection) = std::stod(argv[++i]);
+      } else {
+        runs.push_back(read_run(a));
+      }
+    }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "vp_detection_table: %s\n", e.what());
     return 1;
+  }
+  if (runs.empty()) {
+    std::fprintf(stderr,
+                 "usage: vp_detection_table [--require-accuracy A] [--require-rejection R] RESULTS.jsonl ...\n");
+    return 2;
   }
   std::set<std::string> names;
   for (const Run& r : runs) {
     for (const auto& [name, tally] : r.parts) names.insert(name);
   }
   std::printf("%-18s", "part");
-  for (const Run& r : runs) std::printf(" | %-36s", (r.mode == "direct" ? "direct (Table I)" : "candidates (Table II)"));
+  for (const Run& r : runs)
+    std::printf(" | %-36s", (r.mode == "direct" ? "direct (Table I)" : "candidates (Table II)"));
   std::printf("\n%-18s", "");
   for (std::size_t i = 0; i < runs.size(); ++i) std::printf(" | %-13s %-10s %-10s", "right", "robustness", "ms/set");
   std::printf("\n");
@@ -127,6 +139,15 @@ int main(int argc, char** argv) {
     const Tally d = sum_of(r, true);
     std::printf("%s: %d of %d distractor sets falsely decided as a part; %d sets failed\n", r.file.c_str(),
                 d.sets - d.right, d.sets, r.errors);
+  }
+  const Tally parts = sum_of(runs.front(), false), distractors = sum_of(runs.front(), true);
+  const double accuracy = parts.sets ? static_cast<double>(parts.right) / parts.sets : 0;
+  const double rejection = distractors.sets ? static_cast<double>(distractors.right) / distractors.sets : 1;
+  if (accuracy < require_accuracy || rejection < require_rejection) {
+    std::fprintf(stderr,
+                 "vp_detection_table: %s: accuracy %.3f (required %.3f), distractors rejected %.3f (required %.3f)\n",
+                 runs.front().file.c_str(), accuracy, require_accuracy, rejection, require_rejection);
+    return 3;
   }
   return 0;
 }

@@ -221,7 +221,7 @@ Decision detect(const std::vector<QueryView>& views, const PartTemplates& templa
   // Coarse: cost1 for every (view, template); the candidates by fused cost1.
   std::vector<std::vector<double>> cost1(n_templates, std::vector<double>(n_views, kNotComputed));
   std::vector<std::vector<std::optional<cv::Matx33d>>> coarse_maps(n_templates,
-                                                                    std::vector<std::optional<cv::Matx33d>>(n_views));
+                                                                   std::vector<std::optional<cv::Matx33d>>(n_views));
   std::vector<std::size_t> candidates(n_templates);
   std::iota(candidates.begin(), candidates.end(), 0);
   const Clock::time_point coarse_start = Clock::now();
