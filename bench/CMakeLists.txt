@@ -22,3 +22,8 @@ target_link_libraries(vp_fdcm_bench PRIVATE vp_fdcm_core opencv_imgcodecs)
 target_compile_definitions(vp_fdcm_bench PRIVATE VP_BENCH_DATA_DIR="${VP_BENCH_DATA_DIR}")
 target_include_directories(vp_fdcm_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 vp_set_warnings(vp_fdcm_bench)
+
+add_executable(vp_detect_bench detect_bench.cpp)
+target_link_libraries(vp_detect_bench PRIVATE vp_detect_core opencv_imgcodecs)
+target_compile_definitions(vp_detect_bench PRIVATE VP_BENCH_DATA_DIR="${VP_BENCH_DATA_DIR}")
+vp_set_warnings(vp_detect_bench)

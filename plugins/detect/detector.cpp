@@ -50,30 +50,32 @@ class Pairing {
     return 0.5 * (forward + backward);
   }
 
-  // Coordinate descent over the nudge's four numbers, halving the steps when none helps.
+  // Coordinate descent over the nudge's four numbers: at each step size, rounds of trying every
+  // number one step either way, until a round gains nothing worth having (or 8 rounds); then
+  // the steps are halved, 4 times.
   [[nodiscard]] std::pair<double, Nudge> refine(double shift_step, double angle_step, double scale_step) const {
     Nudge best;
     double best_cost = cost(best);
     double steps[4] = {shift_step, shift_step, angle_step, scale_step};
-    for (int halvings = 0; halvings < 4;) {
-      bool improved = false;
-      for (int k = 0; k < 4; ++k) {
-        for (double sign : {1.0, -1.0}) {
-          Nudge trial = best;
-          double* field[4] = {&trial.dx, &trial.dy, &trial.angle, &trial.log_scale};
-          *field[k] += sign * steps[k];
-          const double c = cost(trial);
-          if (c < best_cost - 1e-9) {
-            best_cost = c;
-            best = trial;
-            improved = true;
+    for (int halving = 0; halving < 4; ++halving) {
+      for (int round = 0; round < 8; ++round) {
+        const double before = best_cost;
+        for (int k = 0; k < 4; ++k) {
+          for (double sign : {1.0, -1.0}) {
+            Nudge trial = best;
+            double* field[4] = {&trial.dx, &trial.dy, &trial.angle, &trial.log_scale};
+            *field[k] += sign * steps[k];
+            const double c = cost(trial);
+            if (c < best_cost) {
+              best_cost = c;
+              best = trial;
+              break;  // the other sign cannot help too
+            }
           }
         }
+        if (before - best_cost < 1e-3 * before) break;
       }
-      if (!improved) {
-        for (double& s : steps) s /= 2;
-        ++halvings;
-      }
+      for (double& s : steps) s /= 2;
     }
     return {best_cost, best};
   }
@@ -118,13 +120,15 @@ Aligned coarse_align(const QueryView& view, const PartTemplate& t, const DetectS
   for (const Pairing& p : starts) at_start.push_back(p.cost({}));
   const std::size_t first =
       static_cast<std::size_t>(std::min_element(at_start.begin(), at_start.end()) - at_start.begin());
-  // The two best starts are refined: a half turn's costs are often close before alignment.
+  // The best start is refined, and the runner-up when it is close: a half turn's costs are often
+  // close before alignment.
   std::vector<std::size_t> order(starts.size());
   std::iota(order.begin(), order.end(), 0);
   std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return at_start[a] < at_start[b]; });
   Aligned best{at_start[first], starts[first].map()};
   const double side = f.size();
   for (std::size_t i = 0; i < std::min<std::size_t>(2, order.size()); ++i) {
+    if (i > 0 && at_start[order[i]] > 1.25 * at_start[order[0]]) break;
     const auto [cost, nudge] = starts[order[i]].refine(0.03 * side, 0.1, 0.06);
     if (cost < best.cost) best = {cost, nudge.matrix(f.centre()) * starts[order[i]].map()};
   }
@@ -155,8 +159,7 @@ Fine fine_align(const QueryView& view, const PartTemplate& t, const std::optiona
                 const DetectSettings& s) {
   const ShapeFrame& q = *view.fine;
   const ShapeFrame& f = *t.fine;
-  std::vector<Homography> starts{
-      geom::quadrant_homography(outline_contour(view.shape), outline_contour(t.shape), s.quadrant)};
+  std::vector<Homography> starts{geom::quadrant_homography(*view.quadrant, *t.quadrant, s.homography_limits)};
   if (coarse_map) {
     Homography similar = starts.front();
     similar.H = t.coarse->from_image().inv() * *coarse_map * view.coarse->from_image();
@@ -204,10 +207,21 @@ double fused(const std::vector<double>& per_view, Fusion fusion, int* best_view)
 }  // namespace
 
 QueryView frame_view(std::string name, PartShape shape, const PartTemplates& templates) {
-  QueryView view{std::move(name), std::move(shape), nullptr, nullptr};
+  QueryView view{std::move(name), std::move(shape), nullptr, nullptr, nullptr};
   view.coarse = std::make_shared<const ShapeFrame>(view.shape, view.shape.outline, templates.coarse);
   view.fine = std::make_shared<const ShapeFrame>(view.shape, view.shape.edges, templates.fine);
+  view.quadrant = std::make_shared<const geom::QuadrantShape>(
+      geom::prepare_quadrant_shape(outline_contour(view.shape), templates.corners, false));
   return view;
+}
+
+PartTemplate frame_template(std::string part, std::string file, PartShape shape, const PartTemplates& templates) {
+  PartTemplate t{std::move(part), std::move(file), std::move(shape), nullptr, nullptr, nullptr};
+  t.coarse = std::make_shared<const ShapeFrame>(t.shape, t.shape.outline, templates.coarse);
+  t.fine = std::make_shared<const ShapeFrame>(t.shape, t.shape.edges, templates.fine);
+  t.quadrant = std::make_shared<const geom::QuadrantShape>(
+      geom::prepare_quadrant_shape(outline_contour(t.shape), templates.corners, true));
+  return t;
 }
 
 Decision detect(const std::vector<QueryView>& views, const PartTemplates& templates, const DetectSettings& s) {

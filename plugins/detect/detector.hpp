@@ -30,10 +30,10 @@ struct DetectSettings {
   int candidates = 3;  // k
   double alpha = 0.6, beta = 0.4;
   Fusion fusion = Fusion::best_view;
-  bool mirror = false;           // also try each view mirrored (a part and its mirror image are one)
-  double max_cost = 0.3;         // above: unknown
-  double min_robustness = 0;     // below: unknown (look-alike parts are legitimately close: off by default)
-  geom::QuadrantSettings quadrant;
+  bool mirror = false;        // also try each view mirrored (a part and its mirror image are one)
+  double max_cost = 0.3;      // above: unknown
+  double min_robustness = 0;  // below: unknown (look-alike parts are legitimately close: off by default)
+  geom::HomographyLimits homography_limits;
 };
 
 // One view of the query set, framed as the templates are.
@@ -41,8 +41,12 @@ struct QueryView {
   std::string name;
   PartShape shape;
   std::shared_ptr<const ShapeFrame> coarse, fine;
+  std::shared_ptr<const geom::QuadrantShape> quadrant;  // its outline, as the homography's source
 };
 QueryView frame_view(std::string name, PartShape shape, const PartTemplates& templates);
+
+// A drawing's part shape framed with `templates`' settings, to be added to them.
+PartTemplate frame_template(std::string part, std::string file, PartShape shape, const PartTemplates& templates);
 
 constexpr double kNotComputed = std::numeric_limits<double>::quiet_NaN();
 

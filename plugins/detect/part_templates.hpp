@@ -7,6 +7,7 @@
 #include <vp/payload.hpp>
 
 #include "part_shape.hpp"
+#include "quadrant_homography.hpp"
 #include "shape_frame.hpp"
 
 namespace vp::detect {
@@ -16,11 +17,13 @@ struct PartTemplate {
   std::string file;
   PartShape shape;
   std::shared_ptr<const ShapeFrame> coarse, fine;
+  std::shared_ptr<const geom::QuadrantShape> quadrant;  // its outline, as the homography's target
 };
 
 struct PartTemplates {
   std::vector<PartTemplate> templates;
-  FrameSettings coarse, fine;  // the query's views are framed the same way
+  FrameSettings coarse, fine;    // the query's views are framed the same way
+  geom::CornerSettings corners;  // and their quadrant corners found so
   std::string source;
   std::vector<std::string> skipped;  // drawings left out, each with its file and why
 };

@@ -83,8 +83,12 @@ ShapeFrame::ShapeFrame(const PartShape& shape, const OrientedPoints& points, con
 double directional_cost(const OrientedPoints& points, const cv::Matx33d& M, double turn,
                         const fdcm::DirectionalField& field) {
   if (points.size() == 0) return 1.0;
-  const fdcm::Channels& channels = field.channels();
   const int width = field.size().width, height = field.size().height;
+  // A tangent's channel is floor((o + turn) · q/π) mod q; with o in [0, π) and the turn's share
+  // folded into [q, 2q) the sum stays positive, so truncation floors it.
+  const int q = field.channels().count();
+  const double per_radian = q / M_PI;
+  const double shift = std::fmod(turn * per_radian, q) + q + (turn * per_radian < 0 ? q : 0);
   const double cap = field.cap();
   double sum = 0;
   for (std::size_t i = 0; i < points.size(); ++i) {
@@ -96,8 +100,8 @@ double directional_cost(const OrientedPoints& points, const cv::Matx33d& M, doub
       sum += 1;  // behind the camera, or outside the frame
       continue;
     }
-    const int x = static_cast<int>(std::lround(fx)), y = static_cast<int>(std::lround(fy));
-    const int c = channels.channel_of(points.orientations[i] + turn);
+    const int x = static_cast<int>(fx + 0.5), y = static_cast<int>(fy + 0.5);  // both > -0.5: truncation rounds
+    const int c = static_cast<int>(points.orientations[i] * per_radian + shift) % q;
     sum += std::min(1.0, field.cost_at(c, x, y) / cap);
   }
   return sum / static_cast<double>(points.size());

@@ -12,6 +12,7 @@
 #include <vp/image_files.hpp>
 #include <vp/log.hpp>
 
+#include "detector.hpp"
 #include "stages.hpp"
 
 namespace vp::detect {
@@ -69,13 +70,8 @@ class Templates final : public Stage {
       try {
         const cv::Mat gray = decode_image_file(file.string(), ReadMode::grayscale);
         if (gray.empty()) throw Error("cannot decode it: the file is corrupt, truncated or not an image");
-        PartTemplate t;
-        t.part = file.stem().string();
-        t.file = file.string();
-        t.shape = drawing_shape(gray, s_.ink_threshold);
-        t.coarse = std::make_shared<const ShapeFrame>(t.shape, t.shape.outline, set.coarse);
-        t.fine = std::make_shared<const ShapeFrame>(t.shape, t.shape.edges, set.fine);
-        set.templates.push_back(std::move(t));
+        set.templates.push_back(
+            frame_template(file.stem().string(), file.string(), drawing_shape(gray, s_.ink_threshold), set));
       } catch (const Error& e) {
         set.skipped.push_back(file.string() + ": " + e.what());
         log_warning("detect.Templates: left out drawing '" + file.string() + "': " + e.what());

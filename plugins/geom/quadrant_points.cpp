@@ -8,9 +8,15 @@ namespace vp::geom {
 std::vector<cv::Point2f> contour_corners(const Contour& contour, const CornerSettings& settings) {
   std::vector<cv::Point2f> corners;
   if (contour.points.empty() || contour.size.empty()) return corners;
-  cv::Mat drawn = cv::Mat::zeros(contour.size, CV_8U);
-  for (const cv::Point& p : contour.points) drawn.at<std::uint8_t>(p) = 255;
+  // Drawn into its bounding box only (with room for the corner filter's window): the response is
+  // zero away from the line, and an object is often small in its image.
+  const int margin = 4;
+  const cv::Rect box =
+      (cv::boundingRect(contour.points) + cv::Size(2 * margin, 2 * margin)) - cv::Point(margin, margin);
+  cv::Mat drawn = cv::Mat::zeros(box.size(), CV_8U);
+  for (const cv::Point& p : contour.points) drawn.at<std::uint8_t>(p - box.tl()) = 255;
   cv::goodFeaturesToTrack(drawn, corners, settings.max_corners, settings.quality, settings.min_distance);
+  for (cv::Point2f& c : corners) c += cv::Point2f(box.tl());
   return corners;
 }
 

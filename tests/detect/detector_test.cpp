@@ -44,12 +44,7 @@ std::vector<Part> parts() {
 PartTemplates templates_of(const std::vector<Part>& ps) {
   PartTemplates set;
   for (const Part& p : ps) {
-    PartTemplate t;
-    t.part = p.name;
-    t.shape = drawing_shape(p.image, 128);
-    t.coarse = std::make_shared<const ShapeFrame>(t.shape, t.shape.outline, set.coarse);
-    t.fine = std::make_shared<const ShapeFrame>(t.shape, t.shape.edges, set.fine);
-    set.templates.push_back(std::move(t));
+    set.templates.push_back(frame_template(p.name, "", drawing_shape(p.image, 128), set));
   }
   return set;
 }

@@ -11,7 +11,16 @@ if ! command -v xvfb-run >/dev/null && [ -z "${DISPLAY:-}" ]; then
   [ -n "${CI:-}" ] && { echo "FAIL: CI needs xvfb-run to render the kit"; exit 1; }
   echo "SKIP: no xvfb-run and no DISPLAY to render the kit with"; exit 77
 fi
-render() { if command -v xvfb-run >/dev/null; then xvfb-run -a "$@"; else "$@"; fi; }
+# Servers from 220 on: concurrent `xvfb-run -a` (other tests) can race for one number. Under the
+# sanitizers, leaks are not checked in runs that render: Mesa's GL driver leaves allocations at exit.
+render() {
+  local asan="${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0"
+  if command -v xvfb-run >/dev/null; then
+    ASAN_OPTIONS=$asan xvfb-run -a -n 220 "$@"
+  else
+    ASAN_OPTIONS=$asan "$@"
+  fi
+}
 fail() { echo "FAIL: $*"; exit 1; }
 rm -rf "$work" && mkdir -p "$work"
 cd "$src"
@@ -53,8 +62,8 @@ grep '"item":"frame_0"' "$work/bad2/results.jsonl" | grep -q '"part":"frame"' ||
 # A mesh that does not parse: its item fails naming it, the others render.
 mkdir -p "$work/meshes" && cp "$work/kit/parts/leg.obj" "$work/meshes/" && echo "v 1 2" > "$work/meshes/broken.obj"
 status=0
-render "$bin/vpipe" run pipelines/render_drawings.yaml -i "$work/meshes" -o "$work/bad3" -q 2>/dev/null || status=$?
-[ "$status" = 1 ] || fail "a broken mesh should exit 1, got $status"
+render "$bin/vpipe" run pipelines/render_drawings.yaml -i "$work/meshes" -o "$work/bad3" -q 2>"$work/bad3.log" || status=$?
+[ "$status" = 1 ] || fail "a broken mesh should exit 1, got $status: $(cat "$work/bad3.log")"
 grep '"item":"broken"' "$work/bad3/drawings.jsonl" | grep -q "broken.obj" || fail "the broken mesh is not named"
 [ -f "$work/bad3/leg.png" ] || fail "the good mesh was not drawn"
 echo "PASS"
