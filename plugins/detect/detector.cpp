@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numeric>
 #include <opencv2/imgproc.hpp>
+#include <tuple>
 #include <vp/error.hpp>
 
 namespace vp::detect {
@@ -27,6 +28,24 @@ struct Nudge {
   }
 };
 
+// The points in the order their lookups are cheapest: by orientation channel, then row, then
+// column — one field plane at a time, front to back (the fields hold a plane per channel).
+OrientedPoints in_lookup_order(const OrientedPoints& in, int channels) {
+  std::vector<std::size_t> order(in.size());
+  std::iota(order.begin(), order.end(), 0);
+  auto key = [&](std::size_t i) {
+    return std::tuple(static_cast<int>(in.orientations[i] * channels / M_PI), static_cast<int>(in.points[i].y),
+                      in.points[i].x);
+  };
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return key(a) < key(b); });
+  OrientedPoints out;
+  for (std::size_t i : order) {
+    out.points.push_back(in.points[i]);
+    out.orientations.push_back(in.orientations[i]);
+  }
+  return out;
+}
+
 // Two shapes in their frames and a map M from the query's frame into the template's: the query's
 // points mapped once (their tangents exactly), the template's points with their tangents as the
 // query's frame sees them. A nudge D in the template's frame then costs lookups only.
@@ -34,9 +53,10 @@ class Pairing {
  public:
   Pairing(const ShapeFrame& query, const ShapeFrame& templ, const cv::Matx33d& M)
       : query_(query), templ_(templ), M_(M), M_inv_(M.inv()) {
-    query_in_template_ = map_points(query.points(), M);
+    query_in_template_ = in_lookup_order(map_points(query.points(), M), templ.field().channels().count());
     template_seen_from_query_.points = templ.points().points;
     template_seen_from_query_.orientations = map_points(templ.points(), M_inv_).orientations;
+    template_seen_from_query_ = in_lookup_order(template_seen_from_query_, query.field().channels().count());
     const double det = M(0, 0) * M(1, 1) - M(0, 1) * M(1, 0);
     turn_sense_ = det < 0 ? 1.0 : -1.0;
   }
@@ -52,12 +72,13 @@ class Pairing {
 
   // Coordinate descent over the nudge's four numbers: at each step size, rounds of trying every
   // number one step either way, until a round gains nothing worth having (or 8 rounds); then
-  // the steps are halved, 4 times.
-  [[nodiscard]] std::pair<double, Nudge> refine(double shift_step, double angle_step, double scale_step) const {
+  // the steps are halved, `halvings` times.
+  [[nodiscard]] std::pair<double, Nudge> refine(double shift_step, double angle_step, double scale_step,
+                                                int halvings) const {
     Nudge best;
     double best_cost = cost(best);
     double steps[4] = {shift_step, shift_step, angle_step, scale_step};
-    for (int halving = 0; halving < 4; ++halving) {
+    for (int halving = 0; halving < halvings; ++halving) {
       for (int round = 0; round < 8; ++round) {
         const double before = best_cost;
         for (int k = 0; k < 4; ++k) {
@@ -102,14 +123,14 @@ struct Aligned {
 };
 
 // cost1: the query's outline turned onto the template's axis (both senses, and mirrored if asked;
-// all round when either axis is ambiguous), the best start refined.
+// all round in 22.5° steps when either axis is ambiguous), the best start refined.
 Aligned coarse_align(const QueryView& view, const PartTemplate& t, const DetectSettings& s) {
   const ShapeFrame& q = *view.coarse;
   const ShapeFrame& f = *t.coarse;
   std::vector<double> turns{0, M_PI};
   if (view.shape.ambiguous_axis || t.shape.ambiguous_axis) {
     turns.clear();
-    for (int k = 0; k < 12; ++k) turns.push_back(k * M_PI / 6);
+    for (int k = 0; k < 16; ++k) turns.push_back(k * M_PI / 8);
   }
   std::vector<Pairing> starts;
   for (bool mirror : {false, true}) {
@@ -129,7 +150,7 @@ Aligned coarse_align(const QueryView& view, const PartTemplate& t, const DetectS
   const double side = f.size();
   for (std::size_t i = 0; i < std::min<std::size_t>(2, order.size()); ++i) {
     if (i > 0 && at_start[order[i]] > 1.25 * at_start[order[0]]) break;
-    const auto [cost, nudge] = starts[order[i]].refine(0.03 * side, 0.1, 0.06);
+    const auto [cost, nudge] = starts[order[i]].refine(0.03 * side, 0.1, 0.06, 3);
     if (cost < best.cost) best = {cost, nudge.matrix(f.centre()) * starts[order[i]].map()};
   }
   return best;
@@ -152,30 +173,50 @@ struct Fine {
   Homography homography;  // the view's image onto the drawing's, refined
 };
 
+// A turn of the template's image about the centre of its part.
+cv::Matx33d turn_about_part(const PartShape& shape, double angle) { return turn_about(shape.centre, angle, false); }
+
 // cost2: the view's edges warped into the template's fine frame — by the quadrant-corner
-// homography, and (when the coarse stage aligned them) by the coarse alignment's similarity, the
-// better of the two — aligned again and costed both ways.
+// homography, that homography turned by a half turn (the corners pair up either way for a shape
+// symmetric along its axis) and by quarter turns when either axis is ambiguous (a square's
+// corners pair up four ways), and by the coarse alignment's similarity when there is one — the
+// two best starts refined, costed both ways.
 Fine fine_align(const QueryView& view, const PartTemplate& t, const std::optional<cv::Matx33d>& coarse_map,
                 const DetectSettings& s) {
   const ShapeFrame& q = *view.fine;
   const ShapeFrame& f = *t.fine;
-  std::vector<Homography> starts{geom::quadrant_homography(*view.quadrant, *t.quadrant, s.homography_limits)};
+  const Homography corners = geom::quadrant_homography(*view.quadrant, *t.quadrant, s.homography_limits);
+  std::vector<Homography> starts{corners};
+  const int turns = view.shape.ambiguous_axis || t.shape.ambiguous_axis ? 4 : 2;
+  for (int k = 1; k < turns; ++k) {
+    Homography turned = corners;
+    turned.H = turn_about_part(t.shape, 2 * M_PI * k / turns) * corners.H;
+    starts.push_back(turned);
+  }
   if (coarse_map) {
-    Homography similar = starts.front();
+    Homography similar = corners;
     similar.H = t.coarse->from_image().inv() * *coarse_map * view.coarse->from_image();
     similar.method = "coarse alignment";
     similar.fallback.clear();
     starts.push_back(similar);
   }
-  Fine best;
+  std::vector<Pairing> pairings;
+  std::vector<double> at_start;
   for (const Homography& start : starts) {
-    const cv::Matx33d M = f.from_image() * start.H * q.from_image().inv();
-    const Pairing pairing(q, f, M);
-    const auto [cost, nudge] = pairing.refine(0.02 * f.size(), 0.05, 0.04);
-    if (cost >= best.cost && !best.homography.method.empty()) continue;
+    pairings.emplace_back(q, f, f.from_image() * start.H * q.from_image().inv());
+    at_start.push_back(pairings.back().cost({}));
+  }
+  std::vector<std::size_t> order(starts.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return at_start[a] < at_start[b]; });
+  Fine best;
+  for (std::size_t i = 0; i < std::min<std::size_t>(2, order.size()); ++i) {
+    const Pairing& pairing = pairings[order[i]];
+    const auto [cost, nudge] = pairing.refine(0.02 * f.size(), 0.05, 0.04, 4);
+    if (i > 0 && cost >= best.cost) continue;
     best.cost = cost;
-    best.homography = start;
-    best.homography.H = f.from_image().inv() * nudge.matrix(f.centre()) * M * q.from_image();
+    best.homography = starts[order[i]];
+    best.homography.H = f.from_image().inv() * nudge.matrix(f.centre()) * pairing.map() * q.from_image();
     best.homography.H *= 1.0 / best.homography.H(2, 2);
   }
   return best;

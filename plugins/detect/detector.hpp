@@ -31,7 +31,7 @@ struct DetectSettings {
   double alpha = 0.6, beta = 0.4;
   Fusion fusion = Fusion::best_view;
   bool mirror = false;        // also try each view mirrored (a part and its mirror image are one)
-  double max_cost = 0.3;      // above: unknown
+  double max_cost = 0.28;     // above: unknown (calibrated on the example kit's distractors)
   double min_robustness = 0;  // below: unknown (look-alike parts are legitimately close: off by default)
   geom::HomographyLimits homography_limits;
 };

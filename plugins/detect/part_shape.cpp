@@ -80,14 +80,12 @@ PartShape part_shape(const EdgeMap& edges, const Contour& outer, double min_area
   shape.centre = axis.centre;
   shape.angle = axis.angle;
   shape.ambiguous_axis = axis.ambiguous;
-  const double c = std::cos(axis.angle), s = std::sin(axis.angle);
-  double lo_u = 1e18, hi_u = -1e18, lo_v = 1e18, hi_v = -1e18;
+  double sum = 0;
   for (const cv::Point2f& p : shape.outline.points) {
     const double dx = p.x - axis.centre.x, dy = p.y - axis.centre.y;
-    const double u = c * dx + s * dy, v = -s * dx + c * dy;
-    lo_u = std::min(lo_u, u), hi_u = std::max(hi_u, u), lo_v = std::min(lo_v, v), hi_v = std::max(hi_v, v);
+    sum += dx * dx + dy * dy;
   }
-  shape.length = std::max({hi_u - lo_u, hi_v - lo_v, 1.0});
+  shape.spread = std::max(1.0, std::sqrt(sum / static_cast<double>(shape.outline.size())));
   return shape;
 }
 

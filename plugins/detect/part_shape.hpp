@@ -22,7 +22,7 @@ struct PartShape {
   cv::Point2d centre;           // of the outline's points
   double angle = 0;             // principal axis, radians in [0, 2π) (image coordinates: x right, y down)
   bool ambiguous_axis = false;  // no dominant axis: the angle is arbitrary
-  double length = 0;            // extent along the axis, pixels (the longer side in the axis frame)
+  double spread = 0;            // RMS distance of the outline's pixels from the centre (whatever the axis)
   cv::Size size;                // of the image it was found in
 };
 

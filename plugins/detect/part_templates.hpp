@@ -22,7 +22,10 @@ struct PartTemplate {
 
 struct PartTemplates {
   std::vector<PartTemplate> templates;
-  FrameSettings coarse, fine;    // the query's views are framed the same way
+  // The query's views are framed the same way. The coarse stage costs outlines only: 64 of their
+  // points tell shapes apart at 150 px; the fine stage needs more, for holes and creases.
+  FrameSettings coarse{.size = 150, .max_points = 64};
+  FrameSettings fine{.size = 400, .max_points = 240};
   geom::CornerSettings corners;  // and their quadrant corners found so
   std::string source;
   std::vector<std::string> skipped;  // drawings left out, each with its file and why

@@ -23,7 +23,7 @@ class Parts final : public Stage {
     double alpha = 0.6, beta = 0.4;
     Fusion fusion = Fusion::best_view;
     bool mirror = false;
-    double max_cost = 0.3, min_robustness = 0;
+    double max_cost = 0.28, min_robustness = 0;
   };
 
   static void declare(Contract& c) {
@@ -44,7 +44,7 @@ class Parts final : public Stage {
     c.choice("fusion", &Settings::fusion, Fusion::best_view, {{"best_view", Fusion::best_view}, {"mean", Fusion::mean}},
              "How the views' costs of a template are fused: the lowest, or the mean");
     c.param("mirror", &Settings::mirror, false, "Also match each view mirrored (for parts made in mirror pairs)");
-    c.param("max_cost", &Settings::max_cost, 0.3, "A decision costing more is 'unknown'").range(0, 10);
+    c.param("max_cost", &Settings::max_cost, 0.28, "A decision costing more is 'unknown'").range(0, 10);
     c.param("min_robustness", &Settings::min_robustness, 0.0,
             "A decision whose runner-up costs less than (1 + this) times as much is 'unknown'")
         .range(0, 100);

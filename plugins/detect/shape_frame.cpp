@@ -49,7 +49,10 @@ OrientedPoints map_points(const OrientedPoints& in, const cv::Matx33d& H) {
 
 ShapeFrame::ShapeFrame(const PartShape& shape, const OrientedPoints& points, const FrameSettings& settings)
     : settings_(settings) {
-  const double scale = settings.fill * settings.size / shape.length;
+  // The size comes from the spread, not from the extent along the axis: an ambiguous axis (a
+  // square's) is arbitrary, and so would be the extent along it. A bar of length L has a spread
+  // of L/√12, so it spans `fill` of the frame; any other shape spans less.
+  const double scale = settings.fill * settings.size / (std::sqrt(12.0) * shape.spread);
   const double c = std::cos(-shape.angle) * scale, s = std::sin(-shape.angle) * scale;
   const double half = settings.size / 2.0;
   // q = scale · R(-angle) · (p - centre) + (half, half)
@@ -83,26 +86,38 @@ ShapeFrame::ShapeFrame(const PartShape& shape, const OrientedPoints& points, con
 double directional_cost(const OrientedPoints& points, const cv::Matx33d& M, double turn,
                         const fdcm::DirectionalField& field) {
   if (points.size() == 0) return 1.0;
-  const int width = field.size().width, height = field.size().height;
+  const double width = field.size().width - 0.5, height = field.size().height - 0.5;
   // A tangent's channel is floor((o + turn) · q/π) mod q; with o in [0, π) and the turn's share
-  // folded into [q, 2q) the sum stays positive, so truncation floors it.
+  // folded into [q, 2q] the sum lies in [q, 3q), so truncation floors it and two subtractions of
+  // at most q fold it (no division: this loop is the detector's hot spot).
   const int q = field.channels().count();
   const double per_radian = q / M_PI;
   const double shift = std::fmod(turn * per_radian, q) + q + (turn * per_radian < 0 ? q : 0);
-  const double cap = field.cap();
+  const double per_cap = 1.0 / field.cap();
+  const bool affine = M(2, 0) == 0 && M(2, 1) == 0;  // every similarity and nudge: no division per point
+  const double a = M(0, 0), b = M(0, 1), tx = M(0, 2), c = M(1, 0), d = M(1, 1), ty = M(1, 2);
+  const double g = M(2, 0), h = M(2, 1), w0 = M(2, 2), per_w0 = 1.0 / w0;
   double sum = 0;
   for (std::size_t i = 0; i < points.size(); ++i) {
-    const cv::Point2f p = points.points[i];
-    const double w = M(2, 0) * p.x + M(2, 1) * p.y + M(2, 2);
-    const double fx = (M(0, 0) * p.x + M(0, 1) * p.y + M(0, 2)) / w;
-    const double fy = (M(1, 0) * p.x + M(1, 1) * p.y + M(1, 2)) / w;
-    if (!(w > 1e-12) || !(fx > -0.5 && fy > -0.5 && fx < width - 0.5 && fy < height - 0.5)) {
-      sum += 1;  // behind the camera, or outside the frame
+    const double px = points.points[i].x, py = points.points[i].y;
+    double r = per_w0;
+    if (!affine) {
+      const double w = g * px + h * py + w0;
+      if (!(w > 1e-12)) {
+        sum += 1;  // behind the camera
+        continue;
+      }
+      r = 1.0 / w;
+    }
+    const double fx = (a * px + b * py + tx) * r, fy = (c * px + d * py + ty) * r;
+    if (!(fx > -0.5 && fy > -0.5 && fx < width && fy < height)) {
+      sum += 1;  // outside the frame
       continue;
     }
     const int x = static_cast<int>(fx + 0.5), y = static_cast<int>(fy + 0.5);  // both > -0.5: truncation rounds
-    const int c = static_cast<int>(points.orientations[i] * per_radian + shift) % q;
-    sum += std::min(1.0, field.cost_at(c, x, y) / cap);
+    int channel = static_cast<int>(points.orientations[i] * per_radian + shift) - q;
+    if (channel >= q) channel -= q;
+    sum += std::min(1.0, field.cost_at(channel, x, y) * per_cap);
   }
   return sum / static_cast<double>(points.size());
 }

@@ -1,6 +1,6 @@
 #pragma once
 // A part shape in a square frame of its own: turned so that its principal axis runs along x,
-// scaled so that its length fills a fixed share of the frame, centred — the paper's contour
+// scaled by its spread (a bar's length fills a fixed share of the frame), centred — the paper's contour
 // "turned to the template's orientation and scaled to about 150 px" (coarse) or 400 px (fine).
 // The frame holds the directional distance field (fdcm) of the shape's points, so that another
 // shape's points, mapped into the frame, are costed by lookups: the chamfer cost both ways at one
@@ -15,7 +15,7 @@ namespace vp::detect {
 
 struct FrameSettings {
   int size = 150;            // the frame's side, pixels
-  double fill = 0.8;         // the shape's length over the side
+  double fill = 0.8;         // a bar's length over the side (other shapes span less)
   int channels = 30;         // orientation channels of the field
   double truncation = 0.06;  // τ as a share of the side
   double direction_cost = 0.5;

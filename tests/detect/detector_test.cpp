@@ -59,6 +59,16 @@ QueryView seen(const Part& p, double turn_degrees, const PartTemplates& set) {
   return frame_view("view0", drawing_shape(warped, 128), set);
 }
 
+// The ranking, for a failure's message.
+std::string ranking(const Decision& d, const PartTemplates& set) {
+  std::string out;
+  for (const Score& s : d.ranked) {
+    out += " " + set.templates[static_cast<std::size_t>(s.template_index)].part + "(" + std::to_string(s.cost1) + ", " +
+           std::to_string(s.cost2) + ")";
+  }
+  return out;
+}
+
 TEST(Detector, EachViewIsMatchedToItsDrawingInBothModes) {
   const std::vector<Part> ps = parts();
   const PartTemplates set = templates_of(ps);
@@ -69,7 +79,8 @@ TEST(Detector, EachViewIsMatchedToItsDrawingInBothModes) {
     for (const Part& p : ps) {
       for (double turn : {0.0, 35.0, 160.0}) {
         const Decision d = detect({seen(p, turn, set)}, set, s);
-        EXPECT_EQ(d.part, p.name) << (direct ? "direct" : "candidates") << ", turned " << turn;
+        EXPECT_EQ(d.part, p.name) << (direct ? "direct" : "candidates") << ", turned " << turn << ":"
+                                  << ranking(d, set);
         EXPECT_GT(d.robustness, 0) << p.name;
         EXPECT_GT(d.best.iou, 0.8) << p.name << " turned " << turn;
         EXPECT_LT(d.best.cost, DetectSettings{}.max_cost) << p.name << " turned " << turn;  // not unknown

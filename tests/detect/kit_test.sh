@@ -7,20 +7,13 @@
 # runs go on. Usage: kit_test.sh BIN_DIR SOURCE_DIR WORK_DIR
 set -euo pipefail
 bin=$1 src=$2 work=$3
-if ! command -v xvfb-run >/dev/null && [ -z "${DISPLAY:-}" ]; then
-  [ -n "${CI:-}" ] && { echo "FAIL: CI needs xvfb-run to render the kit"; exit 1; }
-  echo "SKIP: no xvfb-run and no DISPLAY to render the kit with"; exit 77
+if [ -z "${DISPLAY:-}" ]; then
+  [ -n "${CI:-}" ] && { echo "FAIL: CI needs an X server (xvfb-run) to render the kit"; exit 1; }
+  echo "SKIP: no X display to render the kit with (install xvfb: ctest then runs this under xvfb-run)"; exit 77
 fi
-# Servers from 220 on: concurrent `xvfb-run -a` (other tests) can race for one number. Under the
-# sanitizers, leaks are not checked in runs that render: Mesa's GL driver leaves allocations at exit.
-render() {
-  local asan="${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0"
-  if command -v xvfb-run >/dev/null; then
-    ASAN_OPTIONS=$asan xvfb-run -a -n 220 "$@"
-  else
-    ASAN_OPTIONS=$asan "$@"
-  fi
-}
+# Under the sanitizers, leaks are not checked in runs that render: Mesa's GL driver leaves
+# allocations at exit.
+render() { ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0" "$@"; }
 fail() { echo "FAIL: $*"; exit 1; }
 rm -rf "$work" && mkdir -p "$work"
 cd "$src"
