@@ -82,3 +82,17 @@ if [ "${VP_BENCH_BIG:-0}" = 1 ]; then
     awk -v n=$n -v kb="$kb" -v s="$secs" 'BEGIN { printf "  %6d images: peak RSS %.1f MiB, %.1f s (%.0f items/s)\n", n, kb / 1024, s, n / s }'
   done
 fi
+
+# Part detection: one query set of 4 views against 8 drawings, both modes, on the example kit
+# (rendered by the README's demo, so it needs xvfb-run).
+if command -v xvfb-run >/dev/null; then
+  echo
+  echo "detect: vp_detect_bench on the example kit (examples/detect_parts_demo.sh build-bench)"
+  [ -d build-bench/kit/queries ] || examples/detect_parts_demo.sh build-bench >/dev/null
+  for set in plank_2_holes_0 l_bracket_0 frame_0; do
+    build-bench/bin/vp_detect_bench build-bench/kit/drawings "build-bench/kit/queries/$set" | sed "s/^/  $set: /"
+  done
+  echo "render: render.Views drawing of a kit part at 400x400 (ms per item after the first)"
+  grep -o '"drawing":[0-9.]\+' build-bench/kit/drawings/drawings.jsonl | cut -d: -f2 | sort -n | head -8 | tr '\n' ' '
+  echo
+fi

@@ -14,7 +14,7 @@ double radians(double degrees) { return degrees * M_PI / 180.0; }
 }  // namespace
 
 Camera look_at(const Eigen::Vector3d& centre, const Viewpoint& v, double distance, double focal_px, int width,
-               int height) {
+               int height, UpAxis up) {
   const double theta = radians(v.theta), phi = radians(v.phi);
   const Eigen::Vector3d direction(std::cos(phi) * std::cos(theta), std::cos(phi) * std::sin(theta), std::sin(phi));
   const Eigen::Vector3d z = -direction;
@@ -27,9 +27,12 @@ Camera look_at(const Eigen::Vector3d& centre, const Viewpoint& v, double distanc
   R.row(2) = z;
   R = Eigen::AngleAxisd(radians(v.psi), Eigen::Vector3d::UnitZ()).toRotationMatrix() * R;
 
+  // The z-up frame in the model's: a cyclic permutation (a rotation) when the model's up is y.
+  Eigen::Matrix3d to_model = Eigen::Matrix3d::Identity();
+  if (up == UpAxis::y) to_model << 0, 1, 0, 0, 0, 1, 1, 0, 0;
   Camera c;
-  c.R = R;
-  c.t = -R * (centre + distance * direction);
+  c.R = R * to_model.transpose();
+  c.t = -c.R * (centre + distance * (to_model * direction));
   c.width = width;
   c.height = height;
   c.K << focal_px, 0, width / 2.0, 0, focal_px, height / 2.0, 0, 0, 1;

@@ -23,11 +23,15 @@ struct Viewpoint {
   double theta = 0, phi = 0, psi = 0;
 };
 
+// Which of the model's axes is up: z (CAD, most scanned parts) or y (ShapeNet, most OBJ exports).
+enum class UpAxis { z, y };
+
 // The camera at `viewpoint`, `distance` from `centre`, looking at it: z′ towards the centre, x′
-// perpendicular to the plane of the model's z axis and z′ (so the model's up stays up in the image
-// before the roll), then rolled by ψ.
+// perpendicular to the plane of the model's up axis and z′ (so the model's up stays up in the
+// image before the roll), then rolled by ψ. With up = y, θ turns about y and φ rises towards it
+// (the z-up frame's x, y, z are the model's z, x, y).
 Camera look_at(const Eigen::Vector3d& centre, const Viewpoint& viewpoint, double distance, double focal_px, int width,
-               int height);
+               int height, UpAxis up = UpAxis::z);
 
 // "θ,φ,ψ; θ,φ,ψ; ..." (degrees; ψ may be left out) as viewpoints; throws vp::Error naming the
 // entry that is not three numbers.

@@ -17,6 +17,7 @@
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 #include <vtkUnsignedCharArray.h>
+#include <chrono>
 #include <condition_variable>
 #include <cstdlib>
 #include <deque>
@@ -31,21 +32,22 @@ namespace vp::render {
 
 namespace {
 
-// The X server VTK would connect to, or why there is none; checked here because VTK's own
-// failure to open the display ends the process.
-void require_x_display() {
+// A connection to the X server, or why there is none. VTK is handed this connection rather than
+// opening its own, because VTK ends the process when it cannot open one (and a freshly started
+// Xvfb can refuse a connection for a moment: the open is retried briefly).
+Display* open_x_display() {
   const char* name = std::getenv("DISPLAY");
   if (name == nullptr || *name == '\0') {
     throw Error(
         "render: no X display (DISPLAY is not set). Debian's VTK renders through an X server even offscreen: run "
         "under `xvfb-run -a vpipe ...` (package xvfb), or set DISPLAY");
   }
-  Display* display = XOpenDisplay(nullptr);
-  if (display == nullptr) {
-    throw Error(std::string("render: cannot open the X display '") + name +
-                "'. Run under `xvfb-run -a vpipe ...` (package xvfb), or set DISPLAY to a running X server");
+  for (int attempt = 0; attempt < 10; ++attempt) {
+    if (Display* display = XOpenDisplay(nullptr)) return display;
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
-  XCloseDisplay(display);
+  throw Error(std::string("render: cannot open the X display '") + name +
+              "'. Run under `xvfb-run -a vpipe ...` (package xvfb), or set DISPLAY to a running X server");
 }
 
 // Points VTK's camera where `camera` is: the view angle from fy, the principal point as the
@@ -105,14 +107,17 @@ class OffscreenRenderer::Thread {
     std::future<void> ready = started.get_future();
     worker_ = std::thread([this, &started] {
       try {
-        require_x_display();
+        display_ = open_x_display();
         window_ = vtkSmartPointer<vtkRenderWindow>::New();
+        window_->SetDisplayId(display_);
         window_->SetOffScreenRendering(1);
         window_->SetMultiSamples(0);  // exact colours in the normal pass
         renderer_ = vtkSmartPointer<vtkRenderer>::New();
         window_->AddRenderer(renderer_);
         started.set_value();
       } catch (...) {
+        window_ = nullptr;
+        if (display_ != nullptr) XCloseDisplay(display_);
         started.set_exception(std::current_exception());
         return;
       }
@@ -164,6 +169,7 @@ class OffscreenRenderer::Thread {
     renderer_ = nullptr;
     if (window_) window_->Finalize();
     window_ = nullptr;
+    XCloseDisplay(display_);
   }
 
   std::thread worker_;
@@ -171,6 +177,7 @@ class OffscreenRenderer::Thread {
   std::condition_variable wake_;
   std::deque<std::function<void()>> jobs_;
   bool stopping_ = false;
+  Display* display_ = nullptr;  // ours: VTK draws through it and leaves it open
   vtkSmartPointer<vtkRenderWindow> window_;
   vtkSmartPointer<vtkRenderer> renderer_;
 };

@@ -50,6 +50,7 @@ class Views final : public Stage {
     int clutter_shapes = 12;
     double contrast = 60;
     double noise = 3, jitter = 0;
+    UpAxis up = UpAxis::z;
     int seed = 1;
   };
 
@@ -66,6 +67,8 @@ class Views final : public Stage {
     c.param("viewpoints", &Settings::viewpoints, "30,25; 120,25; 210,25; 0,90",
             "θ,φ,ψ in degrees, separated by ';': azimuth about the mesh's z axis, elevation, roll (ψ may be left "
             "out). The default is three sides and the top, paper 000's query set");
+    c.choice("up", &Settings::up, UpAxis::z, {{"z", UpAxis::z}, {"y", UpAxis::y}},
+             "The mesh's up axis: z (CAD) or y (ShapeNet, most OBJ exports); θ turns about it, φ rises towards it");
     c.choice("style", &Settings::photo, false, {{"drawing", false}, {"photo", true}},
              "drawing (black lines on white) or photo");
     c.param("width", &Settings::width, 400, "Image width, pixels").range(8, 8192);
@@ -137,7 +140,7 @@ class Views final : public Stage {
       v.theta += s_.jitter * unit(rng);
       v.phi = std::clamp(v.phi + s_.jitter * unit(rng), -90.0, 90.0);
       v.psi += s_.jitter * unit(rng);
-      const Camera camera = look_at(mesh.centre, v, distance, focal, s_.width, s_.height);
+      const Camera camera = look_at(mesh.centre, v, distance, focal, s_.width, s_.height, s_.up);
       const RenderedView view = renderer_->render(mesh, camera, photo_style ? &lighting : nullptr);
       Image image;
       if (photo_style) {

@@ -113,6 +113,14 @@ TEST(LookAt, LooksAtTheCentreWithTheModelsUpUp) {
               1e-9);
   EXPECT_NEAR((look_at(centre, {0, 90, 0}, 5, 300, 400, 300).centre() - centre - Eigen::Vector3d(0, 0, 5)).norm(), 0,
               1e-9);
+  // With y up, the camera at φ = 90 is above along y, and at θ = 0, φ = 0 on the +z axis; the
+  // model's y is up in the image.
+  const Camera y_up = look_at(centre, {0, 90, 0}, 5, 300, 400, 300, UpAxis::y);
+  EXPECT_NEAR((y_up.centre() - centre - Eigen::Vector3d(0, 5, 0)).norm(), 0, 1e-9);
+  const Camera y_side = look_at(centre, {0, 0, 0}, 5, 300, 400, 300, UpAxis::y);
+  EXPECT_NEAR((y_side.centre() - centre - Eigen::Vector3d(0, 0, 5)).norm(), 0, 1e-9);
+  EXPECT_LT(project(y_side, centre + Eigen::Vector3d(0, 0.1, 0)).y(), 150);
+  EXPECT_NEAR(y_side.R.determinant(), 1, 1e-12);
   // A roll of ψ turns the image about the principal point.
   const Camera upright = look_at(centre, {40, 20, 0}, 5, 300, 400, 300);
   const Camera rolled = look_at(centre, {40, 20, 90}, 5, 300, 400, 300);
