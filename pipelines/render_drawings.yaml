@@ -8,6 +8,7 @@ doc: >
 
 variables:
   viewpoint: {default: "35,30", doc: "θ,φ(,ψ) in degrees: azimuth about the mesh's z axis, elevation, roll"}
+  up: {default: z, doc: "The meshes' up axis: z (CAD) or y (ShapeNet, most OBJ exports)"}
   size: {default: 400, doc: "Width and height of the drawings, pixels"}
 
 source:
@@ -18,7 +19,7 @@ stages:
   - id: drawing
     type: render.Views
     in: {mesh: source.mesh}
-    params: {style: drawing, viewpoints: "${viewpoint}", width: "${size}", height: "${size}", line_width: 2}
+    params: {style: drawing, viewpoints: "${viewpoint}", up: "${up}", width: "${size}", height: "${size}", line_width: 2}
 
 sinks:
   - type: io.ImageWriter

@@ -12,6 +12,7 @@ variables:
   viewpoints: {default: "35,30; 155,30; 275,30; 0,90", doc: "The cameras: θ,φ(,ψ) in degrees, separated by ';'"}
   jitter: {default: 6, doc: "Random change of each camera's angles, up to this many degrees"}
   seed: {default: 1, doc: "Seeds colours, lights, backgrounds and the jitter"}
+  up: {default: z, doc: "The meshes' up axis: z (CAD) or y (ShapeNet, most OBJ exports)"}
   size: {default: 400, doc: "Width and height of the photos, pixels"}
 
 source:
@@ -23,7 +24,7 @@ stages:
     type: render.Views
     in: {mesh: source.mesh}
     params: {style: photo, viewpoints: "${viewpoints}", jitter: "${jitter}", seed: "${seed}",
-             width: "${size}", height: "${size}", noise: 3}
+             up: "${up}", width: "${size}", height: "${size}", noise: 3}
 
 sinks:
   - type: io.ImageWriter

@@ -53,8 +53,10 @@ vp_set_warnings(engine_symbol)
 file(WRITE ${VP_TEST_BAD_PLUGINS}/bad_not_elf.so "this is not a shared library\n")
 
 # --- test programs ------------------------------------------------------------------------------
-function(vp_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LABELS" ${ARGN})
+# A test program of the CLI tests' kind (vpipe and the test plugins at hand), registered by the
+# caller; vp_test registers its cases one by one.
+function(vp_test_executable name)
+  cmake_parse_arguments(ARG "" "" "SOURCES" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE vpipe_engine vp_test_support GTest::gmock GTest::gtest GTest::gtest_main opencv_imgcodecs opencv_imgproc)
   target_compile_definitions(${name} PRIVATE
@@ -66,8 +68,13 @@ function(vp_test name)
     VP_TEST_ENGINE_PLUGINS="${VP_TEST_ENGINE_PLUGINS}"
     VP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     VP_TEST_DATA_DIR="${VP_DATA_DIR}")
-  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   vp_set_warnings(${name})
+endfunction()
+
+function(vp_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LABELS" ${ARGN})
+  vp_test_executable(${name} SOURCES ${ARG_SOURCES})
   gtest_discover_tests(${name} PROPERTIES LABELS "${ARG_LABELS}" DISCOVERY_TIMEOUT 30)
 endfunction()
 

@@ -17,3 +17,16 @@ else()
   add_test(NAME detect_kit COMMAND ${VP_KIT_TEST})
 endif()
 set_tests_properties(detect_kit PROPERTIES LABELS "cli;render" SKIP_RETURN_CODE 77 TIMEOUT 600)
+
+# The STEFAN chair's parts matched to its manual's drawings (real data; renders, so under one
+# xvfb-run like detect_kit). VP_STEFAN_FLOOR: query sets right (of 12), one under the 7 measured when
+# it was written (llvmpipe may raster a pixel differently on another CPU).
+vp_test_executable(vp_detect_realdata_tests SOURCES stefan_test.cpp)
+target_compile_definitions(vp_detect_realdata_tests PRIVATE VP_STEFAN_FLOOR=6)  # measured: 7
+add_dependencies(vp_detect_realdata_tests vpipe_cli io image edges contour render detect)
+if(VP_XVFB_RUN)
+  add_test(NAME vp_detect_realdata_tests COMMAND ${VP_XVFB_RUN} -a -n 320 $<TARGET_FILE:vp_detect_realdata_tests>)
+else()
+  add_test(NAME vp_detect_realdata_tests COMMAND vp_detect_realdata_tests)
+endif()
+set_tests_properties(vp_detect_realdata_tests PROPERTIES LABELS "realdata;render" TIMEOUT 600)
