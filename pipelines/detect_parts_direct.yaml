@@ -32,7 +32,7 @@ stages:
         in: {edges: edges.edges}
   - id: detect
     type: detect.Parts
-    in: {edges: edges.edges, contours: contour.contour, templates: templates.templates}
+    in: {edges: edges.edges, contours: contour.contour, images: source.views, templates: templates.templates}
     params: {mode: "${mode}", candidates: "${candidates}", alpha: 0.6, beta: 0.4, fusion: best_view}
   - id: overlay
     type: detect.Draw

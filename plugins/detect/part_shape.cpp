@@ -89,6 +89,62 @@ PartShape part_shape(const EdgeMap& edges, const Contour& outer, double min_area
   return shape;
 }
 
+void add_inner_edges(PartShape& shape, const cv::Mat& image) {
+  if (image.empty() || image.size() != shape.size || image.depth() != CV_8U) return;
+  cv::Mat gray;
+  if (image.channels() == 3) {
+    cv::cvtColor(image, gray, cv::COLOR_BGR2GRAY);
+  } else if (image.channels() == 1) {
+    gray = image;
+  } else {
+    return;
+  }
+  // Well inside the region: its outline's own gradient is not the faces'.
+  cv::Mat inside;
+  cv::erode(shape.mask, inside, cv::Mat(), {-1, -1}, 3);
+  const cv::Rect box = cv::boundingRect(inside);
+  if (box.area() == 0) return;
+  const cv::Rect grown = (box + cv::Size(8, 8) - cv::Point(4, 4)) & cv::Rect({0, 0}, gray.size());
+  cv::Mat blurred, gx, gy, magnitude;
+  cv::GaussianBlur(gray(grown), blurred, {0, 0}, 1.0);
+  cv::Sobel(blurred, gx, CV_32F, 1, 0, 3);
+  cv::Sobel(blurred, gy, CV_32F, 0, 1, 3);
+  cv::magnitude(gx, gy, magnitude);
+  std::vector<float> values;
+  for (int y = 0; y < grown.height; ++y) {
+    const uchar* in = inside.ptr<uchar>(y + grown.y) + grown.x;
+    const float* m = magnitude.ptr<float>(y);
+    for (int x = 0; x < grown.width; ++x) {
+      if (in[x] != 0) values.push_back(m[x]);
+    }
+  }
+  if (values.size() < 100) return;
+  // The faces are mostly flat: the median is their noise; a crease stands well above it.
+  auto at = [&](double share) {
+    auto k = values.begin() + static_cast<std::ptrdiff_t>(share * static_cast<double>(values.size() - 1));
+    std::nth_element(values.begin(), k, values.end());
+    return static_cast<double>(*k);
+  };
+  const double noise = at(0.5), high = std::max(at(0.95), 4.0 * noise + 8.0);
+  cv::Mat found;
+  cv::Canny(blurred, found, 0.4 * high, high, 3, true);
+  cv::Mat known(shape.size, CV_8U, cv::Scalar(0));
+  for (const cv::Point2f& p : shape.edges.points) known.at<uchar>(cv::Point(p)) = 255;
+  cv::dilate(known, known, cv::Mat());  // an edge found again a pixel off is the same edge
+  for (int y = 0; y < grown.height; ++y) {
+    const uchar* f = found.ptr<uchar>(y);
+    const uchar* in = inside.ptr<uchar>(y + grown.y) + grown.x;
+    const uchar* k = known.ptr<uchar>(y + grown.y) + grown.x;
+    for (int x = 0; x < grown.width; ++x) {
+      if (f[x] == 0 || in[x] == 0 || k[x] != 0) continue;
+      double tangent = std::atan2(gy.at<float>(y, x), gx.at<float>(y, x)) + M_PI / 2;
+      tangent = std::fmod(tangent + 2 * M_PI, M_PI);
+      shape.edges.points.emplace_back(static_cast<float>(x + grown.x), static_cast<float>(y + grown.y));
+      shape.edges.orientations.push_back(static_cast<float>(tangent >= M_PI ? 0.0 : tangent));
+    }
+  }
+}
+
 PartShape drawing_shape(const cv::Mat& gray, int ink_threshold) {
   edges::LineArtSettings settings;
   settings.polarity = edges::Polarity::dark_lines;

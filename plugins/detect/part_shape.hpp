@@ -31,6 +31,12 @@ struct PartShape {
 // the contour encloses no region of at least `min_area` pixels.
 PartShape part_shape(const EdgeMap& edges, const Contour& outer, double min_area = 200);
 
+// Adds to `shape.edges` the edges inside its region that the photo shows but a global threshold
+// missed: Canny again, inside the region only, with thresholds from the region's own gradients
+// (a white part on a light table has faint inner edges, which the drawing does have). `image` is
+// the photo the edges came from (8-bit, 1 or 3 channels).
+void add_inner_edges(PartShape& shape, const cv::Mat& image);
+
 // The part a manual's line drawing shows (dark lines on light): its lines as edges, their outer
 // contour by ray casting. Throws vp::Error (naming no file: the caller does) when the drawing has no
 // closed outline.

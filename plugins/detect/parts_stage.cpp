@@ -9,6 +9,8 @@
 // α·cost1 + β·cost2) over every view of the set, the views fused. `mode: direct` runs the fine
 // stage against every template instead (the paper's Table I). A view whose outline is not closed
 // is left out (and named); the item fails only when no view is usable.
+#include <vp/types/image.hpp>
+
 #include "stages.hpp"
 
 namespace vp::detect {
@@ -34,6 +36,10 @@ class Parts final : public Stage {
     c.input<vp::Views<EdgeMap>>("edges", "Every view's edges (a map over the set's views)");
     c.input<vp::Views<Contour>>("contours", "Every view's outer contour, in the same order");
     c.input<PartTemplates>("templates", "The drawings to choose among (detect.Templates)");
+    c.optional_input<vp::Views<Image>>(
+        "images",
+        "Every view's photo (vp.Views<vp.Image>): inside the part, edges a global threshold "
+        "missed are found again with the part's own contrast");
     c.output<PartDetection>("detection", "The decision, its costs, robustness, IoU, candidates and deciding view");
     c.choice("mode", &Settings::direct, false, {{"candidates", false}, {"direct", true}},
              "candidates: coarse stage, then the fine stage on the k best (Table II); direct: the fine stage on "
@@ -70,12 +76,19 @@ class Parts final : public Stage {
       throw Error("detect.Parts: " + std::to_string(edges.size()) + " views of edges but " +
                   std::to_string(contours.size()) + " of contours");
     }
+    const vp::Views<Image>* images = ctx.has("images") ? &ctx.in<vp::Views<Image>>("images") : nullptr;
+    if (images != nullptr && images->size() != edges.size()) {
+      throw Error("detect.Parts: " + std::to_string(edges.size()) + " views of edges but " +
+                  std::to_string(images->size()) + " images");
+    }
     PartDetection out;
     std::vector<QueryView> views;
     for (std::size_t i = 0; i < edges.size(); ++i) {
       const std::string& name = edges.view(i).name;
       try {
-        views.push_back(frame_view(name, part_shape(edges[i], contours[i]), templates));
+        PartShape shape = part_shape(edges[i], contours[i]);
+        if (images != nullptr) add_inner_edges(shape, (*images)[i].pixels);
+        views.push_back(frame_view(name, std::move(shape), templates));
       } catch (const Error& e) {
         out.view_errors.push_back(edges.view(i).path + ": " + e.what());
       }
