@@ -6,10 +6,12 @@
 // and the two modes' ratio (the paper's Tables I and II report 15-19 s and 2.2-4.7 s). Make the
 // data with examples/detect_parts_demo.sh: vp_detect_bench build/kit/drawings
 // build/kit/queries/plank_2_holes_0.
+#include <tbb/parallel_for.h>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <opencv2/imgcodecs.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -76,11 +78,16 @@ int main(int argc, char** argv) {
   for (const fs::path& file : images_in(argv[2])) photos.push_back(cv::imread(file.string()));
   const auto edges = view_edges(photos);
   std::vector<QueryView> views;
+  // As detect.Parts frames them: each view on its own core.
   auto frame_all = [&] {
+    std::vector<std::optional<QueryView>> framed(edges.size());
+    tbb::parallel_for(std::size_t{0}, edges.size(), [&](std::size_t i) {
+      PartShape shape = part_shape(edges[i].first, edges[i].second);
+      add_inner_edges(shape, photos[i]);
+      framed[i] = frame_view("view" + std::to_string(i), std::move(shape), templates);
+    });
     views.clear();
-    for (std::size_t i = 0; i < edges.size(); ++i) {
-      views.push_back(frame_view("view" + std::to_string(i), part_shape(edges[i].first, edges[i].second), templates));
-    }
+    for (auto& v : framed) views.push_back(std::move(*v));
   };
   const double t_edges = vp::bench::median_ms([&] { view_edges(photos); });
   const double t_frames = vp::bench::median_ms(frame_all);

@@ -1,5 +1,6 @@
 #include "detector.hpp"
 
+#include <tbb/parallel_for.h>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -281,13 +282,15 @@ Decision detect(const std::vector<QueryView>& views, const PartTemplates& templa
   std::iota(candidates.begin(), candidates.end(), 0);
   const Clock::time_point coarse_start = Clock::now();
   if (!s.direct) {
+    // Every (template, view) pair on its own: they share nothing but read-only frames.
+    tbb::parallel_for(std::size_t{0}, n_templates * n_views, [&](std::size_t pair) {
+      const std::size_t t = pair / n_views, v = pair % n_views;
+      const Aligned aligned = coarse_align(views[v], templates.templates[t], s);
+      cost1[t][v] = aligned.cost;
+      coarse_maps[t][v] = aligned.map;
+    });
     std::vector<double> fused_cost1(n_templates);
     for (std::size_t t = 0; t < n_templates; ++t) {
-      for (std::size_t v = 0; v < n_views; ++v) {
-        const Aligned aligned = coarse_align(views[v], templates.templates[t], s);
-        cost1[t][v] = aligned.cost;
-        coarse_maps[t][v] = aligned.map;
-      }
       int unused = -1;
       fused_cost1[t] = fused(cost1[t], s.fusion, &unused);
     }
@@ -299,12 +302,17 @@ Decision detect(const std::vector<QueryView>& views, const PartTemplates& templa
 
   // Fine: cost2 and the combined cost for every (view, candidate).
   const Clock::time_point fine_start = Clock::now();
-  for (std::size_t t : candidates) {
-    const PartTemplate& templ = templates.templates[t];
+  std::vector<Fine> fines(candidates.size() * n_views);
+  tbb::parallel_for(std::size_t{0}, fines.size(), [&](std::size_t pair) {
+    const std::size_t t = candidates[pair / n_views], v = pair % n_views;
+    fines[pair] = fine_align(views[v], templates.templates[t], coarse_maps[t][v], s);
+  });
+  for (std::size_t c = 0; c < candidates.size(); ++c) {
+    const std::size_t t = candidates[c];
     std::vector<double> cost2(n_views, kNotComputed), cost(n_views, kNotComputed);
     std::vector<Homography> homographies(n_views);
     for (std::size_t v = 0; v < n_views; ++v) {
-      const Fine fine = fine_align(views[v], templ, coarse_maps[t][v], s);
+      const Fine& fine = fines[c * n_views + v];
       cost2[v] = fine.cost;
       homographies[v] = fine.homography;
       cost[v] = s.direct ? fine.cost : s.alpha * cost1[t][v] + s.beta * fine.cost;

@@ -9,6 +9,8 @@
 // α·cost1 + β·cost2) over every view of the set, the views fused. `mode: direct` runs the fine
 // stage against every template instead (the paper's Table I). A view whose outline is not closed
 // is left out (and named); the item fails only when no view is usable.
+#include <tbb/parallel_for.h>
+#include <optional>
 #include <vp/types/image.hpp>
 
 #include "stages.hpp"
@@ -82,16 +84,22 @@ class Parts final : public Stage {
                   std::to_string(images->size()) + " images");
     }
     PartDetection out;
-    std::vector<QueryView> views;
-    for (std::size_t i = 0; i < edges.size(); ++i) {
-      const std::string& name = edges.view(i).name;
+    // Each view framed on its own core (two fields each); a view that fails is left out, named.
+    std::vector<std::optional<QueryView>> framed(edges.size());
+    std::vector<std::string> errors(edges.size());
+    tbb::parallel_for(std::size_t{0}, edges.size(), [&](std::size_t i) {
       try {
         PartShape shape = part_shape(edges[i], contours[i]);
         if (images != nullptr) add_inner_edges(shape, (*images)[i].pixels);
-        views.push_back(frame_view(name, std::move(shape), templates));
+        framed[i] = frame_view(edges.view(i).name, std::move(shape), templates);
       } catch (const Error& e) {
-        out.view_errors.push_back(edges.view(i).path + ": " + e.what());
+        errors[i] = edges.view(i).path + ": " + e.what();
       }
+    });
+    std::vector<QueryView> views;
+    for (std::size_t i = 0; i < edges.size(); ++i) {
+      if (framed[i]) views.push_back(std::move(*framed[i]));
+      if (!errors[i].empty()) out.view_errors.push_back(errors[i]);
     }
     if (views.empty()) {
       std::string why;
