@@ -6,7 +6,6 @@
 #include <cmath>
 #include <numeric>
 #include <opencv2/imgproc.hpp>
-#include <tuple>
 #include <vp/error.hpp>
 
 namespace vp::detect {
@@ -29,24 +28,6 @@ struct Nudge {
   }
 };
 
-// The points in the order their lookups are cheapest: by orientation channel, then row, then
-// column — one field plane at a time, front to back (the fields hold a plane per channel).
-OrientedPoints in_lookup_order(const OrientedPoints& in, int channels) {
-  std::vector<std::size_t> order(in.size());
-  std::iota(order.begin(), order.end(), 0);
-  auto key = [&](std::size_t i) {
-    return std::tuple(static_cast<int>(in.orientations[i] * channels / M_PI), static_cast<int>(in.points[i].y),
-                      in.points[i].x);
-  };
-  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return key(a) < key(b); });
-  OrientedPoints out;
-  for (std::size_t i : order) {
-    out.points.push_back(in.points[i]);
-    out.orientations.push_back(in.orientations[i]);
-  }
-  return out;
-}
-
 // Two shapes in their frames and a map M from the query's frame into the template's: the query's
 // points mapped once (their tangents exactly), the template's points with their tangents as the
 // query's frame sees them. A nudge D in the template's frame then costs lookups only.
@@ -54,10 +35,9 @@ class Pairing {
  public:
   Pairing(const ShapeFrame& query, const ShapeFrame& templ, const cv::Matx33d& M)
       : query_(query), templ_(templ), M_(M), M_inv_(M.inv()) {
-    query_in_template_ = in_lookup_order(map_points(query.points(), M), templ.field().channels().count());
+    query_in_template_ = map_points(query.points(), M);
     template_seen_from_query_.points = templ.points().points;
     template_seen_from_query_.orientations = map_points(templ.points(), M_inv_).orientations;
-    template_seen_from_query_ = in_lookup_order(template_seen_from_query_, query.field().channels().count());
     const double det = M(0, 0) * M(1, 1) - M(0, 1) * M(1, 0);
     turn_sense_ = det < 0 ? 1.0 : -1.0;
   }

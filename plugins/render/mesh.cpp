@@ -69,6 +69,11 @@ vtkSmartPointer<vtkPolyData> read_with(const std::string& path) {
 
 }  // namespace
 
+bool is_mesh_file(const std::string& path) {
+  const std::string ext = lower_extension(path);
+  return ext == ".obj" || ext == ".ply" || ext == ".stl";
+}
+
 Mesh read_mesh(const std::string& path) {
   std::error_code ec;
   if (!fs::is_regular_file(path, ec)) throw Error("mesh file '" + path + "' does not exist");

@@ -16,6 +16,9 @@ struct Mesh {
   std::string name;                                  // the file's stem, or the generator's name
 };
 
+// Whether the file's extension is one read_mesh reads (.obj, .ply, .stl, any case).
+bool is_mesh_file(const std::string& path);
+
 // Reads an OBJ, PLY or STL file (by extension). Throws vp::Error naming the file when it does
 // not exist, has another extension, does not parse, or holds no surface.
 Mesh read_mesh(const std::string& path);

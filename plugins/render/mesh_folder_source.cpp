@@ -17,12 +17,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-bool is_mesh_file(const fs::path& p) {
-  std::string ext = p.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-  return ext == ".obj" || ext == ".ply" || ext == ".stl";
-}
-
 class MeshFolder final : public Source {
  public:
   struct Settings {
@@ -45,7 +39,7 @@ class MeshFolder final : public Source {
     std::vector<fs::path> files;
     if (fs::is_directory(s_.dir, ec)) {
       for (const fs::directory_entry& e : fs::directory_iterator(s_.dir, ec)) {
-        if (e.is_regular_file(ec) && is_mesh_file(e.path())) files.push_back(e.path());
+        if (e.is_regular_file(ec) && is_mesh_file(e.path().string())) files.push_back(e.path());
       }
     } else {
       files.push_back(s_.dir);
