@@ -68,8 +68,11 @@ TEST(Stefan, EachPartMeshIsMatchedToItsManualDrawing) {
   ASSERT_GE(drawings.size(), 6u);
 
   const std::string source = VP_SOURCE_DIR;
+  // Under the sanitizers the rendering run checks no leaks: Mesa's GL driver leaves allocations at exit.
+  const std::string no_leak_check = "ASAN_OPTIONS=\"${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0\"";
   Result r = vpipe({"run", source + "/pipelines/render_query_sets.yaml", "-i", (stefan / "parts").string(), "-o",
-                    (dir / "queries").string(), "--set", "copies=2", "--set", "up=y", "-q"});
+                    (dir / "queries").string(), "--set", "copies=2", "--set", "up=y", "-q"},
+                   no_leak_check);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   r = vpipe({"run", source + "/pipelines/detect_parts.yaml", "-i", (dir / "queries").string(), "--set",
              "templates=" + templates.string(), "-o", (dir / "detect").string(), "-q"});
