@@ -30,7 +30,7 @@ struct DetectSettings {
   int candidates = 3;  // k
   double alpha = 0.6, beta = 0.4;
   Fusion fusion = Fusion::best_view;
-  bool mirror = false;        // also try each view mirrored (a part and its mirror image are one)
+  bool mirror = false;        // also try each view mirrored (the coarse stage does, so candidates mode only)
   double max_cost = 0.28;     // above: unknown (calibrated on the example kit's distractors)
   double min_robustness = 0;  // below: unknown (look-alike parts are legitimately close: off by default)
   geom::HomographyLimits homography_limits;

@@ -51,7 +51,9 @@ class Parts final : public Stage {
     c.param("beta", &Settings::beta, 0.4, "Weight of cost2 (fine) in the cost").range(0, 1);
     c.choice("fusion", &Settings::fusion, Fusion::best_view, {{"best_view", Fusion::best_view}, {"mean", Fusion::mean}},
              "How the views' costs of a template are fused: the lowest, or the mean");
-    c.param("mirror", &Settings::mirror, false, "Also match each view mirrored (for parts made in mirror pairs)");
+    c.param("mirror", &Settings::mirror, false,
+            "Also match each view mirrored (parts made in mirror pairs); the coarse stage tries it, so candidates mode "
+            "only");
     c.param("max_cost", &Settings::max_cost, 0.28, "A decision costing more is 'unknown'").range(0, 10);
     c.param("min_robustness", &Settings::min_robustness, 0.0,
             "A decision whose runner-up costs less than (1 + this) times as much is 'unknown'")

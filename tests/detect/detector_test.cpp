@@ -106,6 +106,25 @@ TEST(Detector, TheBestViewDecidesAndIsNamed) {
   EXPECT_EQ(both.views[static_cast<std::size_t>(both.best.view)], both.part == "plank_2" ? "blurred" : "sharp");
 }
 
+TEST(Detector, MirroredViewsMatchOnlyWhenAsked) {
+  // An asymmetric part (an L with a hole in one arm) seen in a mirror.
+  const Part l{"l_plate",
+               drawing({{100, 80}, {150, 80}, {150, 270}, {310, 270}, {310, 320}, {100, 320}}, {{125, 120}})};
+  const Part other{"triangle", drawing({{80, 320}, {320, 320}, {120, 90}}, {{150, 270}})};
+  const PartTemplates set = templates_of({l, other});
+  cv::Mat mirrored;
+  cv::flip(l.image, mirrored, 1);
+  const QueryView view = frame_view("view0", drawing_shape(mirrored, 128), set);
+  DetectSettings s;
+  s.max_cost = 1;
+  const Decision plain = detect({view}, set, s);
+  s.mirror = true;
+  const Decision with_mirror = detect({view}, set, s);
+  EXPECT_EQ(with_mirror.part, "l_plate") << ranking(with_mirror, set);
+  EXPECT_LT(with_mirror.best.cost, 0.5 * plain.ranked.front().cost) << "plain" << ranking(plain, set);
+  EXPECT_LT(with_mirror.best.cost, DetectSettings{}.max_cost);
+}
+
 TEST(Detector, UnknownWhenTooCostlyOrTooClose) {
   const std::vector<Part> ps = parts();
   const PartTemplates set = templates_of(ps);
