@@ -78,15 +78,21 @@ int main(int argc, char** argv) {
   for (const fs::path& file : images_in(argv[2])) photos.push_back(cv::imread(file.string()));
   const auto edges = view_edges(photos);
   std::vector<QueryView> views;
-  // As detect.Parts frames them: each view on its own core.
+  // As detect.Parts frames them: each view on its own core, its fields built into the memory of
+  // the set before.
+  std::vector<FrameStorage> storage(edges.size());
+  for (FrameStorage& s : storage) {
+    s.coarse = std::make_shared<vp::fdcm::DirectionalField>(ShapeFrame::field_settings(templates.coarse));
+    s.fine = std::make_shared<vp::fdcm::DirectionalField>(ShapeFrame::field_settings(templates.fine));
+  }
   auto frame_all = [&] {
     std::vector<std::optional<QueryView>> framed(edges.size());
+    views.clear();  // releases the fields for reuse
     tbb::parallel_for(std::size_t{0}, edges.size(), [&](std::size_t i) {
       PartShape shape = part_shape(edges[i].first, edges[i].second);
       add_inner_edges(shape, photos[i]);
-      framed[i] = frame_view("view" + std::to_string(i), std::move(shape), templates);
+      framed[i] = frame_view("view" + std::to_string(i), std::move(shape), templates, storage[i]);
     });
-    views.clear();
     for (auto& v : framed) views.push_back(std::move(*v));
   };
   const double t_edges = vp::bench::median_ms([&] { view_edges(photos); });

@@ -221,10 +221,11 @@ double fused(const std::vector<double>& per_view, Fusion fusion, int* best_view)
 
 }  // namespace
 
-QueryView frame_view(std::string name, PartShape shape, const PartTemplates& templates) {
+QueryView frame_view(std::string name, PartShape shape, const PartTemplates& templates, FrameStorage storage) {
   QueryView view{std::move(name), std::move(shape), nullptr, nullptr, nullptr};
-  view.coarse = std::make_shared<const ShapeFrame>(view.shape, view.shape.outline, templates.coarse);
-  view.fine = std::make_shared<const ShapeFrame>(view.shape, view.shape.edges, templates.fine);
+  view.coarse =
+      std::make_shared<const ShapeFrame>(view.shape, view.shape.outline, templates.coarse, std::move(storage.coarse));
+  view.fine = std::make_shared<const ShapeFrame>(view.shape, view.shape.edges, templates.fine, std::move(storage.fine));
   view.quadrant = std::make_shared<const geom::QuadrantShape>(
       geom::prepare_quadrant_shape(outline_contour(view.shape), templates.corners, false));
   return view;

@@ -43,7 +43,11 @@ struct QueryView {
   std::shared_ptr<const ShapeFrame> coarse, fine;
   std::shared_ptr<const geom::QuadrantShape> quadrant;  // its outline, as the homography's source
 };
-QueryView frame_view(std::string name, PartShape shape, const PartTemplates& templates);
+// Fields for a view's frames to be built into (reused by a stage from item to item), or null.
+struct FrameStorage {
+  std::shared_ptr<fdcm::DirectionalField> coarse, fine;
+};
+QueryView frame_view(std::string name, PartShape shape, const PartTemplates& templates, FrameStorage storage = {});
 
 // A drawing's part shape framed with `templates`' settings, to be added to them.
 PartTemplate frame_template(std::string part, std::string file, PartShape shape, const PartTemplates& templates);

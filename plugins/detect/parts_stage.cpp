@@ -11,6 +11,7 @@
 // is left out (and named); the item fails only when no view is usable.
 #include <tbb/parallel_for.h>
 #include <optional>
+#include <vp/recycling_pool.hpp>
 #include <vp/types/image.hpp>
 
 #include "stages.hpp"
@@ -86,14 +87,29 @@ class Parts final : public Stage {
                   std::to_string(images->size()) + " images");
     }
     PartDetection out;
-    // Each view framed on its own core (two fields each); a view that fails is left out, named.
+    // Each view framed on its own core (two fields each, built into this instance's memory of the
+    // items before: one pool per view position, so the parallel views never share one).
+    if (pools_.size() < edges.size()) pools_.resize(edges.size());
+    std::vector<FrameStorage> storage(edges.size());
+    for (std::size_t i = 0; i < edges.size(); ++i) {
+      storage[i] = {pools_[i].coarse.reusable(), pools_[i].fine.reusable()};
+      if (!storage[i].coarse) {
+        storage[i].coarse = pools_[i].coarse.keep(
+            std::make_shared<fdcm::DirectionalField>(ShapeFrame::field_settings(templates.coarse)));
+      }
+      if (!storage[i].fine) {
+        storage[i].fine =
+            pools_[i].fine.keep(std::make_shared<fdcm::DirectionalField>(ShapeFrame::field_settings(templates.fine)));
+      }
+    }
+    // A view that fails is left out, named.
     std::vector<std::optional<QueryView>> framed(edges.size());
     std::vector<std::string> errors(edges.size());
     tbb::parallel_for(std::size_t{0}, edges.size(), [&](std::size_t i) {
       try {
         PartShape shape = part_shape(edges[i], contours[i]);
         if (images != nullptr) add_inner_edges(shape, (*images)[i].pixels);
-        framed[i] = frame_view(edges.view(i).name, std::move(shape), templates);
+        framed[i] = frame_view(edges.view(i).name, std::move(shape), templates, std::move(storage[i]));
       } catch (const Error& e) {
         errors[i] = edges.view(i).path + ": " + e.what();
       }
@@ -114,7 +130,11 @@ class Parts final : public Stage {
   }
 
  private:
+  struct ViewPools {
+    RecyclingPool<fdcm::DirectionalField> coarse{1}, fine{1};
+  };
   DetectSettings settings_;
+  std::vector<ViewPools> pools_;
 };
 
 }  // namespace

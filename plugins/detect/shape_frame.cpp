@@ -47,7 +47,16 @@ OrientedPoints map_points(const OrientedPoints& in, const cv::Matx33d& H) {
   return out;
 }
 
-ShapeFrame::ShapeFrame(const PartShape& shape, const OrientedPoints& points, const FrameSettings& settings)
+fdcm::FieldSettings ShapeFrame::field_settings(const FrameSettings& settings) {
+  fdcm::FieldSettings field;
+  field.channels = settings.channels;
+  field.truncation = std::clamp(settings.truncation * settings.size, 1.0, fdcm::FieldSettings::kMaxTruncation);
+  field.direction_cost = settings.direction_cost;
+  return field;
+}
+
+ShapeFrame::ShapeFrame(const PartShape& shape, const OrientedPoints& points, const FrameSettings& settings,
+                       std::shared_ptr<fdcm::DirectionalField> storage)
     : settings_(settings) {
   // The size comes from the spread, not from the extent along the axis: an ambiguous axis (a
   // square's) is arbitrary, and so would be the extent along it. A bar of length L has a spread
@@ -62,10 +71,7 @@ ShapeFrame::ShapeFrame(const PartShape& shape, const OrientedPoints& points, con
   const OrientedPoints in_frame = map_points(points, from_image_);
   points_ = thinned(in_frame, settings.max_points);
 
-  fdcm::FieldSettings field;
-  field.channels = settings.channels;
-  field.truncation = std::clamp(settings.truncation * settings.size, 1.0, fdcm::FieldSettings::kMaxTruncation);
-  field.direction_cost = settings.direction_cost;
+  const fdcm::FieldSettings field = field_settings(settings);
   const cv::Size size(settings.size, settings.size);
   const fdcm::Channels channels(settings.channels, size);
   fdcm::ChannelPixels pixels;
@@ -80,7 +86,14 @@ ShapeFrame::ShapeFrame(const PartShape& shape, const OrientedPoints& points, con
     std::sort(list.begin(), list.end(), [](cv::Point a, cv::Point b) { return a.y != b.y ? a.y < b.y : a.x < b.x; });
     list.erase(std::unique(list.begin(), list.end()), list.end());
   }
-  field_ = std::make_shared<const fdcm::DirectionalField>(pixels, size, field);
+  const fdcm::FieldSettings& kept = storage ? storage->settings() : field;
+  if (storage && kept.channels == field.channels && kept.truncation == field.truncation &&
+      kept.direction_cost == field.direction_cost) {
+    storage->rebuild(pixels, size);
+    field_ = std::move(storage);
+  } else {
+    field_ = std::make_shared<const fdcm::DirectionalField>(pixels, size, field);
+  }
 }
 
 double directional_cost(const OrientedPoints& points, const cv::Matx33d& M, double turn,

@@ -24,8 +24,14 @@ struct FrameSettings {
 
 class ShapeFrame {
  public:
-  // `points` are the shape's (its outline or its edges), in its image's coordinates.
-  ShapeFrame(const PartShape& shape, const OrientedPoints& points, const FrameSettings& settings);
+  // `points` are the shape's (its outline or its edges), in its image's coordinates. The field is
+  // built into `storage` when given (memory a stage reuses from item to item: a fresh 400 px field
+  // is 9.6 MB of pages the kernel must zero), else into a new one.
+  ShapeFrame(const PartShape& shape, const OrientedPoints& points, const FrameSettings& settings,
+             std::shared_ptr<fdcm::DirectionalField> storage = nullptr);
+
+  // The field settings a frame of `settings` builds with (what reused storage must have been made with).
+  static fdcm::FieldSettings field_settings(const FrameSettings& settings);
 
   [[nodiscard]] const cv::Matx33d& from_image() const { return from_image_; }  // image -> frame
   [[nodiscard]] const fdcm::DirectionalField& field() const { return *field_; }
