@@ -52,6 +52,19 @@ vp_set_warnings(engine_symbol)
 # A file named like a plugin that is not a shared library at all.
 file(WRITE ${VP_TEST_BAD_PLUGINS}/bad_not_elf.so "this is not a shared library\n")
 
+# A test that renders: run under one `xvfb-run -a` of its own when there is one (CI installs xvfb),
+# searching for a free X server number from FIRST_SERVER on, so that concurrent tests do not race
+# for one; else as it is (the test skips, saying why, without a DISPLAY).
+find_program(VP_XVFB_RUN xvfb-run)
+function(vp_display_test name)
+  cmake_parse_arguments(ARG "" "FIRST_SERVER" "COMMAND" ${ARGN})
+  if(VP_XVFB_RUN)
+    add_test(NAME ${name} COMMAND ${VP_XVFB_RUN} -a -n ${ARG_FIRST_SERVER} ${ARG_COMMAND})
+  else()
+    add_test(NAME ${name} COMMAND ${ARG_COMMAND})
+  endif()
+endfunction()
+
 # --- test programs ------------------------------------------------------------------------------
 # A test program of the CLI tests' kind (vpipe and the test plugins at hand), registered by the
 # caller; vp_test registers its cases one by one.

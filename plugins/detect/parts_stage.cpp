@@ -22,14 +22,8 @@ namespace {
 
 class Parts final : public Stage {
  public:
-  struct Settings {
-    bool direct = false;
-    int candidates = 3;
-    double alpha = 0.6, beta = 0.4;
-    Fusion fusion = Fusion::best_view;
-    bool mirror = false;
-    double max_cost = 0.28, min_robustness = 0;
-  };
+  // The parameters fill the detector's own settings (its homography limits keep their defaults).
+  using Settings = DetectSettings;
 
   static void declare(Contract& c) {
     c.doc(
@@ -61,17 +55,7 @@ class Parts final : public Stage {
         .range(0, 100);
   }
 
-  void open(const Params& p) override {
-    const Settings s = p.settings<Settings>();
-    settings_.direct = s.direct;
-    settings_.candidates = s.candidates;
-    settings_.alpha = s.alpha;
-    settings_.beta = s.beta;
-    settings_.fusion = s.fusion;
-    settings_.mirror = s.mirror;
-    settings_.max_cost = s.max_cost;
-    settings_.min_robustness = s.min_robustness;
-  }
+  void open(const Params& p) override { settings_ = p.settings<Settings>(); }
 
   void process(Context& ctx) override {
     const auto& edges = ctx.in<vp::Views<EdgeMap>>("edges");

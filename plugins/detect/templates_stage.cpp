@@ -14,19 +14,13 @@
 
 #include "detector.hpp"
 #include "stages.hpp"
+#include "template_files.hpp"
 
 namespace vp::detect {
 
 namespace {
 
 namespace fs = std::filesystem;
-
-bool is_image_file(const fs::path& p) {
-  std::string ext = p.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-  return ext == ".png" || ext == ".jpg" || ext == ".jpeg" || ext == ".pgm" || ext == ".pbm" || ext == ".bmp" ||
-         ext == ".tif" || ext == ".tiff";
-}
 
 class Templates final : public Stage {
  public:
@@ -63,7 +57,7 @@ class Templates final : public Stage {
     std::vector<fs::path> files;
     std::error_code ec;
     for (const fs::directory_entry& e : fs::directory_iterator(s_.dir, ec)) {
-      if (e.is_regular_file(ec) && is_image_file(e.path())) files.push_back(e.path());
+      if (e.is_regular_file(ec) && fdcm::is_image_file(e.path())) files.push_back(e.path());
     }
     std::sort(files.begin(), files.end());
     for (const fs::path& file : files) {

@@ -21,16 +21,13 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const std::set<std::string> kImageExtensions = {".png",  ".pgm", ".pbm", ".ppm",  ".jpg",
-                                                ".jpeg", ".bmp", ".tif", ".tiff", ".webp"};
-
 bool is_manifest(const fs::path& p) {
   const std::string e = lowercase_extension(p);
   return e == ".yaml" || e == ".yml" || e == ".json";
 }
 bool is_template_file(const fs::path& p) {
   const std::string e = lowercase_extension(p);
-  return e == ".txt" || kImageExtensions.contains(e);
+  return e == ".txt" || is_image_file(p);
 }
 
 [[noreturn]] void fail(const fs::path& file, const std::string& message, int line = 0) {
@@ -102,6 +99,12 @@ void apply_sidecar(LineTemplate& t, const fs::path& file) {
 }
 
 }  // namespace
+
+bool is_image_file(const fs::path& file) {
+  static const std::set<std::string> kImageExtensions = {".png",  ".pgm", ".pbm", ".ppm",  ".jpg",
+                                                         ".jpeg", ".bmp", ".tif", ".tiff", ".webp"};
+  return kImageExtensions.contains(lowercase_extension(file));
+}
 
 LineSet read_segment_file(const fs::path& file) {
   std::ifstream in(file);

@@ -21,6 +21,9 @@ struct TemplateLoadSettings {
   int ink_threshold = 128;  // image templates: a pixel darker than this (on a light page) is ink
 };
 
+// Whether a file is an image a template (or a drawing) can be read from, by its extension.
+bool is_image_file(const std::filesystem::path& file);
+
 TemplateSet load_templates(const std::filesystem::path& path, const TemplateLoadSettings& settings);
 
 // One line-segment file. Throws vp::Error naming the file and line.

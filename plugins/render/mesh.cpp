@@ -17,6 +17,7 @@
 #include <cmath>
 #include <filesystem>
 #include <vp/error.hpp>
+#include <vp/files.hpp>
 
 namespace vp::render {
 
@@ -46,12 +47,6 @@ class ErrorCollector {
   std::string text_;
 };
 
-std::string lower_extension(const std::string& path) {
-  std::string ext = fs::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-  return ext;
-}
-
 template <class Reader>
 vtkSmartPointer<vtkPolyData> read_with(const std::string& path) {
   vtkNew<Reader> reader;
@@ -70,14 +65,14 @@ vtkSmartPointer<vtkPolyData> read_with(const std::string& path) {
 }  // namespace
 
 bool is_mesh_file(const std::string& path) {
-  const std::string ext = lower_extension(path);
+  const std::string ext = lowercase_extension(path);
   return ext == ".obj" || ext == ".ply" || ext == ".stl";
 }
 
 Mesh read_mesh(const std::string& path) {
   std::error_code ec;
   if (!fs::is_regular_file(path, ec)) throw Error("mesh file '" + path + "' does not exist");
-  const std::string ext = lower_extension(path);
+  const std::string ext = lowercase_extension(path);
   vtkSmartPointer<vtkPolyData> surface;
   if (ext == ".obj") {
     surface = read_with<vtkOBJReader>(path);
