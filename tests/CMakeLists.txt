@@ -3,6 +3,11 @@ find_package(GTest REQUIRED)
 find_package(OpenCV 4 REQUIRED COMPONENTS ximgproc)
 include(GoogleTest)
 
+# The test code is built at -O1: it runs in milliseconds at any level, and the gtest and gmock
+# templates take twice as long to compile at -O3 (three times under the sanitizers, with -g). The
+# code under test, built outside tests/, keeps the build type's level.
+add_compile_options(-O1)
+
 # Where the real data lives: VP_DATA_DIR, else ../shared/data beside the checkout.
 set(VP_DATA_DIR "$ENV{VP_DATA_DIR}")
 if(NOT VP_DATA_DIR)
