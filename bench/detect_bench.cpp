@@ -82,8 +82,8 @@ int main(int argc, char** argv) {
   // the set before.
   std::vector<FrameStorage> storage(edges.size());
   for (FrameStorage& s : storage) {
-    s.coarse = std::make_shared<vp::fdcm::DirectionalField>(ShapeFrame::field_settings(templates.coarse));
-    s.fine = std::make_shared<vp::fdcm::DirectionalField>(ShapeFrame::field_settings(templates.fine));
+    s.coarse = std::make_shared<vp::fdcm::DirectionalCosts>(ShapeFrame::field_settings(templates.coarse));
+    s.fine = std::make_shared<vp::fdcm::DirectionalCosts>(ShapeFrame::field_settings(templates.fine));
   }
   auto frame_all = [&] {
     std::vector<std::optional<QueryView>> framed(edges.size());

@@ -45,9 +45,9 @@ class Pairing {
   // The chamfer cost both ways, the query's frame nudged by D within the template's.
   [[nodiscard]] double cost(const Nudge& n) const {
     const cv::Matx33d D = n.matrix(templ_.centre());
-    const double forward = directional_cost(query_in_template_, D, n.angle, templ_.field());
+    const double forward = directional_cost(query_in_template_, D, n.angle, templ_);
     const double backward =
-        directional_cost(template_seen_from_query_, M_inv_ * D.inv(), turn_sense_ * n.angle, query_.field());
+        directional_cost(template_seen_from_query_, M_inv_ * D.inv(), turn_sense_ * n.angle, query_);
     return 0.5 * (forward + backward);
   }
 

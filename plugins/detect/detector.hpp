@@ -45,7 +45,7 @@ struct QueryView {
 };
 // Fields for a view's frames to be built into (reused by a stage from item to item), or null.
 struct FrameStorage {
-  std::shared_ptr<fdcm::DirectionalField> coarse, fine;
+  std::shared_ptr<fdcm::DirectionalCosts> coarse, fine;
 };
 QueryView frame_view(std::string name, PartShape shape, const PartTemplates& templates, FrameStorage storage = {});
 

@@ -79,11 +79,11 @@ class Parts final : public Stage {
       storage[i] = {pools_[i].coarse.reusable(), pools_[i].fine.reusable()};
       if (!storage[i].coarse) {
         storage[i].coarse = pools_[i].coarse.keep(
-            std::make_shared<fdcm::DirectionalField>(ShapeFrame::field_settings(templates.coarse)));
+            std::make_shared<fdcm::DirectionalCosts>(ShapeFrame::field_settings(templates.coarse)));
       }
       if (!storage[i].fine) {
         storage[i].fine =
-            pools_[i].fine.keep(std::make_shared<fdcm::DirectionalField>(ShapeFrame::field_settings(templates.fine)));
+            pools_[i].fine.keep(std::make_shared<fdcm::DirectionalCosts>(ShapeFrame::field_settings(templates.fine)));
       }
     }
     // A view that fails is left out, named.
@@ -115,7 +115,7 @@ class Parts final : public Stage {
 
  private:
   struct ViewPools {
-    RecyclingPool<fdcm::DirectionalField> coarse{1}, fine{1};
+    RecyclingPool<fdcm::DirectionalCosts> coarse{1}, fine{1};
   };
   DetectSettings settings_;
   std::vector<ViewPools> pools_;

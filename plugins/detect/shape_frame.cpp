@@ -56,7 +56,7 @@ fdcm::FieldSettings ShapeFrame::field_settings(const FrameSettings& settings) {
 }
 
 ShapeFrame::ShapeFrame(const PartShape& shape, const OrientedPoints& points, const FrameSettings& settings,
-                       std::shared_ptr<fdcm::DirectionalField> storage)
+                       std::shared_ptr<fdcm::DirectionalCosts> storage)
     : settings_(settings) {
   // The size comes from the spread, not from the extent along the axis: an ambiguous axis (a
   // square's) is arbitrary, and so would be the extent along it. A bar of length L has a spread
@@ -72,15 +72,23 @@ ShapeFrame::ShapeFrame(const PartShape& shape, const OrientedPoints& points, con
   points_ = thinned(in_frame, settings.max_points);
 
   const fdcm::FieldSettings field = field_settings(settings);
-  const cv::Size size(settings.size, settings.size);
-  const fdcm::Channels channels(settings.channels, size);
+  const cv::Rect frame(0, 0, settings.size, settings.size);
+  cv::Rect box;
+  for (const cv::Point2f& p : in_frame.points) {
+    const cv::Point q(static_cast<int>(std::lround(p.x)), static_cast<int>(std::lround(p.y)));
+    if (frame.contains(q)) box = box.empty() ? cv::Rect(q, cv::Size(1, 1)) : box | cv::Rect(q, cv::Size(1, 1));
+  }
+  const int margin = static_cast<int>(std::ceil(field.truncation)) + 1;
+  costs_box_ = box.empty() ? cv::Rect(0, 0, 1, 1)
+                           : (box - cv::Point(margin, margin) + cv::Size(2 * margin, 2 * margin)) & frame;
+  const fdcm::Channels channels(settings.channels, {1, 1});
   fdcm::ChannelPixels pixels;
   pixels.pixels.resize(static_cast<std::size_t>(settings.channels));
   for (std::size_t i = 0; i < in_frame.size(); ++i) {
     const cv::Point p(static_cast<int>(std::lround(in_frame.points[i].x)),
                       static_cast<int>(std::lround(in_frame.points[i].y)));
-    if (p.x < 0 || p.y < 0 || p.x >= size.width || p.y >= size.height) continue;
-    pixels.pixels[static_cast<std::size_t>(channels.channel_of(in_frame.orientations[i]))].push_back(p);
+    if (!costs_box_.contains(p)) continue;
+    pixels.pixels[static_cast<std::size_t>(channels.channel_of(in_frame.orientations[i]))].push_back(p - costs_box_.tl());
   }
   for (auto& list : pixels.pixels) {
     std::sort(list.begin(), list.end(), [](cv::Point a, cv::Point b) { return a.y != b.y ? a.y < b.y : a.x < b.x; });
@@ -89,21 +97,24 @@ ShapeFrame::ShapeFrame(const PartShape& shape, const OrientedPoints& points, con
   const fdcm::FieldSettings& kept = storage ? storage->settings() : field;
   if (storage && kept.channels == field.channels && kept.truncation == field.truncation &&
       kept.direction_cost == field.direction_cost) {
-    storage->rebuild(pixels, size);
-    field_ = std::move(storage);
+    storage->rebuild(pixels, costs_box_.size());
+    costs_ = std::move(storage);
   } else {
-    field_ = std::make_shared<const fdcm::DirectionalField>(pixels, size, field);
+    costs_ = std::make_shared<const fdcm::DirectionalCosts>(pixels, costs_box_.size(), field);
   }
 }
 
-double directional_cost(const OrientedPoints& points, const cv::Matx33d& M, double turn,
-                        const fdcm::DirectionalField& field) {
+double directional_cost(const OrientedPoints& points, const cv::Matx33d& M_frame, double turn,
+                        const ShapeFrame& frame) {
   if (points.size() == 0) return 1.0;
+  const fdcm::DirectionalCosts& field = frame.costs();
+  const cv::Point box = frame.costs_box().tl();
+  const cv::Matx33d M = cv::Matx33d(1, 0, -box.x, 0, 1, -box.y, 0, 0, 1) * M_frame;
   const double width = field.size().width - 0.5, height = field.size().height - 0.5;
   // A tangent's channel is floor((o + turn) · q/π) mod q; with o in [0, π) and the turn's share
   // folded into [q, 2q] the sum lies in [q, 3q), so truncation floors it and two subtractions of
   // at most q fold it (no division: this loop is the detector's hot spot).
-  const int q = field.channels().count();
+  const int q = field.channel_count();
   const double per_radian = q / M_PI;
   const double shift = std::fmod(turn * per_radian, q) + q + (turn * per_radian < 0 ? q : 0);
   const double per_cap = 1.0 / field.cap();
@@ -130,7 +141,7 @@ double directional_cost(const OrientedPoints& points, const cv::Matx33d& M, doub
     const int x = static_cast<int>(fx + 0.5), y = static_cast<int>(fy + 0.5);  // both > -0.5: truncation rounds
     int channel = static_cast<int>(points.orientations[i] * per_radian + shift) - q;
     if (channel >= q) channel -= q;
-    sum += std::min(1.0, field.cost_at(channel, x, y) * per_cap);
+    sum += field.at(channel, x, y) * per_cap;  // at most cap
   }
   return sum / static_cast<double>(points.size());
 }

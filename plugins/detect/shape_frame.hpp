@@ -2,9 +2,11 @@
 // A part shape in a square frame of its own: turned so that its principal axis runs along x,
 // scaled by its spread (a bar's length fills a fixed share of the frame), centred — the paper's contour
 // "turned to the template's orientation and scaled to about 150 px" (coarse) or 400 px (fine).
-// The frame holds the directional distance field (fdcm) of the shape's points, so that another
-// shape's points, mapped into the frame, are costed by lookups: the chamfer cost both ways at one
-// shared placement.
+// The frame holds the directional distance transform (fdcm's DT3, pixel by pixel) of the shape's
+// points, so that another shape's points, mapped into the frame, are costed by lookups: the chamfer cost both ways at one
+// shared placement. The transform covers the points' bounding box grown by the truncation only: every
+// pixel beyond is τ or more from the shape and costs 1 anyway, and a bar's box is a fifth of the
+// frame (less to build, and to miss the cache on).
 #include <memory>
 #include <opencv2/core.hpp>
 
@@ -28,13 +30,14 @@ class ShapeFrame {
   // built into `storage` when given (memory a stage reuses from item to item: a fresh 400 px field
   // is 9.6 MB of pages the kernel must zero), else into a new one.
   ShapeFrame(const PartShape& shape, const OrientedPoints& points, const FrameSettings& settings,
-             std::shared_ptr<fdcm::DirectionalField> storage = nullptr);
+             std::shared_ptr<fdcm::DirectionalCosts> storage = nullptr);
 
-  // The field settings a frame of `settings` builds with (what reused storage must have been made with).
+  // The transform's settings for a frame of `settings` (what reused storage must have been made with).
   static fdcm::FieldSettings field_settings(const FrameSettings& settings);
 
   [[nodiscard]] const cv::Matx33d& from_image() const { return from_image_; }  // image -> frame
-  [[nodiscard]] const fdcm::DirectionalField& field() const { return *field_; }
+  [[nodiscard]] const fdcm::DirectionalCosts& costs() const { return *costs_; }
+  [[nodiscard]] cv::Rect costs_box() const { return costs_box_; }  // where the transform lies in the frame
   [[nodiscard]] const OrientedPoints& points() const { return points_; }  // thinned, in frame coordinates
   [[nodiscard]] int size() const { return settings_.size; }
   [[nodiscard]] cv::Point2d centre() const { return {settings_.size / 2.0, settings_.size / 2.0}; }
@@ -43,17 +46,17 @@ class ShapeFrame {
   FrameSettings settings_;
   cv::Matx33d from_image_;
   OrientedPoints points_;
-  std::shared_ptr<const fdcm::DirectionalField> field_;
+  std::shared_ptr<const fdcm::DirectionalCosts> costs_;
+  cv::Rect costs_box_;
 };
 
 // Points mapped by the homography H, each tangent by H's local linear map there.
 OrientedPoints map_points(const OrientedPoints& points, const cv::Matx33d& H);
 
-// The mean truncated directional chamfer distance of `points` (coordinates mapped by M, their
-// orientations — already in the field's sense — turned by `turn` radians) in `field`, over its
-// truncation: 0 when every point lies on a like-oriented edge, 1 when none is within τ. A point
-// mapped outside the field costs 1.
-double directional_cost(const OrientedPoints& points, const cv::Matx33d& M, double turn,
-                        const fdcm::DirectionalField& field);
+// The mean truncated directional chamfer distance of `points` (coordinates mapped by M into
+// `frame`, their orientations — already in the frame's sense — turned by `turn` radians) to the
+// frame's shape, over its truncation: 0 when every point lies on a like-oriented edge, 1 when none
+// is within τ. A point mapped outside the transform's box costs 1.
+double directional_cost(const OrientedPoints& points, const cv::Matx33d& M, double turn, const ShapeFrame& frame);
 
 }  // namespace vp::detect

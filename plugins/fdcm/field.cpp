@@ -344,6 +344,26 @@ void prefix_block_x_major(const ChannelLines& lines, const Fixed* d, std::size_t
   prefix_block_x_major_portable(lines, d, row_stride, plane, stride, y0, width);
 }
 
+// Stamps are not clipped: a pixel outside the image would write outside the rows' slack.
+void check_edges(const ChannelPixels& edges, cv::Size size, const FieldSettings& settings) {
+  if (size.width < 1 || size.height < 1) throw std::invalid_argument("directional field: empty query image");
+  if (static_cast<int>(edges.pixels.size()) != settings.channels)
+    throw std::invalid_argument("directional field: edge pixels for another channel count");
+  const cv::Rect image({0, 0}, size);
+  for (const auto& list : edges.pixels) {
+    if (!std::all_of(list.begin(), list.end(), [&](cv::Point p) { return image.contains(p); })) {
+      throw std::invalid_argument("directional field: an edge pixel lies outside the image");
+    }
+  }
+}
+
+std::vector<ChannelRuns> runs_of_channels(const ChannelPixels& edges, const Channels& channels) {
+  std::vector<ChannelRuns> runs;
+  for (int c = 0; c < channels.count(); ++c)
+    runs.push_back(runs_of(edges.pixels[static_cast<std::size_t>(c)], channels.lines(c).x_major));
+  return runs;
+}
+
 }  // namespace
 
 bool allow_avx2_field_kernel(bool allowed) { return avx2_allowed.exchange(allowed); }
@@ -463,15 +483,7 @@ const DirectionalField& LazyField::get() const {
 
 void DirectionalField::rebuild(const ChannelPixels& edges, cv::Size size) {
   const FieldSettings& settings = settings_;
-  if (size.width < 1 || size.height < 1) throw std::invalid_argument("directional field: empty query image");
-  if (static_cast<int>(edges.pixels.size()) != settings.channels)
-    throw std::invalid_argument("directional field: edge pixels for another channel count");
-  const cv::Rect image({0, 0}, size);  // stamps are not clipped: a pixel outside would write outside the rows' slack
-  for (const auto& list : edges.pixels) {
-    if (!std::all_of(list.begin(), list.end(), [&](cv::Point p) { return image.contains(p); })) {
-      throw std::invalid_argument("directional field: an edge pixel lies outside the image");
-    }
-  }
+  check_edges(edges, size, settings);
   if (size != size_ || channels_.count() != settings.channels) channels_ = Channels(settings.channels, size);
   size_ = size;
   const int q = settings.channels, width = size.width, height = size.height;
@@ -493,12 +505,9 @@ void DirectionalField::rebuild(const ChannelPixels& edges, cv::Size size) {
     for (int y = 0; y < height; ++y) plane[(y + 1) * stride_] = plane[(y + 1) * stride_ + width + 1] = Prefix{0};
   }
   edge_pixels_ = 0;
+  for (const auto& list : edges.pixels) edge_pixels_ += list.size();
 
-  std::vector<ChannelRuns> runs(static_cast<std::size_t>(q));
-  for (int c = 0; c < q; ++c) {
-    edge_pixels_ += edges.pixels[static_cast<std::size_t>(c)].size();
-    runs[static_cast<std::size_t>(c)] = runs_of(edges.pixels[static_cast<std::size_t>(c)], channels_.lines(c).x_major);
-  }
+  const std::vector<ChannelRuns> runs = runs_of_channels(edges, channels_);
   const Disk disk(settings.truncation, unit_);
   const Fixed lambda = static_cast<Fixed>(std::min<long>(std::lround(settings.direction_cost * unit_), disk.cap));
 
@@ -570,6 +579,41 @@ std::uint32_t DirectionalField::line_sum(int c, cv::Point start, int n) const {
   const cv::Point end = lines.advance(start, n, size_.width);
   const cv::Point before = lines.previous(start, size_.width);
   return static_cast<Prefix>(prefix(c, end.x, end.y) - prefix(c, before.x, before.y));
+}
+
+DirectionalCosts::DirectionalCosts(const FieldSettings& settings) : settings_(settings) {}
+
+DirectionalCosts::DirectionalCosts(const ChannelPixels& edges, cv::Size size, const FieldSettings& settings)
+    : settings_(settings) {
+  rebuild(edges, size);
+}
+
+void DirectionalCosts::rebuild(const ChannelPixels& edges, cv::Size size) {
+  check_edges(edges, size, settings_);
+  const int q = settings_.channels, width = size.width;
+  size_ = size;
+  unit_ = DirectionalField::unit_for(settings_);
+  cap_ = static_cast<int>(std::lround(settings_.truncation * unit_));
+  const Disk disk(settings_.truncation, unit_);
+  const Fixed lambda = static_cast<Fixed>(std::min<long>(std::lround(settings_.direction_cost * unit_), disk.cap));
+  pad_ = disk.pad;
+  stride_ = width + 2 * pad_;
+  plane_size_ = static_cast<std::size_t>(stride_) * static_cast<std::size_t>(size.height);
+  values_.reserve(plane_size_ * static_cast<std::size_t>(q));
+  // Rows of neighbouring planes meet in their slack, which only the stamps write into.
+  Fixed* values = reinterpret_cast<Fixed*>(values_.data());
+  const std::vector<ChannelRuns> runs = runs_of_channels(edges, Channels(q, {1, 1}));
+  tbb::parallel_for(tbb::blocked_range<int>(0, size.height), [&](const tbb::blocked_range<int>& range) {
+    std::vector<Fixed*> planes(static_cast<std::size_t>(q));
+    TouchedVectors touched;
+    std::vector<int> vectors;
+    for (int y = range.begin(); y < range.end(); ++y) {
+      for (int c = 0; c < q; ++c)
+        planes[static_cast<std::size_t>(c)] = values + static_cast<std::size_t>(c) * plane_size_ +
+                                              static_cast<std::size_t>(y * stride_ + pad_);
+      distance_row(runs, disk, y, width, lambda, planes.data(), touched, vectors);
+    }
+  });
 }
 
 }  // namespace vp::fdcm

@@ -99,6 +99,7 @@ class DirectionalField {
   [[nodiscard]] int max_line_pixels() const { return max_line_pixels_for(settings_); }
 
   // What a field of `size` with `settings` has, without building it.
+  static int unit_for(const FieldSettings& settings);
   static int max_line_pixels_for(const FieldSettings& settings);
   static std::size_t bytes_for(cv::Size size, const FieldSettings& settings);
 
@@ -119,7 +120,6 @@ class DirectionalField {
   [[nodiscard]] std::ptrdiff_t stride() const { return stride_; }
 
  private:
-  static int unit_for(const FieldSettings& settings);
   [[nodiscard]] std::size_t index(int c, int x, int y) const {
     return static_cast<std::size_t>(c) * plane_size_ + static_cast<std::size_t>((y + 1) * stride_ + x + 1);
   }
@@ -134,6 +134,38 @@ class DirectionalField {
   std::size_t plane_size_ = 0;  // stride * (height + 1): a zero row on top
   PageBuffer prefix_;
   std::vector<std::int16_t> band_;  // one band of rows' distances, every channel
+};
+
+// DT3 itself, pixel by pixel: the same fixed-point values as DirectionalField::cost_at, stored
+// rather than summed along lines, for costing scattered points one lookup each (a shape mapped by
+// a homography has no segments to slide). Built by the same stamping and cross-orientation sweep.
+class DirectionalCosts {
+ public:
+  // An empty volume with these settings, for rebuild() to fill.
+  explicit DirectionalCosts(const FieldSettings& settings);
+  DirectionalCosts(const ChannelPixels& edges, cv::Size size, const FieldSettings& settings);
+  // Rebuilds for other edges with the same settings, reusing the memory where it suffices. Every
+  // edge pixel must lie inside `size` (std::invalid_argument otherwise).
+  void rebuild(const ChannelPixels& edges, cv::Size size);
+
+  [[nodiscard]] cv::Size size() const { return size_; }
+  [[nodiscard]] const FieldSettings& settings() const { return settings_; }
+  [[nodiscard]] int channel_count() const { return settings_.channels; }
+  [[nodiscard]] int unit() const { return unit_; }
+  [[nodiscard]] int cap() const { return cap_; }  // τ in fixed-point units: the most any pixel holds
+  // DT3 of pixel (x, y) in channel c, in fixed-point units (0 .. cap()); no bounds check.
+  [[nodiscard]] int at(int c, int x, int y) const {
+    return values_.data()[static_cast<std::size_t>(c) * plane_size_ + static_cast<std::size_t>(y * stride_ + x + pad_)];
+  }
+
+ private:
+  cv::Size size_;
+  FieldSettings settings_;
+  int unit_ = 128, cap_ = 128;
+  int pad_ = 0;                 // slack either side of each row, which the stamps write into
+  std::ptrdiff_t stride_ = 0;   // width + 2 · pad
+  std::size_t plane_size_ = 0;  // stride · height
+  PageBuffer values_;
 };
 
 // A query's field at its own scale, built by the first that asks for it (once, whoever asks): so

@@ -71,6 +71,19 @@ TEST_P(FieldMatchesDefinition, AtEveryPixelAndChannel) {
     }
   }
   EXPECT_LE(worst, 0.5 / field.unit() + 1e-9) << "fixed-point rounding of one distance";
+  // The same values stored pixel by pixel; also rebuilt into the memory of a larger volume.
+  DirectionalCosts costs(fc.settings);
+  costs.rebuild(rasterize(random_segments(rng, {120, 90}, 4), {120, 90}, Channels(fc.settings.channels, {120, 90})),
+                {120, 90});
+  costs.rebuild(edges, fc.size);
+  ASSERT_EQ(costs.size(), fc.size);
+  ASSERT_EQ(costs.cap(), field.cap());
+  for (int c = 0; c < channels.count(); ++c) {
+    for (int y = 0; y < fc.size.height; ++y) {
+      for (int x = 0; x < fc.size.width; ++x)
+        ASSERT_EQ(costs.at(c, x, y), static_cast<int>(field.cost_at(c, x, y))) << "channel " << c << " at " << x << ", " << y;
+    }
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(
@@ -150,6 +163,12 @@ TEST(Field, ALazyFieldIsBuiltOnceByItsFirstReaders) {
       for (int x = 0; x < size.width; ++x) ASSERT_EQ(lazy.get().cost_at(c, x, y), eager.cost_at(c, x, y));
     }
   }
+}
+
+TEST(Field, EdgePixelOutsideTheVolumeIsAnError) {
+  ChannelPixels edges{std::vector<std::vector<cv::Point>>(4)};
+  edges.pixels[1] = {{10, 3}};
+  EXPECT_THROW(DirectionalCosts(edges, {10, 10}, {4, 3.0, 0.5}), std::invalid_argument);
 }
 
 TEST(Field, NoEdgesCostsTauEverywhere) {
