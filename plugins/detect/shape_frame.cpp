@@ -79,8 +79,8 @@ ShapeFrame::ShapeFrame(const PartShape& shape, const OrientedPoints& points, con
     if (frame.contains(q)) box = box.empty() ? cv::Rect(q, cv::Size(1, 1)) : box | cv::Rect(q, cv::Size(1, 1));
   }
   const int margin = static_cast<int>(std::ceil(field.truncation)) + 1;
-  costs_box_ = box.empty() ? cv::Rect(0, 0, 1, 1)
-                           : (box - cv::Point(margin, margin) + cv::Size(2 * margin, 2 * margin)) & frame;
+  costs_box_ =
+      box.empty() ? cv::Rect(0, 0, 1, 1) : (box - cv::Point(margin, margin) + cv::Size(2 * margin, 2 * margin)) & frame;
   const fdcm::Channels channels(settings.channels, {1, 1});
   fdcm::ChannelPixels pixels;
   pixels.pixels.resize(static_cast<std::size_t>(settings.channels));
@@ -88,7 +88,8 @@ ShapeFrame::ShapeFrame(const PartShape& shape, const OrientedPoints& points, con
     const cv::Point p(static_cast<int>(std::lround(in_frame.points[i].x)),
                       static_cast<int>(std::lround(in_frame.points[i].y)));
     if (!costs_box_.contains(p)) continue;
-    pixels.pixels[static_cast<std::size_t>(channels.channel_of(in_frame.orientations[i]))].push_back(p - costs_box_.tl());
+    pixels.pixels[static_cast<std::size_t>(channels.channel_of(in_frame.orientations[i]))].push_back(p -
+                                                                                                     costs_box_.tl());
   }
   for (auto& list : pixels.pixels) {
     std::sort(list.begin(), list.end(), [](cv::Point a, cv::Point b) { return a.y != b.y ? a.y < b.y : a.x < b.x; });

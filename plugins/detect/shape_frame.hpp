@@ -3,10 +3,10 @@
 // scaled by its spread (a bar's length fills a fixed share of the frame), centred — the paper's contour
 // "turned to the template's orientation and scaled to about 150 px" (coarse) or 400 px (fine).
 // The frame holds the directional distance transform (fdcm's DT3, pixel by pixel) of the shape's
-// points, so that another shape's points, mapped into the frame, are costed by lookups: the chamfer cost both ways at one
-// shared placement. The transform covers the points' bounding box grown by the truncation only: every
-// pixel beyond is τ or more from the shape and costs 1 anyway, and a bar's box is a fifth of the
-// frame (less to build, and to miss the cache on).
+// points, so that another shape's points, mapped into the frame, are costed by lookups: the chamfer cost both ways at
+// one shared placement. The transform covers the points' bounding box grown by the truncation only: every pixel beyond
+// is τ or more from the shape and costs 1 anyway, and a bar's box is a fifth of the frame (less to build, and to miss
+// the cache on).
 #include <memory>
 #include <opencv2/core.hpp>
 
@@ -37,7 +37,7 @@ class ShapeFrame {
 
   [[nodiscard]] const cv::Matx33d& from_image() const { return from_image_; }  // image -> frame
   [[nodiscard]] const fdcm::DirectionalCosts& costs() const { return *costs_; }
-  [[nodiscard]] cv::Rect costs_box() const { return costs_box_; }  // where the transform lies in the frame
+  [[nodiscard]] cv::Rect costs_box() const { return costs_box_; }         // where the transform lies in the frame
   [[nodiscard]] const OrientedPoints& points() const { return points_; }  // thinned, in frame coordinates
   [[nodiscard]] int size() const { return settings_.size; }
   [[nodiscard]] cv::Point2d centre() const { return {settings_.size / 2.0, settings_.size / 2.0}; }

@@ -609,8 +609,8 @@ void DirectionalCosts::rebuild(const ChannelPixels& edges, cv::Size size) {
     std::vector<int> vectors;
     for (int y = range.begin(); y < range.end(); ++y) {
       for (int c = 0; c < q; ++c)
-        planes[static_cast<std::size_t>(c)] = values + static_cast<std::size_t>(c) * plane_size_ +
-                                              static_cast<std::size_t>(y * stride_ + pad_);
+        planes[static_cast<std::size_t>(c)] =
+            values + static_cast<std::size_t>(c) * plane_size_ + static_cast<std::size_t>(y * stride_ + pad_);
       distance_row(runs, disk, y, width, lambda, planes.data(), touched, vectors);
     }
   });

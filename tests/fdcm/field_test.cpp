@@ -81,7 +81,8 @@ TEST_P(FieldMatchesDefinition, AtEveryPixelAndChannel) {
   for (int c = 0; c < channels.count(); ++c) {
     for (int y = 0; y < fc.size.height; ++y) {
       for (int x = 0; x < fc.size.width; ++x)
-        ASSERT_EQ(costs.at(c, x, y), static_cast<int>(field.cost_at(c, x, y))) << "channel " << c << " at " << x << ", " << y;
+        ASSERT_EQ(costs.at(c, x, y), static_cast<int>(field.cost_at(c, x, y)))
+            << "channel " << c << " at " << x << ", " << y;
     }
   }
 }
