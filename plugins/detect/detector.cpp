@@ -18,6 +18,15 @@ double ms_since(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
 }
 
+OrientedPoints every_fourth(const OrientedPoints& in) {
+  OrientedPoints out;
+  for (std::size_t i = 0; i < in.size(); i += 4) {
+    out.points.push_back(in.points[i]);
+    out.orientations.push_back(in.orientations[i]);
+  }
+  return out;
+}
+
 // A small similarity about a frame's centre: the local search's step.
 struct Nudge {
   double dx = 0, dy = 0, angle = 0, log_scale = 0;
@@ -35,31 +44,40 @@ class Pairing {
  public:
   Pairing(const ShapeFrame& query, const ShapeFrame& templ, const cv::Matx33d& M)
       : query_(query), templ_(templ), M_(M), M_inv_(M.inv()) {
-    query_in_template_ = map_points(query.points(), M);
-    template_seen_from_query_.points = templ.points().points;
-    template_seen_from_query_.orientations = map_points(templ.points(), M_inv_).orientations;
+    full_.forward = map_points(query.points(), M);
+    full_.backward.points = templ.points().points;
+    full_.backward.orientations = map_points(templ.points(), M_inv_).orientations;
+    sparse_.forward = every_fourth(full_.forward);
+    sparse_.backward = every_fourth(full_.backward);
     const double det = M(0, 0) * M(1, 1) - M(0, 1) * M(1, 0);
     turn_sense_ = det < 0 ? 1.0 : -1.0;
   }
 
-  // The chamfer cost both ways, the query's frame nudged by D within the template's.
-  [[nodiscard]] double cost(const Nudge& n) const {
+  // The chamfer cost both ways, the query's frame nudged by D within the template's; on a quarter
+  // of the points when `sparse`.
+  [[nodiscard]] double cost(const Nudge& n, bool sparse = false) const {
+    const Points& p = sparse ? sparse_ : full_;
     const cv::Matx33d D = n.matrix(templ_.centre());
-    const double forward = directional_cost(query_in_template_, D, n.angle, templ_);
-    const double backward =
-        directional_cost(template_seen_from_query_, M_inv_ * D.inv(), turn_sense_ * n.angle, query_);
+    const double forward = directional_cost(p.forward, D, n.angle, templ_);
+    const double backward = directional_cost(p.backward, M_inv_ * D.inv(), turn_sense_ * n.angle, query_);
     return 0.5 * (forward + backward);
   }
 
   // Coordinate descent over the nudge's four numbers: at each step size, rounds of trying every
   // number one step either way, until a round gains nothing worth having (or 8 rounds); then
-  // the steps are halved, `halvings` times.
-  [[nodiscard]] std::pair<double, Nudge> refine(double shift_step, double angle_step, double scale_step,
-                                                int halvings) const {
+  // the steps are halved, `halvings` times. The first `sparse_halvings` cost a quarter of the
+  // points: the large steps only need to find the basin.
+  [[nodiscard]] std::pair<double, Nudge> refine(double shift_step, double angle_step, double scale_step, int halvings,
+                                                int sparse_halvings = 0) const {
     Nudge best;
-    double best_cost = cost(best);
+    bool sparse = sparse_halvings > 0;
+    double best_cost = cost(best, sparse);
     double steps[4] = {shift_step, shift_step, angle_step, scale_step};
     for (int halving = 0; halving < halvings; ++halving) {
+      if (sparse && halving >= sparse_halvings) {
+        sparse = false;
+        best_cost = cost(best);
+      }
       for (int round = 0; round < 8; ++round) {
         const double before = best_cost;
         for (int k = 0; k < 4; ++k) {
@@ -67,7 +85,7 @@ class Pairing {
             Nudge trial = best;
             double* field[4] = {&trial.dx, &trial.dy, &trial.angle, &trial.log_scale};
             *field[k] += sign * steps[k];
-            const double c = cost(trial);
+            const double c = cost(trial, sparse);
             if (c < best_cost) {
               best_cost = c;
               best = trial;
@@ -79,6 +97,7 @@ class Pairing {
       }
       for (double& s : steps) s /= 2;
     }
+    if (sparse) best_cost = cost(best);
     return {best_cost, best};
   }
 
@@ -88,7 +107,12 @@ class Pairing {
   const ShapeFrame& query_;
   const ShapeFrame& templ_;
   cv::Matx33d M_, M_inv_;
-  OrientedPoints query_in_template_, template_seen_from_query_;
+  // The query's points mapped into the template's frame, the template's with their tangents as the
+  // query's frame sees them.
+  struct Points {
+    OrientedPoints forward, backward;
+  };
+  Points full_, sparse_;
   double turn_sense_ = -1;
 };
 
@@ -186,7 +210,7 @@ Fine fine_align(const QueryView& view, const PartTemplate& t, const std::optiona
   Fine best;
   for (std::size_t i = 0; i < std::min<std::size_t>(2, order.size()); ++i) {
     const Pairing& pairing = pairings[order[i]];
-    const auto [cost, nudge] = pairing.refine(0.02 * f.size(), 0.05, 0.04, 4);
+    const auto [cost, nudge] = pairing.refine(0.02 * f.size(), 0.05, 0.04, 4, 2);
     if (i > 0 && cost >= best.cost) continue;
     best.cost = cost;
     best.homography = starts[order[i]];

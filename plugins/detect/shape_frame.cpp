@@ -111,40 +111,48 @@ double directional_cost(const OrientedPoints& points, const cv::Matx33d& M_frame
   const fdcm::DirectionalCosts& field = frame.costs();
   const cv::Point box = frame.costs_box().tl();
   const cv::Matx33d M = cv::Matx33d(1, 0, -box.x, 0, 1, -box.y, 0, 0, 1) * M_frame;
-  const double width = field.size().width - 0.5, height = field.size().height - 0.5;
+  // Single precision: a pixel is found to 1e-4 of a pixel at the frames' sizes.
+  const float width = static_cast<float>(field.size().width) - 0.5f;
+  const float height = static_cast<float>(field.size().height) - 0.5f;
   // A tangent's channel is floor((o + turn) · q/π) mod q; with o in [0, π) and the turn's share
   // folded into [q, 2q] the sum lies in [q, 3q), so truncation floors it and two subtractions of
   // at most q fold it (no division: this loop is the detector's hot spot).
   const int q = field.channel_count();
-  const double per_radian = q / M_PI;
-  const double shift = std::fmod(turn * per_radian, q) + q + (turn * per_radian < 0 ? q : 0);
-  const double per_cap = 1.0 / field.cap();
+  const double turn_channels = turn * q / M_PI;
+  const auto per_radian = static_cast<float>(q / M_PI);
+  const auto shift = static_cast<float>(std::fmod(turn_channels, q) + q + (turn_channels < 0 ? q : 0));
   const bool affine = M(2, 0) == 0 && M(2, 1) == 0;  // every similarity and nudge: no division per point
-  const double a = M(0, 0), b = M(0, 1), tx = M(0, 2), c = M(1, 0), d = M(1, 1), ty = M(1, 2);
-  const double g = M(2, 0), h = M(2, 1), w0 = M(2, 2), per_w0 = 1.0 / w0;
-  double sum = 0;
+  const float a = static_cast<float>(M(0, 0) / M(2, 2)), b = static_cast<float>(M(0, 1) / M(2, 2)),
+              tx = static_cast<float>(M(0, 2) / M(2, 2)), c = static_cast<float>(M(1, 0) / M(2, 2)),
+              d = static_cast<float>(M(1, 1) / M(2, 2)), ty = static_cast<float>(M(1, 2) / M(2, 2)),
+              g = static_cast<float>(M(2, 0) / M(2, 2)), h = static_cast<float>(M(2, 1) / M(2, 2));
+  const std::uint16_t* costs = field.origin();
+  const std::size_t plane = field.plane_size();
+  const std::ptrdiff_t stride = field.stride();
+  const int cap = field.cap();
+  long sum = 0;
   for (std::size_t i = 0; i < points.size(); ++i) {
-    const double px = points.points[i].x, py = points.points[i].y;
-    double r = per_w0;
+    const float px = points.points[i].x, py = points.points[i].y;
+    float fx = a * px + b * py + tx, fy = c * px + d * py + ty;
     if (!affine) {
-      const double w = g * px + h * py + w0;
-      if (!(w > 1e-12)) {
-        sum += 1;  // behind the camera
+      const float w = g * px + h * py + 1.0f;
+      if (!(w > 1e-6f)) {
+        sum += cap;  // behind the camera
         continue;
       }
-      r = 1.0 / w;
+      fx /= w;
+      fy /= w;
     }
-    const double fx = (a * px + b * py + tx) * r, fy = (c * px + d * py + ty) * r;
-    if (!(fx > -0.5 && fy > -0.5 && fx < width && fy < height)) {
-      sum += 1;  // outside the frame
+    if (!(fx > -0.5f && fy > -0.5f && fx < width && fy < height)) {
+      sum += cap;  // outside the transform's box
       continue;
     }
-    const int x = static_cast<int>(fx + 0.5), y = static_cast<int>(fy + 0.5);  // both > -0.5: truncation rounds
+    const int x = static_cast<int>(fx + 0.5f), y = static_cast<int>(fy + 0.5f);  // both > -0.5: truncation rounds
     int channel = static_cast<int>(points.orientations[i] * per_radian + shift) - q;
     if (channel >= q) channel -= q;
-    sum += field.at(channel, x, y) * per_cap;  // at most cap
+    sum += costs[static_cast<std::size_t>(channel) * plane + static_cast<std::size_t>(y * stride + x)];
   }
-  return sum / static_cast<double>(points.size());
+  return static_cast<double>(sum) / (static_cast<double>(cap) * static_cast<double>(points.size()));
 }
 
 }  // namespace vp::detect

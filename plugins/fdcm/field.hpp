@@ -154,9 +154,14 @@ class DirectionalCosts {
   [[nodiscard]] int unit() const { return unit_; }
   [[nodiscard]] int cap() const { return cap_; }  // τ in fixed-point units: the most any pixel holds
   // DT3 of pixel (x, y) in channel c, in fixed-point units (0 .. cap()); no bounds check.
-  [[nodiscard]] int at(int c, int x, int y) const {
-    return values_.data()[static_cast<std::size_t>(c) * plane_size_ + static_cast<std::size_t>(y * stride_ + x + pad_)];
+  [[nodiscard]] int at(int c, int x, int y) const { return origin()[offset(c, x, y)]; }
+  // Raw access for a caller's inner loop: pixel (x, y) of channel c is at origin()[offset(c, x, y)].
+  [[nodiscard]] const std::uint16_t* origin() const { return values_.data() + pad_; }
+  [[nodiscard]] std::size_t offset(int c, int x, int y) const {
+    return static_cast<std::size_t>(c) * plane_size_ + static_cast<std::size_t>(y * stride_ + x);
   }
+  [[nodiscard]] std::size_t plane_size() const { return plane_size_; }
+  [[nodiscard]] std::ptrdiff_t stride() const { return stride_; }
 
  private:
   cv::Size size_;
