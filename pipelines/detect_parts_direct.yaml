@@ -26,7 +26,7 @@ stages:
       - id: edges
         type: edges.Canny
         in: {image: each_view.each}
-        params: {sigma: 1.0, median: 3, low: 30, high: 90}
+        params: {sigma: 1.0, median: 3, low: 30, high: 90, colour: true}
       - id: contour
         type: contour.RayCast
         in: {edges: edges.edges}

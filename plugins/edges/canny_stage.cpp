@@ -5,7 +5,9 @@
 //     params: {sigma: 1.4, median: 3, low: 40, high: 120}
 //
 // The paper's edge step (section III-A): grayscale, Gaussian, optional median against
-// salt-and-pepper noise, Canny. Each edge pixel keeps the orientation of its edge.
+// salt-and-pepper noise, Canny. Each edge pixel keeps the orientation of its edge. `colour: true`
+// takes a colour photo's gradient from the channel that changes most at each pixel instead of
+// the grey level (a part and a background of one brightness but of different hues).
 #include <cstdio>
 
 #include "canny.hpp"
@@ -37,6 +39,8 @@ class CannyStage final : public Stage {
     c.param("auto_threshold", &Settings::auto_threshold, false,
             "Derive low/high from the smoothed image's median m: (1 -/+ auto_spread) * m");
     c.param("auto_spread", &Settings::auto_spread, 0.33, "Spread around the median for auto_threshold").range(0.0, 1.0);
+    c.param("colour", &Settings::colour, false,
+            "A colour image's gradient from the channel that changes most at each pixel, not from its grey level");
     c.rule<Settings>("ksize is odd or 0", [](const Settings& s) { return odd_or_zero("ksize", s.gaussian_ksize); });
     c.rule<Settings>("median is odd or 0", [](const Settings& s) { return odd_or_zero("median", s.median_ksize); });
     c.rule<Settings>("ksize needs a Gaussian (sigma > 0)", [](const Settings& s) -> ParamProblem {
@@ -56,7 +60,8 @@ class CannyStage final : public Stage {
   void open(const Params& p) override { s_ = p.settings<Settings>(); }
 
   void process(Context& ctx) override {
-    CannyResult result = canny_edges(to_gray8(ctx.in<Image>("image").pixels), s_);
+    const cv::Mat& pixels = ctx.in<Image>("image").pixels;
+    CannyResult result = canny_edges(s_.colour ? to_8bit(pixels) : to_gray8(pixels), s_);
     const int count = cv::countNonZero(result.map.edges);
     if (count == 0) {
       char thresholds[96];

@@ -7,7 +7,7 @@
 
 namespace vp::edges {
 
-cv::Mat to_gray8(const cv::Mat& image) {
+cv::Mat to_8bit(const cv::Mat& image) {
   if (image.empty()) throw Error("the image is empty");
   const int channels = image.channels();
   if (channels != 1 && channels != 3 && channels != 4) {
@@ -22,9 +22,17 @@ cv::Mat to_gray8(const cv::Mat& image) {
       throw Error(std::string("cannot find edges in an image of depth ") + depth_name(image.depth()) +
                   " (8U, 16U or 32F)");
   }
-  if (channels == 1) return depth8;
+  if (channels != 4) return depth8;
+  cv::Mat bgr;
+  cv::cvtColor(depth8, bgr, cv::COLOR_BGRA2BGR);
+  return bgr;
+}
+
+cv::Mat to_gray8(const cv::Mat& image) {
+  const cv::Mat depth8 = to_8bit(image);
+  if (depth8.channels() == 1) return depth8;
   cv::Mat gray;
-  cv::cvtColor(depth8, gray, channels == 3 ? cv::COLOR_BGR2GRAY : cv::COLOR_BGRA2GRAY);
+  cv::cvtColor(depth8, gray, cv::COLOR_BGR2GRAY);
   return gray;
 }
 

@@ -129,6 +129,23 @@ TEST(Canny, MedianFilterRemovesSaltAndPepper) {
   EXPECT_EQ(cv::countNonZero(canny_edges(gray, s).map.edges), 0) << "the median filter removes isolated pixels";
 }
 
+// A blue square on a grey of the same brightness: no grey-level edge, but the blue channel's.
+TEST(Canny, ColourGradientsFindAnEdgeOfHueAlone) {
+  cv::Mat image(100, 100, CV_8UC3, cv::Scalar(120, 120, 120));
+  cv::rectangle(image, cv::Rect(30, 30, 40, 40), cv::Scalar(255, 114, 80), cv::FILLED);  // BGR
+  cv::Mat gray = to_gray8(image);
+  ASSERT_LE(std::abs(gray.at<uchar>(50, 50) - gray.at<uchar>(5, 5)), 3) << "the test needs an isoluminant square";
+  const CannySettings s;
+  EXPECT_EQ(cv::countNonZero(canny_edges(gray, s).map.edges), 0);
+  const CannyResult colour = canny_edges(to_8bit(image), s);
+  EXPECT_GT(cv::countNonZero(colour.map.edges), 4 * 35) << "the square's four sides";
+  // The orientations come from the channel that made the edge: along each side.
+  EXPECT_EQ(colour.map.edges.at<uchar>(50, 30) | colour.map.edges.at<uchar>(50, 29), 255);
+  const float left = colour.map.edges.at<uchar>(50, 30) ? colour.map.orientation.at<float>(50, 30)
+                                                        : colour.map.orientation.at<float>(50, 29);
+  EXPECT_LT(orientation_error(left, kPi / 2), 0.1f) << "a vertical side";
+}
+
 TEST(Canny, UniformImagesHaveNoEdges) {
   for (uchar level : {0, 255}) {
     CannySettings s;
