@@ -1,8 +1,9 @@
 #!/bin/bash
 # The detection pipelines on the generated kit (3 photo sets of 4 views per part and per
-# distractor): detect_parts decides at least 85 % of the part sets right and answers "unknown" for
-# at least 90 % of the distractor sets (measured: 90 % and 11 of 12), detect_parts_direct at least
-# 75 % (measured: 83 %); then bad input — a template folder with no usable drawing, a query set
+# distractor): detect_parts decides at least 95 % of the part sets right (the issue's target) and
+# answers "unknown" for at least 90 % of the distractor sets, detect_parts_direct at least 90 % —
+# measured: 30 of 30 and 12 of 12 in both modes; the floors leave one set's slack, as llvmpipe may
+# raster a pixel differently on another CPU; then bad input — a template folder with no usable drawing, a query set
 # with a corrupt view, a mesh that does not parse — gives clear errors naming the file, and the
 # runs go on. Usage: kit_test.sh BIN_DIR SOURCE_DIR WORK_DIR
 set -euo pipefail
@@ -27,9 +28,9 @@ for p in detect_parts detect_parts_direct; do
   "$bin/vpipe" run pipelines/$p.yaml -i "$work/queries" --set templates="$work/drawings" -o "$work/$p" -q \
     || fail "$p failed"
 done
-"$bin/vp_detection_table" --require-accuracy 0.85 --require-rejection 0.9 "$work/detect_parts/results.jsonl" \
+"$bin/vp_detection_table" --require-accuracy 0.95 --require-rejection 0.9 "$work/detect_parts/results.jsonl" \
   "$work/detect_parts_direct/results.jsonl" || fail "detect_parts is under its floor"
-"$bin/vp_detection_table" --require-accuracy 0.75 "$work/detect_parts_direct/results.jsonl" >/dev/null \
+"$bin/vp_detection_table" --require-accuracy 0.9 "$work/detect_parts_direct/results.jsonl" >/dev/null \
   || fail "detect_parts_direct is under its floor"
 grep -q '"cost1":null' "$work/detect_parts_direct/results.jsonl" || fail "direct mode reports a cost1"
 [ "$(ls "$work/detect_parts/overlays" | wc -l)" -ge 40 ] || fail "an overlay per query set is missing"
