@@ -44,7 +44,7 @@ PartTemplates load_templates(const fs::path& dir, std::size_t count) {
   return set;
 }
 
-// What the pipeline's map computes per view: edges and the outer contour.
+// What the pipeline's map computes per view: edges (colour gradients) and the outer contour.
 std::vector<std::pair<vp::EdgeMap, vp::Contour>> view_edges(const std::vector<cv::Mat>& photos) {
   vp::edges::CannySettings canny;
   canny.sigma = 1.0;
@@ -53,9 +53,7 @@ std::vector<std::pair<vp::EdgeMap, vp::Contour>> view_edges(const std::vector<cv
   canny.high = 90;
   std::vector<std::pair<vp::EdgeMap, vp::Contour>> out;
   for (const cv::Mat& photo : photos) {
-    cv::Mat gray;
-    cv::cvtColor(photo, gray, cv::COLOR_BGR2GRAY);
-    vp::EdgeMap edges = vp::edges::canny_edges(gray, canny).map;
+    vp::EdgeMap edges = vp::edges::canny_edges(photo, canny).map;  // colour: true
     vp::Contour contour;
     contour.size = edges.edges.size();
     contour.points = vp::contour::outer_contour_points(edges.edges, {});

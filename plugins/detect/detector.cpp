@@ -301,15 +301,44 @@ Decision detect(const std::vector<QueryView>& views, const PartTemplates& templa
   // Fine: cost2 and the combined cost for every (view, candidate).
   const Clock::time_point fine_start = Clock::now();
   std::vector<Fine> fines(candidates.size() * n_views);
-  tbb::parallel_for(std::size_t{0}, fines.size(), [&](std::size_t pair) {
-    const std::size_t t = candidates[pair / n_views], v = pair % n_views;
-    fines[pair] = fine_align(views[v], templates.templates[t], coarse_maps[t][v], s);
-  });
+  std::vector<char> computed(fines.size(), 0);
+  auto align_pairs = [&](const std::vector<std::size_t>& pairs) {
+    tbb::parallel_for(std::size_t{0}, pairs.size(), [&](std::size_t i) {
+      const std::size_t pair = pairs[i], t = candidates[pair / n_views], v = pair % n_views;
+      fines[pair] = fine_align(views[v], templates.templates[t], coarse_maps[t][v], s);
+      computed[pair] = 1;
+    });
+  };
+  std::vector<std::size_t> all(fines.size());
+  std::iota(all.begin(), all.end(), 0);
+  if (s.direct || s.fusion != Fusion::best_view) {
+    align_pairs(all);
+  } else {
+    // A candidate's cost is its best view's, and a view costs at least α·cost1 there (cost2 >= 0):
+    // each candidate's view of lowest cost1 first, then only the views that could still beat it.
+    // Exact: every candidate's cost (so the decision and the robustness) is what aligning every
+    // view would give.
+    std::vector<std::size_t> first, rest;
+    for (std::size_t c = 0; c < candidates.size(); ++c) {
+      const std::vector<double>& c1 = cost1[candidates[c]];
+      first.push_back(c * n_views + static_cast<std::size_t>(std::min_element(c1.begin(), c1.end()) - c1.begin()));
+    }
+    align_pairs(first);
+    for (std::size_t c = 0; c < candidates.size(); ++c) {
+      const std::size_t t = candidates[c], f = first[c];
+      const double so_far = s.alpha * cost1[t][f % n_views] + s.beta * fines[f].cost;
+      for (std::size_t v = 0; v < n_views; ++v) {
+        if (c * n_views + v != f && s.alpha * cost1[t][v] < so_far) rest.push_back(c * n_views + v);
+      }
+    }
+    align_pairs(rest);
+  }
   for (std::size_t c = 0; c < candidates.size(); ++c) {
     const std::size_t t = candidates[c];
     std::vector<double> cost2(n_views, kNotComputed), cost(n_views, kNotComputed);
     std::vector<Homography> homographies(n_views);
     for (std::size_t v = 0; v < n_views; ++v) {
+      if (!computed[c * n_views + v]) continue;  // could not have been the candidate's best view
       const Fine& fine = fines[c * n_views + v];
       cost2[v] = fine.cost;
       homographies[v] = fine.homography;

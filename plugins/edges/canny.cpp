@@ -23,28 +23,18 @@ int median_level(const cv::Mat& gray) {
 
 namespace {
 
-// Per pixel, the x and y derivatives of the channel whose gradient is the strongest there.
-void strongest_channel(const cv::Mat& dx3, const cv::Mat& dy3, cv::Mat& dx, cv::Mat& dy) {
-  dx.create(dx3.size(), CV_16S);
-  dy.create(dx3.size(), CV_16S);
-  for (int y = 0; y < dx3.rows; ++y) {
-    const short* gx3 = dx3.ptr<short>(y);
-    const short* gy3 = dy3.ptr<short>(y);
-    short* gx = dx.ptr<short>(y);
-    short* gy = dy.ptr<short>(y);
-    for (int x = 0; x < dx3.cols; ++x) {
-      int best = 0, strongest = -1;
-      for (int c = 0; c < 3; ++c) {
-        const int i = 3 * x + c, m = gx3[i] * gx3[i] + gy3[i] * gy3[i];
-        if (m > strongest) {
-          strongest = m;
-          best = i;
-        }
-      }
-      gx[x] = gx3[best];
-      gy[x] = gy3[best];
+// Of a pixel's channels, the one whose gradient is the strongest (the first of equals): the one
+// cv::Canny thresholds for a multi-channel gradient.
+int strongest_channel(const short* gx, const short* gy, int channels) {
+  int best = 0, strongest = -1;
+  for (int c = 0; c < channels; ++c) {
+    const int m = gx[c] * gx[c] + gy[c] * gy[c];
+    if (m > strongest) {
+      strongest = m;
+      best = c;
     }
   }
+  return best;
 }
 
 }  // namespace
@@ -75,25 +65,25 @@ CannyResult canny_edges(const cv::Mat& image, const CannySettings& s) {
     result.high = std::min(255.0, (1.0 + s.auto_spread) * m);
   }
 
-  // One Sobel pass feeds both Canny and the orientations, so they agree pixel for pixel.
+  // One Sobel pass feeds both Canny and the orientations, so they agree pixel for pixel. Of a
+  // colour image's three gradients Canny takes, per pixel, the strongest; so do the orientations.
   cv::Mat dx, dy;
   cv::Sobel(smooth, dx, CV_16S, 1, 0, 3, 1, 0, cv::BORDER_REPLICATE);
   cv::Sobel(smooth, dy, CV_16S, 0, 1, 3, 1, 0, cv::BORDER_REPLICATE);
-  if (smooth.channels() == 3) {
-    cv::Mat dx3 = dx, dy3 = dy;
-    strongest_channel(dx3, dy3, dx, dy);
-  }
   EdgeMap& map = result.map;
   cv::Canny(dx, dy, map.edges, result.low, result.high, s.l2_gradient);
 
   map.orientation = cv::Mat::zeros(image.size(), CV_32F);
+  const int channels = dx.channels();
   for (int y = 0; y < image.rows; ++y) {
     const uchar* edge = map.edges.ptr<uchar>(y);
     const short* gx = dx.ptr<short>(y);
     const short* gy = dy.ptr<short>(y);
     float* angle = map.orientation.ptr<float>(y);
     for (int x = 0; x < image.cols; ++x) {
-      if (edge[x] != 0) angle[x] = vision::tangent_from_gradient(gx[x], gy[x]);
+      if (edge[x] == 0) continue;
+      const int i = channels * x + strongest_channel(gx + channels * x, gy + channels * x, channels);
+      angle[x] = vision::tangent_from_gradient(gx[i], gy[i]);
     }
   }
   return result;
