@@ -15,6 +15,8 @@
 #include <string>
 #include <vector>
 
+#include <vp/recycling_pool.hpp>
+
 #include "bench_support.hpp"
 #include "canny.hpp"
 #include "detector.hpp"
@@ -44,22 +46,23 @@ PartTemplates load_templates(const fs::path& dir, std::size_t count) {
   return set;
 }
 
-// What the pipeline's map computes per view: edges (colour gradients) and the outer contour.
+// What the pipeline's map computes per view (the views in parallel, as its map runs them): edges
+// (colour gradients) and the outer contour.
 std::vector<std::pair<vp::EdgeMap, vp::Contour>> view_edges(const std::vector<cv::Mat>& photos) {
   vp::edges::CannySettings canny;
   canny.sigma = 1.0;
   canny.median_ksize = 3;
   canny.low = 30;
   canny.high = 90;
-  std::vector<std::pair<vp::EdgeMap, vp::Contour>> out;
-  for (const cv::Mat& photo : photos) {
-    vp::EdgeMap edges = vp::edges::canny_edges(photo, canny).map;  // colour: true
+  std::vector<std::pair<vp::EdgeMap, vp::Contour>> out(photos.size());
+  tbb::parallel_for(std::size_t{0}, photos.size(), [&](std::size_t i) {
+    vp::EdgeMap edges = vp::edges::canny_edges(photos[i], canny).map;
     vp::Contour contour;
     contour.size = edges.edges.size();
     contour.points = vp::contour::outer_contour_points(edges.edges, {});
     for (const cv::Point& p : contour.points) contour.orientations.push_back(edges.orientation.at<float>(p));
-    out.emplace_back(std::move(edges), std::move(contour));
-  }
+    out[i] = {std::move(edges), std::move(contour)};
+  });
   return out;
 }
 
@@ -70,6 +73,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "usage: vp_detect_bench DRAWINGS_DIR QUERY_SET_DIR [TEMPLATES]\n");
     return 2;
   }
+  vp::keep_freed_memory_for_reuse();  // as vpipe run does
   const std::size_t count = argc > 3 ? static_cast<std::size_t>(std::atoi(argv[3])) : 8;
   const PartTemplates templates = load_templates(argv[1], count);
   std::vector<cv::Mat> photos;

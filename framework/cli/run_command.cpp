@@ -1,4 +1,3 @@
-#include <malloc.h>
 #include <sys/resource.h>
 
 #include <csignal>
@@ -28,19 +27,6 @@ void install_stop_handlers() {
   sigemptyset(&action.sa_mask);
   sigaction(SIGINT, &action, nullptr);
   sigaction(SIGTERM, &action, nullptr);
-}
-
-// Memory freed by one item is the next item's. glibc's allocator by default maps large blocks
-// afresh and unmaps them on free until its adaptive threshold has risen, and trims freed memory off
-// each arena's top, so items of a steady run paid page faults and zeroing for megabytes again,
-// the more as values are released mid-item. Blocks up to 32 MiB now come from the heap from
-// the start, and freed memory stays mapped for reuse: the process keeps at most what its peak used.
-// Larger blocks (a field's) are mapped, and their stages pool them. VP_POOLS=off keeps glibc's
-// defaults and turns the stages' pools off.
-void keep_memory_for_reuse() {
-  if (!pools_enabled()) return;
-  mallopt(M_MMAP_THRESHOLD, 32 << 20);  // the most glibc's own adaptive threshold rises to
-  mallopt(M_TRIM_THRESHOLD, 1 << 30);
 }
 
 double peak_megabytes() {
@@ -76,7 +62,7 @@ std::optional<std::vector<engine::Tap>> taps_for(const engine::Registry& registr
 
 int run_command(const RunArgs& args) {
   host_log::set_quiet(args.quiet);
-  keep_memory_for_reuse();
+  keep_freed_memory_for_reuse();
   engine::Diagnostics diagnostics;
   LoadedPipeline loaded = load_pipeline(args.pipeline, false, diagnostics, true);
   std::optional<engine::Plan>& plan = loaded.plan;

@@ -1,7 +1,7 @@
 #pragma once
 // Edges of a photo: Gaussian (and optionally median) smoothing, then Canny, with each edge
 // pixel's orientation taken from the same Sobel gradient Canny thresholds. A colour photo's
-// gradient is, per pixel, that of the colour channel that changes most there: a blue part on a
+// gradient is, per pixel, that of the colour channel that changes most there (|gx| + |gy|): a blue part on a
 // grey table of the same brightness has no grey-level edge at all.
 #include <opencv2/core.hpp>
 #include <vp/vision/edge_map.hpp>

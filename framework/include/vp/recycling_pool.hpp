@@ -20,6 +20,15 @@ namespace vp {
 // so that each item allocates afresh: for comparing memory use, or ruling reuse out of a bug.
 VP_API bool pools_enabled();
 
+// Memory freed by one item is the next item's. glibc's allocator by default maps large blocks
+// afresh and unmaps them on free until its adaptive threshold has risen, and trims freed memory
+// off each arena's top, so the items of a steady run paid page faults and zeroing for megabytes
+// again, the more as values are released mid-item. After this call (vpipe run makes it; so do
+// benchmarks that time what a run does), blocks up to 32 MiB come from the heap from the start,
+// and freed memory stays mapped for reuse: the process keeps at most what its peak used. Larger
+// blocks (a field's) are mapped, and their stages pool them. With VP_POOLS=off, glibc's defaults.
+VP_API void keep_freed_memory_for_reuse();
+
 // Kept by one stage instance. An instance serves one item at a time, so the pool takes no lock;
 // the payloads holding its objects may be read and released on any thread. It holds at most as
 // many objects as were held by payloads at once (items in flight bound that), and at most `limit`.
