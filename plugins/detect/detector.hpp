@@ -33,6 +33,9 @@ struct DetectSettings {
   bool mirror = false;        // also try each view mirrored (the coarse stage does, so candidates mode only)
   double max_cost = 0.28;     // above: unknown (calibrated on the example kit's distractors)
   double min_robustness = 0;  // below: unknown (look-alike parts are legitimately close: off by default)
+  // With best-view fusion, skip the fine stage for views that cannot be their candidate's best
+  // (exact: the same costs as aligning every view); off aligns every view.
+  bool prune_views = true;
   geom::HomographyLimits homography_limits;
 };
 
@@ -71,6 +74,7 @@ struct Decision {
   std::vector<std::string> views;                               // the views' names
   bool direct = false;
   double coarse_ms = 0, fine_ms = 0;
+  int fine_pairs = 0;  // (candidate, view) pairs the fine stage aligned
 };
 
 // Throws vp::Error when there is no view or no template.

@@ -106,6 +106,32 @@ TEST(Detector, TheBestViewDecidesAndIsNamed) {
   EXPECT_EQ(both.views[static_cast<std::size_t>(both.best.view)], both.part == "plank_2" ? "blurred" : "sharp");
 }
 
+// Views that cannot be a candidate's best are skipped in the fine stage: the same costs, views and
+// robustness as aligning every view, on sets whose views are of different parts and turns.
+TEST(Detector, PruningViewsChangesNoCost) {
+  const std::vector<Part> ps = parts();
+  const PartTemplates set = templates_of(ps);
+  DetectSettings pruned, every;
+  pruned.max_cost = every.max_cost = 1;
+  every.prune_views = false;
+  int skipped = 0;
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    const std::vector<QueryView> views{seen(ps[i], 15, set), seen(ps[(i + 1) % ps.size()], 50, set),
+                                       seen(ps[i], 200, set)};
+    const Decision a = detect(views, set, pruned), b = detect(views, set, every);
+    ASSERT_EQ(a.ranked.size(), b.ranked.size());
+    for (std::size_t k = 0; k < a.ranked.size(); ++k) {
+      EXPECT_EQ(a.ranked[k].template_index, b.ranked[k].template_index) << ps[i].name << " rank " << k;
+      EXPECT_DOUBLE_EQ(a.ranked[k].cost, b.ranked[k].cost) << ps[i].name << " rank " << k;
+      EXPECT_EQ(a.ranked[k].view, b.ranked[k].view) << ps[i].name << " rank " << k;
+    }
+    EXPECT_DOUBLE_EQ(a.robustness, b.robustness) << ps[i].name;
+    EXPECT_EQ(b.fine_pairs, 3 * 3) << "every candidate's every view";
+    skipped += b.fine_pairs - a.fine_pairs;
+  }
+  EXPECT_GT(skipped, 0) << "no view was ever skipped: the test shows nothing";
+}
+
 TEST(Detector, MirroredViewsMatchOnlyWhenAsked) {
   // An asymmetric part (an L with a hole in one arm) seen in a mirror.
   const Part l{"l_plate",
