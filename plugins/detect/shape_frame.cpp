@@ -122,10 +122,10 @@ double directional_cost(const OrientedPoints& points, const cv::Matx33d& M_frame
   const auto per_radian = static_cast<float>(q / M_PI);
   const auto shift = static_cast<float>(std::fmod(turn_channels, q) + q + (turn_channels < 0 ? q : 0));
   const bool affine = M(2, 0) == 0 && M(2, 1) == 0;  // every similarity and nudge: no division per point
-  const float a = static_cast<float>(M(0, 0) / M(2, 2)), b = static_cast<float>(M(0, 1) / M(2, 2)),
-              tx = static_cast<float>(M(0, 2) / M(2, 2)), c = static_cast<float>(M(1, 0) / M(2, 2)),
-              d = static_cast<float>(M(1, 1) / M(2, 2)), ty = static_cast<float>(M(1, 2) / M(2, 2)),
-              g = static_cast<float>(M(2, 0) / M(2, 2)), h = static_cast<float>(M(2, 1) / M(2, 2));
+  const auto a = static_cast<float>(M(0, 0)), b = static_cast<float>(M(0, 1)), tx = static_cast<float>(M(0, 2)),
+             c = static_cast<float>(M(1, 0)), d = static_cast<float>(M(1, 1)), ty = static_cast<float>(M(1, 2)),
+             g = static_cast<float>(M(2, 0)), h = static_cast<float>(M(2, 1)), w0 = static_cast<float>(M(2, 2));
+  const float per_w0 = 1.0f / w0;
   const std::uint16_t* costs = field.origin();
   const std::size_t plane = field.plane_size();
   const std::ptrdiff_t stride = field.stride();
@@ -133,16 +133,16 @@ double directional_cost(const OrientedPoints& points, const cv::Matx33d& M_frame
   long sum = 0;
   for (std::size_t i = 0; i < points.size(); ++i) {
     const float px = points.points[i].x, py = points.points[i].y;
-    float fx = a * px + b * py + tx, fy = c * px + d * py + ty;
+    float r = per_w0;
     if (!affine) {
-      const float w = g * px + h * py + 1.0f;
+      const float w = g * px + h * py + w0;
       if (!(w > 1e-6f)) {
         sum += cap;  // behind the camera
         continue;
       }
-      fx /= w;
-      fy /= w;
+      r = 1.0f / w;
     }
+    const float fx = (a * px + b * py + tx) * r, fy = (c * px + d * py + ty) * r;
     if (!(fx > -0.5f && fy > -0.5f && fx < width && fy < height)) {
       sum += cap;  // outside the transform's box
       continue;
