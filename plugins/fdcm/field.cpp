@@ -600,7 +600,8 @@ void DirectionalCosts::rebuild(const ChannelPixels& edges, cv::Size size) {
   stride_ = width + 2 * pad_;
   plane_size_ = static_cast<std::size_t>(stride_) * static_cast<std::size_t>(size.height);
   values_.reserve(plane_size_ * static_cast<std::size_t>(q));
-  // Rows of neighbouring planes meet in their slack, which only the stamps write into.
+  // Each row has pad pixels of slack either side (one row's right slack meets the next one's left),
+  // which the stamps write into and nothing reads.
   Fixed* values = reinterpret_cast<Fixed*>(values_.data());
   const std::vector<ChannelRuns> runs = runs_of_channels(edges, Channels(q, {1, 1}));
   tbb::parallel_for(tbb::blocked_range<int>(0, size.height), [&](const tbb::blocked_range<int>& range) {
