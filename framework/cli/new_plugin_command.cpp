@@ -2,13 +2,14 @@
 // (find_package(vpipe) + vpipe_add_plugin), with one working stage, a pipeline and a README.
 #include <cstdio>
 #include <filesystem>
-#include <regex>
+#include <string>
 #include <vp/error.hpp>
 #include <vp/files.hpp>
 
 #include <vp/log.hpp>
 
 #include "commands.hpp"
+#include "util/names.hpp"
 
 namespace vp::cli {
 
@@ -118,7 +119,12 @@ std::string own_prefix() {
 }  // namespace
 
 int new_plugin_command(const std::string& name, const std::string& parent_dir) {
-  if (!std::regex_match(name, std::regex("[a-z][a-z0-9_]*"))) {
+  if (name.size() > engine::kMaxNameLength) {
+    host_log::error("plugin name '" + engine::shown_name(name) + "' is too long: at most " +
+                    std::to_string(engine::kMaxNameLength) + " characters");
+    return kInvalid;
+  }
+  if (!engine::is_plugin_name(name)) {
     host_log::error("plugin name '" + name + "' must be lower case letters, digits and '_', starting with a letter");
     return kInvalid;
   }

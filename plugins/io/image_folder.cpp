@@ -23,9 +23,13 @@ namespace vp::io {
 
 namespace fs = std::filesystem;
 
-Image read_image(const std::string& path, ReadMode mode) {
+Image read_image(const std::string& path, ReadMode mode, bool strict, Context& ctx) {
   std::error_code ec;
   if (!fs::is_regular_file(path, ec)) throw Error("image file '" + path + "' does not exist");
+  if (std::string problem = truncated_image_problem(path); !problem.empty()) {
+    if (strict) throw Error(problem + " (strict: false decodes it as far as it goes, with a warning)");
+    ctx.warn(problem);
+  }
   cv::Mat pixels = decode_image_file(path, mode);
   if (pixels.empty()) throw Error("cannot decode image '" + path + "': the file is corrupt, truncated or not an image");
   return Image{std::move(pixels)};
@@ -42,8 +46,17 @@ std::vector<std::string> split_patterns(const std::string& list) {
   return out;
 }
 
+// Longer than any grouping a folder needs; libstdc++ compiles a pattern recursively, and one of
+// 100,000 characters overflowed the stack.
+constexpr std::size_t kMaxGroupLength = 1000;
+
 // The regex of `group`, or why it is not one with a capture group.
 std::optional<std::regex> group_regex(const std::string& text, std::string* problem) {
+  if (text.size() > kMaxGroupLength) {
+    *problem = "'" + text.substr(0, 40) + "...' is " + std::to_string(text.size()) + " characters long (at most " +
+               std::to_string(kMaxGroupLength) + ")";
+    return std::nullopt;
+  }
   try {
     std::regex re(text);
     if (re.mark_count() >= 1) return re;
@@ -62,6 +75,7 @@ class ImageFolder final : public Source {
     bool recursive = false;
     std::string group;
     ReadMode mode = ReadMode::color;
+    bool strict = true;
   };
 
   static void declare(Contract& c) {
@@ -83,6 +97,7 @@ class ImageFolder final : public Source {
             "multi-view item (e.g. (.*)_cam[0-9]). Empty: one item per file");
     c.choice("mode", &Settings::mode, ReadMode::color, kReadModes,
              "How images are read: color (8-bit BGR), grayscale (8-bit) or unchanged");
+    c.param("strict", &Settings::strict, true, kStrictDoc);
     c.rule<Settings>("group is a regex with a capture group", [](const Settings& s) -> ParamProblem {
       std::string problem;
       if (!s.group.empty() && !group_regex(s.group, &problem)) return {"group", problem};
@@ -114,7 +129,7 @@ class ImageFolder final : public Source {
 
   void process(Context& ctx) override {
     Views<Image> views;
-    for (const View& v : ctx.item().views) views.add(v, read_image(v.path, s_.mode));
+    for (const View& v : ctx.item().views) views.add(v, read_image(v.path, s_.mode, s_.strict, ctx));
     ctx.set_output("image", views.payload(0));
     ctx.out("views", std::move(views));
   }

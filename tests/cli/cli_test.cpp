@@ -245,6 +245,20 @@ TEST(Cli, NewPluginRefusesToOverwrite) {
   EXPECT_EQ(vpipe({"new-plugin", "Bad-Name"}).exit_code, 2);
 }
 
+// Names and patterns a user types are bounded before anything recursive sees them: a
+// 60,000-character plugin name and a 100,000-character group pattern crashed (std::regex).
+TEST(Cli, OverlongNamesAndPatternsAreErrorsNotCrashes) {
+  Scratch dir;
+  Result name = vpipe({"new-plugin", std::string(60000, 'a'), "--dir", dir.path().string()});
+  EXPECT_EQ(name.exit_code, 2) << name.err;
+  EXPECT_THAT(name.err, HasSubstr("(60000 characters)' is too long: at most 128 characters"));
+  EXPECT_TRUE(fs::is_empty(dir.path())) << "nothing written";
+  Result group = vpipe({"validate", pipeline_path("detect_parts.yaml"), "--input", dir.path().string(), "--set",
+                        "templates=" + dir.path().string(), "--set", "group=(" + std::string(100000, 'a') + ")"});
+  EXPECT_EQ(group.exit_code, 2) << group.err;
+  EXPECT_THAT(group.err, HasSubstr("100002 characters long (at most 1000)"));
+}
+
 TEST(Cli, UsageErrorsExitTwo) {
   EXPECT_EQ(vpipe({}).exit_code, 2);
   EXPECT_EQ(vpipe({"run"}).exit_code, 2);

@@ -105,6 +105,18 @@ TEST(Validate, DuplicateStageId) {
                5, 10, "duplicate stage id 'a' (already used by line 4)");
 }
 
+// Ids are checked without std::regex, whose matcher recursed once per character: a 50,000-character
+// id overflowed the stack. It is an error quoting the id's start and its length.
+TEST(Validate, AnOverlongIdIsAnErrorNotACrash) {
+  const std::string id(50000, 'x');
+  expect_error(std::string(kHeader) + "stages:\n  - {id: " + id + ", type: test.Add, in: {value: source.value}}\n", 4,
+               10, "stage id '" + std::string(40, 'x') + "... (50000 characters)' is too long: at most 128 characters");
+  expect_error(std::string(kHeader) + "stages:\n  - {id: " + std::string(128, 'y') +
+                   ", type: test.Add, in: {value: source.value}}\n  - {id: " + std::string(129, 'z') +
+                   ", type: test.Add, in: {value: source.value}}\n",
+               5, 10, "is too long: at most 128 characters");
+}
+
 TEST(Validate, AStageNamedSourceClashesWithTheSource) {
   expect_error(std::string(kHeader) + "stages:\n  - {id: source, type: test.Add, in: {value: source.value}}\n", 4, 10,
                "duplicate stage id 'source' (already used by the source)");

@@ -4,19 +4,26 @@
 
 #include <filesystem>
 #include <fstream>
-#include <regex>
 #include <set>
 #include <sstream>
 
 #include "pipeline/document.hpp"
 #include "pipeline/suggest.hpp"
 #include "util/join.hpp"
+#include "util/names.hpp"
 
 namespace vp::engine {
 
 namespace {
 
-const std::regex kIdPattern(R"([A-Za-z_][A-Za-z0-9_\-]*)");
+// Why `id` is no stage or map id, or "".
+std::string id_problem(const std::string& id) {
+  if (id.size() > kMaxNameLength) {
+    return "'" + shown_name(id) + "' is too long: at most " + std::to_string(kMaxNameLength) + " characters";
+  }
+  if (!is_stage_id(id)) return "'" + id + "' must be a name of letters, digits, '_' and '-'";
+  return {};
+}
 
 // Deeper flow nesting than this is not a pipeline (one needs 3 or 4 levels), and yaml-cpp's
 // recursive parser would only say "bad file" about it.
@@ -203,9 +210,7 @@ class Reader {
     if (YAML::Node id = n["id"]; id) {
       m.id = scalar(id, "", "id");
       m.id_at = at(id.Mark());
-      if (!std::regex_match(m.id, kIdPattern)) {
-        diag_.error(m.id_at, "", "map id '" + m.id + "' must be a name of letters, digits, '_' and '-'");
-      }
+      if (std::string problem = id_problem(m.id); !problem.empty()) diag_.error(m.id_at, "", "map id " + problem);
     } else {
       diag_.error(m.at, "", "map has no 'id' (its stages take each view's value from '<id>.each')");
     }
@@ -256,8 +261,8 @@ class Reader {
     if (YAML::Node id = n["id"]; id) {
       node.id = scalar(id, "", "id");
       node.id_at = at(id.Mark());
-      if (!std::regex_match(node.id, kIdPattern)) {
-        diag_.error(node.id_at, "", "stage id '" + node.id + "' must be a name of letters, digits, '_' and '-'");
+      if (std::string problem = id_problem(node.id); !problem.empty()) {
+        diag_.error(node.id_at, "", "stage id " + problem);
       }
     } else if (kind == NodeKind::stage) {
       diag_.error(node.at, "", "stage has no 'id'");
