@@ -35,8 +35,15 @@ set(VP_PLUGIN_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/vpipe/plugins)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_BINDIR})
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR})
 set(VP_PLUGIN_OUTPUT_DIR ${PROJECT_BINARY_DIR}/${VP_PLUGIN_INSTALL_DIR})
-# Installed executables find libvpipe relative to themselves ($ORIGIN/../lib).
+# Installed executables find libvpipe relative to themselves ($ORIGIN/../lib). Every installed
+# target is built with its install RUNPATH already (vp_installed_rpath): the tree mirrors the
+# install's, so $ORIGIN paths hold in both, and nothing is left for CMake to edit at install —
+# for that edit it pads the build tree's RUNPATH with ':', an empty entry the loader reads as the
+# current folder (a libgcc_s.so.1 planted where vpipe ran was loaded).
 file(RELATIVE_PATH VP_LIB_RELDIR ${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_BINDIR} ${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR})
+function(vp_installed_rpath target)
+  set_target_properties(${target} PROPERTIES INSTALL_RPATH "${ARGN}" BUILD_WITH_INSTALL_RPATH ON)
+endfunction()
 
 if(VP_PORTABLE)
   add_compile_definitions(VP_PORTABLE)

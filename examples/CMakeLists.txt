@@ -1,7 +1,7 @@
 # vp_make_shapes: generates the example image folder the README's first command runs on.
 add_executable(vp_make_shapes make_shapes.cpp)
 target_link_libraries(vp_make_shapes PRIVATE vpipe opencv_imgproc opencv_imgcodecs)
-set_target_properties(vp_make_shapes PROPERTIES INSTALL_RPATH "$ORIGIN/${VP_LIB_RELDIR}")
+vp_installed_rpath(vp_make_shapes "$ORIGIN/${VP_LIB_RELDIR}")
 vp_set_warnings(vp_make_shapes)
 install(TARGETS vp_make_shapes RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # examples/custom_matcher is built out of tree against an installed vpipe (see its README).
@@ -9,7 +9,7 @@ install(TARGETS vp_make_shapes RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # vp_make_kit: the part kit (meshes) the detection demo renders and runs on.
 add_executable(vp_make_kit make_kit.cpp)
 target_link_libraries(vp_make_kit PRIVATE vp_render_core)
-set_target_properties(vp_make_kit PROPERTIES INSTALL_RPATH "$ORIGIN/${VP_LIB_RELDIR}")
+vp_installed_rpath(vp_make_kit "$ORIGIN/${VP_LIB_RELDIR}")
 vp_set_warnings(vp_make_kit)
 install(TARGETS vp_make_kit RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
@@ -17,5 +17,6 @@ install(TARGETS vp_make_kit RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 find_package(nlohmann_json 3 REQUIRED)
 add_executable(vp_detection_table detection_table.cpp)
 target_link_libraries(vp_detection_table PRIVATE nlohmann_json::nlohmann_json)
+vp_installed_rpath(vp_detection_table)
 vp_set_warnings(vp_detection_table)
 install(TARGETS vp_detection_table RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -6,6 +6,7 @@ add_library(vpipe SHARED
   src/sdk/error.cpp
   src/sdk/files.cpp
   src/sdk/image_files.cpp
+  src/sdk/truncated_image.cpp
   src/sdk/json_text.cpp
   src/sdk/log.cpp
   src/sdk/params.cpp
@@ -71,13 +72,15 @@ target_link_libraries(vpipe_cli PRIVATE vpipe_engine CLI11::CLI11)
 file(RELATIVE_PATH VP_BINDIR_TO_PREFIX ${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_BINDIR} ${CMAKE_INSTALL_PREFIX})
 target_compile_definitions(vpipe_cli PRIVATE VP_VERSION="${PROJECT_VERSION}" VP_BINDIR_TO_PREFIX="${VP_BINDIR_TO_PREFIX}"
   VP_CMAKE_CONFIG_DIR="${VP_CMAKE_DIR}")
-set_target_properties(vpipe_cli PROPERTIES INSTALL_RPATH "$ORIGIN/${VP_LIB_RELDIR}")
+vp_installed_rpath(vpipe_cli "$ORIGIN/${VP_LIB_RELDIR}")
 vp_set_warnings(vpipe_cli)
 
 # Installation and the CMake package for out-of-tree plugins: find_package(vpipe) gives the target
 # vpipe::vpipe and the function vpipe_add_plugin(). The build tree carries the same package, so
 # CMAKE_PREFIX_PATH=<build folder> works as well as the install prefix.
 include(CMakePackageConfigHelpers)
+vp_installed_rpath(vpipe)  # system libraries only
+vp_installed_rpath(vp_imgcodecs)
 install(TARGETS vpipe EXPORT vpipeTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

@@ -3,6 +3,8 @@
 function(vp_plugin name)
   vpipe_add_plugin(${name} ${ARGN})
   set_target_properties(${name} PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${VP_PLUGIN_OUTPUT_DIR})
+  file(RELATIVE_PATH to_lib ${CMAKE_INSTALL_PREFIX}/${VP_PLUGIN_INSTALL_DIR} ${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR})
+  vp_installed_rpath(${name} "$ORIGIN/${to_lib}")
   vp_set_warnings(${name})
   install(TARGETS ${name} LIBRARY DESTINATION ${VP_PLUGIN_INSTALL_DIR})
 endfunction()

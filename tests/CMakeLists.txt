@@ -107,6 +107,10 @@ add_dependencies(vp_cli_tests vpipe_cli io image test_stages)
 vp_test(vp_realdata_tests SOURCES cli/realdata_test.cpp LABELS realdata)
 add_dependencies(vp_realdata_tests vpipe_cli io image)
 
+# Every RUNPATH of the build tree absolute or $ORIGIN-relative (the install tree's: out_of_tree_plugin).
+add_test(NAME runpaths COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/runpath_test.sh ${PROJECT_BINARY_DIR})
+set_tests_properties(runpaths PROPERTIES LABELS cli)
+
 # The out-of-tree plugin: install this build into a scratch prefix, build examples/custom_matcher
 # and a `vpipe new-plugin` scaffold against it, and run both from the installed vpipe.
 add_test(NAME out_of_tree_plugin

@@ -1,4 +1,5 @@
 #include <sys/resource.h>
+#include <tbb/info.h>
 
 #include <csignal>
 #include <cstdio>
@@ -58,6 +59,18 @@ std::optional<std::vector<engine::Tap>> taps_for(const engine::Registry& registr
   return taps;
 }
 
+// More items in flight than this per core only adds memory and switching: --jobs 1024 on 2 cores
+// took 8x the time and 13x the memory of --jobs 2.
+constexpr int kMaxJobsPerCore = 4;
+
+int capped_jobs(int requested) {
+  const int cores = tbb::info::default_concurrency(), most = kMaxJobsPerCore * cores;
+  if (requested <= most) return requested;
+  log_warning("--jobs " + std::to_string(requested) + " is more than " + std::to_string(kMaxJobsPerCore) +
+              " per core on " + std::to_string(cores) + " cores: running " + std::to_string(most) + " at a time");
+  return most;
+}
+
 }  // namespace
 
 int run_command(const RunArgs& args) {
@@ -80,7 +93,7 @@ int run_command(const RunArgs& args) {
   }
 
   engine::RunConfig config;
-  config.jobs = args.jobs;
+  config.jobs = capped_jobs(args.jobs);
   config.fail_fast = args.fail_fast;
   config.resume = args.resume;
   config.trace_path = args.trace;

@@ -15,6 +15,7 @@ class ImageFile final : public Stage {
   struct Settings {
     std::string path;
     ReadMode mode = ReadMode::color;
+    bool strict = true;
   };
 
   static void declare(Contract& c) {
@@ -23,12 +24,13 @@ class ImageFile final : public Stage {
     c.required_param("path", &Settings::path, "The image file").must_exist(PathKind::file);
     c.choice("mode", &Settings::mode, ReadMode::color, kReadModes,
              "How the image is read: color (8-bit BGR), grayscale (8-bit) or unchanged");
+    c.param("strict", &Settings::strict, true, kStrictDoc);
     c.once_per_run();
   }
 
   void open(const Params& p) override { s_ = p.settings<Settings>(); }
 
-  void process(Context& ctx) override { ctx.out("image", read_image(s_.path, s_.mode)); }
+  void process(Context& ctx) override { ctx.out("image", read_image(s_.path, s_.mode, s_.strict, ctx)); }
 
  private:
   Settings s_;

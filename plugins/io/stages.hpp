@@ -21,7 +21,11 @@ inline const std::vector<std::pair<std::string, ReadMode>> kReadModes{
 inline constexpr const char* kPhotoPatterns = "*.png;*.jpg;*.jpeg;*.bmp;*.tif;*.tiff;*.webp";
 
 // Reads an image file; throws vp::Error naming the file when it is missing, unreadable or not a
-// decodable image.
-Image read_image(const std::string& path, ReadMode mode);
+// decodable image. A JPEG or PNG cut short is an error too when `strict`, else a warning of the
+// item's (`ctx`) and decoded as far as it goes.
+Image read_image(const std::string& path, ReadMode mode, bool strict, Context& ctx);
+
+inline constexpr const char* kStrictDoc =
+    "A JPEG or PNG cut short (no end marker) is an error; false: a warning in the record, decoded as far as it goes";
 
 }  // namespace vp::io

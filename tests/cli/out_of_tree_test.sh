@@ -13,6 +13,7 @@ cmake --install "$build" --prefix "$work/prefix" >"$work/install.log" || fail "i
 vpipe=$work/prefix/bin/vpipe
 [ -x "$vpipe" ] || fail "no installed vpipe"
 "$vpipe" plugins | grep -q "^image 0.1.0" || fail "the installed vpipe does not find its own plugins"
+bash "$src/tests/cli/runpath_test.sh" "$work/prefix" >/dev/null || fail "$(bash "$src/tests/cli/runpath_test.sh" "$work/prefix")"
 
 "$work/prefix/bin/vp_make_shapes" "$work/shapes" --count 4 >/dev/null
 

@@ -21,8 +21,8 @@ TEST(Run, FolderWithACorruptImageRecordsTheErrorAndProcessesTheRest) {
   Result r = vpipe({"run", pipeline_path("threshold_stats.yaml"), "--input", (dir / "in").string(), "--output",
                     (dir / "out").string(), "--quiet"});
   EXPECT_EQ(r.exit_code, 1) << "some items failed: " << r.err;
-  EXPECT_THAT(r.err, HasSubstr("item 'img03_corrupt': stage 'source (io.ImageFolder)': cannot decode image '" +
-                               (dir / "in/img03_corrupt.png").string()));
+  EXPECT_THAT(r.err, HasSubstr("item 'img03_corrupt': stage 'source (io.ImageFolder)': image '" +
+                               (dir / "in/img03_corrupt.png").string() + "' is truncated"));
 
   std::vector<nlohmann::json> records = read_jsonl(dir / "out/results.jsonl");
   ASSERT_EQ(records.size(), 7u);
@@ -44,6 +44,46 @@ TEST(Run, FolderWithACorruptImageRecordsTheErrorAndProcessesTheRest) {
   for (const auto& e : fs::recursive_directory_iterator(dir / "out")) {
     EXPECT_EQ(e.path().string().find(".tmp"), std::string::npos) << "left behind: " << e.path();
   }
+}
+
+// libjpeg decodes a cut JPEG as far as it goes and only prints to stderr; such an image is an
+// error naming it (the default, strict), or with strict: false a warning in its record.
+TEST(Run, ATruncatedJpegIsAnErrorOrAWarningNeverACleanOk) {
+  Scratch dir;
+  fs::create_directories(dir / "in");
+  cv::Mat photo(120, 160, CV_8UC3);
+  cv::randu(photo, 0, 255);
+  std::vector<uchar> bytes;
+  cv::imencode(".jpg", photo, bytes);
+  std::ofstream(dir / "in/cut.jpg", std::ios::binary)
+      .write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size() / 2));
+  for (bool strict : {true, false}) {
+    const fs::path out = dir / (strict ? "strict" : "lenient");
+    Result r = vpipe({"run", pipeline_path("threshold_stats.yaml"), "--input", (dir / "in").string(), "--output",
+                      out.string(), "--quiet", "--set", std::string("source.strict=") + (strict ? "true" : "false")});
+    std::vector<nlohmann::json> records = read_jsonl(out / "results.jsonl");
+    ASSERT_EQ(records.size(), 1u) << r.err;
+    const std::string named = "image '" + (dir / "in/cut.jpg").string() + "' is truncated";
+    if (strict) {
+      EXPECT_EQ(r.exit_code, 1) << r.err;
+      EXPECT_EQ(records[0]["status"], "error");
+      EXPECT_THAT(records[0]["error"]["message"].get<std::string>(), HasSubstr(named));
+    } else {
+      EXPECT_EQ(r.exit_code, 0) << r.err;
+      EXPECT_EQ(records[0]["status"], "ok");
+      EXPECT_THAT(records[0]["warnings"].dump(), HasSubstr(named));
+    }
+  }
+}
+
+TEST(Run, JobsBeyondFourPerCoreAreCappedWithAWarning) {
+  Scratch dir;
+  write_images(dir / "in", 3);
+  Result r = vpipe({"run", pipeline_path("threshold_stats.yaml"), "--input", (dir / "in").string(), "--output",
+                    (dir / "out").string(), "--quiet", "--jobs", "1024"});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("--jobs 1024 is more than 4 per core"));
+  EXPECT_EQ(read_jsonl(dir / "out/results.jsonl").size(), 3u);
 }
 
 TEST(Run, OneAndTwoJobsWriteTheSameResultsInTheSameOrder) {

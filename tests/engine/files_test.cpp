@@ -1,11 +1,15 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
 #include <unistd.h>
 #include <filesystem>
 #include <fstream>
+#include <opencv2/imgcodecs.hpp>
 #include <sstream>
+#include <thread>
 #include <vp/files.hpp>
+#include <vp/image_files.hpp>
 
 namespace vp {
 namespace {
@@ -60,6 +64,100 @@ TEST(PartialFile, TakesItsNameOnlyOnCommit) {
   }
   EXPECT_FALSE(fs::exists(dir / "s.jsonl"));
   EXPECT_EQ(slurp(dir / "s.jsonl.partial"), "two\n");
+  fs::remove_all(dir);
+}
+
+void write_bytes(const fs::path& file, const std::vector<uchar>& bytes, std::size_t count) {
+  std::ofstream(file, std::ios::binary)
+      .write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(count));
+}
+
+// Whole files pass; any cut, even of the last byte, is found; other formats are not judged.
+TEST(TruncatedImage, FindsJpegsAndPngsCutShort) {
+  fs::path dir = scratch("truncated");
+  fs::create_directories(dir);
+  cv::Mat photo(90, 130, CV_8UC3);
+  cv::randu(photo, 0, 255);
+  for (const std::string ext : {".jpg", ".png"}) {
+    for (const bool progressive : {false, true}) {
+      if (progressive && ext == ".png") continue;
+      std::vector<uchar> bytes;
+      cv::imencode(ext, photo, bytes,
+                   progressive ? std::vector<int>{cv::IMWRITE_JPEG_PROGRESSIVE, 1} : std::vector<int>{});
+      const fs::path file = dir / ("p" + ext);
+      write_bytes(file, bytes, bytes.size());
+      EXPECT_EQ(truncated_image_problem(file.string()), "") << ext << (progressive ? " progressive" : "");
+      for (const double share : {0.03, 0.5, 0.97}) {
+        write_bytes(file, bytes, static_cast<std::size_t>(share * static_cast<double>(bytes.size())));
+        EXPECT_THAT(truncated_image_problem(file.string()), ::testing::HasSubstr("is truncated"))
+            << ext << " " << share;
+      }
+      write_bytes(file, bytes, bytes.size() - 1);
+      EXPECT_THAT(truncated_image_problem(file.string()), ::testing::HasSubstr("p" + ext + "' is truncated"));
+    }
+  }
+  write_bytes(dir / "x.bmp", {'B', 'M', 0, 1}, 4);
+  EXPECT_EQ(truncated_image_problem((dir / "x.bmp").string()), "") << "not a format it judges";
+  fs::remove_all(dir);
+}
+
+// What a reader of a FIFO receives until the writer closes it, read on a thread of its own.
+class FifoReader {
+ public:
+  explicit FifoReader(const fs::path& fifo)
+      : thread_([this, fifo] {
+          std::ifstream in(fifo);
+          std::stringstream s;
+          s << in.rdbuf();
+          got_ = s.str();
+        }) {}
+  std::string wait() {
+    thread_.join();
+    return got_;
+  }
+
+ private:
+  std::string got_;
+  std::thread thread_;
+};
+
+// A FIFO (or a character device: `--trace /dev/stdout`) at an output path is written into, never
+// replaced by a regular file (as root, a sink's path of /dev/null had replaced /dev/null).
+TEST(WriteFileAtomically, WritesIntoAFifoInsteadOfReplacingIt) {
+  fs::path dir = scratch("fifo");
+  fs::create_directories(dir);
+  const fs::path fifo = dir / "pipe";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  FifoReader whole(fifo);
+  write_file_atomically(fifo, "hello");
+  EXPECT_EQ(whole.wait(), "hello");
+  EXPECT_TRUE(fs::is_fifo(fifo));
+  FifoReader lines(fifo);
+  {
+    PartialFile f(fifo);
+    f.write_line("one");
+    f.write_line("two");
+    f.commit();
+  }
+  EXPECT_EQ(lines.wait(), "one\ntwo\n");
+  EXPECT_TRUE(fs::is_fifo(fifo));
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator{}), 1) << "no .partial, no temporary";
+  fs::remove_all(dir);
+}
+
+TEST(WriteFileAtomically, RefusesAFolderAtTheOutputPath) {
+  fs::path dir = scratch("folder");
+  fs::create_directories(dir / "out.txt");
+  for (int writer = 0; writer < 2; ++writer) {
+    try {
+      if (writer == 0) write_file_atomically(dir / "out.txt", "x");
+      if (writer == 1) PartialFile f(dir / "out.txt");
+      FAIL() << "no error";
+    } catch (const Error& e) {
+      EXPECT_THAT(e.what(), ::testing::HasSubstr("out.txt': it is a folder")) << e.what();
+    }
+  }
+  EXPECT_TRUE(fs::is_directory(dir / "out.txt"));
   fs::remove_all(dir);
 }
 

@@ -11,7 +11,9 @@
 
 namespace vp {
 
-// Writes `bytes` to `path` atomically, creating parent folders. Throws vp::Error naming the file.
+// Writes `bytes` to `path` atomically, creating parent folders. A FIFO or a character device at
+// `path` (/dev/stdout, a pipe) is written into instead, never replaced; a folder, socket or block
+// device is refused. Throws vp::Error naming the file.
 VP_API void write_file_atomically(const std::filesystem::path& path, std::string_view bytes);
 
 // `dir / relative`, where `relative` comes from data (an item's key, a view's name): throws
@@ -23,7 +25,8 @@ VP_API std::string lowercase_extension(const std::filesystem::path& file);
 
 // A file written line by line (for streams of records) that only takes its final name on commit().
 // Until then it lives at `<path>.partial`, flushed after every write, so a crash leaves whole
-// records in a file whose name says it is incomplete.
+// records in a file whose name says it is incomplete. A FIFO or a character device at `path` is
+// written into directly (commit() closes it); a folder, socket or block device is refused.
 class VP_API PartialFile {
  public:
   explicit PartialFile(std::filesystem::path final_path);
@@ -42,7 +45,7 @@ class VP_API PartialFile {
  private:
   std::filesystem::path final_;
   std::filesystem::path partial_;
-  std::FILE* file_ = nullptr;
+  std::FILE* file_ = nullptr;  // a FIFO or a character device is written into: partial_ == final_
 };
 
 }  // namespace vp

@@ -18,6 +18,11 @@ enum class ReadMode { color, grayscale, unchanged };
 // when OpenCV throws, and when the codecs cannot be loaded.
 VP_API cv::Mat decode_image_file(const std::string& path, ReadMode mode);
 
+// Why a JPEG or PNG file looks cut short — "image '<path>' is truncated: ..." — or "" when it
+// does not (or is of another format). cv::imread decodes a truncated JPEG as far as it goes and
+// reports nothing but a line libjpeg prints to stderr; readers check this first.
+VP_API std::string truncated_image_problem(const std::string& path);
+
 // Encodes `image` in the format of `extension` (".png", ".jpg", ...) into `bytes`. Throws vp::Error
 // with OpenCV's reason when the format or the image's depth and channels are not supported.
 VP_API void encode_image(const cv::Mat& image, const std::string& extension, std::vector<unsigned char>& bytes);

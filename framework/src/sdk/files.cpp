@@ -1,3 +1,4 @@
+#include <sys/stat.h>
 #include <unistd.h>
 #include <algorithm>
 #include <atomic>
@@ -19,6 +20,20 @@ void make_parent(const fs::path& path) {
   if (ec) throw Error("cannot create folder '" + path.parent_path().string() + "': " + ec.message());
 }
 
+// What a path names now: nothing or a regular file, written to a temporary file renamed over it;
+// a FIFO or a character device, written into as a stream (`--trace /dev/stdout`, a pipe to
+// another program), never replaced; anything else (a folder, a socket, a block device) is refused.
+enum class Target { file, stream };
+
+Target target_of(const fs::path& path) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0 || S_ISREG(st.st_mode)) return Target::file;
+  if (S_ISFIFO(st.st_mode) || S_ISCHR(st.st_mode)) return Target::stream;
+  const char* what = S_ISDIR(st.st_mode) ? "a folder" : S_ISSOCK(st.st_mode) ? "a socket" : "a block device";
+  throw Error("cannot write '" + path.string() + "': it is " + what +
+              " (an output is a regular file, a FIFO or a character device)");
+}
+
 void rename_or_throw(const fs::path& from, const fs::path& to) {
   if (std::rename(from.c_str(), to.c_str()) != 0) {
     throw Error("cannot rename '" + from.string() + "' to '" + to.string() + "': " + errno_text());
@@ -27,6 +42,14 @@ void rename_or_throw(const fs::path& from, const fs::path& to) {
 }  // namespace
 
 void write_file_atomically(const fs::path& path, std::string_view bytes) {
+  if (target_of(path) == Target::stream) {
+    std::FILE* f = std::fopen(path.c_str(), "wb");
+    if (f == nullptr) throw Error("cannot write '" + path.string() + "': " + errno_text());
+    const bool ok = std::fwrite(bytes.data(), 1, bytes.size(), f) == bytes.size() && std::fflush(f) == 0;
+    const std::string why = ok ? std::string() : errno_text();
+    if (std::fclose(f) != 0 || !ok) throw Error("cannot write '" + path.string() + "': " + why);
+    return;
+  }
   make_parent(path);
   fs::path tmp = path;
   // Unique per process and per call: the views of an item are written from several threads.
@@ -69,8 +92,10 @@ fs::path path_inside(const fs::path& dir, const fs::path& relative) {
 
 PartialFile::PartialFile(fs::path final_path) : final_(std::move(final_path)) {
   partial_ = final_;
-  partial_ += ".partial";
-  make_parent(final_);
+  if (target_of(final_) == Target::file) {
+    partial_ += ".partial";
+    make_parent(final_);
+  }
   file_ = std::fopen(partial_.c_str(), "wb");
   if (file_ == nullptr) throw Error("cannot write '" + partial_.string() + "': " + errno_text());
 }
@@ -89,6 +114,12 @@ void PartialFile::write_line(std::string_view line) {
 
 void PartialFile::commit() {
   if (file_ == nullptr) return;
+  if (partial_ == final_) {  // a stream: nothing to sync or rename
+    const bool ok = std::fclose(file_) == 0;
+    file_ = nullptr;
+    if (!ok) throw Error("cannot write '" + final_.string() + "': " + errno_text());
+    return;
+  }
   bool ok = ::fsync(fileno(file_)) == 0;
   ok = std::fclose(file_) == 0 && ok;
   file_ = nullptr;
