@@ -1,6 +1,8 @@
 #include <sys/resource.h>
 #include <tbb/info.h>
+#include <unistd.h>
 
+#include <algorithm>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
@@ -63,6 +65,37 @@ std::optional<std::vector<engine::Tap>> taps_for(const engine::Registry& registr
 // took 8x the time and 13x the memory of --jobs 2.
 constexpr int kMaxJobsPerCore = 4;
 
+// write_file_atomically's temporaries: <file>.tmp<pid>.<n>. One a killed run left holds a part of
+// an output that was never renamed into place; --resume removes them (another process's, still
+// running, would be writing into the same folder: that is not supported anyway).
+bool is_orphaned_temporary(const std::string& name) {
+  const std::size_t at = name.rfind(".tmp");
+  if (at == std::string::npos || at == 0) return false;
+  const std::string rest = name.substr(at + 4);
+  const std::size_t dot = rest.find('.');
+  auto digits = [](const std::string& t) {
+    return !t.empty() && std::all_of(t.begin(), t.end(), [](char c) { return c >= '0' && c <= '9'; });
+  };
+  return dot != std::string::npos && digits(rest.substr(0, dot)) && digits(rest.substr(dot + 1)) &&
+         rest.substr(0, dot) != std::to_string(::getpid());
+}
+
+void remove_orphaned_temporaries(const std::filesystem::path& output) {
+  std::error_code ec;
+  std::size_t removed = 0;
+  for (auto it = std::filesystem::recursive_directory_iterator(output, ec);
+       !ec && it != std::filesystem::recursive_directory_iterator(); it.increment(ec)) {
+    if (it->is_regular_file(ec) && is_orphaned_temporary(it->path().filename().string()) &&
+        std::filesystem::remove(it->path(), ec)) {
+      ++removed;
+    }
+  }
+  if (removed > 0) {
+    log_info("--resume: removed " + std::to_string(removed) + " temporary file(s) an interrupted run left in '" +
+             output.string() + "'");
+  }
+}
+
 int capped_jobs(int requested) {
   const int cores = tbb::info::default_concurrency(), most = kMaxJobsPerCore * cores;
   if (requested <= most) return requested;
@@ -91,6 +124,8 @@ int run_command(const RunArgs& args) {
     std::filesystem::create_directories(*args.pipeline.output, ec);
     if (ec) throw Error("cannot create output folder '" + *args.pipeline.output + "': " + ec.message());
   }
+
+  if (args.resume && args.pipeline.output) remove_orphaned_temporaries(*args.pipeline.output);
 
   engine::RunConfig config;
   config.jobs = capped_jobs(args.jobs);

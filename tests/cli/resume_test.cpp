@@ -136,6 +136,23 @@ TEST(Resume, AFreshRunForgetsRecordsKeptForAnEarlierResume) {
   EXPECT_EQ(results.find("STALE"), std::string::npos) << results;
 }
 
+// A SIGKILL mid-write leaves write_file_atomically's <file>.tmp<pid>.<n>: --resume removes those,
+// and only those.
+TEST(Resume, TemporariesOfAKilledRunAreRemoved) {
+  Scratch dir;
+  write_pipeline(dir, "  - {id: last, type: test.Fail, in: {value: record.value}, params: {on: \"${fail_on}\"}}\n");
+  std::vector<std::string> args{"run", (dir / "p.yaml").string(), "-o", (dir / "out").string(), "--quiet"};
+  ASSERT_EQ(vpipe(args, with_test_plugins()).exit_code, 0);
+  fs::create_directories(dir / "out/masks");
+  for (const char* name : {"masks/a.png.tmp4242.0", "b.txt.tmp17.3"}) std::ofstream(dir / "out" / name) << "half";
+  for (const char* name : {"keep.tmp", "notes.tmp12", "c.tmp1.x"}) std::ofstream(dir / "out" / name) << "mine";
+  args.push_back("--resume");
+  ASSERT_EQ(vpipe(args, with_test_plugins()).exit_code, 0);
+  EXPECT_FALSE(fs::exists(dir / "out/masks/a.png.tmp4242.0"));
+  EXPECT_FALSE(fs::exists(dir / "out/b.txt.tmp17.3"));
+  for (const char* name : {"keep.tmp", "notes.tmp12", "c.tmp1.x"}) EXPECT_TRUE(fs::exists(dir / "out" / name)) << name;
+}
+
 TEST(Resume, FailedItemsRunAgain) {
   Scratch dir;
   write_pipeline(dir, "  - {id: last, type: test.Fail, in: {value: record.value}, params: {on: \"${fail_on}\"}}\n");
