@@ -19,8 +19,28 @@ namespace vp::cli {
 namespace {
 
 std::atomic<bool> g_stop{false};
+std::atomic<std::size_t> g_in_flight{0};
 
-extern "C" void on_stop_signal(int) { g_stop.store(true); }
+// Says at once what the first Ctrl-C does, since long items can take a while to finish (users
+// who saw nothing pressed again and lost them). Only async-signal-safe calls: write(2) and a
+// hand-made number.
+extern "C" void on_stop_signal(int) {
+  g_stop.store(true);
+  char number[24];
+  char* end = number + sizeof number;
+  char* at = end;
+  std::size_t n = g_in_flight.load();
+  do {
+    *--at = static_cast<char>('0' + n % 10);
+    n /= 10;
+  } while (n > 0 && at > number);
+  const char before[] = "\nvpipe: stopping: finishing the ",
+             after[] = " item(s) in flight (Ctrl-C again to stop now)\n";
+  ssize_t ignored = ::write(STDERR_FILENO, before, sizeof before - 1);
+  ignored = ::write(STDERR_FILENO, at, static_cast<std::size_t>(end - at));
+  ignored = ::write(STDERR_FILENO, after, sizeof after - 1);
+  (void)ignored;
+}
 
 // The first Ctrl-C finishes the items in flight and keeps partial results; a second one kills.
 void install_stop_handlers() {
@@ -135,6 +155,7 @@ int run_command(const RunArgs& args) {
   config.taps = std::move(*taps);
   config.progress = engine::progress_mode_for_stderr(args.quiet);
   config.stop = &g_stop;
+  config.in_flight = &g_in_flight;
   install_stop_handlers();
 
   engine::RunSummary s;

@@ -79,6 +79,8 @@ TEST(Resume, InterruptKeepsPartialResultsAndExits130) {
       {"run", (dir / "p.yaml").string(), "-o", (dir / "out").string(), "--jobs", "1", "--set", "jitter=400000"},
       dir / "out/results.jsonl.partial", with_test_plugins());
   EXPECT_EQ(r.exit_code, 130) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("vpipe: stopping: finishing the "));
+  EXPECT_THAT(r.err, HasSubstr(" item(s) in flight (Ctrl-C again to stop now)"));
   EXPECT_THAT(r.err, HasSubstr("interrupted after"));
   EXPECT_THAT(r.err, HasSubstr("rerun with --resume"));
   EXPECT_FALSE(fs::exists(dir / "out/results.jsonl"));
@@ -90,6 +92,26 @@ TEST(Resume, InterruptKeepsPartialResultsAndExits130) {
   ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
   EXPECT_THAT(resumed.err, HasSubstr("resuming: " + std::to_string(kept) + " of 10 items are already done"));
   EXPECT_EQ(read_jsonl(dir / "out/results.jsonl").size(), 10u);
+}
+
+// Ctrl-C while every item has already started: the run still says it was interrupted (exit 130),
+// and keeps its results as partial, as for any interrupted run.
+TEST(Resume, InterruptWithEveryItemInFlightExits130) {
+  Scratch dir;
+  write_pipeline(
+      dir, "  - {id: last, type: test.Add, in: {value: record.value}, params: {add: 0, jitter_us: \"${jitter}\"}}\n");
+  // Both items start at once (--jobs 2) and take 0.15-1 s (the jitter is fixed per key); the
+  // signal comes 50 ms after the results file opens.
+  const std::string run = vpipe_command({"run", (dir / "p.yaml").string(), "-o", (dir / "out").string(), "--jobs", "2",
+                                         "--set", "jitter=1000000", "--set", "source.count=2"},
+                                        with_test_plugins());
+  Result r = run_script(run + " >\"$1\" 2>\"$2\" & pid=$!; while kill -0 $pid 2>/dev/null && [ ! -e " +
+                        quote((dir / "out/results.jsonl.partial").string()) +
+                        " ]; do sleep 0.01; done; sleep 0.05; kill -INT $pid 2>/dev/null; wait $pid");
+  EXPECT_EQ(r.exit_code, 130) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("finishing the 2 item(s) in flight (Ctrl-C again to stop now)"));
+  EXPECT_FALSE(fs::exists(dir / "out/results.jsonl")) << "an interrupted run's results stay partial";
+  EXPECT_EQ(read_jsonl(dir / "out/results.jsonl.partial").size(), 2u) << "both items finished";
 }
 
 TEST(Resume, RepeatedCrashesLoseNothing) {

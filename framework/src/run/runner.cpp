@@ -152,7 +152,7 @@ class Runner {
     progress_->finish();
 
     std::size_t handled = summary_.ok + summary_.failed + summary_.resumed;
-    summary_.interrupted = config_.stop != nullptr && config_.stop->load() && handled < items_.size();
+    summary_.interrupted = config_.stop != nullptr && config_.stop->load();
     summary_.stopped_early = !summary_.interrupted && handled < items_.size();
     finish_outputs();
     if (fatal_) throw Error(*fatal_);
@@ -328,6 +328,7 @@ class Runner {
       return nullptr;
     }
     auto* item = new ItemState;
+    if (config_.in_flight != nullptr) config_.in_flight->fetch_add(1);
     item->index = next_;
     item->spec = items_[next_++];
     item->values = shared_values_;
@@ -448,6 +449,7 @@ class Runner {
   // The output filter: never lets an exception escape into TBB.
   void finish_item(ItemState* raw) {
     std::unique_ptr<ItemState> item(raw);
+    if (config_.in_flight != nullptr) config_.in_flight->fetch_sub(1);
     if (fatal_ || (config_.fail_fast && first_failure_ && item->index > *first_failure_)) return;
     try {
       deliver(*item);

@@ -21,15 +21,16 @@ struct RunConfig {
   std::string trace_path;         // Chrome trace JSON, if not empty
   std::vector<Tap> taps;          // outputs drawn to files for every item (resolve_taps)
   ProgressMode progress = ProgressMode::none;
-  const std::atomic<bool>* stop = nullptr;  // set (by a signal handler) to interrupt the run
+  const std::atomic<bool>* stop = nullptr;        // set (by a signal handler) to interrupt the run
+  std::atomic<std::size_t>* in_flight = nullptr;  // kept at the items started and not yet finished
 };
 
 struct RunSummary {
   std::size_t items = 0;  // listed by the source
   std::size_t ok = 0;
   std::size_t failed = 0;
-  std::size_t resumed = 0;  // skipped because an earlier run completed them
-  bool interrupted = false;
+  std::size_t resumed = 0;     // skipped because an earlier run completed them
+  bool interrupted = false;    // stopped by `stop`, even if every item had already started
   bool stopped_early = false;  // --fail-fast
   double seconds = 0;
 
