@@ -117,7 +117,18 @@ class ImageFolder final : public Source {
     if (!fs::exists(s_.dir, ec)) throw Error("input '" + s_.dir + "' does not exist");
     const bool list = !fs::is_directory(s_.dir, ec);
     base_ = list ? fs::path(s_.dir).parent_path() : fs::path(s_.dir);
+    skipped_.clear();
     std::vector<std::string> files = list ? listed_files() : folder_files(s_.dir);
+    if (!skipped_.empty()) {
+      std::sort(skipped_.begin(), skipped_.end());
+      std::string named;
+      for (std::size_t i = 0; i < std::min<std::size_t>(5, skipped_.size()); ++i)
+        named += (i ? ", " : "") + skipped_[i];
+      log_warning("io.ImageFolder: " + std::to_string(skipped_.size()) + " entr" +
+                  (skipped_.size() == 1 ? "y" : "ies") + " of '" + s_.dir +
+                  "' named like images are not image files and are skipped: " + named +
+                  (skipped_.size() > 5 ? ", ..." : ""));
+    }
     std::sort(files.begin(), files.end());
     files.erase(std::unique(files.begin(), files.end()), files.end());
     if (files.empty()) {
@@ -141,13 +152,33 @@ class ImageFolder final : public Source {
                        [&](const std::string& p) { return ::fnmatch(p.c_str(), name.c_str(), FNM_CASEFOLD) == 0; });
   }
 
+  // What an entry named like an image is instead.
+  static std::string not_a_file(const fs::path& path) {
+    std::error_code ec;
+    const bool link = fs::is_symlink(fs::symlink_status(path, ec));
+    const fs::file_status st = fs::status(path, ec);
+    if (link && ec) {
+      return ec == std::errc::too_many_symbolic_link_levels ? "a symbolic link loop" : "a dangling symbolic link";
+    }
+    if (fs::is_directory(st)) return "a folder";
+    if (fs::is_fifo(st)) return "a FIFO";
+    if (fs::is_socket(st)) return "a socket";
+    if (fs::is_block_file(st) || fs::is_character_file(st)) return "a device";
+    return "not a regular file";
+  }
+
   // The images of `dir` matching the patterns, as paths relative to base_ (as reached, so that a
-  // symlinked folder stays under it).
+  // symlinked folder stays under it); entries named like images that are none go to skipped_.
   std::vector<std::string> folder_files(const fs::path& dir) const {
     std::vector<std::string> files;
     auto consider = [&](const fs::directory_entry& e) {
       std::error_code ec;
-      if (e.is_regular_file(ec) && matches(e.path())) files.push_back(relative(e.path()));
+      if (!matches(e.path())) return;
+      if (e.is_regular_file(ec)) {
+        files.push_back(relative(e.path()));
+      } else if (!(s_.recursive && e.is_directory(ec))) {
+        skipped_.push_back("'" + relative(e.path()) + "' (" + not_a_file(e.path()) + ")");
+      }
     };
     auto options = fs::directory_options::skip_permission_denied | fs::directory_options::follow_directory_symlink;
     if (s_.recursive) {
@@ -257,6 +288,7 @@ class ImageFolder final : public Source {
   Settings s_;
   std::vector<std::string> patterns_;
   std::optional<std::regex> group_;
+  mutable std::vector<std::string> skipped_;  // by the last listing, each with why
   fs::path base_;
 };
 

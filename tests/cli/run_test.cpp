@@ -1,4 +1,6 @@
 // End-to-end runs of the vpipe CLI on generated image folders.
+#include <sys/stat.h>
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -74,6 +76,26 @@ TEST(Run, ATruncatedJpegIsAnErrorOrAWarningNeverACleanOk) {
       EXPECT_THAT(records[0]["warnings"].dump(), HasSubstr(named));
     }
   }
+}
+
+// Entries named like images that are none were skipped without a word; the run now says which.
+TEST(Run, EntriesNamedLikeImagesThatAreNoneAreNamedInAWarning) {
+  Scratch dir;
+  write_images(dir / "in", 2);
+  fs::create_directories(dir / "in/folder.png");
+  ASSERT_EQ(::mkfifo((dir / "in/pipe.png").c_str(), 0600), 0);
+  fs::create_symlink(dir / "in/gone.png", dir / "in/dangling.png");
+  fs::create_symlink(dir / "in/loop_b.png", dir / "in/loop_a.png");
+  fs::create_symlink(dir / "in/loop_a.png", dir / "in/loop_b.png");
+  Result r = vpipe({"run", pipeline_path("threshold_stats.yaml"), "--input", (dir / "in").string(), "--output",
+                    (dir / "out").string(), "--quiet"});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("5 entries of '" + (dir / "in").string() + "' named like images are not image files"));
+  for (const char* why : {"'dangling.png' (a dangling symbolic link)", "'folder.png' (a folder)",
+                          "'loop_a.png' (a symbolic link loop)", "'pipe.png' (a FIFO)"}) {
+    EXPECT_THAT(r.err, HasSubstr(why));
+  }
+  EXPECT_EQ(read_jsonl(dir / "out/results.jsonl").size(), 2u);
 }
 
 TEST(Run, JobsBeyondFourPerCoreAreCappedWithAWarning) {
