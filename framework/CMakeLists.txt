@@ -6,7 +6,7 @@ add_library(vpipe SHARED
   src/sdk/error.cpp
   src/sdk/files.cpp
   src/sdk/image_files.cpp
-  src/sdk/truncated_image.cpp
+  src/sdk/image_file_checks.cpp
   src/sdk/json_text.cpp
   src/sdk/log.cpp
   src/sdk/params.cpp

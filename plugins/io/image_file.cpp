@@ -16,6 +16,7 @@ class ImageFile final : public Stage {
     std::string path;
     ReadMode mode = ReadMode::color;
     bool strict = true;
+    double max_pixels = ReadLimits{}.max_pixels;
   };
 
   static void declare(Contract& c) {
@@ -24,13 +25,15 @@ class ImageFile final : public Stage {
     c.required_param("path", &Settings::path, "The image file").must_exist(PathKind::file);
     c.choice("mode", &Settings::mode, ReadMode::color, kReadModes,
              "How the image is read: color (8-bit BGR), grayscale (8-bit) or unchanged");
-    c.param("strict", &Settings::strict, true, kStrictDoc);
+    declare_read_limits<Settings>(c);
     c.once_per_run();
   }
 
   void open(const Params& p) override { s_ = p.settings<Settings>(); }
 
-  void process(Context& ctx) override { ctx.out("image", read_image(s_.path, s_.mode, s_.strict, ctx)); }
+  void process(Context& ctx) override {
+    ctx.out("image", read_image(s_.path, s_.mode, {s_.strict, s_.max_pixels}, ctx));
+  }
 
  private:
   Settings s_;

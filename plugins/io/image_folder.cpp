@@ -23,12 +23,18 @@ namespace vp::io {
 
 namespace fs = std::filesystem;
 
-Image read_image(const std::string& path, ReadMode mode, bool strict, Context& ctx) {
+Image read_image(const std::string& path, ReadMode mode, const ReadLimits& limits, Context& ctx) {
   std::error_code ec;
   if (!fs::is_regular_file(path, ec)) throw Error("image file '" + path + "' does not exist");
-  if (std::string problem = truncated_image_problem(path); !problem.empty()) {
-    if (strict) throw Error(problem + " (strict: false decodes it as far as it goes, with a warning)");
-    ctx.warn(problem);
+  const ImageFileHeader header = inspect_image_file(path);
+  if (static_cast<double>(header.size.area()) > limits.max_pixels) {
+    throw Error("image '" + path + "' is " + std::to_string(header.size.width) + "x" +
+                std::to_string(header.size.height) + " pixels by its header, over max_pixels (" +
+                std::to_string(static_cast<long long>(limits.max_pixels)) + "): not decoded");
+  }
+  if (!header.truncated.empty()) {
+    if (limits.strict) throw Error(header.truncated + " (strict: false decodes it as far as it goes, with a warning)");
+    ctx.warn(header.truncated);
   }
   cv::Mat pixels = decode_image_file(path, mode);
   if (pixels.empty()) throw Error("cannot decode image '" + path + "': the file is corrupt, truncated or not an image");
@@ -76,6 +82,7 @@ class ImageFolder final : public Source {
     std::string group;
     ReadMode mode = ReadMode::color;
     bool strict = true;
+    double max_pixels = ReadLimits{}.max_pixels;
   };
 
   static void declare(Contract& c) {
@@ -97,7 +104,7 @@ class ImageFolder final : public Source {
             "multi-view item (e.g. (.*)_cam[0-9]). Empty: one item per file");
     c.choice("mode", &Settings::mode, ReadMode::color, kReadModes,
              "How images are read: color (8-bit BGR), grayscale (8-bit) or unchanged");
-    c.param("strict", &Settings::strict, true, kStrictDoc);
+    declare_read_limits<Settings>(c);
     c.rule<Settings>("group is a regex with a capture group", [](const Settings& s) -> ParamProblem {
       std::string problem;
       if (!s.group.empty() && !group_regex(s.group, &problem)) return {"group", problem};
@@ -140,7 +147,7 @@ class ImageFolder final : public Source {
 
   void process(Context& ctx) override {
     Views<Image> views;
-    for (const View& v : ctx.item().views) views.add(v, read_image(v.path, s_.mode, s_.strict, ctx));
+    for (const View& v : ctx.item().views) views.add(v, read_image(v.path, s_.mode, {s_.strict, s_.max_pixels}, ctx));
     ctx.set_output("image", views.payload(0));
     ctx.out("views", std::move(views));
   }

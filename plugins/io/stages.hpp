@@ -20,12 +20,27 @@ inline const std::vector<std::pair<std::string, ReadMode>> kReadModes{
 // often sit beside them (list those with `pattern`).
 inline constexpr const char* kPhotoPatterns = "*.png;*.jpg;*.jpeg;*.bmp;*.tif;*.tiff;*.webp";
 
-// Reads an image file; throws vp::Error naming the file when it is missing, unreadable or not a
-// decodable image. A JPEG or PNG cut short is an error too when `strict`, else a warning of the
-// item's (`ctx`) and decoded as far as it goes.
-Image read_image(const std::string& path, ReadMode mode, bool strict, Context& ctx);
+// What an image source refuses to decode as it is.
+struct ReadLimits {
+  bool strict = true;         // a JPEG or PNG cut short is an error (else a warning, decoded as far as it goes)
+  double max_pixels = 100e6;  // a JPEG or PNG whose header claims more is an error, never decoded
+};
 
-inline constexpr const char* kStrictDoc =
-    "A JPEG or PNG cut short (no end marker) is an error; false: a warning in the record, decoded as far as it goes";
+// The `strict` and `max_pixels` parameters, for Settings with members of those names.
+template <class Settings>
+void declare_read_limits(Contract& c) {
+  c.param("strict", &Settings::strict, true,
+          "A JPEG or PNG cut short (no end marker) is an error; false: a warning in the record, decoded as far as it "
+          "goes");
+  c.param("max_pixels", &Settings::max_pixels, ReadLimits{}.max_pixels,
+          "A JPEG or PNG whose header states more pixels is an error, not decoded (a 160 KB file can claim "
+          "20000x30000)")
+      .range(1.0, 1e12);
+}
+
+// Reads an image file; throws vp::Error naming the file when it is missing, unreadable, not a
+// decodable image, or over `limits`. A JPEG or PNG cut short is an error when limits.strict,
+// else a warning of the item's (`ctx`) and decoded as far as it goes.
+Image read_image(const std::string& path, ReadMode mode, const ReadLimits& limits, Context& ctx);
 
 }  // namespace vp::io

@@ -98,6 +98,36 @@ TEST(Run, EntriesNamedLikeImagesThatAreNoneAreNamedInAWarning) {
   EXPECT_EQ(read_jsonl(dir / "out/results.jsonl").size(), 2u);
 }
 
+// A decompression bomb: a small JPEG whose header claims 20000 x 30000 is refused from the header,
+// never decoded; a real image over a lowered limit is refused the same way.
+TEST(Run, ImagesWhoseHeaderClaimsTooManyPixelsAreNotDecoded) {
+  Scratch dir;
+  fs::create_directories(dir / "in");
+  cv::Mat photo(60, 80, CV_8UC3, cv::Scalar(90, 120, 150));
+  std::vector<uchar> bytes;
+  cv::imencode(".jpg", photo, bytes);
+  for (std::size_t i = 2; i + 8 < bytes.size(); ++i) {  // the frame header: FF C0, length, precision, height, width
+    if (bytes[i] == 0xFF && bytes[i + 1] == 0xC0) {
+      bytes[i + 5] = 30000 >> 8, bytes[i + 6] = 30000 & 0xFF, bytes[i + 7] = 20000 >> 8, bytes[i + 8] = 20000 & 0xFF;
+      break;
+    }
+  }
+  std::ofstream(dir / "in/bomb.jpg", std::ios::binary)
+      .write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+  Result r = vpipe({"run", pipeline_path("threshold_stats.yaml"), "--input", (dir / "in").string(), "--output",
+                    (dir / "out").string(), "--quiet"});
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  std::vector<nlohmann::json> records = read_jsonl(dir / "out/results.jsonl");
+  ASSERT_EQ(records.size(), 1u);
+  EXPECT_THAT(records[0]["error"]["message"].get<std::string>(),
+              HasSubstr("bomb.jpg' is 20000x30000 pixels by its header, over max_pixels (100000000): not decoded"));
+  write_images(dir / "small", 1);
+  Result lowered = vpipe({"run", pipeline_path("threshold_stats.yaml"), "--input", (dir / "small").string(), "--output",
+                          (dir / "out2").string(), "--quiet", "--set", "source.max_pixels=1000"});
+  EXPECT_EQ(lowered.exit_code, 1) << lowered.err;
+  EXPECT_THAT(lowered.err, HasSubstr("is 64x48 pixels by its header, over max_pixels (1000)"));
+}
+
 TEST(Run, JobsBeyondFourPerCoreAreCappedWithAWarning) {
   Scratch dir;
   write_images(dir / "in", 3);

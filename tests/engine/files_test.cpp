@@ -73,7 +73,7 @@ void write_bytes(const fs::path& file, const std::vector<uchar>& bytes, std::siz
 }
 
 // Whole files pass; any cut, even of the last byte, is found; other formats are not judged.
-TEST(TruncatedImage, FindsJpegsAndPngsCutShort) {
+TEST(ImageFileHeader, FindsJpegsAndPngsCutShortAndTheirSize) {
   fs::path dir = scratch("truncated");
   fs::create_directories(dir);
   cv::Mat photo(90, 130, CV_8UC3);
@@ -86,18 +86,19 @@ TEST(TruncatedImage, FindsJpegsAndPngsCutShort) {
                    progressive ? std::vector<int>{cv::IMWRITE_JPEG_PROGRESSIVE, 1} : std::vector<int>{});
       const fs::path file = dir / ("p" + ext);
       write_bytes(file, bytes, bytes.size());
-      EXPECT_EQ(truncated_image_problem(file.string()), "") << ext << (progressive ? " progressive" : "");
+      EXPECT_EQ(inspect_image_file(file.string()).truncated, "") << ext << (progressive ? " progressive" : "");
+      EXPECT_EQ(inspect_image_file(file.string()).size, photo.size()) << "from the header";
       for (const double share : {0.03, 0.5, 0.97}) {
         write_bytes(file, bytes, static_cast<std::size_t>(share * static_cast<double>(bytes.size())));
-        EXPECT_THAT(truncated_image_problem(file.string()), ::testing::HasSubstr("is truncated"))
+        EXPECT_THAT(inspect_image_file(file.string()).truncated, ::testing::HasSubstr("is truncated"))
             << ext << " " << share;
       }
       write_bytes(file, bytes, bytes.size() - 1);
-      EXPECT_THAT(truncated_image_problem(file.string()), ::testing::HasSubstr("p" + ext + "' is truncated"));
+      EXPECT_THAT(inspect_image_file(file.string()).truncated, ::testing::HasSubstr("p" + ext + "' is truncated"));
     }
   }
   write_bytes(dir / "x.bmp", {'B', 'M', 0, 1}, 4);
-  EXPECT_EQ(truncated_image_problem((dir / "x.bmp").string()), "") << "not a format it judges";
+  EXPECT_EQ(inspect_image_file((dir / "x.bmp").string()).truncated, "") << "not a format it judges";
   fs::remove_all(dir);
 }
 

@@ -18,10 +18,16 @@ enum class ReadMode { color, grayscale, unchanged };
 // when OpenCV throws, and when the codecs cannot be loaded.
 VP_API cv::Mat decode_image_file(const std::string& path, ReadMode mode);
 
-// Why a JPEG or PNG file looks cut short — "image '<path>' is truncated: ..." — or "" when it
-// does not (or is of another format). cv::imread decodes a truncated JPEG as far as it goes and
-// reports nothing but a line libjpeg prints to stderr; readers check this first.
-VP_API std::string truncated_image_problem(const std::string& path);
+// What a JPEG's or PNG's structure says before it is decoded: readers check both first.
+struct ImageFileHeader {
+  // Its width and height as its header states them (empty for other formats, or when it does
+  // not say): a 160 KB file whose header claims 20000×30000 takes gigabytes to decode.
+  cv::Size size;
+  // Why it looks cut short — "image '<path>' is truncated: ..." — or "": cv::imread decodes a
+  // truncated JPEG as far as it goes and reports nothing but a line libjpeg prints to stderr.
+  std::string truncated;
+};
+VP_API ImageFileHeader inspect_image_file(const std::string& path);
 
 // Encodes `image` in the format of `extension` (".png", ".jpg", ...) into `bytes`. Throws vp::Error
 // with OpenCV's reason when the format or the image's depth and channels are not supported.
