@@ -5,7 +5,8 @@
 //
 // The deciding view with the matched drawing warped onto it (its lines through the inverse of the
 // detection's homography): green for a decision, red for "unknown" (then the nearest drawing),
-// with the part's name and cost.
+// with the part's name and cost, and the drawing's four quadrant corners (Fig. 4) as yellow rings
+// where the homography puts them.
 #include <cstdio>
 #include <opencv2/imgproc.hpp>
 #include <vp/types/image.hpp>
@@ -53,6 +54,15 @@ class Draw final : public Stage {
       if (q[2] <= 0) continue;
       const cv::Point at(static_cast<int>(std::lround(q[0] / q[2])), static_cast<int>(std::lround(q[1] / q[2])));
       if (at.inside(cv::Rect({0, 0}, out.size()))) cv::circle(out, at, 1, colour, cv::FILLED);
+    }
+    // The drawing's four quadrant corners (paper 000, Fig. 4) where the final H puts them, whichever
+    // start it was refined from.
+    if (t.quadrant && t.quadrant->quadrants.problem.empty()) {
+      for (const cv::Point2f& corner : t.quadrant->quadrants.points) {
+        const cv::Vec3d q = to_view * cv::Vec3d(corner.x, corner.y, 1);
+        if (q[2] > 0)
+          cv::circle(out, cv::Point2d(q[0] / q[2], q[1] / q[2]), 6, cv::Scalar(0, 220, 255), 2, cv::LINE_AA);
+      }
     }
     char label[160];
     std::snprintf(label, sizeof label, "%s%s%s  cost %.3f", d.part.c_str(), unknown ? " - nearest " : "",
