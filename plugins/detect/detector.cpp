@@ -310,9 +310,9 @@ Decision detect(const std::vector<QueryView>& views, const PartTemplates& templa
     });
     d.fine_pairs += static_cast<int>(pairs.size());
   };
-  std::vector<std::size_t> all(fines.size());
-  std::iota(all.begin(), all.end(), 0);
   if (s.direct || s.fusion != Fusion::best_view || !s.prune_views) {
+    std::vector<std::size_t> all(fines.size());
+    std::iota(all.begin(), all.end(), 0);
     align_pairs(all);
   } else {
     // A candidate's cost is its best view's, and a view costs at least α·cost1 there (cost2 >= 0):
