@@ -8,5 +8,6 @@ namespace vp::render {
 
 void register_mesh_folder(Registrar& r);
 void register_views(Registrar& r);
+void register_view_sphere(Registrar& r);
 
 }  // namespace vp::render

@@ -2,6 +2,7 @@
 // vp.TemplateSet: shapes to look for, each as line segments with where it came from and what it
 // shows (a part, a viewpoint on its view sphere) — what the chamfer matcher searches the query
 // for. Provided by the `fdcm` plugin (fdcm.Templates).
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -10,10 +11,13 @@
 
 namespace vp {
 
-// The camera's place on a template's view sphere (degrees): polar angle θ, azimuth φ and the
-// in-plane turn ψ (paper 000, section IV).
+// The camera's place on a template's view sphere (degrees; paper 000, section IV): azimuth θ about
+// the model's up axis, elevation φ above its horizontal plane, and the roll ψ about the viewing
+// direction. `rotation` (row-major) maps model coordinates to the camera's (OpenCV's frame: x
+// right, y down, z forward) for a camera looking at the model's centre.
 struct Viewpoint {
   double theta = 0, phi = 0, psi = 0;
+  std::optional<std::array<double, 9>> rotation;
 };
 
 struct LineTemplate {
@@ -22,6 +26,7 @@ struct LineTemplate {
   std::string name;  // defaults to the file's stem
   std::string part;  // part id, if the metadata gives one
   std::optional<Viewpoint> viewpoint;
+  std::vector<cv::Point2f> silhouette;  // the outline of what the view covers, when known (a rendered view's)
 };
 
 struct TemplateSet {
@@ -47,6 +52,12 @@ inline void to_json(const TemplateSet& set, JsonWriter& out) {
       out.field("theta", t.viewpoint->theta);
       out.field("phi", t.viewpoint->phi);
       out.field("psi", t.viewpoint->psi);
+      if (t.viewpoint->rotation) {
+        out.key("R");
+        out.begin_array();
+        for (double r : *t.viewpoint->rotation) out.value(r);
+        out.end_array();
+      }
     }
     out.end_object();
   }

@@ -1,0 +1,264 @@
+#include "pose_search.hpp"
+
+#include <tbb/parallel_for.h>
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <opencv2/imgproc.hpp>
+#include <set>
+#include <vp/error.hpp>
+
+namespace vp::pose {
+
+namespace {
+
+using detect::ShapeFrame;
+
+// Frames hold the box's larger side at their stage's size with this much room about it, so that a
+// template a little larger than the box (or shifted) still lands on the transform.
+constexpr double kFrameRoom = 1.5;
+
+float folded(double angle) {
+  double a = std::fmod(angle, M_PI);
+  if (a < 0) a += M_PI;
+  return static_cast<float>(a >= M_PI ? 0.0 : a);
+}
+
+Rotation rotation_of(const std::array<double, 9>& r) {
+  return Eigen::Matrix<double, 3, 3, Eigen::RowMajor>(r.data());
+}
+
+cv::Rect2d bounds(const std::vector<cv::Point2f>& points) {
+  if (points.empty()) return {};
+  float x0 = points[0].x, x1 = x0, y0 = points[0].y, y1 = y0;
+  for (const cv::Point2f& p : points) {
+    x0 = std::min(x0, p.x), x1 = std::max(x1, p.x), y0 = std::min(y0, p.y), y1 = std::max(y1, p.y);
+  }
+  return {x0, y0, x1 - x0 + 1.0, y1 - y0 + 1.0};
+}
+
+// `points` turned by `degrees` about `centre`, tangents with them.
+OrientedPoints rolled(const OrientedPoints& in, cv::Point2f centre, double degrees) {
+  if (degrees == 0) return in;
+  const double a = degrees * M_PI / 180;
+  const auto c = static_cast<float>(std::cos(a)), s = static_cast<float>(std::sin(a));
+  OrientedPoints out;
+  out.points.reserve(in.size());
+  out.orientations.reserve(in.size());
+  for (std::size_t i = 0; i < in.size(); ++i) {
+    const cv::Point2f d = in.points[i] - centre;
+    out.points.push_back(centre + cv::Point2f(c * d.x - s * d.y, s * d.x + c * d.y));
+    out.orientations.push_back(folded(in.orientations[i] + a));
+  }
+  return out;
+}
+
+std::vector<cv::Point2f> rolled(const std::vector<cv::Point2f>& in, cv::Point2f centre, double degrees) {
+  const double a = degrees * M_PI / 180;
+  const auto c = static_cast<float>(std::cos(a)), s = static_cast<float>(std::sin(a));
+  std::vector<cv::Point2f> out;
+  out.reserve(in.size());
+  for (const cv::Point2f& p : in) {
+    const cv::Point2f d = p - centre;
+    out.push_back(centre + cv::Point2f(c * d.x - s * d.y, s * d.x + c * d.y));
+  }
+  return out;
+}
+
+// At most `count` of the points, evenly along their list (so evenly along the segments).
+OrientedPoints thinned(const OrientedPoints& in, int count) {
+  if (static_cast<int>(in.size()) <= count) return in;
+  OrientedPoints out;
+  const double step = static_cast<double>(in.size()) / count;
+  for (int i = 0; i < count; ++i) {
+    const auto k = static_cast<std::size_t>(i * step);
+    out.points.push_back(in.points[k]);
+    out.orientations.push_back(in.orientations[k]);
+  }
+  return out;
+}
+
+// The query's edges in a frame centred on its box, unturned, the box's larger side `side` pixels
+// long. (ShapeFrame scales by a shape's spread: the spread given is the one that makes that scale.)
+std::unique_ptr<ShapeFrame> query_frame(const PoseQuery& q, int side, const SearchSettings& s) {
+  detect::FrameSettings fs;
+  fs.size = static_cast<int>(std::ceil(side * kFrameRoom));
+  fs.channels = s.channels;
+  fs.truncation = s.truncation * side / fs.size;
+  fs.direction_cost = s.direction_cost;
+  fs.max_points = 1;
+  detect::PartShape shape;
+  shape.centre = {q.box.x + q.box.width / 2, q.box.y + q.box.height / 2};
+  const double scale = side / std::max(q.box.width, q.box.height);
+  shape.spread = fs.fill * fs.size / (std::sqrt(12.0) * scale);
+  return std::make_unique<ShapeFrame>(shape, q.edges, fs);
+}
+
+// Template pixels onto the query's: the template's box fitted to the query's part box.
+cv::Matx33d box_fit(const cv::Rect2d& from, const cv::Rect2d& to) {
+  const double s = 0.5 * (to.width / from.width + to.height / from.height);
+  const double fx = from.x + from.width / 2, fy = from.y + from.height / 2;
+  const double tx = to.x + to.width / 2, ty = to.y + to.height / 2;
+  return {s, 0, tx - s * fx, 0, s, ty - s * fy, 0, 0, 1};
+}
+
+struct Placed {
+  double cost = 1;
+  cv::Matx33d to_query;
+};
+
+// A local search over shift and scale about the query box's centre, from `start`: each move that
+// lowers the cost is taken; the steps halve when none does.
+Placed align(const OrientedPoints& points, const cv::Matx33d& start, const ShapeFrame& frame, const cv::Point2d centre,
+             double shift_step, int halvings) {
+  auto cost_of = [&](const cv::Matx33d& A) { return detect::directional_cost(points, frame.from_image() * A, 0, frame); };
+  Placed best{cost_of(start), start};
+  double scale_step = 0.06;
+  for (int level = 0; level <= halvings; ++level, shift_step /= 2, scale_step /= 2) {
+    for (int round = 0; round < 6; ++round) {
+      Placed move = best;
+      for (int m = 0; m < 6; ++m) {
+        const double dx = m == 0 ? shift_step : m == 1 ? -shift_step : 0;
+        const double dy = m == 2 ? shift_step : m == 3 ? -shift_step : 0;
+        const double k = m == 4 ? std::exp(scale_step) : m == 5 ? std::exp(-scale_step) : 1;
+        const cv::Matx33d nudge(k, 0, centre.x + dx - k * centre.x, 0, k, centre.y + dy - k * centre.y, 0, 0, 1);
+        const cv::Matx33d A = nudge * best.to_query;
+        const double c = cost_of(A);
+        if (c < move.cost) move = {c, A};
+      }
+      if (move.cost >= best.cost) break;
+      best = move;
+    }
+  }
+  return best;
+}
+
+}  // namespace
+
+PoseTemplates::PoseTemplates(const TemplateSet& set) {
+  if (set.templates.empty()) throw Error("pose: the template set '" + set.source + "' is empty");
+  std::set<double> rolls_of_first;
+  for (const LineTemplate& t : set.templates) {
+    if (!t.viewpoint || !t.viewpoint->rotation) {
+      throw Error("pose: template '" + t.name + "' of '" + t.file +
+                  "' has no camera rotation: pose search needs a view sphere (render.ViewSphere)");
+    }
+    Entry e;
+    e.name = t.name;
+    e.viewpoint = *t.viewpoint;
+    e.R = rotation_of(*t.viewpoint->rotation);
+    e.centre = {t.lines.size.width / 2.0f, t.lines.size.height / 2.0f};
+    for (const LineSegment& s : t.lines.segments) {
+      const int steps = std::max(1, static_cast<int>(std::ceil(s.length())));
+      const float o = s.orientation();
+      for (int k = 0; k <= steps; ++k) {
+        e.points.points.push_back(s.a + (s.b - s.a) * (static_cast<float>(k) / steps));
+        e.points.orientations.push_back(o);
+      }
+    }
+    if (e.points.size() == 0) throw Error("pose: template '" + t.name + "' of '" + t.file + "' has no lines");
+    e.silhouette = t.silhouette;
+    e.box = bounds(e.silhouette.empty() ? e.points.points : e.silhouette);
+    if (t.viewpoint->theta == set.templates.front().viewpoint->theta &&
+        t.viewpoint->phi == set.templates.front().viewpoint->phi) {
+      rolls_of_first.insert(t.viewpoint->psi);
+    }
+    rotations_.push_back(e.R);
+    entries_.push_back(std::move(e));
+  }
+  roll_step_ = 360.0 / static_cast<double>(rolls_of_first.size());
+  index_ = std::make_unique<RotationIndex>(rotations_);
+}
+
+PoseResult search_pose(const PoseQuery& query, const PoseTemplates& templates, const SearchSettings& s) {
+  if (query.edges.size() == 0) throw Error("pose: the query has no edges");
+  if (!(query.box.width >= 1 && query.box.height >= 1)) throw Error("pose: the query's part box is empty");
+  const auto& entries = templates.entries();
+  const auto n = entries.size();
+  const double box_side = std::max(query.box.width, query.box.height);
+  const cv::Point2d centre(query.box.x + query.box.width / 2, query.box.y + query.box.height / 2);
+  PoseResult out;
+
+  // Coarse: every template.
+  auto t0 = std::chrono::steady_clock::now();
+  const std::unique_ptr<ShapeFrame> coarse = query_frame(query, s.coarse_size, s);
+  out.coarse.assign(n, 1.0);
+  std::vector<cv::Matx33d> placed(n);
+  const double coarse_step = 2 * box_side / s.coarse_size;
+  tbb::parallel_for(std::size_t{0}, n, [&](std::size_t i) {
+    const OrientedPoints points = thinned(entries[i].points, s.coarse_points);
+    const Placed p = align(points, box_fit(entries[i].box, query.box), *coarse, centre, coarse_step, 1);
+    out.coarse[i] = p.cost;
+    placed[i] = p.to_query;
+  });
+  out.selection = select_pose(out.coarse, templates.rotations(), templates.index(), s.selection);
+  auto t1 = std::chrono::steady_clock::now();
+
+  // Fine: the best candidates and their nearest poses, with the roll refined.
+  std::vector<int> chosen;
+  for (int c = 0; c < std::min<int>(s.refine, static_cast<int>(out.selection.candidates.size())); ++c) {
+    const int index = out.selection.candidates[static_cast<std::size_t>(c)].index;
+    for (const Neighbour& nb : templates.index().nearest(templates.rotations()[static_cast<std::size_t>(index)],
+                                                         s.refine_voters + 1)) {
+      if (std::find(chosen.begin(), chosen.end(), nb.index) == chosen.end()) chosen.push_back(nb.index);
+    }
+  }
+  const std::unique_ptr<ShapeFrame> fine = query_frame(query, s.fine_size, s);
+  const double fine_step = 2 * box_side / s.fine_size;
+  std::vector<PoseFit> fits(chosen.size());
+  tbb::parallel_for(std::size_t{0}, chosen.size(), [&](std::size_t k) {
+    const auto i = static_cast<std::size_t>(chosen[k]);
+    const PoseTemplates::Entry& e = entries[i];
+    const OrientedPoints points = thinned(e.points, s.fine_points);
+    Placed best = align(points, placed[i], *fine, centre, fine_step, 1);
+    double best_roll = 0;
+    for (int h = 0; h < s.roll_halvings && templates.roll_step() < 360; ++h) {
+      const double step = templates.roll_step() / std::pow(2.0, h + 1);
+      const double around = best_roll;
+      for (double roll : {around - step, around + step}) {
+        const OrientedPoints turned = rolled(points, e.centre, roll);
+        const cv::Rect2d box = bounds(e.silhouette.empty() ? turned.points : rolled(e.silhouette, e.centre, roll));
+        const Placed p = align(turned, box_fit(box, query.box), *fine, centre, fine_step, 1);
+        if (p.cost < best.cost) best = p, best_roll = roll;
+      }
+    }
+    PoseFit& f = fits[k];
+    f.index = static_cast<int>(i);
+    f.cost = best.cost;
+    f.extra_roll = best_roll;
+    f.to_query = best.to_query;
+    f.R = Eigen::AngleAxisd(best_roll * M_PI / 180, Eigen::Vector3d::UnitZ()).toRotationMatrix() * e.R;
+    f.viewpoint = e.viewpoint;
+    f.viewpoint.psi = std::fmod(e.viewpoint.psi + best_roll + 360.0, 360.0);
+  });
+  for (const PoseFit& f : fits) {
+    if (out.best.index < 0 || f.cost < out.best.cost) out.best = f;
+  }
+  auto t2 = std::chrono::steady_clock::now();
+  out.coarse_ms = std::chrono::duration<double, std::milli>(t1 - t0).count();
+  out.fine_ms = std::chrono::duration<double, std::milli>(t2 - t1).count();
+  if (!query.mask.empty()) {
+    const cv::Mat fitted = fitted_silhouette(out.best, templates, query.mask.size());
+    const double inter = cv::countNonZero(fitted & query.mask), uni = cv::countNonZero(fitted | query.mask);
+    out.iou = uni > 0 ? inter / uni : 0;
+  }
+  return out;
+}
+
+cv::Mat fitted_silhouette(const PoseFit& fit, const PoseTemplates& templates, cv::Size size) {
+  cv::Mat out(size, CV_8U, cv::Scalar(0));
+  if (fit.index < 0) return out;
+  const PoseTemplates::Entry& e = templates.entries()[static_cast<std::size_t>(fit.index)];
+  std::vector<cv::Point2f> outline = rolled(e.silhouette, e.centre, fit.extra_roll);
+  std::vector<cv::Point> polygon;
+  for (const cv::Point2f& p : outline) {
+    const cv::Vec3d q = fit.to_query * cv::Vec3d(p.x, p.y, 1);
+    polygon.emplace_back(static_cast<int>(std::lround(q[0] / q[2])), static_cast<int>(std::lround(q[1] / q[2])));
+  }
+  if (polygon.size() >= 3) cv::fillPoly(out, std::vector<std::vector<cv::Point>>{polygon}, cv::Scalar(255));
+  return out;
+}
+
+}  // namespace vp::pose

@@ -1,0 +1,101 @@
+#pragma once
+// Viewpoint pose search (paper 000, section IV, Algorithm 1): which template of a view sphere a
+// query (a photo of the part, or its manual drawing) looks like, and so the camera's rotation.
+//
+//   coarse — every template's points, placed on the query by fitting the template's silhouette
+//            box to the query's part box, then aligned by a local search (shift, scale), costed
+//            by directional chamfer (FDCM's DT3) against the query's edges at a reduced size;
+//   select — the ⌈√n⌉ lowest costs are the candidates, voted on by their nearest poses
+//            (pose_selection.hpp), or the plain lowest costs (argmin mode);
+//   refine — the best few candidates and their nearest poses again at the full size, with the
+//            roll ψ refined between the sphere's roll steps: the answer is not bound to the
+//            sampling's roll step.
+// The templates' points are sampled along their segments; a template's pixel frame has its
+// principal point at its centre (render.ViewSphere's).
+#include <opencv2/core.hpp>
+#include <vector>
+#include <vp/vision/template_set.hpp>
+
+#include "pose_selection.hpp"
+#include "rotation_index.hpp"
+#include "shape_frame.hpp"
+
+namespace vp::pose {
+
+using detect::OrientedPoints;
+
+// What the search matches: the query's edge pixels, the part's box in the image, and where known
+// (a drawing's region) its silhouette, for the IoU.
+struct PoseQuery {
+  OrientedPoints edges;
+  cv::Rect2d box;
+  cv::Mat mask;  // CV_8U, 255 on the part; empty if unknown
+  cv::Size size;
+};
+
+struct SearchSettings {
+  int coarse_size = 64, fine_size = 128;  // the query box's larger side in each stage's frame, pixels
+  int coarse_points = 64, fine_points = 240;
+  int channels = 30;
+  double truncation = 0.12;  // τ as a share of the box's larger side
+  double direction_cost = 0.5;
+  int refine = 3;        // candidates refined at the fine size (with their nearest poses)
+  int refine_voters = 4; // of each, this many nearest poses refined too
+  int roll_halvings = 2; // ψ refined to the sphere's roll step / 2^(halvings + 1)
+  SelectionSettings selection;
+};
+
+// A view sphere prepared for searching: each template's points (dense, template pixels), its
+// silhouette box and rotation, and the index of the rotations.
+class PoseTemplates {
+ public:
+  // Throws vp::Error naming the template that has no rotation (a set that is not a view sphere)
+  // or no lines, and when the set is empty.
+  explicit PoseTemplates(const TemplateSet& set);
+
+  struct Entry {
+    OrientedPoints points;  // sampled every pixel along its segments
+    std::vector<cv::Point2f> silhouette;
+    cv::Rect2d box;       // of the silhouette (of the lines where there is none)
+    cv::Point2f centre;   // the principal point: the template's image centre
+    Rotation R;
+    Viewpoint viewpoint;
+    std::string name;
+  };
+  [[nodiscard]] const std::vector<Entry>& entries() const { return entries_; }
+  [[nodiscard]] const std::vector<Rotation>& rotations() const { return rotations_; }
+  [[nodiscard]] const RotationIndex& index() const { return *index_; }
+  [[nodiscard]] double roll_step() const { return roll_step_; }  // degrees between a view's rolls (360: none)
+
+ private:
+  std::vector<Entry> entries_;
+  std::vector<Rotation> rotations_;
+  std::unique_ptr<RotationIndex> index_;
+  double roll_step_ = 360;
+};
+
+// One template placed on the query.
+struct PoseFit {
+  int index = -1;
+  double cost = 1;
+  double extra_roll = 0;       // degrees added to the template's ψ by refinement
+  cv::Matx33d to_query;        // the (rolled) template's pixels onto the query's
+  Rotation R = Rotation::Identity();
+  Viewpoint viewpoint;         // with the refined ψ
+};
+
+struct PoseResult {
+  PoseFit best;
+  std::vector<double> coarse;  // every template's coarse cost
+  Selection selection;
+  double iou = -1;             // of the best fit's silhouette with the query's mask; -1 without a mask
+  double coarse_ms = 0, fine_ms = 0;
+};
+
+// Throws vp::Error when the query has no edge or an empty box.
+PoseResult search_pose(const PoseQuery& query, const PoseTemplates& templates, const SearchSettings& settings);
+
+// The silhouette of `fit` drawn on the query (CV_8U, 255 inside).
+cv::Mat fitted_silhouette(const PoseFit& fit, const PoseTemplates& templates, cv::Size size);
+
+}  // namespace vp::pose

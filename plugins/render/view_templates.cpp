@@ -1,0 +1,117 @@
+#include "view_templates.hpp"
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <opencv2/imgproc.hpp>
+#include <sstream>
+#include <vp/error.hpp>
+
+namespace vp::render {
+
+namespace {
+
+std::array<double, 9> row_major(const Eigen::Matrix3d& R) {
+  std::array<double, 9> out{};
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) out[static_cast<std::size_t>(3 * r + c)] = R(r, c);
+  }
+  return out;
+}
+
+// The outer boundary of the largest seen region, as pixel centres.
+std::vector<cv::Point2f> silhouette_outline(const cv::Mat& mask) {
+  std::vector<std::vector<cv::Point>> contours;
+  cv::findContours(mask.clone(), contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE);
+  std::size_t largest = 0;
+  double largest_area = -1;
+  for (std::size_t i = 0; i < contours.size(); ++i) {
+    const double area = cv::contourArea(contours[i]);
+    if (area > largest_area) largest_area = area, largest = i;
+  }
+  std::vector<cv::Point2f> out;
+  if (contours.empty()) return out;
+  for (const cv::Point& p : contours[largest]) out.emplace_back(static_cast<float>(p.x), static_cast<float>(p.y));
+  return out;
+}
+
+}  // namespace
+
+std::string ViewSphereSettings::fingerprint() const {
+  std::ostringstream out;
+  out.precision(17);
+  out << "zone " << zone.theta_min << ' ' << zone.theta_max << ' ' << zone.phi_min << ' ' << zone.phi_max
+      << " views " << views << " sampling " << static_cast<int>(sampling) << " size " << size << " distance "
+      << distance << " focal " << focal << " fill " << fill << " up " << static_cast<int>(up) << " crease "
+      << style.crease_degrees << " jump " << style.depth_jump << " width " << style.line_width << " fit "
+      << fit.min_length << ' ' << fit.max_gap << ' ' << fit.tolerance;
+  return out.str();  // rolls are applied after loading: not part of what is rendered
+}
+
+Camera view_camera(const Mesh& mesh, const Viewpoint& v, const ViewSphereSettings& s) {
+  const double distance = s.distance > 0 ? s.distance : 3 * mesh.radius;
+  if (distance <= mesh.radius) {
+    throw Error("view sphere: the camera distance " + std::to_string(distance) +
+                " puts it inside the bounding sphere of mesh '" + mesh.name + "' (radius " +
+                std::to_string(mesh.radius) + "); set distance above the radius, or 0 for three radii");
+  }
+  const double focal =
+      s.focal > 0 ? s.focal
+                  : s.fill * s.size / 2.0 * std::sqrt(distance * distance - mesh.radius * mesh.radius) / mesh.radius;
+  return look_at(mesh.centre, v, distance, focal, s.size, s.size, s.up);
+}
+
+std::vector<LineTemplate> render_views(OffscreenRenderer& renderer, const Mesh& mesh, const ViewSphereSettings& s,
+                                       const std::function<void(int, int)>& progress) {
+  const std::vector<Viewpoint> viewpoints = sample_sphere(s.zone, s.views, s.sampling);
+  std::vector<LineTemplate> out;
+  out.reserve(viewpoints.size());
+  for (std::size_t i = 0; i < viewpoints.size(); ++i) {
+    const Camera camera = view_camera(mesh, viewpoints[i], s);
+    const RenderedView view = renderer.render(mesh, camera, nullptr);
+    const cv::Mat lines = 255 - line_drawing(view, s.style);
+    LineTemplate t;
+    t.lines.segments = lines::fit_lines(lines, s.fit);
+    t.lines.size = lines.size();
+    t.name = "v" + std::to_string(i);
+    t.part = mesh.name;
+    t.silhouette = silhouette_outline(view.mask);
+    t.viewpoint = vp::Viewpoint{viewpoints[i].theta, viewpoints[i].phi, 0, row_major(camera.R)};
+    out.push_back(std::move(t));
+    if (progress) progress(static_cast<int>(i) + 1, static_cast<int>(viewpoints.size()));
+  }
+  return out;
+}
+
+std::vector<LineTemplate> with_rolls(const std::vector<LineTemplate>& views, int rolls) {
+  if (rolls < 1) throw Error("view sphere: rolls must be at least 1 (got " + std::to_string(rolls) + ")");
+  std::vector<LineTemplate> out;
+  out.reserve(views.size() * static_cast<std::size_t>(rolls));
+  for (const LineTemplate& view : views) {
+    const cv::Point2f centre(view.lines.size.width / 2.0f, view.lines.size.height / 2.0f);
+    for (int k = 0; k < rolls; ++k) {
+      const double psi = 360.0 * k / rolls;
+      const auto c = static_cast<float>(std::cos(psi * M_PI / 180)), s = static_cast<float>(std::sin(psi * M_PI / 180));
+      // Pixel offsets from the principal point turn as the camera's x, y do: X_c' = R_z(ψ) X_c.
+      auto turn = [&](cv::Point2f p) {
+        const cv::Point2f d = p - centre;
+        return centre + cv::Point2f(c * d.x - s * d.y, s * d.x + c * d.y);
+      };
+      LineTemplate t = view;
+      t.name = view.name + "_r" + std::to_string(k);
+      for (LineSegment& seg : t.lines.segments) seg = {turn(seg.a), turn(seg.b)};
+      for (cv::Point2f& p : t.silhouette) p = turn(p);
+      if (view.viewpoint) {
+        t.viewpoint->psi = std::fmod(view.viewpoint->psi + psi, 360.0);
+        if (view.viewpoint->rotation) {
+          const Eigen::Matrix<double, 3, 3, Eigen::RowMajor> R0(view.viewpoint->rotation->data());
+          t.viewpoint->rotation =
+              row_major(Eigen::AngleAxisd(psi * M_PI / 180, Eigen::Vector3d::UnitZ()).toRotationMatrix() * R0);
+        }
+      }
+      out.push_back(std::move(t));
+    }
+  }
+  return out;
+}
+
+}  // namespace vp::render

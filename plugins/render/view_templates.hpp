@@ -1,0 +1,51 @@
+#pragma once
+// A mesh's view sphere as chamfer templates (paper 000, section IV): the mesh rendered from each
+// viewpoint as a line drawing (silhouette, creases, depth steps, one pixel wide), its lines fitted
+// as segments, with the silhouette's outline and the camera's rotation — then every view turned by
+// the in-plane rolls ψ. A roll turns the camera about its optical axis, which turns the image
+// about the principal point (the image's centre here): the rolled templates are exact, not
+// re-rendered.
+#include <functional>
+#include <string>
+#include <vector>
+#include <vp/vision/template_set.hpp>
+
+#include "fit_lines.hpp"
+#include "line_drawing.hpp"
+#include "mesh.hpp"
+#include "offscreen_renderer.hpp"
+#include "view_sphere.hpp"
+
+namespace vp::render {
+
+struct ViewSphereSettings {
+  SphereZone zone;
+  int views = 90;  // Fibonacci: the count; icosahedral: the subdivisions
+  SphereSampling sampling = SphereSampling::fibonacci;
+  int rolls = 36;         // in-plane rotations ψ per view, evenly over the turn
+  int size = 200;         // the square views' side, pixels
+  double distance = 0;    // from the centre, model units; 0: three bounding radii
+  double focal = 0;       // pixels; 0: the bounding sphere fills `fill` of the side
+  double fill = 0.8;
+  UpAxis up = UpAxis::z;
+  LineStyle style{.crease_degrees = 30, .depth_jump = 0.02, .line_width = 1};
+  lines::FitSettings fit{.min_length = 3, .max_gap = 1, .tolerance = 1};
+
+  // Every setting, as text: what a cache of the rendered views is keyed by (with the mesh's bytes).
+  [[nodiscard]] std::string fingerprint() const;
+};
+
+// The camera at `v` for `mesh` with these settings; throws vp::Error when the distance puts it
+// inside the mesh's bounding sphere.
+Camera view_camera(const Mesh& mesh, const Viewpoint& v, const ViewSphereSettings& s);
+
+// The views of `s`, rendered (ψ = 0), in sampling order; `progress(done, total)` after each.
+// Throws vp::Error when the sampling has no view or the camera is inside the mesh.
+std::vector<LineTemplate> render_views(OffscreenRenderer& renderer, const Mesh& mesh, const ViewSphereSettings& s,
+                                       const std::function<void(int, int)>& progress = {});
+
+// `views` each turned by ψ = k·360°/rolls, k = 0..rolls-1 (view-major order), named
+// "<view>_r<k>"; viewpoint.psi and the rotation follow.
+std::vector<LineTemplate> with_rolls(const std::vector<LineTemplate>& views, int rolls);
+
+}  // namespace vp::render
