@@ -7,3 +7,5 @@ target_include_directories(vp_pose_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(vp_pose_core PUBLIC vpipe vp_vision_types vp_detect_core Eigen3::Eigen TBB::tbb
   PRIVATE flann::flann_cpp)
 vp_set_warnings(vp_pose_core)
+
+vp_plugin(pose SOURCES plugin.cpp search_stage.cpp relative_stage.cpp draw_stage.cpp LIBRARIES vp_pose_core)

@@ -150,6 +150,7 @@ PoseTemplates::PoseTemplates(const TemplateSet& set) {
     e.viewpoint = *t.viewpoint;
     e.R = rotation_of(*t.viewpoint->rotation);
     e.centre = {t.lines.size.width / 2.0f, t.lines.size.height / 2.0f};
+    e.segments = t.lines.segments;
     for (const LineSegment& s : t.lines.segments) {
       const int steps = std::max(1, static_cast<int>(std::ceil(s.length())));
       const float o = s.orientation();
@@ -243,6 +244,22 @@ PoseResult search_pose(const PoseQuery& query, const PoseTemplates& templates, c
     const cv::Mat fitted = fitted_silhouette(out.best, templates, query.mask.size());
     const double inter = cv::countNonZero(fitted & query.mask), uni = cv::countNonZero(fitted | query.mask);
     out.iou = uni > 0 ? inter / uni : 0;
+  }
+  return out;
+}
+
+LineSet placed_lines(const PoseFit& fit, const PoseTemplates& templates, cv::Size size) {
+  LineSet out;
+  out.size = size;
+  if (fit.index < 0) return out;
+  const PoseTemplates::Entry& e = templates.entries()[static_cast<std::size_t>(fit.index)];
+  auto place = [&](cv::Point2f p) {
+    const cv::Vec3d q = fit.to_query * cv::Vec3d(p.x, p.y, 1);
+    return cv::Point2f(static_cast<float>(q[0] / q[2]), static_cast<float>(q[1] / q[2]));
+  };
+  for (const LineSegment& s : e.segments) {
+    const std::vector<cv::Point2f> ends = rolled(std::vector<cv::Point2f>{s.a, s.b}, e.centre, fit.extra_roll);
+    out.segments.push_back({place(ends[0]), place(ends[1])});
   }
   return out;
 }

@@ -54,7 +54,8 @@ class PoseTemplates {
   explicit PoseTemplates(const TemplateSet& set);
 
   struct Entry {
-    OrientedPoints points;  // sampled every pixel along its segments
+    std::vector<LineSegment> segments;
+    OrientedPoints points;  // sampled every pixel along the segments
     std::vector<cv::Point2f> silhouette;
     cv::Rect2d box;       // of the silhouette (of the lines where there is none)
     cv::Point2f centre;   // the principal point: the template's image centre
@@ -97,5 +98,8 @@ PoseResult search_pose(const PoseQuery& query, const PoseTemplates& templates, c
 
 // The silhouette of `fit` drawn on the query (CV_8U, 255 inside).
 cv::Mat fitted_silhouette(const PoseFit& fit, const PoseTemplates& templates, cv::Size size);
+
+// The lines of `fit`'s template placed on the query (for overlays), in an image of `size`.
+LineSet placed_lines(const PoseFit& fit, const PoseTemplates& templates, cv::Size size);
 
 }  // namespace vp::pose

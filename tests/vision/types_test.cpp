@@ -79,7 +79,7 @@ TEST(VisionTypes, EveryPayloadTypeWritesItsJsonWithoutAGlobal) {
   TemplateSet templates;
   templates.source = "t/";
   templates.templates.push_back(
-      LineTemplate{LineSet{{{{0, 0}, {3, 4}}}, {8, 8}}, "t/a.txt", "a", "leg", Viewpoint{10, 20, 0}});
+      LineTemplate{LineSet{{{{0, 0}, {3, 4}}}, {8, 8}}, "t/a.txt", "a", "leg", Viewpoint{10, 20, 0, {}}, {}});
   expect_writes_itself(templates);
 }
 

@@ -1,0 +1,56 @@
+vpipe: 1
+name: estimate_pose
+doc: >
+  The viewpoint from which a part looks like each query image (paper 000, section IV, Algorithm 1):
+  --input a folder of photos or manual drawings of one part (each cropped about the part);
+  --set mesh=FILE its mesh (OBJ, PLY, STL). The mesh's view sphere is rendered once per run as line
+  drawings (cached on disk for the next run), each view turned by in-plane rolls; every query's
+  edges are matched against all of them by directional chamfer at a reduced size, the sqrt(n)
+  lowest are the candidates, each voted on by its nearest poses (by rotation), and the best are
+  refined at full size. Writes per image theta, phi, psi, R (row-major, model to camera: OpenCV's
+  camera frame for a camera looking at the mesh's centre), the cost, the silhouettes' IoU and the
+  candidates to results.jsonl, and the best view's lines over the query to overlays/. Renders with
+  VTK through an X server: run under `xvfb-run -a`.
+
+variables:
+  mesh: {doc: "The part's mesh: an OBJ, PLY or STL file", required: true}
+  up: {default: z, doc: "The mesh's up axis: z (CAD) or y (ShapeNet, most OBJ exports)"}
+  views: {default: 90, doc: "Viewpoints on the sphere (the paper: 90)"}
+  rolls: {default: 36, doc: "In-plane rotations per viewpoint (36: every 10 degrees)"}
+  theta_min: {default: 0, doc: "Azimuth range, degrees (the paper's robot: 0..180)"}
+  theta_max: {default: 360, doc: "Azimuth range, degrees"}
+  phi_min: {default: -90, doc: "Elevation range, degrees (the paper's robot: 30..90)"}
+  phi_max: {default: 90, doc: "Elevation range, degrees"}
+  mode: {default: voting, doc: "voting (candidates + voting, Algorithm 1) or argmin (the lowest coarse cost)"}
+
+source:
+  type: io.ImageFolder
+  params: {dir: "${input}"}
+
+stages:
+  - id: sphere
+    type: render.ViewSphere
+    params: {mesh: "${mesh}", up: "${up}", views: "${views}", rolls: "${rolls}", theta_min: "${theta_min}",
+             theta_max: "${theta_max}", phi_min: "${phi_min}", phi_max: "${phi_max}"}
+  - id: edges
+    type: edges.Canny
+    in: {image: source.image}
+    params: {sigma: 1.0, low: 20, high: 60, colour: true}
+  - id: contour
+    type: contour.RayCast
+    in: {edges: edges.edges}
+  - id: pose
+    type: pose.Search
+    in: {edges: edges.edges, contour: contour.contour, templates: sphere.templates}
+    params: {mode: "${mode}"}
+  - id: overlay
+    type: pose.Draw
+    in: {image: source.image, pose: pose.pose}
+
+sinks:
+  - type: io.JsonLines
+    in: {pose: pose.pose}
+    params: {path: "${output}/results.jsonl"}
+  - type: io.ImageWriter
+    in: {image: overlay.image}
+    params: {dir: "${output}/overlays", suffix: "_pose"}

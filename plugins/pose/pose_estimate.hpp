@@ -1,0 +1,96 @@
+#pragma once
+// vp.PoseEstimate: the viewpoint from which a part's mesh looks like the query, and vp.RelativePose:
+// the rotation between two parts' estimates (paper 000, section IV).
+#include <array>
+#include <string>
+#include <vector>
+#include <vp/payload.hpp>
+#include <vp/vision/line_set.hpp>
+
+namespace vp::pose {
+
+struct PoseCandidate {
+  std::string name;  // the template's
+  double theta = 0, phi = 0, psi = 0;
+  double cost = 0, voted = 0;
+};
+
+struct PoseEstimate {
+  std::string template_name;
+  double theta = 0, phi = 0, psi = 0;  // degrees (render.ViewSphere's convention)
+  std::array<double, 9> R{};           // row-major: model to camera, OpenCV's camera frame
+  double cost = 1;                     // the fine stage's directional chamfer cost, 0..1
+  double iou = -1;                     // of the silhouettes; -1 when the query's is unknown
+  std::string mode;                    // voting or argmin
+  std::vector<PoseCandidate> candidates;
+  LineSet drawing;  // the best view's lines placed on the query, for overlays
+  double coarse_ms = 0, fine_ms = 0;
+};
+
+inline void write_rotation(JsonWriter& out, const std::array<double, 9>& R) {
+  out.key("R");
+  out.begin_array();
+  for (double r : R) out.value(r);
+  out.end_array();
+}
+
+inline void to_json(const PoseEstimate& p, JsonWriter& out) {
+  out.begin_object();
+  out.field("template", p.template_name);
+  out.field("theta", p.theta);
+  out.field("phi", p.phi);
+  out.field("psi", p.psi);
+  write_rotation(out, p.R);
+  out.field("cost", p.cost);
+  if (p.iou >= 0) out.field("iou", p.iou);
+  out.field("mode", p.mode);
+  out.key("candidates");
+  out.begin_array();
+  for (const PoseCandidate& c : p.candidates) {
+    out.begin_object();
+    out.field("template", c.name);
+    out.field("theta", c.theta);
+    out.field("phi", c.phi);
+    out.field("psi", c.psi);
+    out.field("cost", c.cost);
+    out.field("voted", c.voted);
+    out.end_object();
+  }
+  out.end_array();
+  out.field("coarse_ms", p.coarse_ms);
+  out.field("fine_ms", p.fine_ms);
+  out.end_object();
+}
+
+struct RelativePose {
+  std::array<double, 9> R{};        // R1ᵀ·R2: part 2's model frame in part 1's (row-major)
+  double angle = 0;                 // of that rotation, degrees
+  std::array<double, 3> axis{};     // its unit axis, in part 1's model frame
+  std::array<double, 3> differences{};  // the paper's (θ1 − θ2, φ1 − φ2, ψ1 − ψ2), each in (−180, 180]
+  bool differences_exact = false;   // whether the differences are that rotation (same φ and ψ: a turn about the up axis)
+  std::string note;
+};
+
+inline void to_json(const RelativePose& r, JsonWriter& out) {
+  out.begin_object();
+  write_rotation(out, r.R);
+  out.field("angle", r.angle);
+  out.key("axis");
+  out.begin_array();
+  for (double a : r.axis) out.value(a);
+  out.end_array();
+  out.key("differences");
+  out.begin_array();
+  for (double d : r.differences) out.value(d);
+  out.end_array();
+  out.field("differences_exact", r.differences_exact);
+  if (!r.note.empty()) out.field("note", r.note);
+  out.end_object();
+}
+
+}  // namespace vp::pose
+
+VP_PAYLOAD_TYPE(vp::pose::PoseEstimate, "vp.PoseEstimate",
+                "A part's viewpoint (theta, phi, psi), rotation R (model to camera), cost, IoU and candidates");
+VP_PAYLOAD_TYPE(vp::pose::RelativePose, "vp.RelativePose",
+                "The rotation from one part's estimated pose to another's, and the paper's angle differences");

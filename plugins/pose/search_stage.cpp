@@ -1,0 +1,149 @@
+// Example config:
+//   - id: pose
+//     type: pose.Search
+//     in: {edges: edges.edges, contour: contour.contour, templates: sphere.templates}
+//     params: {mode: voting, voters: 8, lambda: 0.1}
+//
+// The viewpoint from which a part's mesh looks like the query (a photo of the part, or its manual
+// drawing), against a view sphere of templates (render.ViewSphere): paper 000's Algorithm 1 —
+// coarse directional chamfer costs of every (view, roll), the √n lowest as candidates, each voted
+// on by its nearest poses (by rotation, through FLANN), then the best refined at full size with
+// a finer roll. The part's box is the outer contour's when one is connected (and its region is the
+// silhouette the IoU is measured against), else the edges' bounding box.
+#include <map>
+#include <mutex>
+
+#include "part_shape.hpp"
+#include "pose_search.hpp"
+#include "stages.hpp"
+
+namespace vp::pose {
+
+namespace {
+
+PoseQuery query_of(const EdgeMap& edges, const Contour* contour) {
+  PoseQuery q;
+  q.size = edges.edges.size();
+  cv::Rect box;
+  for (int y = 0; y < edges.edges.rows; ++y) {
+    const uchar* e = edges.edges.ptr<uchar>(y);
+    const float* o = edges.orientation.ptr<float>(y);
+    for (int x = 0; x < edges.edges.cols; ++x) {
+      if (e[x] == 0) continue;
+      q.edges.points.emplace_back(static_cast<float>(x), static_cast<float>(y));
+      q.edges.orientations.push_back(o[x]);
+      box |= cv::Rect(x, y, 1, 1);
+    }
+  }
+  if (q.edges.size() == 0) throw Error("pose.Search: the query has no edges");
+  if (contour != nullptr) {
+    const detect::PartShape shape = detect::part_shape(edges, *contour);
+    q.mask = shape.mask;
+    box = cv::boundingRect(shape.mask);
+  }
+  q.box = box;
+  return q;
+}
+
+class Search final : public Stage {
+ public:
+  struct Settings {
+    SelectionMode mode = SelectionMode::voting;
+    int candidates = 0, voters = 8;
+    double lambda = 0.1;
+    int coarse_size = 64, fine_size = 128, refine = 3;
+    int channels = 30;
+    double truncation = 0.12;
+  };
+
+  static void declare(Contract& c) {
+    c.doc(
+        "Finds the viewpoint (theta, phi, psi) and rotation from which a part's mesh looks like the query, against "
+        "a view sphere of templates: coarse directional chamfer costs of every template, the sqrt(n) lowest as "
+        "candidates voted on by their nearest poses (paper 000, Algorithm 1 and Eq. 2), the best refined at full "
+        "size with a finer roll.");
+    c.input<EdgeMap>("edges", "The query's edges (edges.Canny)");
+    c.input<TemplateSet>("templates", "A view sphere: templates with rotations (render.ViewSphere)");
+    c.optional_input<Contour>("contour",
+                              "The query's outer contour (contour.RayCast): the part's box and silhouette; without "
+                              "it, the box of all edges");
+    c.output<PoseEstimate>("pose", "The viewpoint, rotation, cost, IoU and candidates");
+    c.choice("mode", &Settings::mode, SelectionMode::voting,
+             {{"voting", SelectionMode::voting}, {"argmin", SelectionMode::argmin}},
+             "voting: candidates voted on by their nearest poses (Algorithm 1); argmin: the lowest coarse costs");
+    c.param("candidates", &Settings::candidates, 0, "Candidates; 0: the square root of the number of templates")
+        .range(0, 100000);
+    c.param("voters", &Settings::voters, 8, "m: nearest poses voting on each candidate").range(0, 1000);
+    c.param("lambda", &Settings::lambda, 0.1, "Votes weigh e^(-lambda * degrees) by their distance").range(0, 100);
+    c.param("coarse_size", &Settings::coarse_size, 64, "The part's size in the coarse stage, pixels").range(16, 1024);
+    c.param("fine_size", &Settings::fine_size, 128, "The part's size in the fine stage, pixels").range(16, 2048);
+    c.param("refine", &Settings::refine, 3, "Best candidates refined at the fine size, with their nearest poses")
+        .range(1, 1000);
+    c.param("channels", &Settings::channels, 30, "Orientation channels of the chamfer fields").range(1, 180);
+    c.param("truncation", &Settings::truncation, 0.12, "The chamfer distance's cap, as a share of the part's size")
+        .range(0.01, 1);
+  }
+
+  void open(const Params& p) override {
+    const auto s = p.settings<Settings>();
+    settings_.selection = {s.mode, s.candidates, s.voters, s.lambda};
+    settings_.coarse_size = s.coarse_size;
+    settings_.fine_size = s.fine_size;
+    settings_.refine = s.refine;
+    settings_.channels = s.channels;
+    settings_.truncation = s.truncation;
+  }
+
+  void process(Context& ctx) override {
+    const EdgeMap& edges = ctx.in<EdgeMap>("edges");
+    if (std::string problem = edge_map_problem(edges); !problem.empty()) throw Error("pose.Search: " + problem);
+    const Contour* contour = ctx.has("contour") ? &ctx.in<Contour>("contour") : nullptr;
+    if (contour != nullptr) {
+      if (std::string problem = contour_problem(*contour); !problem.empty()) throw Error("pose.Search: " + problem);
+    }
+    const PoseTemplates& templates = prepared(ctx.in<TemplateSet>("templates"));
+    const PoseQuery query = query_of(edges, contour);
+    const PoseResult r = search_pose(query, templates, settings_);
+    ctx.out("pose", estimate_of(r, templates, query.size));
+  }
+
+ private:
+  // The view sphere is one payload for the whole run (a once-per-run stage's): prepared once.
+  const PoseTemplates& prepared(const TemplateSet& set) {
+    std::lock_guard lock(mutex_);
+    auto& slot = prepared_[&set];
+    if (!slot) slot = std::make_unique<PoseTemplates>(set);
+    return *slot;
+  }
+
+  PoseEstimate estimate_of(const PoseResult& r, const PoseTemplates& templates, cv::Size size) const {
+    const PoseTemplates::Entry& e = templates.entries().at(static_cast<std::size_t>(r.best.index));
+    PoseEstimate out;
+    out.template_name = e.name;
+    out.theta = r.best.viewpoint.theta;
+    out.phi = r.best.viewpoint.phi;
+    out.psi = r.best.viewpoint.psi;
+    for (int i = 0; i < 9; ++i) out.R[static_cast<std::size_t>(i)] = r.best.R(i / 3, i % 3);
+    out.cost = r.best.cost;
+    out.iou = r.iou;
+    out.mode = settings_.selection.mode == SelectionMode::voting ? "voting" : "argmin";
+    for (const Candidate& c : r.selection.candidates) {
+      const PoseTemplates::Entry& ce = templates.entries().at(static_cast<std::size_t>(c.index));
+      out.candidates.push_back({ce.name, ce.viewpoint.theta, ce.viewpoint.phi, ce.viewpoint.psi, c.cost, c.voted});
+    }
+    out.drawing = placed_lines(r.best, templates, size);
+    out.coarse_ms = r.coarse_ms;
+    out.fine_ms = r.fine_ms;
+    return out;
+  }
+
+  SearchSettings settings_;
+  std::mutex mutex_;
+  std::map<const TemplateSet*, std::unique_ptr<PoseTemplates>> prepared_;
+};
+
+}  // namespace
+
+void register_search(Registrar& r) { r.stage<Search>("pose.Search"); }
+
+}  // namespace vp::pose
