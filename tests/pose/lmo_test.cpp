@@ -5,7 +5,8 @@
 // centre: a crop off the optical axis sees the object along a tilted ray, so the truth is turned
 // by the rotation that takes that ray onto the optical axis. Prints the error distribution, the
 // share within 10°, 20° and 30° for voting and argmin, and the coarse rank of the template
-// nearest to the truth; asserts the floor measured when this was written (docs/pose.md).
+// nearest to the truth; asserts the floor measured when this was written (docs/pose.md): VP_LMO_FLOOR
+// cases within 30°, one under what was measured.
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
@@ -160,6 +161,8 @@ TEST(Lmo, RotationOfEachObjectFromItsCroppedPhoto) {
               cases.size(), 100 * share(&Case::error_voting, 10), 100 * share(&Case::error_voting, 20),
               100 * share(&Case::error_voting, 30), 100 * share(&Case::error_argmin, 10),
               100 * share(&Case::error_argmin, 20), 100 * share(&Case::error_argmin, 30), errors[errors.size() / 2]);
+  const auto within_30 = std::count_if(cases.begin(), cases.end(), [](const Case& c) { return c.error_voting <= 30; });
+  EXPECT_GE(within_30, VP_LMO_FLOOR) << "poses within 30° (voting), of " << cases.size();
 }
 
 }  // namespace
