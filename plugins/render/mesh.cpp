@@ -1,6 +1,10 @@
 #include "mesh.hpp"
+#include "ply_header.hpp"
+
+#include <Eigen/Eigenvalues>
 
 #include <vtkAlgorithm.h>
+#include <vtkPoints.h>
 #include <vtkCallbackCommand.h>
 #include <vtkCellData.h>
 #include <vtkCleanPolyData.h>
@@ -77,6 +81,9 @@ Mesh read_mesh(const std::string& path) {
   if (ext == ".obj") {
     surface = read_with<vtkOBJReader>(path);
   } else if (ext == ".ply") {
+    if (std::string problem = ply_header_problem(path); !problem.empty()) {
+      throw Error("cannot read mesh '" + path + "': malformed PLY header: " + problem);
+    }
     surface = read_with<vtkPLYReader>(path);
   } else if (ext == ".stl") {
     surface = read_with<vtkSTLReader>(path);
@@ -123,6 +130,21 @@ Mesh prepare_mesh(vtkSmartPointer<vtkPolyData> surface, std::string name) {
       0.5 * std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) + (b[5] - b[4]) * (b[5] - b[4]));
   if (!(mesh.radius > 0)) throw Error("the surface has no extent (all its vertices are one point)");
   return mesh;
+}
+
+double flatness(const Mesh& mesh) {
+  vtkPoints* points = mesh.triangles->GetPoints();
+  const vtkIdType n = points->GetNumberOfPoints();
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (vtkIdType i = 0; i < n; ++i) mean += Eigen::Vector3d(points->GetPoint(i));
+  mean /= static_cast<double>(n);
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+  for (vtkIdType i = 0; i < n; ++i) {
+    const Eigen::Vector3d d = Eigen::Vector3d(points->GetPoint(i)) - mean;
+    covariance += d * d.transpose();
+  }
+  const Eigen::Vector3d spreads = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(covariance).eigenvalues();
+  return spreads(2) > 0 ? std::sqrt(std::max(0.0, spreads(0)) / spreads(2)) : 0.0;
 }
 
 void write_obj(const Mesh& mesh, const std::string& path) {

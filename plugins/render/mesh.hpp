@@ -27,6 +27,10 @@ Mesh read_mesh(const std::string& path);
 // triangle with an area.
 Mesh prepare_mesh(vtkSmartPointer<vtkPolyData> surface, std::string name);
 
+// The mesh's thinnest spread over its widest (square roots of its points' covariance's smallest and
+// largest eigenvalues): 0 for a flat mesh, whose points all lie in one plane.
+double flatness(const Mesh& mesh);
+
 // Writes the mesh as OBJ (what the kit generator ships); throws naming the file on failure.
 void write_obj(const Mesh& mesh, const std::string& path);
 

@@ -124,6 +124,11 @@ class ViewSphere final : public Stage {
         s_.cache == "none" ? std::filesystem::path() : s_.cache == "auto" ? default_view_cache_dir() : std::filesystem::path(s_.cache);
     const std::filesystem::path file = dir.empty() ? dir : view_cache_file(dir, s_.mesh, key);
     Mesh mesh = read_mesh(s_.mesh);
+    if (flatness(mesh) < 1e-6) {
+      throw Error("render.ViewSphere: mesh '" + s_.mesh +
+                  "' is flat (all its points lie in one plane): seen edge-on it is a line, and views from either "
+                  "side are mirror images, so its view sphere cannot tell poses apart");
+    }
 
     std::optional<std::vector<LineTemplate>> views;
     std::string why;

@@ -9,3 +9,20 @@ add_executable(vp_pose_tests selection_test.cpp)
 target_link_libraries(vp_pose_tests PRIVATE vp_pose_core vp_render_core GTest::gtest GTest::gtest_main)
 vp_set_warnings(vp_pose_tests)
 gtest_discover_tests(vp_pose_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 30)
+
+# The search on rendered drawings at known viewpoints (renders: under xvfb-run).
+add_executable(vp_pose_render_tests search_test.cpp)
+target_link_libraries(vp_pose_render_tests PRIVATE vp_pose_core vp_render_core vp_edges_core GTest::gtest GTest::gtest_main)
+target_include_directories(vp_pose_render_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/render)
+vp_set_warnings(vp_pose_render_tests)
+vp_display_test(vp_pose_render_tests FIRST_SERVER 350 COMMAND $<TARGET_FILE:vp_pose_render_tests>)
+set_tests_properties(vp_pose_render_tests PROPERTIES LABELS "unit;render")
+if(VP_SANITIZE)
+  set_tests_properties(vp_pose_render_tests PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+endif()
+
+# estimate_pose.yaml through the CLI: the cache, and bad meshes and settings (renders: under xvfb-run).
+vp_test_executable(vp_pose_cli_tests SOURCES cli_test.cpp)
+add_dependencies(vp_pose_cli_tests vpipe_cli io edges contour render pose)
+vp_display_test(vp_pose_cli_tests FIRST_SERVER 360 COMMAND $<TARGET_FILE:vp_pose_cli_tests>)
+set_tests_properties(vp_pose_cli_tests PROPERTIES LABELS "cli;render" TIMEOUT 300)

@@ -1,0 +1,121 @@
+// pipelines/estimate_pose.yaml through the CLI: the view sphere is cached on disk and loaded by
+// the next run, rendered again when the mesh or a rendering setting changes; bad meshes and
+// settings fail with errors that name the file or parameter. Runs under xvfb-run.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "support/cli.hpp"
+
+namespace vp::test {
+namespace {
+
+const std::string kPipeline = std::string(VP_SOURCE_DIR) + "/pipelines/estimate_pose.yaml";
+
+// A box with a post on one end, as OBJ; `height` changes the mesh's bytes and shape.
+void write_part(const fs::path& file, double height) {
+  std::ofstream out(file);
+  const double boxes[2][6] = {{0, 0, 0, 3, 1, 1}, {2, 0, 1, 3, 1, 1 + height}};
+  int base = 0;
+  for (const auto& b : boxes) {
+    for (int i = 0; i < 8; ++i) out << "v " << b[(i & 1) ? 3 : 0] << ' ' << b[(i & 2) ? 4 : 1] << ' ' << b[(i & 4) ? 5 : 2] << '\n';
+    const int faces[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+    for (const auto& f : faces) out << "f " << base + f[0] + 1 << ' ' << base + f[1] + 1 << ' ' << base + f[2] + 1 << ' ' << base + f[3] + 1 << '\n';
+    base += 8;
+  }
+}
+
+// One query: a dark rectangle on white, so that the run has an item with edges.
+void write_query(const fs::path& dir) {
+  fs::create_directories(dir);
+  cv::Mat image(160, 160, CV_8UC3, cv::Scalar(255, 255, 255));
+  cv::rectangle(image, {30, 60}, {130, 100}, cv::Scalar(0, 0, 0), 2);
+  cv::imwrite((dir / "query.png").string(), image);
+}
+
+class EstimatePose : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (std::getenv("DISPLAY") == nullptr) {
+      if (std::getenv("CI") != nullptr) FAIL() << "CI needs an X server (run under xvfb-run -a)";
+      GTEST_SKIP() << "no X server: run under xvfb-run -a";
+    }
+    write_query(scratch_ / "in");
+    write_part(scratch_ / "part.obj", 1.0);
+  }
+
+  Result run(const std::vector<std::string>& extra) {
+    std::vector<std::string> args = {"run", kPipeline, "-i", (scratch_ / "in").string(), "-o",
+                                     (scratch_ / "out").string(), "--set", "views=12", "--set", "rolls=4"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    return vpipe(args, "XDG_CACHE_HOME=" + quote((scratch_ / "cache").string()));
+  }
+
+  Scratch scratch_;
+};
+
+TEST_F(EstimatePose, SecondRunLoadsTheCacheAndChangesRenderAgain) {
+  const std::string mesh = "mesh=" + (scratch_ / "part.obj").string();
+  Result first = run({"--set", mesh});
+  ASSERT_EQ(first.exit_code, 0) << first.err;
+  EXPECT_NE(first.err.find("rendered 12 of 12 views"), std::string::npos) << first.err;
+  EXPECT_TRUE(fs::exists(scratch_ / "out/results.jsonl"));
+
+  Result second = run({"--set", mesh});
+  ASSERT_EQ(second.exit_code, 0) << second.err;
+  EXPECT_NE(second.err.find("from the cache"), std::string::npos) << second.err;
+  EXPECT_EQ(second.err.find("rendered"), std::string::npos) << second.err;
+
+  Result other_setting = run({"--set", mesh, "--set", "views=13"});
+  ASSERT_EQ(other_setting.exit_code, 0) << other_setting.err;
+  EXPECT_NE(other_setting.err.find("rendered 13 of 13 views"), std::string::npos) << other_setting.err;
+
+  write_part(scratch_ / "part.obj", 1.5);  // same name, other bytes
+  Result other_mesh = run({"--set", mesh});
+  ASSERT_EQ(other_mesh.exit_code, 0) << other_mesh.err;
+  EXPECT_NE(other_mesh.err.find("rendered 12 of 12 views"), std::string::npos) << other_mesh.err;
+}
+
+TEST_F(EstimatePose, MeshThatDoesNotParseIsNamed) {
+  std::ofstream(scratch_ / "broken.ply") << "ply\nformat ascii 1.0\nelement vertex 3\nend_header\n1 2\n";
+  Result r = run({"--set", "mesh=" + (scratch_ / "broken.ply").string()});
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.err.find("broken.ply"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(scratch_ / "out/results.jsonl"));
+}
+
+TEST_F(EstimatePose, FlatMeshIsRefused) {
+  std::ofstream(scratch_ / "flat.obj") << "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n";
+  Result r = run({"--set", "mesh=" + (scratch_ / "flat.obj").string()});
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.err.find("flat.obj"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("flat"), std::string::npos) << r.err;
+}
+
+TEST_F(EstimatePose, EmptyZoneIsRefusedBeforeRendering) {
+  Result r = run({"--set", "mesh=" + (scratch_ / "part.obj").string(), "--set", "phi_min=60", "--set", "phi_max=20"});
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.err.find("phi_min"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("rendered"), std::string::npos) << r.err;
+}
+
+TEST_F(EstimatePose, CameraInsideTheMeshIsRefused) {
+  const fs::path pipeline = scratch_ / "inside.yaml";
+  std::ifstream in(kPipeline);
+  std::string text((std::istreambuf_iterator<char>(in)), {});
+  const std::string anchor = "rolls: \"${rolls}\",";
+  text.replace(text.find(anchor), anchor.size(), anchor + " distance: 0.5,");
+  std::ofstream(pipeline) << text;
+  Result r = vpipe({"run", pipeline.string(), "-i", (scratch_ / "in").string(), "-o", (scratch_ / "out").string(),
+                    "--set", "mesh=" + (scratch_ / "part.obj").string(), "--set", "views=4"},
+                   "XDG_CACHE_HOME=" + quote((scratch_ / "cache").string()));
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.err.find("inside the bounding sphere"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("distance"), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace vp::test

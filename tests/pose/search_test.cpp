@@ -1,0 +1,128 @@
+// The pose search on rendered drawings of a mesh at known viewpoints: a viewpoint of the view
+// sphere is recovered as its own template, and one between the sphere's samples within the
+// sampling's spacing. The query is drawn at another size and framing than the templates, and its
+// edges come from Canny on the drawing, as a pipeline's would. Runs under xvfb-run.
+#include <gtest/gtest.h>
+#include <vtkAppendPolyData.h>
+#include <vtkConeSource.h>
+#include <vtkCubeSource.h>
+#include <vtkNew.h>
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <random>
+
+#include "canny.hpp"
+#include "pose_search.hpp"
+#include "render_fixture.hpp"
+#include "view_templates.hpp"
+
+namespace vp::pose {
+namespace {
+
+// A part with no symmetry: an L of two blocks with a cone on one arm (a symmetric part has poses
+// that look alike, which no search can tell apart).
+render::Mesh asymmetric_part() {
+  vtkNew<vtkAppendPolyData> parts;
+  vtkNew<vtkCubeSource> long_arm, short_arm;
+  long_arm->SetBounds(0, 4, 0, 1, 0, 1);
+  short_arm->SetBounds(0, 1, 1, 2.5, 0, 1);
+  vtkNew<vtkConeSource> cone;
+  cone->SetCenter(3, 0.5, 1.6);
+  cone->SetDirection(0, 0, 1);
+  cone->SetHeight(1.2);
+  cone->SetRadius(0.45);
+  cone->SetResolution(24);
+  for (vtkAlgorithm* a : std::initializer_list<vtkAlgorithm*>{long_arm, short_arm, cone}) {
+    a->Update();
+    parts->AddInputConnection(a->GetOutputPort());
+  }
+  parts->Update();
+  return render::prepare_mesh(parts->GetOutput(), "asymmetric");
+}
+
+class PoseSearch : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    VP_RENDERER_OR_SKIP(r);
+    renderer_ = std::move(r);
+    mesh_ = asymmetric_part();
+    sphere_.views = 120;
+    sphere_.rolls = 24;
+    TemplateSet set;
+    set.templates = render::with_rolls(render::render_views(*renderer_, mesh_, sphere_), sphere_.rolls);
+    templates_ = std::make_unique<PoseTemplates>(set);
+  }
+
+  // The mesh drawn from `v` at 300 px, nearer than the templates (another size and perspective).
+  PoseQuery drawn_query(const render::Viewpoint& v, Rotation* truth) {
+    render::ViewSphereSettings q = sphere_;
+    q.size = 300;
+    q.distance = 3 * mesh_.radius;
+    const render::Camera camera = render::view_camera(mesh_, v, q);
+    *truth = camera.R;
+    const render::RenderedView view = renderer_->render(mesh_, camera, nullptr);
+    const cv::Mat drawing = render::line_drawing(view, {.crease_degrees = 30, .depth_jump = 0.02, .line_width = 2});
+    const edges::CannyResult e = edges::canny_edges(drawing, {});
+    PoseQuery out;
+    out.size = drawing.size();
+    for (int y = 0; y < drawing.rows; ++y) {
+      for (int x = 0; x < drawing.cols; ++x) {
+        if (e.map.edges.at<uchar>(y, x) == 0) continue;
+        out.edges.points.emplace_back(static_cast<float>(x), static_cast<float>(y));
+        out.edges.orientations.push_back(e.map.orientation.at<float>(y, x));
+      }
+    }
+    out.box = cv::boundingRect(view.mask);
+    out.mask = view.mask;
+    return out;
+  }
+
+  std::unique_ptr<render::OffscreenRenderer> renderer_;
+  render::Mesh mesh_;
+  render::ViewSphereSettings sphere_;
+  std::unique_ptr<PoseTemplates> templates_;
+};
+
+// Viewpoints of the sphere itself come back as their own templates (the roll refined by at most
+// a quarter step, which the sampling cannot see), with the silhouettes overlapping.
+TEST_F(PoseSearch, AViewpointOfTheSphereIsRecoveredAsItself) {
+  int recovered = 0;
+  const int tries = 8;
+  for (int k = 0; k < tries; ++k) {
+    const int index = (k * 389) % static_cast<int>(templates_->entries().size());
+    const Viewpoint& v = templates_->entries()[static_cast<std::size_t>(index)].viewpoint;
+    Rotation truth;
+    const PoseQuery query = drawn_query({v.theta, v.phi, v.psi}, &truth);
+    const PoseResult r = search_pose(query, *templates_, {});
+    if (geodesic_degrees(r.best.R, truth) > templates_->roll_step() / 4 + 0.5) continue;
+    ++recovered;
+    EXPECT_GT(r.iou, 0.85) << "viewpoint " << v.theta << ", " << v.phi << ", " << v.psi;
+  }
+  EXPECT_GE(recovered, tries - 1) << "of " << tries << " viewpoints of the sphere";
+}
+
+// Viewpoints between the samples come back within the sampling's spacing (the median angle
+// between a pose and its nearest other pose on the sphere) — 5 of 8 when this was written: an L of
+// blocks seen nearly edge-on, or from the side that mirrors another view's outline, has look-alike
+// poses far from the truth (docs/pose.md).
+TEST_F(PoseSearch, AViewpointBetweenTheSamplesIsFoundWithinTheSpacing) {
+  std::vector<double> gaps;
+  for (const Rotation& R : templates_->rotations()) gaps.push_back(templates_->index().nearest(R, 2).back().degrees);
+  std::nth_element(gaps.begin(), gaps.begin() + static_cast<long>(gaps.size() / 2), gaps.end());
+  const double spacing = gaps[gaps.size() / 2];
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> theta(0, 360), height(-1, 1), psi(0, 360);
+  int within = 0;
+  const int tries = 8;
+  for (int k = 0; k < tries; ++k) {
+    const render::Viewpoint v{theta(rng), std::asin(height(rng)) * 180 / M_PI, psi(rng)};
+    Rotation truth;
+    const PoseResult r = search_pose(drawn_query(v, &truth), *templates_, {});
+    if (geodesic_degrees(r.best.R, truth) <= spacing) ++within;
+  }
+  EXPECT_GE(within, 5) << "of " << tries << " viewpoints within " << spacing << "°";
+}
+
+}  // namespace
+}  // namespace vp::pose
