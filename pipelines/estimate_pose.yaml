@@ -2,7 +2,8 @@ vpipe: 1
 name: estimate_pose
 doc: >
   The viewpoint from which a part looks like each query image (paper 000, section IV, Algorithm 1):
-  --input a folder of photos or manual drawings of one part (each cropped about the part);
+  --input a folder of photos or manual drawings of one part, each cropped about the part with a
+  margin of about a tenth of its size (--set box=contour to find the part by its outer contour);
   --set mesh=FILE its mesh (OBJ, PLY, STL). The mesh's view sphere is rendered once per run as line
   drawings (cached on disk for the next run), each view turned by in-plane rolls; every query's
   edges are matched against all of them by directional chamfer at a reduced size, the sqrt(n)
@@ -21,6 +22,9 @@ variables:
   theta_max: {default: 360, doc: "Azimuth range, degrees"}
   phi_min: {default: -90, doc: "Elevation range, degrees (the paper's robot: 30..90)"}
   phi_max: {default: 90, doc: "Elevation range, degrees"}
+  box: {default: image, doc: "Where the part is: contour (its outer contour: drawings, plain backgrounds), edges, or image (a crop about the part, less inset)"}
+  inset: {default: 0.1, doc: "With box=image: the margin about the part on each side, as a share of the image's larger side"}
+  size: {default: 160, doc: "Queries are scaled to this width first, pixels (small crops have too few edge pixels)"}
   mode: {default: voting, doc: "voting (candidates + voting, Algorithm 1) or argmin (the lowest coarse cost)"}
 
 source:
@@ -32,9 +36,13 @@ stages:
     type: render.ViewSphere
     params: {mesh: "${mesh}", up: "${up}", views: "${views}", rolls: "${rolls}", theta_min: "${theta_min}",
              theta_max: "${theta_max}", phi_min: "${phi_min}", phi_max: "${phi_max}"}
+  - id: scaled
+    type: image.Resize
+    in: {image: source.image}
+    params: {width: "${size}", interpolation: linear}
   - id: edges
     type: edges.Canny
-    in: {image: source.image}
+    in: {image: scaled.image}
     params: {sigma: 1.0, low: 20, high: 60, colour: true}
   - id: contour
     type: contour.RayCast
@@ -42,10 +50,10 @@ stages:
   - id: pose
     type: pose.Search
     in: {edges: edges.edges, contour: contour.contour, templates: sphere.templates}
-    params: {mode: "${mode}"}
+    params: {mode: "${mode}", box: "${box}", inset: "${inset}"}
   - id: overlay
     type: pose.Draw
-    in: {image: source.image, pose: pose.pose}
+    in: {image: scaled.image, pose: pose.pose}
 
 sinks:
   - type: io.JsonLines

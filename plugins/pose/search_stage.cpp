@@ -21,7 +21,9 @@ namespace vp::pose {
 
 namespace {
 
-PoseQuery query_of(const EdgeMap& edges, const Contour* contour) {
+enum class BoxSource { contour, edges, image };
+
+PoseQuery query_of(const EdgeMap& edges, const Contour* contour, BoxSource source, double inset) {
   PoseQuery q;
   q.size = edges.edges.size();
   cv::Rect box;
@@ -36,12 +38,17 @@ PoseQuery query_of(const EdgeMap& edges, const Contour* contour) {
     }
   }
   if (q.edges.size() == 0) throw Error("pose.Search: the query has no edges");
-  if (contour != nullptr) {
+  if (source == BoxSource::contour && contour != nullptr) {
     const detect::PartShape shape = detect::part_shape(edges, *contour);
     q.mask = shape.mask;
     box = cv::boundingRect(shape.mask);
   }
   q.box = box;
+  if (source == BoxSource::image) {
+    const double margin = inset * std::max(q.size.width, q.size.height);
+    q.box = cv::Rect2d(margin, margin, q.size.width - 2 * margin, q.size.height - 2 * margin);
+    if (q.box.width < 1 || q.box.height < 1) throw Error("pose.Search: the inset leaves no box in the image");
+  }
   return q;
 }
 
@@ -54,6 +61,8 @@ class Search final : public Stage {
     int coarse_size = 64, fine_size = 128, refine = 3;
     int channels = 30;
     double truncation = 0.12;
+    BoxSource box = BoxSource::contour;
+    double inset = 0;
   };
 
   static void declare(Contract& c) {
@@ -79,6 +88,13 @@ class Search final : public Stage {
     c.param("fine_size", &Settings::fine_size, 128, "The part's size in the fine stage, pixels").range(16, 2048);
     c.param("refine", &Settings::refine, 3, "Best candidates refined at the fine size, with their nearest poses")
         .range(1, 1000);
+    c.choice("box", &Settings::box, BoxSource::contour,
+             {{"contour", BoxSource::contour}, {"edges", BoxSource::edges}, {"image", BoxSource::image}},
+             "Where the part is: the outer contour's region (also the silhouette for the IoU; the edges' box when no "
+             "contour is connected), the box of all edges, or the image less `inset` (a crop about the part)");
+    c.param("inset", &Settings::inset, 0.0,
+            "With box: image, the margin about the part on each side, as a share of the image's larger side")
+        .range(0, 0.45);
     c.param("channels", &Settings::channels, 30, "Orientation channels of the chamfer fields").range(1, 180);
     c.param("truncation", &Settings::truncation, 0.12, "The chamfer distance's cap, as a share of the part's size")
         .range(0.01, 1);
@@ -92,6 +108,8 @@ class Search final : public Stage {
     settings_.refine = s.refine;
     settings_.channels = s.channels;
     settings_.truncation = s.truncation;
+    box_ = s.box;
+    inset_ = s.inset;
   }
 
   void process(Context& ctx) override {
@@ -102,7 +120,7 @@ class Search final : public Stage {
       if (std::string problem = contour_problem(*contour); !problem.empty()) throw Error("pose.Search: " + problem);
     }
     const PoseTemplates& templates = prepared(ctx.in<TemplateSet>("templates"));
-    const PoseQuery query = query_of(edges, contour);
+    const PoseQuery query = query_of(edges, contour, box_, inset_);
     const PoseResult r = search_pose(query, templates, settings_);
     ctx.out("pose", estimate_of(r, templates, query.size));
   }
@@ -138,6 +156,8 @@ class Search final : public Stage {
   }
 
   SearchSettings settings_;
+  BoxSource box_ = BoxSource::contour;
+  double inset_ = 0;
   std::mutex mutex_;
   std::map<const TemplateSet*, std::unique_ptr<PoseTemplates>> prepared_;
 };
