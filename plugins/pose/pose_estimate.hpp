@@ -63,11 +63,11 @@ inline void to_json(const PoseEstimate& p, JsonWriter& out) {
 }
 
 struct RelativePose {
-  std::array<double, 9> R{};        // R1ᵀ·R2: part 2's model frame in part 1's (row-major)
-  double angle = 0;                 // of that rotation, degrees
-  std::array<double, 3> axis{};     // its unit axis, in part 1's model frame
+  std::array<double, 9> R{};            // R1ᵀ·R2: part 2's model frame in part 1's (row-major)
+  double angle = 0;                     // of that rotation, degrees
+  std::array<double, 3> axis{};         // its unit axis, in part 1's model frame
   std::array<double, 3> differences{};  // the paper's (θ1 − θ2, φ1 − φ2, ψ1 − ψ2), each in (−180, 180]
-  bool differences_exact = false;   // whether the differences are that rotation (same φ and ψ: a turn about the up axis)
+  bool differences_exact = false;  // whether the differences are that rotation (same φ and ψ: a turn about the up axis)
   std::string note;
 };
 

@@ -26,9 +26,7 @@ float folded(double angle) {
   return static_cast<float>(a >= M_PI ? 0.0 : a);
 }
 
-Rotation rotation_of(const std::array<double, 9>& r) {
-  return Eigen::Matrix<double, 3, 3, Eigen::RowMajor>(r.data());
-}
+Rotation rotation_of(const std::array<double, 9>& r) { return Eigen::Matrix<double, 3, 3, Eigen::RowMajor>(r.data()); }
 
 cv::Rect2d bounds(const std::vector<cv::Point2f>& points) {
   if (points.empty()) return {};
@@ -113,7 +111,9 @@ struct Placed {
 // lowers the cost is taken; the steps halve when none does.
 Placed align(const OrientedPoints& points, const cv::Matx33d& start, const ShapeFrame& frame, const cv::Point2d centre,
              double shift_step, int halvings) {
-  auto cost_of = [&](const cv::Matx33d& A) { return detect::directional_cost(points, frame.from_image() * A, 0, frame); };
+  auto cost_of = [&](const cv::Matx33d& A) {
+    return detect::directional_cost(points, frame.from_image() * A, 0, frame);
+  };
   Placed best{cost_of(start), start};
   double scale_step = 0.06;
   for (int level = 0; level <= halvings; ++level, shift_step /= 2, scale_step /= 2) {
@@ -201,8 +201,8 @@ PoseResult search_pose(const PoseQuery& query, const PoseTemplates& templates, c
   std::vector<int> chosen;
   for (int c = 0; c < std::min<int>(s.refine, static_cast<int>(out.selection.candidates.size())); ++c) {
     const int index = out.selection.candidates[static_cast<std::size_t>(c)].index;
-    for (const Neighbour& nb : templates.index().nearest(templates.rotations()[static_cast<std::size_t>(index)],
-                                                         s.refine_voters + 1)) {
+    for (const Neighbour& nb :
+         templates.index().nearest(templates.rotations()[static_cast<std::size_t>(index)], s.refine_voters + 1)) {
       if (std::find(chosen.begin(), chosen.end(), nb.index) == chosen.end()) chosen.push_back(nb.index);
     }
   }

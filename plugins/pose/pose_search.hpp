@@ -39,9 +39,9 @@ struct SearchSettings {
   int channels = 30;
   double truncation = 0.12;  // τ as a share of the box's larger side
   double direction_cost = 0.5;
-  int refine = 3;        // candidates refined at the fine size (with their nearest poses)
-  int refine_voters = 4; // of each, this many nearest poses refined too
-  int roll_halvings = 2; // ψ refined to the sphere's roll step / 2^(halvings + 1)
+  int refine = 3;         // candidates refined at the fine size (with their nearest poses)
+  int refine_voters = 4;  // of each, this many nearest poses refined too
+  int roll_halvings = 2;  // ψ refined to the sphere's roll step / 2^(halvings + 1)
   SelectionSettings selection;
 };
 
@@ -57,8 +57,8 @@ class PoseTemplates {
     std::vector<LineSegment> segments;
     OrientedPoints points;  // sampled every pixel along the segments
     std::vector<cv::Point2f> silhouette;
-    cv::Rect2d box;       // of the silhouette (of the lines where there is none)
-    cv::Point2f centre;   // the principal point: the template's image centre
+    cv::Rect2d box;      // of the silhouette (of the lines where there is none)
+    cv::Point2f centre;  // the principal point: the template's image centre
     Rotation R;
     Viewpoint viewpoint;
     std::string name;
@@ -79,17 +79,17 @@ class PoseTemplates {
 struct PoseFit {
   int index = -1;
   double cost = 1;
-  double extra_roll = 0;       // degrees added to the template's ψ by refinement
-  cv::Matx33d to_query;        // the (rolled) template's pixels onto the query's
+  double extra_roll = 0;  // degrees added to the template's ψ by refinement
+  cv::Matx33d to_query;   // the (rolled) template's pixels onto the query's
   Rotation R = Rotation::Identity();
-  Viewpoint viewpoint;         // with the refined ψ
+  Viewpoint viewpoint;  // with the refined ψ
 };
 
 struct PoseResult {
   PoseFit best;
   std::vector<double> coarse;  // every template's coarse cost
   Selection selection;
-  double iou = -1;             // of the best fit's silhouette with the query's mask; -1 without a mask
+  double iou = -1;  // of the best fit's silhouette with the query's mask; -1 without a mask
   double coarse_ms = 0, fine_ms = 0;
 };
 

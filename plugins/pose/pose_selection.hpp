@@ -20,9 +20,9 @@ enum class SelectionMode { voting, argmin };
 
 struct SelectionSettings {
   SelectionMode mode = SelectionMode::voting;
-  int candidates = 0;    // 0: ⌈√n⌉
-  int voters = 8;        // m
-  double lambda = 0.1;   // per degree: a neighbour 10° away weighs e^(-1)
+  int candidates = 0;   // 0: ⌈√n⌉
+  int voters = 8;       // m
+  double lambda = 0.1;  // per degree: a neighbour 10° away weighs e^(-1)
 };
 
 struct Candidate {

@@ -4,7 +4,6 @@
 #include <Eigen/Eigenvalues>
 
 #include <vtkAlgorithm.h>
-#include <vtkPoints.h>
 #include <vtkCallbackCommand.h>
 #include <vtkCellData.h>
 #include <vtkCleanPolyData.h>
@@ -14,6 +13,7 @@
 #include <vtkOBJReader.h>
 #include <vtkOBJWriter.h>
 #include <vtkPLYReader.h>
+#include <vtkPoints.h>
 #include <vtkPolyDataNormals.h>
 #include <vtkSTLReader.h>
 #include <vtkTriangleFilter.h>

@@ -11,8 +11,8 @@ namespace vp::render {
 namespace {
 
 bool is_scalar_type(const std::string& t) {
-  static const std::set<std::string> kTypes = {"char",  "uchar",  "short",  "ushort",  "int",   "uint",
-                                               "float", "double", "int8",   "uint8",   "int16", "uint16",
+  static const std::set<std::string> kTypes = {"char",  "uchar",  "short",   "ushort", "int",   "uint",
+                                               "float", "double", "int8",    "uint8",  "int16", "uint16",
                                                "int32", "uint32", "float32", "float64"};
   return kTypes.count(t) != 0;
 }

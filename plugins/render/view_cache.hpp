@@ -23,7 +23,8 @@ std::filesystem::path view_cache_file(const std::filesystem::path& dir, const st
 // $HOME/.cache/vpipe/view_spheres, else "" (no cache).
 std::filesystem::path default_view_cache_dir();
 
-void write_view_cache(const std::filesystem::path& file, const std::string& key, const std::vector<LineTemplate>& views);
+void write_view_cache(const std::filesystem::path& file, const std::string& key,
+                      const std::vector<LineTemplate>& views);
 
 // The views in `file` when it holds `key`; otherwise nothing, and `*why` says why (missing,
 // another key, malformed).

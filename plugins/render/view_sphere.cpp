@@ -51,14 +51,15 @@ std::vector<Viewpoint> fibonacci(const SphereZone& z, int count) {
     const double share = std::fmod(i * golden, 1.0);
     // A partial turn maps the unit share onto the zone's azimuths; the ends of a full turn are one.
     const double theta = z.theta_min + share * (z.theta_max - z.theta_min);
-    out.push_back({full_turn ? std::fmod(theta + 360, 360) : theta, degrees(std::asin(std::clamp(height, -1.0, 1.0))), 0});
+    out.push_back(
+        {full_turn ? std::fmod(theta + 360, 360) : theta, degrees(std::asin(std::clamp(height, -1.0, 1.0))), 0});
   }
   return out;
 }
 
 std::vector<Viewpoint> icosahedral(const SphereZone& zone, int subdivisions) {
   const double g = (1 + std::sqrt(5.0)) / 2;
-  std::vector<Eigen::Vector3d> vertices = {{-1, g, 0}, {1, g, 0},  {-1, -g, 0}, {1, -g, 0}, {0, -1, g}, {0, 1, g},
+  std::vector<Eigen::Vector3d> vertices = {{-1, g, 0},  {1, g, 0},  {-1, -g, 0}, {1, -g, 0}, {0, -1, g},  {0, 1, g},
                                            {0, -1, -g}, {0, 1, -g}, {g, 0, -1},  {g, 0, 1},  {-g, 0, -1}, {-g, 0, 1}};
   for (auto& v : vertices) v.normalize();
   std::vector<std::array<int, 3>> faces = {{0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11},
@@ -106,11 +107,12 @@ std::vector<Viewpoint> sample_sphere(const SphereZone& zone, int count, SphereSa
   if (sampling == SphereSampling::icosahedral && (count < 0 || count > 7)) {
     throw Error("view sphere: icosahedral subdivisions must be 0..7 (got " + std::to_string(count) + ")");
   }
-  std::vector<Viewpoint> out = sampling == SphereSampling::fibonacci ? fibonacci(zone, count) : icosahedral(zone, count);
+  std::vector<Viewpoint> out =
+      sampling == SphereSampling::fibonacci ? fibonacci(zone, count) : icosahedral(zone, count);
   if (out.empty()) {
-    throw Error("view sphere: no viewpoint of the icosahedron lies in the zone theta " + std::to_string(zone.theta_min) +
-                ".." + std::to_string(zone.theta_max) + ", phi " + std::to_string(zone.phi_min) + ".." +
-                std::to_string(zone.phi_max) + " (widen it, or subdivide more)");
+    throw Error("view sphere: no viewpoint of the icosahedron lies in the zone theta " +
+                std::to_string(zone.theta_min) + ".." + std::to_string(zone.theta_max) + ", phi " +
+                std::to_string(zone.phi_min) + ".." + std::to_string(zone.phi_max) + " (widen it, or subdivide more)");
   }
   return out;
 }

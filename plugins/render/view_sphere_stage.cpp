@@ -53,37 +53,29 @@ class ViewSphere final : public Stage {
     c.param("views", &Settings::views, 90,
             "Fibonacci: the number of viewpoints; icosahedral: subdivisions of the icosahedron (0..7)")
         .range(0, 100000);
-    c.choice("sampling", &Settings::sampling, SphereSampling::fibonacci,
-             {{"fibonacci", SphereSampling::fibonacci}, {"icosahedral", SphereSampling::icosahedral}},
-             "How viewpoints are spread: a Fibonacci lattice of `views` points, or a subdivided icosahedron's vertices");
-    c.param("theta_min", &Settings::theta_min, 0.0,
-            "Smallest azimuth about the mesh's up axis, degrees")
+    c.choice(
+        "sampling", &Settings::sampling, SphereSampling::fibonacci,
+        {{"fibonacci", SphereSampling::fibonacci}, {"icosahedral", SphereSampling::icosahedral}},
+        "How viewpoints are spread: a Fibonacci lattice of `views` points, or a subdivided icosahedron's vertices");
+    c.param("theta_min", &Settings::theta_min, 0.0, "Smallest azimuth about the mesh's up axis, degrees")
         .range(-360, 360);
-    c.param("theta_max", &Settings::theta_max, 360.0,
-            "Largest azimuth, degrees (at most theta_min + 360)")
+    c.param("theta_max", &Settings::theta_max, 360.0, "Largest azimuth, degrees (at most theta_min + 360)")
         .range(-360, 720);
-    c.param("phi_min", &Settings::phi_min, -90.0,
-            "Smallest elevation above the mesh's horizontal plane, degrees")
+    c.param("phi_min", &Settings::phi_min, -90.0, "Smallest elevation above the mesh's horizontal plane, degrees")
         .range(-90, 90);
-    c.param("phi_max", &Settings::phi_max, 90.0,
-            "Largest elevation, degrees (the paper: 30..90 with azimuths 0..180)")
+    c.param("phi_max", &Settings::phi_max, 90.0, "Largest elevation, degrees (the paper: 30..90 with azimuths 0..180)")
         .range(-90, 90);
-    c.param("rolls", &Settings::rolls, 36,
-            "In-plane rotations ψ per viewpoint, evenly over the turn (36: every 10°)")
+    c.param("rolls", &Settings::rolls, 36, "In-plane rotations ψ per viewpoint, evenly over the turn (36: every 10°)")
         .range(1, 3600);
     c.choice("up", &Settings::up, UpAxis::z, {{"z", UpAxis::z}, {"y", UpAxis::y}},
              "The mesh's up axis: z (CAD) or y (ShapeNet, most OBJ exports)");
-    c.param("size", &Settings::size, 200, "Side of the square views, pixels")
-        .range(16, 4096);
+    c.param("size", &Settings::size, 200, "Side of the square views, pixels").range(16, 4096);
     c.param("distance", &Settings::distance, 0.0,
             "Camera distance from the mesh's centre, model units; 0: three bounding radii")
         .range(0, 1e12);
-    c.param("focal", &Settings::focal, 0.0,
-            "Focal length, pixels; 0: the bounding sphere fills `fill` of the side")
+    c.param("focal", &Settings::focal, 0.0, "Focal length, pixels; 0: the bounding sphere fills `fill` of the side")
         .range(0, 1e9);
-    c.param("fill", &Settings::fill, 0.8,
-            "With focal 0: the bounding sphere's diameter over the side")
-        .range(0.05, 1);
+    c.param("fill", &Settings::fill, 0.8, "With focal 0: the bounding sphere's diameter over the side").range(0.05, 1);
     c.param("crease_angle", &Settings::crease_angle, 30.0, "A normal turning more than this is a line, degrees")
         .range(1, 179);
     c.param("depth_jump", &Settings::depth_jump, 0.02, "A depth step over this fraction of the depth is a line")
@@ -95,8 +87,7 @@ class ViewSphere final : public Stage {
       try {
         sample_sphere({s.theta_min, s.theta_max, s.phi_min, s.phi_max}, s.views, s.sampling);
       } catch (const Error& e) {
-        return {s.phi_min > s.phi_max || s.sampling == SphereSampling::icosahedral ? "phi_min" : "theta_min",
-                e.what()};
+        return {s.phi_min > s.phi_max || s.sampling == SphereSampling::icosahedral ? "phi_min" : "theta_min", e.what()};
       }
       return {};
     });
@@ -120,8 +111,9 @@ class ViewSphere final : public Stage {
   void process(Context& ctx) override {
     const std::string bytes = read_bytes(s_.mesh);
     const std::string key = view_cache_key(bytes, sphere_.fingerprint());
-    const std::filesystem::path dir =
-        s_.cache == "none" ? std::filesystem::path() : s_.cache == "auto" ? default_view_cache_dir() : std::filesystem::path(s_.cache);
+    const std::filesystem::path dir = s_.cache == "none"   ? std::filesystem::path()
+                                      : s_.cache == "auto" ? default_view_cache_dir()
+                                                           : std::filesystem::path(s_.cache);
     const std::filesystem::path file = dir.empty() ? dir : view_cache_file(dir, s_.mesh, key);
     Mesh mesh = read_mesh(s_.mesh);
     if (flatness(mesh) < 1e-6) {

@@ -39,11 +39,11 @@ std::vector<cv::Point2f> silhouette_outline(const cv::Mat& mask) {
 std::string ViewSphereSettings::fingerprint() const {
   std::ostringstream out;
   out.precision(17);
-  out << "zone " << zone.theta_min << ' ' << zone.theta_max << ' ' << zone.phi_min << ' ' << zone.phi_max
-      << " views " << views << " sampling " << static_cast<int>(sampling) << " size " << size << " distance "
-      << distance << " focal " << focal << " fill " << fill << " up " << static_cast<int>(up) << " crease "
-      << style.crease_degrees << " jump " << style.depth_jump << " width " << style.line_width << " fit "
-      << fit.min_length << ' ' << fit.max_gap << ' ' << fit.tolerance;
+  out << "zone " << zone.theta_min << ' ' << zone.theta_max << ' ' << zone.phi_min << ' ' << zone.phi_max << " views "
+      << views << " sampling " << static_cast<int>(sampling) << " size " << size << " distance " << distance
+      << " focal " << focal << " fill " << fill << " up " << static_cast<int>(up) << " crease " << style.crease_degrees
+      << " jump " << style.depth_jump << " width " << style.line_width << " fit " << fit.min_length << ' '
+      << fit.max_gap << ' ' << fit.tolerance;
   return out.str();  // rolls are applied after loading: not part of what is rendered
 }
 

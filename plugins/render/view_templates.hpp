@@ -22,10 +22,10 @@ struct ViewSphereSettings {
   SphereZone zone;
   int views = 90;  // Fibonacci: the count; icosahedral: the subdivisions
   SphereSampling sampling = SphereSampling::fibonacci;
-  int rolls = 36;         // in-plane rotations ψ per view, evenly over the turn
-  int size = 200;         // the square views' side, pixels
-  double distance = 0;    // from the centre, model units; 0: three bounding radii
-  double focal = 0;       // pixels; 0: the bounding sphere fills `fill` of the side
+  int rolls = 36;       // in-plane rotations ψ per view, evenly over the turn
+  int size = 200;       // the square views' side, pixels
+  double distance = 0;  // from the centre, model units; 0: three bounding radii
+  double focal = 0;     // pixels; 0: the bounding sphere fills `fill` of the side
   double fill = 0.8;
   UpAxis up = UpAxis::z;
   LineStyle style{.crease_degrees = 30, .depth_jump = 0.02, .line_width = 1};

@@ -21,9 +21,12 @@ void write_part(const fs::path& file, double height) {
   const double boxes[2][6] = {{0, 0, 0, 3, 1, 1}, {2, 0, 1, 3, 1, 1 + height}};
   int base = 0;
   for (const auto& b : boxes) {
-    for (int i = 0; i < 8; ++i) out << "v " << b[(i & 1) ? 3 : 0] << ' ' << b[(i & 2) ? 4 : 1] << ' ' << b[(i & 4) ? 5 : 2] << '\n';
+    for (int i = 0; i < 8; ++i)
+      out << "v " << b[(i & 1) ? 3 : 0] << ' ' << b[(i & 2) ? 4 : 1] << ' ' << b[(i & 4) ? 5 : 2] << '\n';
     const int faces[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
-    for (const auto& f : faces) out << "f " << base + f[0] + 1 << ' ' << base + f[1] + 1 << ' ' << base + f[2] + 1 << ' ' << base + f[3] + 1 << '\n';
+    for (const auto& f : faces)
+      out << "f " << base + f[0] + 1 << ' ' << base + f[1] + 1 << ' ' << base + f[2] + 1 << ' ' << base + f[3] + 1
+          << '\n';
     base += 8;
   }
 }
@@ -48,8 +51,9 @@ class EstimatePose : public ::testing::Test {
   }
 
   Result run(const std::vector<std::string>& extra) {
-    std::vector<std::string> args = {"run", kPipeline, "-i", (scratch_ / "in").string(), "-o",
-                                     (scratch_ / "out").string(), "--set", "views=12", "--set", "rolls=4"};
+    std::vector<std::string> args = {
+        "run",      kPipeline, "-i",     (scratch_ / "in").string(), "-o", (scratch_ / "out").string(), "--set",
+        "views=12", "--set",   "rolls=4"};
     args.insert(args.end(), extra.begin(), extra.end());
     return vpipe(args, "XDG_CACHE_HOME=" + quote((scratch_ / "cache").string()));
   }

@@ -147,7 +147,8 @@ TEST(Lmo, RotationOfEachObjectFromItsCroppedPhoto) {
   ASSERT_FALSE(cases.empty());
   std::printf("%-10s %6s %8s %8s %8s %6s %7s\n", "case", "visib", "voting", "argmin", "nearest", "rank", "ms");
   auto share = [&](double Case::*error, double limit) {
-    return static_cast<double>(std::count_if(cases.begin(), cases.end(), [&](const Case& c) { return c.*error <= limit; })) /
+    return static_cast<double>(
+               std::count_if(cases.begin(), cases.end(), [&](const Case& c) { return c.*error <= limit; })) /
            static_cast<double>(cases.size());
   };
   for (const Case& c : cases) {

@@ -20,7 +20,9 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-Rotation rz(double degrees) { return Eigen::AngleAxisd(degrees * kPi / 180, Eigen::Vector3d::UnitZ()).toRotationMatrix(); }
+Rotation rz(double degrees) {
+  return Eigen::AngleAxisd(degrees * kPi / 180, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+}
 
 std::vector<Rotation> random_rotations(int n, unsigned seed) {
   std::mt19937 rng(seed);
@@ -161,8 +163,9 @@ TEST(Selection, VotingIsRightAcrossTheThetaSeam) {
   const auto it = std::find_if(near_west.begin(), near_west.end(), [&](const Neighbour& n) { return n.index == east; });
   ASSERT_NE(it, near_west.end()) << "θ = 1° is not among the neighbours of θ = 359°";
   EXPECT_NEAR(it->degrees, 2, 0.1);
-  EXPECT_GT(raw_theta_gap(grid.views[static_cast<std::size_t>(west)].theta, grid.views[static_cast<std::size_t>(east)].theta),
-            300);
+  EXPECT_GT(
+      raw_theta_gap(grid.views[static_cast<std::size_t>(west)].theta, grid.views[static_cast<std::size_t>(east)].theta),
+      300);
 
   const Rotation truth = pose_rotation(0, 50, 0);
   const std::vector<double> costs = noisy_distance_costs(grid, truth, 5);

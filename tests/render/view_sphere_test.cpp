@@ -121,8 +121,8 @@ TEST(ViewSphere, FibonacciBandsHoldTheirAreaShare) {
 
 // Every Fibonacci sample lies in its zone (also one across θ = 360°) and there are exactly n.
 TEST(ViewSphere, FibonacciSamplesAreInTheZoneAndCounted) {
-  for (const SphereZone& zone : {SphereZone{0, 180, 30, 90}, SphereZone{}, SphereZone{300, 420, -20, 10},
-                                 SphereZone{10, 10, 45, 45}}) {
+  for (const SphereZone& zone :
+       {SphereZone{0, 180, 30, 90}, SphereZone{}, SphereZone{300, 420, -20, 10}, SphereZone{10, 10, 45, 45}}) {
     for (int n : {1, 7, 90}) {
       const std::vector<Viewpoint> views = sample_sphere(zone, n, SphereSampling::fibonacci);
       EXPECT_EQ(static_cast<int>(views.size()), n);
@@ -277,8 +277,7 @@ TEST(TemplateRoll, MatchesTheRolledCamerasProjection) {
 
 // Fewer than one roll is a vp::Error.
 TEST(TemplateRoll, RollsBelowOneThrow) {
-  const std::vector<LineTemplate> views = {
-      one_segment_template("v", {1, 2}, {3, 4}, Eigen::Matrix3d::Identity())};
+  const std::vector<LineTemplate> views = {one_segment_template("v", {1, 2}, {3, 4}, Eigen::Matrix3d::Identity())};
   EXPECT_THROW((void)with_rolls(views, 0), vp::Error);
   EXPECT_THROW((void)with_rolls(views, -3), vp::Error);
   EXPECT_EQ(with_rolls(views, 1).size(), 1u);
