@@ -1,4 +1,5 @@
 #include "pose_search.hpp"
+#include "region_contrast.hpp"
 
 #include <tbb/parallel_for.h>
 
@@ -7,6 +8,7 @@
 #include <chrono>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
+#include <optional>
 #include <set>
 #include <vp/error.hpp>
 
@@ -188,11 +190,20 @@ PoseResult search_pose(const PoseQuery& query, const PoseTemplates& templates, c
   out.coarse.assign(n, 1.0);
   std::vector<cv::Matx33d> placed(n);
   const double coarse_step = 2 * box_side / s.coarse_size;
+  std::optional<RegionContrast> coarse_contrast;
+  if (!query.image.empty() && s.region_weight > 0)
+    coarse_contrast.emplace(query.image, query.box, s.coarse_region_size);
   tbb::parallel_for(std::size_t{0}, n, [&](std::size_t i) {
     const OrientedPoints points = thinned(entries[i].points, s.coarse_points);
     const Placed p = align(points, box_fit(entries[i].box, query.box), *coarse, centre, coarse_step, 1);
     out.coarse[i] = p.cost;
     placed[i] = p.to_query;
+    if (coarse_contrast) {
+      PoseFit at;
+      at.index = static_cast<int>(i);
+      at.to_query = p.to_query;
+      out.coarse[i] += s.region_weight * coarse_contrast->overlap(placed_polygon(at, templates));
+    }
   });
   out.selection = select_pose(out.coarse, templates.rotations(), templates.index(), s.selection);
   auto t1 = std::chrono::steady_clock::now();
@@ -208,6 +219,8 @@ PoseResult search_pose(const PoseQuery& query, const PoseTemplates& templates, c
   }
   const std::unique_ptr<ShapeFrame> fine = query_frame(query, s.fine_size, s);
   const double fine_step = 2 * box_side / s.fine_size;
+  std::optional<RegionContrast> contrast;
+  if (!query.image.empty() && s.region_weight > 0) contrast.emplace(query.image, query.box);
   std::vector<PoseFit> fits(chosen.size());
   tbb::parallel_for(std::size_t{0}, chosen.size(), [&](std::size_t k) {
     const auto i = static_cast<std::size_t>(chosen[k]);
@@ -227,9 +240,13 @@ PoseResult search_pose(const PoseQuery& query, const PoseTemplates& templates, c
     }
     PoseFit& f = fits[k];
     f.index = static_cast<int>(i);
-    f.cost = best.cost;
+    f.chamfer = f.cost = best.cost;
     f.extra_roll = best_roll;
     f.to_query = best.to_query;
+    if (contrast) {
+      f.region = contrast->overlap(placed_polygon(f, templates));
+      f.cost += s.region_weight * f.region;
+    }
     f.R = Eigen::AngleAxisd(best_roll * M_PI / 180, Eigen::Vector3d::UnitZ()).toRotationMatrix() * e.R;
     f.viewpoint = e.viewpoint;
     f.viewpoint.psi = std::fmod(e.viewpoint.psi + best_roll + 360.0, 360.0);
@@ -264,16 +281,20 @@ LineSet placed_lines(const PoseFit& fit, const PoseTemplates& templates, cv::Siz
   return out;
 }
 
-cv::Mat fitted_silhouette(const PoseFit& fit, const PoseTemplates& templates, cv::Size size) {
-  cv::Mat out(size, CV_8U, cv::Scalar(0));
-  if (fit.index < 0) return out;
-  const PoseTemplates::Entry& e = templates.entries()[static_cast<std::size_t>(fit.index)];
-  std::vector<cv::Point2f> outline = rolled(e.silhouette, e.centre, fit.extra_roll);
+std::vector<cv::Point> placed_polygon(const PoseFit& fit, const PoseTemplates& templates) {
   std::vector<cv::Point> polygon;
-  for (const cv::Point2f& p : outline) {
+  if (fit.index < 0) return polygon;
+  const PoseTemplates::Entry& e = templates.entries()[static_cast<std::size_t>(fit.index)];
+  for (const cv::Point2f& p : rolled(e.silhouette, e.centre, fit.extra_roll)) {
     const cv::Vec3d q = fit.to_query * cv::Vec3d(p.x, p.y, 1);
     polygon.emplace_back(static_cast<int>(std::lround(q[0] / q[2])), static_cast<int>(std::lround(q[1] / q[2])));
   }
+  return polygon;
+}
+
+cv::Mat fitted_silhouette(const PoseFit& fit, const PoseTemplates& templates, cv::Size size) {
+  cv::Mat out(size, CV_8U, cv::Scalar(0));
+  const std::vector<cv::Point> polygon = placed_polygon(fit, templates);
   if (polygon.size() >= 3) cv::fillPoly(out, std::vector<std::vector<cv::Point>>{polygon}, cv::Scalar(255));
   return out;
 }

@@ -29,7 +29,8 @@ using detect::OrientedPoints;
 struct PoseQuery {
   OrientedPoints edges;
   cv::Rect2d box;
-  cv::Mat mask;  // CV_8U, 255 on the part; empty if unknown
+  cv::Mat mask;   // CV_8U, 255 on the part; empty if unknown
+  cv::Mat image;  // the photo the edges came from (8-bit BGR or grey), for the region term; may be empty
   cv::Size size;
 };
 
@@ -39,9 +40,11 @@ struct SearchSettings {
   int channels = 30;
   double truncation = 0.12;  // τ as a share of the box's larger side
   double direction_cost = 0.5;
-  int refine = 3;         // candidates refined at the fine size (with their nearest poses)
-  int refine_voters = 4;  // of each, this many nearest poses refined too
-  int roll_halvings = 2;  // ψ refined to the sphere's roll step / 2^(halvings + 1)
+  int refine = 3;               // candidates refined at the fine size (with their nearest poses)
+  int refine_voters = 4;        // of each, this many nearest poses refined too
+  int roll_halvings = 2;        // ψ refined to the sphere's roll step / 2^(halvings + 1)
+  int coarse_region_size = 32;  // the part's size where the coarse stage measures the region term, pixels
+  double region_weight = 1.0;   // of the region term (region_contrast.hpp) in the fine score, given an image
   SelectionSettings selection;
 };
 
@@ -78,7 +81,9 @@ class PoseTemplates {
 // One template placed on the query.
 struct PoseFit {
   int index = -1;
-  double cost = 1;
+  double cost = 1;        // the fine score: chamfer + region_weight · region
+  double chamfer = 1;     // the fine directional chamfer cost
+  double region = -1;     // the region term; -1 without an image
   double extra_roll = 0;  // degrees added to the template's ψ by refinement
   cv::Matx33d to_query;   // the (rolled) template's pixels onto the query's
   Rotation R = Rotation::Identity();
@@ -95,6 +100,9 @@ struct PoseResult {
 
 // Throws vp::Error when the query has no edge or an empty box.
 PoseResult search_pose(const PoseQuery& query, const PoseTemplates& templates, const SearchSettings& settings);
+
+// The outline of `fit`'s silhouette placed on the query (pixels).
+std::vector<cv::Point> placed_polygon(const PoseFit& fit, const PoseTemplates& templates);
 
 // The silhouette of `fit` drawn on the query (CV_8U, 255 inside).
 cv::Mat fitted_silhouette(const PoseFit& fit, const PoseTemplates& templates, cv::Size size);

@@ -12,6 +12,7 @@
 // silhouette the IoU is measured against), else the edges' bounding box.
 #include <map>
 #include <mutex>
+#include <vp/types/image.hpp>
 
 #include "part_shape.hpp"
 #include "pose_search.hpp"
@@ -61,6 +62,7 @@ class Search final : public Stage {
     int coarse_size = 64, fine_size = 128, refine = 3;
     int channels = 30;
     double truncation = 0.12;
+    double region_weight = 1.0;
     BoxSource box = BoxSource::contour;
     double inset = 0;
   };
@@ -76,6 +78,11 @@ class Search final : public Stage {
     c.optional_input<Contour>("contour",
                               "The query's outer contour (contour.RayCast): the part's box and silhouette; without "
                               "it, the box of all edges");
+    c.optional_input<Image>(
+        "image",
+        "The photo or drawing the edges came from, at their size: the colours inside and about each "
+        "pose's silhouette are compared (a pose whose outline follows background edges still cuts "
+        "through the part's colour)");
     c.output<PoseEstimate>("pose", "The viewpoint, rotation, cost, IoU and candidates");
     c.choice("mode", &Settings::mode, SelectionMode::voting,
              {{"voting", SelectionMode::voting}, {"argmin", SelectionMode::argmin}},
@@ -95,6 +102,10 @@ class Search final : public Stage {
     c.param("inset", &Settings::inset, 0.0,
             "With box: image, the margin about the part on each side, as a share of the image's larger side")
         .range(0, 0.45);
+    c.param("region_weight", &Settings::region_weight, 1.0,
+            "Weight of the region term (how alike the colours inside and about a silhouette are, 0..1) beside the "
+            "chamfer cost; 0 leaves it out. Needs `image`")
+        .range(0, 100);
     c.param("channels", &Settings::channels, 30, "Orientation channels of the chamfer fields").range(1, 180);
     c.param("truncation", &Settings::truncation, 0.12, "The chamfer distance's cap, as a share of the part's size")
         .range(0.01, 1);
@@ -108,6 +119,7 @@ class Search final : public Stage {
     settings_.refine = s.refine;
     settings_.channels = s.channels;
     settings_.truncation = s.truncation;
+    settings_.region_weight = s.region_weight;
     box_ = s.box;
     inset_ = s.inset;
   }
@@ -120,7 +132,16 @@ class Search final : public Stage {
       if (std::string problem = contour_problem(*contour); !problem.empty()) throw Error("pose.Search: " + problem);
     }
     const PoseTemplates& templates = prepared(ctx.in<TemplateSet>("templates"));
-    const PoseQuery query = query_of(edges, contour, box_, inset_);
+    PoseQuery query = query_of(edges, contour, box_, inset_);
+    if (ctx.has("image")) {
+      const cv::Mat& pixels = ctx.in<Image>("image").pixels;
+      if (pixels.size() != edges.edges.size() || pixels.depth() != CV_8U ||
+          (pixels.channels() != 1 && pixels.channels() != 3)) {
+        throw Error("pose.Search: the image must be 8-bit grey or BGR and the size of the edges (" +
+                    std::to_string(edges.edges.cols) + "x" + std::to_string(edges.edges.rows) + ")");
+      }
+      query.image = pixels;
+    }
     const PoseResult r = search_pose(query, templates, settings_);
     ctx.out("pose", estimate_of(r, templates, query.size));
   }
