@@ -27,3 +27,8 @@ add_executable(vp_detect_bench detect_bench.cpp)
 target_link_libraries(vp_detect_bench PRIVATE vp_detect_core opencv_imgcodecs)
 target_compile_definitions(vp_detect_bench PRIVATE VP_BENCH_DATA_DIR="${VP_BENCH_DATA_DIR}")
 vp_set_warnings(vp_detect_bench)
+
+add_executable(vp_pose_bench pose_bench.cpp)
+target_link_libraries(vp_pose_bench PRIVATE vp_pose_core vp_render_core vp_edges_core opencv_imgcodecs nlohmann_json::nlohmann_json)
+target_compile_definitions(vp_pose_bench PRIVATE VP_BENCH_DATA_DIR="${VP_BENCH_DATA_DIR}")
+vp_set_warnings(vp_pose_bench)

@@ -15,6 +15,7 @@
 #include <vtkPLYReader.h>
 #include <vtkPoints.h>
 #include <vtkPolyDataNormals.h>
+#include <vtkQuadricDecimation.h>
 #include <vtkSTLReader.h>
 #include <vtkTriangleFilter.h>
 #include <algorithm>
@@ -130,6 +131,16 @@ Mesh prepare_mesh(vtkSmartPointer<vtkPolyData> surface, std::string name) {
       0.5 * std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) + (b[5] - b[4]) * (b[5] - b[4]));
   if (!(mesh.radius > 0)) throw Error("the surface has no extent (all its vertices are one point)");
   return mesh;
+}
+
+Mesh decimated(const Mesh& mesh, int max_triangles) {
+  const vtkIdType count = mesh.triangles->GetNumberOfPolys();
+  if (max_triangles <= 0 || count <= max_triangles) return mesh;
+  vtkNew<vtkQuadricDecimation> decimation;
+  decimation->SetInputData(mesh.triangles);
+  decimation->SetTargetReduction(1.0 - static_cast<double>(max_triangles) / static_cast<double>(count));
+  decimation->Update();
+  return prepare_mesh(decimation->GetOutput(), mesh.name);
 }
 
 double flatness(const Mesh& mesh) {

@@ -27,6 +27,10 @@ Mesh read_mesh(const std::string& path);
 // triangle with an area.
 Mesh prepare_mesh(vtkSmartPointer<vtkPolyData> surface, std::string name);
 
+// The mesh with at most `max_triangles` triangles (quadric decimation, VTK's), its normals and
+// bounding sphere computed again; the mesh itself when it has no more.
+Mesh decimated(const Mesh& mesh, int max_triangles);
+
 // The mesh's thinnest spread over its widest (square roots of its points' covariance's smallest and
 // largest eigenvalues): 0 for a flat mesh, whose points all lie in one plane.
 double flatness(const Mesh& mesh);

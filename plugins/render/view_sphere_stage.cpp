@@ -36,6 +36,7 @@ class ViewSphere final : public Stage {
     double theta_min = 0, theta_max = 360, phi_min = -90, phi_max = 90;
     UpAxis up = UpAxis::z;
     double distance = 0, focal = 0, fill = 0.8;
+    int max_triangles = 8000;
     double crease_angle = 30, depth_jump = 0.02;
   };
 
@@ -76,6 +77,10 @@ class ViewSphere final : public Stage {
     c.param("focal", &Settings::focal, 0.0, "Focal length, pixels; 0: the bounding sphere fills `fill` of the side")
         .range(0, 1e9);
     c.param("fill", &Settings::fill, 0.8, "With focal 0: the bounding sphere's diameter over the side").range(0.05, 1);
+    c.param("max_triangles", &Settings::max_triangles, 8000,
+            "A mesh with more triangles is decimated to this many before rendering (a scanned mesh's triangles are "
+            "smaller than the views' pixels); 0 keeps every triangle")
+        .range(0, 100000000);
     c.param("crease_angle", &Settings::crease_angle, 30.0, "A normal turning more than this is a line, degrees")
         .range(1, 179);
     c.param("depth_jump", &Settings::depth_jump, 0.02, "A depth step over this fraction of the depth is a line")
@@ -104,6 +109,7 @@ class ViewSphere final : public Stage {
     sphere_.focal = s_.focal;
     sphere_.fill = s_.fill;
     sphere_.up = s_.up;
+    sphere_.max_triangles = s_.max_triangles;
     sphere_.style.crease_degrees = s_.crease_angle;
     sphere_.style.depth_jump = s_.depth_jump;
   }

@@ -60,20 +60,22 @@ Camera view_camera(const Mesh& mesh, const Viewpoint& v, const ViewSphereSetting
   return look_at(mesh.centre, v, distance, focal, s.size, s.size, s.up);
 }
 
-std::vector<LineTemplate> render_views(OffscreenRenderer& renderer, const Mesh& mesh, const ViewSphereSettings& s,
+std::vector<LineTemplate> render_views(OffscreenRenderer& renderer, const Mesh& full_mesh, const ViewSphereSettings& s,
                                        const std::function<void(int, int)>& progress) {
   const std::vector<Viewpoint> viewpoints = sample_sphere(s.zone, s.views, s.sampling);
+  const Mesh drawn = decimated(full_mesh, s.max_triangles);
   std::vector<LineTemplate> out;
   out.reserve(viewpoints.size());
   for (std::size_t i = 0; i < viewpoints.size(); ++i) {
-    const Camera camera = view_camera(mesh, viewpoints[i], s);
-    const RenderedView view = renderer.render(mesh, camera, nullptr);
+    // The camera is placed for the full mesh, so that decimation does not move or scale the views.
+    const Camera camera = view_camera(full_mesh, viewpoints[i], s);
+    const RenderedView view = renderer.render(drawn, camera, nullptr);
     const cv::Mat lines = 255 - line_drawing(view, s.style);
     LineTemplate t;
     t.lines.segments = lines::fit_lines(lines, s.fit);
     t.lines.size = lines.size();
     t.name = "v" + std::to_string(i);
-    t.part = mesh.name;
+    t.part = full_mesh.name;
     t.silhouette = silhouette_outline(view.mask);
     t.viewpoint = vp::Viewpoint{viewpoints[i].theta, viewpoints[i].phi, 0, row_major(camera.R)};
     out.push_back(std::move(t));

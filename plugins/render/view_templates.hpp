@@ -28,6 +28,9 @@ struct ViewSphereSettings {
   double focal = 0;     // pixels; 0: the bounding sphere fills `fill` of the side
   double fill = 0.8;
   UpAxis up = UpAxis::z;
+  // A mesh with more triangles is decimated first: at a few hundred pixels a scanned mesh's
+  // triangles are smaller than a pixel, and each one costs every view.
+  int max_triangles = 8000;
   LineStyle style{.crease_degrees = 30, .depth_jump = 0.02, .line_width = 1};
   lines::FitSettings fit{.min_length = 3, .max_gap = 1, .tolerance = 1};
 

@@ -1,0 +1,115 @@
+// vp_pose_bench [MESH]   (under xvfb-run: it renders)
+//
+// The viewpoint pose search as estimate_pose.yaml runs it, on one LM-O photo (frame 3, the can,
+// cropped about its box, scaled to 160 px wide like the pipeline's queries) against MESH's view
+// sphere (default: LM-O's can), 90 views × 36 rolls:
+//   - the first rendering of the 90 views, and loading them from the disk cache (with the rolls
+//     applied and the templates prepared for searching);
+//   - per query: candidates + voting, argmin, and the exhaustive search (every template costed at
+//     the fine stage's size and points, no reduced-size candidate stage) — the paper reports
+//     28–34 s per query.
+// Median wall times; ratios against the exhaustive search, measured in the same run.
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "bench_support.hpp"
+#include "canny.hpp"
+#include "pose_search.hpp"
+#include "view_cache.hpp"
+#include "view_templates.hpp"
+
+namespace fs = std::filesystem;
+using namespace vp;
+
+namespace {
+
+pose::PoseQuery can_query(const fs::path& lmo) {
+  std::ifstream in(lmo / "test/000002/scene_gt_info.json");
+  const auto info = nlohmann::json::parse(in)["3"];
+  std::ifstream gt_in(lmo / "test/000002/scene_gt.json");
+  const auto gt = nlohmann::json::parse(gt_in)["3"];
+  cv::Rect box;
+  for (std::size_t k = 0; k < gt.size(); ++k) {
+    if (gt[k]["obj_id"].get<int>() != 5) continue;
+    const auto b = info[k]["bbox_obj"];
+    box = {b[0].get<int>(), b[1].get<int>(), b[2].get<int>(), b[3].get<int>()};
+  }
+  const cv::Mat photo = cv::imread((lmo / "test/000002/rgb/000003.png").string(), cv::IMREAD_COLOR);
+  const int room = std::max(box.width, box.height) / 10;
+  const cv::Rect region =
+      cv::Rect(box.x - room, box.y - room, box.width + 2 * room, box.height + 2 * room) & cv::Rect({}, photo.size());
+  const double scale = 160.0 / region.width;
+  cv::Mat crop;
+  cv::resize(photo(region), crop, cv::Size(), scale, scale, cv::INTER_LINEAR);
+  edges::CannySettings canny;
+  canny.sigma = 1.0;
+  canny.low = 20;
+  canny.high = 60;
+  const edges::CannyResult e = edges::canny_edges(crop, canny);
+  pose::PoseQuery q;
+  q.size = crop.size();
+  q.image = crop;
+  for (int y = 0; y < crop.rows; ++y) {
+    for (int x = 0; x < crop.cols; ++x) {
+      if (e.map.edges.at<uchar>(y, x) == 0) continue;
+      q.edges.points.emplace_back(static_cast<float>(x), static_cast<float>(y));
+      q.edges.orientations.push_back(e.map.orientation.at<float>(y, x));
+    }
+  }
+  q.box = cv::Rect2d((box.x - region.x) * scale, (box.y - region.y) * scale, box.width * scale, box.height * scale);
+  return q;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const fs::path lmo = bench::data_dir() / "lmo";
+  const std::string mesh_file = argc > 1 ? argv[1] : (lmo / "models/obj_000005.ply").string();
+  render::OffscreenRenderer renderer;
+  const render::Mesh mesh = render::read_mesh(mesh_file);
+  render::ViewSphereSettings sphere;  // 90 views × 36 rolls, the whole sphere
+
+  // The first rendering is what a run without a cache pays (GL start-up included): timed once.
+  const auto start = std::chrono::steady_clock::now();
+  const std::vector<LineTemplate> views = render::render_views(renderer, mesh, sphere);
+  const double render_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  const fs::path cache = fs::temp_directory_path() / "vp_pose_bench.views";
+  const std::string key = "bench";
+  render::write_view_cache(cache, key, views);
+  std::unique_ptr<pose::PoseTemplates> templates;
+  const double load_ms = bench::median_ms([&] {
+    std::string why;
+    TemplateSet set;
+    set.templates = render::with_rolls(*render::read_view_cache(cache, key, &why), sphere.rolls);
+    templates = std::make_unique<pose::PoseTemplates>(set);
+  });
+  fs::remove(cache);
+
+  const pose::PoseQuery query = can_query(lmo);
+  pose::SearchSettings voting;
+  pose::SearchSettings argmin = voting;
+  argmin.selection.mode = pose::SelectionMode::argmin;
+  pose::SearchSettings exhaustive = argmin;
+  exhaustive.coarse_size = exhaustive.fine_size;
+  exhaustive.coarse_points = exhaustive.fine_points;
+  exhaustive.coarse_region_size = exhaustive.fine_size;
+  const double voting_ms = bench::median_ms([&] { pose::search_pose(query, *templates, voting); }, 2000);
+  const double argmin_ms = bench::median_ms([&] { pose::search_pose(query, *templates, argmin); }, 2000);
+  const double exhaustive_ms = bench::median_ms([&] { pose::search_pose(query, *templates, exhaustive); }, 4000);
+
+  std::printf("view sphere of %s: %zu views x %d rolls = %zu templates\n", mesh.name.c_str(), views.size(),
+              sphere.rolls, templates->entries().size());
+  std::printf("  first rendering          %8.1f ms\n", render_ms);
+  std::printf("  cached load + prepare    %8.1f ms\n", load_ms);
+  std::printf("per query (LM-O frame 3, can, 160 px crop):\n");
+  std::printf("  candidates + voting      %8.1f ms  (%.1fx faster than exhaustive)\n", voting_ms,
+              exhaustive_ms / voting_ms);
+  std::printf("  argmin                   %8.1f ms  (%.1fx)\n", argmin_ms, exhaustive_ms / argmin_ms);
+  std::printf("  exhaustive, fine size    %8.1f ms\n", exhaustive_ms);
+  return 0;
+}
