@@ -24,7 +24,7 @@ variables:
   phi_max: {default: 90, doc: "Elevation range, degrees"}
   box: {default: image, doc: "Where the part is: contour (its outer contour: drawings, plain backgrounds), edges, or image (a crop about the part, less inset)"}
   inset: {default: 0.1, doc: "With box=image: the margin about the part on each side, as a share of the image's larger side"}
-  size: {default: 160, doc: "Queries are scaled to this width first, pixels (small crops have too few edge pixels)"}
+  size: {default: 200, doc: "Queries are scaled so that their longer side is this long first, pixels (the part then spans at least the fine stage's 128 px; small crops have too few edge pixels)"}
   mode: {default: voting, doc: "voting (candidates + voting, Algorithm 1) or argmin (the lowest coarse cost)"}
 
 source:
@@ -39,7 +39,7 @@ stages:
   - id: scaled
     type: image.Resize
     in: {image: source.image}
-    params: {width: "${size}", interpolation: linear}
+    params: {longest_side: "${size}", interpolation: linear}
   - id: edges
     type: edges.Canny
     in: {image: scaled.image}

@@ -40,9 +40,9 @@ struct SearchSettings {
   int channels = 30;
   double truncation = 0.12;  // τ as a share of the box's larger side
   double direction_cost = 0.5;
-  int refine = 3;               // candidates refined at the fine size (with their nearest poses)
-  int refine_voters = 4;        // of each, this many nearest poses refined too
-  int roll_halvings = 2;        // ψ refined to the sphere's roll step / 2^(halvings + 1)
+  int refine = 1;         // candidates refined at the fine size, the best of them winning (1: the selection's winner)
+  int refine_voters = 4;  // of each, this many nearest poses refined too
+  int roll_halvings = 2;  // ψ refined to the sphere's roll step / 2^(halvings + 1)
   int coarse_region_size = 32;  // the part's size where the coarse stage measures the region term, pixels
   double region_weight = 1.0;   // of the region term (region_contrast.hpp) in the fine score, given an image
   SelectionSettings selection;

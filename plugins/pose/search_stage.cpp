@@ -59,7 +59,7 @@ class Search final : public Stage {
     SelectionMode mode = SelectionMode::voting;
     int candidates = 0, voters = 8;
     double lambda = 0.1;
-    int coarse_size = 64, fine_size = 128, refine = 3;
+    int coarse_size = 64, fine_size = 128, refine = 1;
     int channels = 30;
     double truncation = 0.12;
     double region_weight = 1.0;
@@ -93,7 +93,9 @@ class Search final : public Stage {
     c.param("lambda", &Settings::lambda, 0.1, "Votes weigh e^(-lambda * degrees) by their distance").range(0, 100);
     c.param("coarse_size", &Settings::coarse_size, 64, "The part's size in the coarse stage, pixels").range(16, 1024);
     c.param("fine_size", &Settings::fine_size, 128, "The part's size in the fine stage, pixels").range(16, 2048);
-    c.param("refine", &Settings::refine, 3, "Best candidates refined at the fine size, with their nearest poses")
+    c.param("refine", &Settings::refine, 1,
+            "Best candidates refined at the fine size, each with its nearest poses and a finer roll; the best refined "
+            "wins (1: the selection's winner, refined locally)")
         .range(1, 1000);
     c.choice("box", &Settings::box, BoxSource::contour,
              {{"contour", BoxSource::contour}, {"edges", BoxSource::edges}, {"image", BoxSource::image}},
