@@ -19,7 +19,9 @@ struct PoseEstimate {
   std::string template_name;
   double theta = 0, phi = 0, psi = 0;  // degrees (render.ViewSphere's convention)
   std::array<double, 9> R{};           // row-major: model to camera, OpenCV's camera frame
-  double cost = 1;                     // the fine stage's directional chamfer cost, 0..1
+  double cost = 1;                     // the fine stage's directional chamfer cost (FDCM's), 0..1
+  double region = -1;                  // the region term, 0..1 (pose_search.hpp); -1 when not measured
+  double score = 1;                    // what the pose was chosen by: cost + region_weight · region
   double iou = -1;                     // of the silhouettes; -1 when the query's is unknown
   std::string mode;                    // voting or argmin
   std::vector<PoseCandidate> candidates;
@@ -42,6 +44,8 @@ inline void to_json(const PoseEstimate& p, JsonWriter& out) {
   out.field("psi", p.psi);
   write_rotation(out, p.R);
   out.field("cost", p.cost);
+  if (p.region >= 0) out.field("region", p.region);
+  out.field("score", p.score);
   if (p.iou >= 0) out.field("iou", p.iou);
   out.field("mode", p.mode);
   out.key("candidates");

@@ -1,5 +1,5 @@
 #include "pose_search.hpp"
-#include "region_contrast.hpp"
+#include "region_term.hpp"
 
 #include <tbb/parallel_for.h>
 
@@ -190,19 +190,19 @@ PoseResult search_pose(const PoseQuery& query, const PoseTemplates& templates, c
   out.coarse.assign(n, 1.0);
   std::vector<cv::Matx33d> placed(n);
   const double coarse_step = 2 * box_side / s.coarse_size;
-  std::optional<RegionContrast> coarse_contrast;
-  if (!query.image.empty() && s.region_weight > 0)
-    coarse_contrast.emplace(query.image, query.box, s.coarse_region_size);
+  const bool region = (!query.image.empty() || !query.mask.empty()) && s.region_weight > 0;
+  std::optional<RegionTerm> coarse_region;
+  if (region) coarse_region.emplace(query.image, query.mask, query.box, s.coarse_region_size);
   tbb::parallel_for(std::size_t{0}, n, [&](std::size_t i) {
     const OrientedPoints points = thinned(entries[i].points, s.coarse_points);
     const Placed p = align(points, box_fit(entries[i].box, query.box), *coarse, centre, coarse_step, 1);
     out.coarse[i] = p.cost;
     placed[i] = p.to_query;
-    if (coarse_contrast) {
+    if (coarse_region) {
       PoseFit at;
       at.index = static_cast<int>(i);
       at.to_query = p.to_query;
-      out.coarse[i] += s.region_weight * coarse_contrast->overlap(placed_polygon(at, templates));
+      out.coarse[i] += s.region_weight * coarse_region->cost(placed_polygon(at, templates));
     }
   });
   out.selection = select_pose(out.coarse, templates.rotations(), templates.index(), s.selection);
@@ -219,8 +219,8 @@ PoseResult search_pose(const PoseQuery& query, const PoseTemplates& templates, c
   }
   const std::unique_ptr<ShapeFrame> fine = query_frame(query, s.fine_size, s);
   const double fine_step = 2 * box_side / s.fine_size;
-  std::optional<RegionContrast> contrast;
-  if (!query.image.empty() && s.region_weight > 0) contrast.emplace(query.image, query.box);
+  std::optional<RegionTerm> fine_region;
+  if (region) fine_region.emplace(query.image, query.mask, query.box);
   std::vector<PoseFit> fits(chosen.size());
   tbb::parallel_for(std::size_t{0}, chosen.size(), [&](std::size_t k) {
     const auto i = static_cast<std::size_t>(chosen[k]);
@@ -243,8 +243,8 @@ PoseResult search_pose(const PoseQuery& query, const PoseTemplates& templates, c
     f.chamfer = f.cost = best.cost;
     f.extra_roll = best_roll;
     f.to_query = best.to_query;
-    if (contrast) {
-      f.region = contrast->overlap(placed_polygon(f, templates));
+    if (fine_region) {
+      f.region = fine_region->cost(placed_polygon(f, templates));
       f.cost += s.region_weight * f.region;
     }
     f.R = Eigen::AngleAxisd(best_roll * M_PI / 180, Eigen::Vector3d::UnitZ()).toRotationMatrix() * e.R;

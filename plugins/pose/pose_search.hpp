@@ -44,7 +44,7 @@ struct SearchSettings {
   int refine_voters = 4;  // of each, this many nearest poses refined too
   int roll_halvings = 2;  // ψ refined to the sphere's roll step / 2^(halvings + 1)
   int coarse_region_size = 32;  // the part's size where the coarse stage measures the region term, pixels
-  double region_weight = 1.0;   // of the region term (region_contrast.hpp) in the fine score, given an image
+  double region_weight = 1.0;   // of the region term (region_term.hpp) beside the chamfer cost, given an image or mask
   SelectionSettings selection;
 };
 
@@ -83,7 +83,7 @@ struct PoseFit {
   int index = -1;
   double cost = 1;        // the fine score: chamfer + region_weight · region
   double chamfer = 1;     // the fine directional chamfer cost
-  double region = -1;     // the region term; -1 without an image
+  double region = -1;     // the region term; -1 without an image or mask
   double extra_roll = 0;  // degrees added to the template's ψ by refinement
   cv::Matx33d to_query;   // the (rolled) template's pixels onto the query's
   Rotation R = Rotation::Identity();

@@ -165,7 +165,9 @@ class Search final : public Stage {
     out.phi = r.best.viewpoint.phi;
     out.psi = r.best.viewpoint.psi;
     for (int i = 0; i < 9; ++i) out.R[static_cast<std::size_t>(i)] = r.best.R(i / 3, i % 3);
-    out.cost = r.best.cost;
+    out.cost = r.best.chamfer;
+    out.region = r.best.region;
+    out.score = r.best.cost;
     out.iou = r.iou;
     out.mode = settings_.selection.mode == SelectionMode::voting ? "voting" : "argmin";
     for (const Candidate& c : r.selection.candidates) {

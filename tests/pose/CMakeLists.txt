@@ -26,3 +26,11 @@ vp_test_executable(vp_pose_cli_tests SOURCES cli_test.cpp)
 add_dependencies(vp_pose_cli_tests vpipe_cli io edges contour render pose)
 vp_display_test(vp_pose_cli_tests FIRST_SERVER 360 COMMAND $<TARGET_FILE:vp_pose_cli_tests>)
 set_tests_properties(vp_pose_cli_tests PROPERTIES LABELS "cli;render" TIMEOUT 300)
+
+# The STEFAN manual's parts (real data, Table III; renders: under xvfb-run). VP_STEFAN_POSE_IOU:
+# the mean IoU of the best views' silhouettes with the drawings, a little under what was measured.
+vp_test_executable(vp_pose_stefan_tests SOURCES stefan_pose_test.cpp)
+target_compile_definitions(vp_pose_stefan_tests PRIVATE VP_STEFAN_POSE_IOU=0.55)  # measured: 0.63
+add_dependencies(vp_pose_stefan_tests vpipe_cli io image edges contour render pose)
+vp_display_test(vp_pose_stefan_tests FIRST_SERVER 370 COMMAND $<TARGET_FILE:vp_pose_stefan_tests>)
+set_tests_properties(vp_pose_stefan_tests PROPERTIES LABELS "realdata;render" TIMEOUT 600)

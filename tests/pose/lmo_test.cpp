@@ -78,6 +78,7 @@ PoseQuery crop_query(const cv::Mat& photo, const cv::Rect& box, int side) {
       q.edges.orientations.push_back(r.map.orientation.at<float>(y, x));
     }
   }
+  q.image = crop;
   q.box = cv::Rect2d((box.x - region.x) * scale, (box.y - region.y) * scale, box.width * scale, box.height * scale);
   return q;
 }
@@ -98,6 +99,15 @@ TEST(Lmo, RotationOfEachObjectFromItsCroppedPhoto) {
   vs.distance = 1000;  // mm: the scene's tabletop distance, not any object's
   std::map<int, std::unique_ptr<PoseTemplates>> spheres;
   SearchSettings ss;
+  auto env = [](const char* name, double fallback) { return std::getenv(name) ? std::atof(std::getenv(name)) : fallback; };
+  ss.refine = static_cast<int>(env("XP_REFINE", ss.refine));
+  ss.coarse_size = static_cast<int>(env("XP_CS", ss.coarse_size));
+  ss.coarse_points = static_cast<int>(env("XP_CP", ss.coarse_points));
+  ss.truncation = env("XP_TR", ss.truncation);
+  ss.direction_cost = env("XP_DC", ss.direction_cost);
+  ss.region_weight = env("XP_RW", ss.region_weight);
+  ss.coarse_region_size = static_cast<int>(env("XP_CRS", ss.coarse_region_size));
+  ss.refine_voters = static_cast<int>(env("XP_RV", ss.refine_voters));
   std::vector<Case> cases;
   for (const auto& [frame, objects] : truth.items()) {
     char file[32];
@@ -141,6 +151,24 @@ TEST(Lmo, RotationOfEachObjectFromItsCroppedPhoto) {
       const double nearest_cost = voting.coarse[static_cast<std::size_t>(nearest.index)];
       c.nearest_rank = 1 + static_cast<int>(std::count_if(voting.coarse.begin(), voting.coarse.end(),
                                                           [&](double x) { return x < nearest_cost; }));
+      if (const char* dir = std::getenv("XP_DEBUG")) {
+        cv::Mat canvas(query.size, CV_8UC3, cv::Scalar(0, 0, 0));
+        for (const cv::Point2f& p : query.edges.points) canvas.at<cv::Vec3b>(cv::Point(p)) = {120, 120, 120};
+        PoseFit nf;
+        nf.index = nearest.index;
+        nf.to_query = cv::Matx33d::eye();
+        // the nearest template placed by box fit only
+        const auto& e = templates.entries()[static_cast<std::size_t>(nearest.index)];
+        const double sc = 0.5 * (query.box.width / e.box.width + query.box.height / e.box.height);
+        nf.to_query = cv::Matx33d(sc, 0, query.box.x + query.box.width / 2 - sc * (e.box.x + e.box.width / 2), 0, sc,
+                                  query.box.y + query.box.height / 2 - sc * (e.box.y + e.box.height / 2), 0, 0, 1);
+        for (const LineSegment& sg : placed_lines(voting.best, templates, query.size).segments)
+          cv::line(canvas, sg.a, sg.b, {0, 0, 255}, 1);
+        for (const LineSegment& sg : placed_lines(nf, templates, query.size).segments)
+          cv::line(canvas, sg.a, sg.b, {0, 255, 0}, 1);
+        cv::rectangle(canvas, query.box, {255, 0, 0});
+        cv::imwrite(std::string(dir) + "/" + frame + "_" + std::to_string(id) + ".png", canvas);
+      }
       cases.push_back(c);
     }
   }
