@@ -31,9 +31,9 @@ class RegionTerm {
   [[nodiscard]] double colour_overlap(const cv::Mat& inside) const;
   [[nodiscard]] double mask_misfit(const cv::Mat& inside) const;
 
-  cv::Mat bins_;  // CV_16U: each pixel's colour bin over `area_` (colour mode)
-  cv::Mat mask_;  // CV_8U, 0 or 1 over `area_` (mask mode)
-  cv::Rect area_;  // the box grown by a quarter, within the image (scaled)
+  cv::Mat bins_;      // CV_16U: each pixel's colour bin over `area_` (colour mode)
+  cv::Mat mask_;      // CV_8U, 0 or 1 over `area_` (mask mode)
+  cv::Rect area_;     // the box grown by a quarter, within the image (scaled)
   double scale_ = 1;  // query pixels to the measured ones
 };
 

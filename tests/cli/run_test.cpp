@@ -383,5 +383,26 @@ TEST(Run, AFolderGivenAsThePipelineIsNamedAsOne) {
   EXPECT_THAT(r.err, HasSubstr((dir / "pipelines").string() + ": error: is a folder, not a pipeline file"));
 }
 
+// image.Resize's longest_side keeps the aspect ratio whichever side is the longer.
+TEST(Run, ResizeToALongestSideKeepsTheAspectRatio) {
+  Scratch dir;
+  fs::create_directories(dir / "in");
+  cv::imwrite((dir / "in/wide.png").string(), cv::Mat(20, 80, CV_8UC3, cv::Scalar(10, 20, 30)));
+  cv::imwrite((dir / "in/tall.png").string(), cv::Mat(90, 30, CV_8UC1, cv::Scalar(7)));
+  std::ofstream(dir / "resize.yaml") << R"(vpipe: 1
+name: resize
+source: {type: io.ImageFolder, params: {dir: "${input}"}}
+stages:
+  - {id: small, type: image.Resize, in: {image: source.image}, params: {longest_side: 40}}
+sinks:
+  - {type: io.ImageWriter, in: {image: small.image}, params: {dir: "${output}"}}
+)";
+  Result r = vpipe(
+      {"run", (dir / "resize.yaml").string(), "-i", (dir / "in").string(), "-o", (dir / "out").string(), "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(cv::imread((dir / "out/wide.png").string()).size(), cv::Size(40, 10));
+  EXPECT_EQ(cv::imread((dir / "out/tall.png").string()).size(), cv::Size(13, 40));
+}
+
 }  // namespace
 }  // namespace vp::test

@@ -99,7 +99,9 @@ TEST(Lmo, RotationOfEachObjectFromItsCroppedPhoto) {
   vs.distance = 1000;  // mm: the scene's tabletop distance, not any object's
   std::map<int, std::unique_ptr<PoseTemplates>> spheres;
   SearchSettings ss;
-  auto env = [](const char* name, double fallback) { return std::getenv(name) ? std::atof(std::getenv(name)) : fallback; };
+  auto env = [](const char* name, double fallback) {
+    return std::getenv(name) ? std::atof(std::getenv(name)) : fallback;
+  };
   ss.refine = static_cast<int>(env("XP_REFINE", ss.refine));
   ss.coarse_size = static_cast<int>(env("XP_CS", ss.coarse_size));
   ss.coarse_points = static_cast<int>(env("XP_CP", ss.coarse_points));

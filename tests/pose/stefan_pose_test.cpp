@@ -42,16 +42,18 @@ TEST(StefanPose, EachPartsViewpointMatchesItsDrawing) {
   for (const nlohmann::json& label : labels) {
     if (label["group"].get<bool>()) continue;  // several parts drawn together: no one mesh's view
     Estimate e{std::to_string(label["step"].get<int>()) + "_" + label["hex"].get<std::string>(),
-               label["parts"][0].get<std::string>(), {}, {}};
+               label["parts"][0].get<std::string>(),
+               {},
+               {}};
     const fs::path drawing = dir / ("drawing" + std::to_string(n++));
     fs::create_directories(drawing);
     cut_out(stefan, label, dir / ("cut" + std::to_string(n)), drawing, e.name);
     e.drawing = drawing / (e.name + ".png");
-    const Result r = vpipe({"run", kSource + "/pipelines/estimate_pose.yaml", "-i", drawing.string(), "-o",
-                            (dir / ("pose_" + e.name)).string(), "--set",
-                            "mesh=" + (stefan / "parts" / (e.part + ".obj")).string(), "--set", "up=y", "--set",
-                            "box=contour", "-q"},
-                           kNoLeakCheck + " XDG_CACHE_HOME=" + quote((dir / "cache").string()));
+    const Result r =
+        vpipe({"run", kSource + "/pipelines/estimate_pose.yaml", "-i", drawing.string(), "-o",
+               (dir / ("pose_" + e.name)).string(), "--set", "mesh=" + (stefan / "parts" / (e.part + ".obj")).string(),
+               "--set", "up=y", "--set", "box=contour", "-q"},
+              kNoLeakCheck + " XDG_CACHE_HOME=" + quote((dir / "cache").string()));
     ASSERT_EQ(r.exit_code, 0) << e.name << ": " << r.err;
     const std::vector<nlohmann::json> records = read_jsonl(dir / ("pose_" + e.name) / "results.jsonl");
     ASSERT_EQ(records.size(), 1u) << e.name;
@@ -105,9 +107,9 @@ TEST(StefanPose, EachPartsViewpointMatchesItsDrawing) {
        << "sinks:\n  - {type: io.JsonLines, in: {relative: relative.relative, first: a_pose.pose, second: "
           "b_pose.pose}, params: {path: \"${output}/relative.jsonl\"}}\n";
   yaml.close();
-  const Result r = vpipe({"run", (work / "relative.yaml").string(), "-i", (work / "in").string(), "-o",
-                          (work / "out").string(), "-q"},
-                         kNoLeakCheck + " XDG_CACHE_HOME=" + quote((dir / "cache").string()));
+  const Result r = vpipe(
+      {"run", (work / "relative.yaml").string(), "-i", (work / "in").string(), "-o", (work / "out").string(), "-q"},
+      kNoLeakCheck + " XDG_CACHE_HOME=" + quote((dir / "cache").string()));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::vector<nlohmann::json> records = read_jsonl(work / "out/relative.jsonl");
   ASSERT_EQ(records.size(), 1u);
@@ -124,11 +126,13 @@ TEST(StefanPose, EachPartsViewpointMatchesItsDrawing) {
     }
   }
   EXPECT_LT(largest_difference, 1e-9);
-  std::printf("relative pose of the aprons (02 -> 03): %.1f° about (%.2f, %.2f, %.2f); angle differences (%.1f, "
-              "%.1f, %.1f)%s\n",
-              rel["angle"].get<double>(), rel["axis"][0].get<double>(), rel["axis"][1].get<double>(),
-              rel["axis"][2].get<double>(), rel["differences"][0].get<double>(), rel["differences"][1].get<double>(),
-              rel["differences"][2].get<double>(), rel["differences_exact"].get<bool>() ? " (exact)" : " (not a rotation: use R)");
+  std::printf(
+      "relative pose of the aprons (02 -> 03): %.1f° about (%.2f, %.2f, %.2f); angle differences (%.1f, "
+      "%.1f, %.1f)%s\n",
+      rel["angle"].get<double>(), rel["axis"][0].get<double>(), rel["axis"][1].get<double>(),
+      rel["axis"][2].get<double>(), rel["differences"][0].get<double>(), rel["differences"][1].get<double>(),
+      rel["differences"][2].get<double>(),
+      rel["differences_exact"].get<bool>() ? " (exact)" : " (not a rotation: use R)");
 }
 
 }  // namespace

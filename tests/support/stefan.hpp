@@ -12,8 +12,8 @@
 namespace vp::test {
 
 // Cuts one label's region out of its page into `templates`/<name>.png.
-inline void cut_out(const fs::path& stefan, const nlohmann::json& label, const fs::path& work, const fs::path& templates,
-             const std::string& name) {
+inline void cut_out(const fs::path& stefan, const nlohmann::json& label, const fs::path& work,
+                    const fs::path& templates, const std::string& name) {
   fs::create_directories(work / "in");
   cv::imwrite((work / "in/item.png").string(), cv::Mat(4, 4, CV_8UC1, cv::Scalar(0)));  // one item
   std::ofstream(work / "cut.yaml") << R"(vpipe: 1
