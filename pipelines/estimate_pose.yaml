@@ -49,7 +49,8 @@ stages:
     in: {edges: edges.edges}
   - id: pose
     type: pose.Search
-    in: {edges: edges.edges, contour: contour.contour, image: scaled.image, templates: sphere.templates}
+    in: {edges: edges.edges, contour: contour.contour, image: scaled.image, templates: sphere.templates,
+         sphere: sphere.sphere}
     params: {mode: "${mode}", box: "${box}", inset: "${inset}"}
   - id: overlay
     type: pose.Draw

@@ -8,4 +8,4 @@ target_link_libraries(vp_pose_core PUBLIC vpipe vp_vision_types vp_detect_core E
   PRIVATE flann::flann_cpp)
 vp_set_warnings(vp_pose_core)
 
-vp_plugin(pose SOURCES plugin.cpp search_stage.cpp relative_stage.cpp draw_stage.cpp LIBRARIES vp_pose_core)
+vp_plugin(pose SOURCES plugin.cpp search_stage.cpp relative_stage.cpp draw_stage.cpp LIBRARIES vp_pose_core vp_render_core)

@@ -139,31 +139,36 @@ Placed align(const OrientedPoints& points, const cv::Matx33d& start, const Shape
 
 }  // namespace
 
+PoseTemplates::Entry PoseTemplates::entry_of(const LineTemplate& t) {
+  if (!t.viewpoint || !t.viewpoint->rotation) {
+    throw Error("pose: template '" + t.name + "' of '" + t.file +
+                "' has no camera rotation: pose search needs a view sphere (render.ViewSphere)");
+  }
+  Entry e;
+  e.name = t.name;
+  e.viewpoint = *t.viewpoint;
+  e.R = rotation_of(*t.viewpoint->rotation);
+  e.centre = {t.lines.size.width / 2.0f, t.lines.size.height / 2.0f};
+  e.segments = t.lines.segments;
+  for (const LineSegment& s : t.lines.segments) {
+    const int steps = std::max(1, static_cast<int>(std::ceil(s.length())));
+    const float o = s.orientation();
+    for (int k = 0; k <= steps; ++k) {
+      e.points.points.push_back(s.a + (s.b - s.a) * (static_cast<float>(k) / steps));
+      e.points.orientations.push_back(o);
+    }
+  }
+  if (e.points.size() == 0) throw Error("pose: template '" + t.name + "' of '" + t.file + "' has no lines");
+  e.silhouette = t.silhouette;
+  e.box = bounds(e.silhouette.empty() ? e.points.points : e.silhouette);
+  return e;
+}
+
 PoseTemplates::PoseTemplates(const TemplateSet& set) {
   if (set.templates.empty()) throw Error("pose: the template set '" + set.source + "' is empty");
   std::set<double> rolls_of_first;
   for (const LineTemplate& t : set.templates) {
-    if (!t.viewpoint || !t.viewpoint->rotation) {
-      throw Error("pose: template '" + t.name + "' of '" + t.file +
-                  "' has no camera rotation: pose search needs a view sphere (render.ViewSphere)");
-    }
-    Entry e;
-    e.name = t.name;
-    e.viewpoint = *t.viewpoint;
-    e.R = rotation_of(*t.viewpoint->rotation);
-    e.centre = {t.lines.size.width / 2.0f, t.lines.size.height / 2.0f};
-    e.segments = t.lines.segments;
-    for (const LineSegment& s : t.lines.segments) {
-      const int steps = std::max(1, static_cast<int>(std::ceil(s.length())));
-      const float o = s.orientation();
-      for (int k = 0; k <= steps; ++k) {
-        e.points.points.push_back(s.a + (s.b - s.a) * (static_cast<float>(k) / steps));
-        e.points.orientations.push_back(o);
-      }
-    }
-    if (e.points.size() == 0) throw Error("pose: template '" + t.name + "' of '" + t.file + "' has no lines");
-    e.silhouette = t.silhouette;
-    e.box = bounds(e.silhouette.empty() ? e.points.points : e.silhouette);
+    Entry e = entry_of(t);
     if (t.viewpoint->theta == set.templates.front().viewpoint->theta &&
         t.viewpoint->phi == set.templates.front().viewpoint->phi) {
       rolls_of_first.insert(t.viewpoint->psi);
@@ -175,7 +180,84 @@ PoseTemplates::PoseTemplates(const TemplateSet& set) {
   index_ = std::make_unique<RotationIndex>(rotations_);
 }
 
-PoseResult search_pose(const PoseQuery& query, const PoseTemplates& templates, const SearchSettings& s) {
+double PoseTemplates::view_spacing() const {
+  std::lock_guard lock(spacing_mutex_);
+  if (!view_spacing_) {
+    // The viewing directions (the cameras' z axes in the model's frame), each view once.
+    std::vector<Eigen::Vector3d> directions;
+    for (const Rotation& R : rotations_) {
+      const Eigen::Vector3d d = R.row(2).transpose();
+      const bool seen = std::any_of(directions.begin(), directions.end(),
+                                    [&](const Eigen::Vector3d& o) { return o.dot(d) > 1 - 1e-9; });
+      if (!seen) directions.push_back(d);
+    }
+    std::vector<double> gaps;
+    for (const Eigen::Vector3d& d : directions) {
+      double nearest = M_PI;
+      for (const Eigen::Vector3d& o : directions) {
+        if (&o != &d) nearest = std::min(nearest, std::acos(std::clamp(d.dot(o), -1.0, 1.0)));
+      }
+      gaps.push_back(nearest * 180 / M_PI);
+    }
+    std::nth_element(gaps.begin(), gaps.begin() + static_cast<std::ptrdiff_t>(gaps.size() / 2), gaps.end());
+    view_spacing_ = directions.size() < 2 ? 180.0 : gaps[gaps.size() / 2];
+  }
+  return *view_spacing_;
+}
+
+namespace {
+
+// What the fine stage measures every fit against.
+struct FineStage {
+  const PoseQuery& query;
+  const SearchSettings& settings;
+  std::unique_ptr<ShapeFrame> frame;
+  std::optional<RegionTerm> region;
+  cv::Point2d centre;
+  double step = 1;
+  double roll_step = 360;
+
+  FineStage(const PoseQuery& q, const SearchSettings& s, bool with_region, double roll)
+      : query(q), settings(s), frame(query_frame(q, s.fine_size, s)), roll_step(roll) {
+    if (with_region) region.emplace(q.image, q.mask, q.box);
+    centre = {q.box.x + q.box.width / 2, q.box.y + q.box.height / 2};
+    step = 2 * std::max(q.box.width, q.box.height) / s.fine_size;
+  }
+
+  // `e` aligned from `start`, with the roll refined by halving steps between the sphere's rolls.
+  PoseFit fit(const PoseTemplates::Entry& e, const cv::Matx33d& start) const {
+    const OrientedPoints points = thinned(e.points, settings.fine_points);
+    Placed best = align(points, start, *frame, centre, step, 1);
+    double best_roll = 0;
+    for (int h = 0; h < settings.roll_halvings && roll_step < 360; ++h) {
+      const double half = roll_step / std::pow(2.0, h + 1);
+      const double around = best_roll;
+      for (double roll : {around - half, around + half}) {
+        const OrientedPoints turned = rolled(points, e.centre, roll);
+        const cv::Rect2d box = bounds(e.silhouette.empty() ? turned.points : rolled(e.silhouette, e.centre, roll));
+        const Placed p = align(turned, box_fit(box, query.box), *frame, centre, step, 1);
+        if (p.cost < best.cost) best = p, best_roll = roll;
+      }
+    }
+    PoseFit f;
+    f.chamfer = f.cost = best.cost;
+    f.extra_roll = best_roll;
+    f.to_query = best.to_query;
+    f.R = Eigen::AngleAxisd(best_roll * M_PI / 180, Eigen::Vector3d::UnitZ()).toRotationMatrix() * e.R;
+    f.viewpoint = e.viewpoint;
+    f.viewpoint.psi = std::fmod(e.viewpoint.psi + best_roll + 360.0, 360.0);
+    if (region) {
+      f.region = region->cost(placed_outline(f, e));
+      f.cost += settings.region_weight * f.region;
+    }
+    return f;
+  }
+};
+
+}  // namespace
+
+PoseResult search_pose(const PoseQuery& query, const PoseTemplates& templates, const SearchSettings& s,
+                       const ViewRenderer* render) {
   if (query.edges.size() == 0) throw Error("pose: the query has no edges");
   if (!(query.box.width >= 1 && query.box.height >= 1)) throw Error("pose: the query's part box is empty");
   const auto& entries = templates.entries();
@@ -217,42 +299,44 @@ PoseResult search_pose(const PoseQuery& query, const PoseTemplates& templates, c
       if (std::find(chosen.begin(), chosen.end(), nb.index) == chosen.end()) chosen.push_back(nb.index);
     }
   }
-  const std::unique_ptr<ShapeFrame> fine = query_frame(query, s.fine_size, s);
-  const double fine_step = 2 * box_side / s.fine_size;
-  std::optional<RegionTerm> fine_region;
-  if (region) fine_region.emplace(query.image, query.mask, query.box);
+  const FineStage fine(query, s, region, templates.roll_step());
   std::vector<PoseFit> fits(chosen.size());
   tbb::parallel_for(std::size_t{0}, chosen.size(), [&](std::size_t k) {
     const auto i = static_cast<std::size_t>(chosen[k]);
-    const PoseTemplates::Entry& e = entries[i];
-    const OrientedPoints points = thinned(e.points, s.fine_points);
-    Placed best = align(points, placed[i], *fine, centre, fine_step, 1);
-    double best_roll = 0;
-    for (int h = 0; h < s.roll_halvings && templates.roll_step() < 360; ++h) {
-      const double step = templates.roll_step() / std::pow(2.0, h + 1);
-      const double around = best_roll;
-      for (double roll : {around - step, around + step}) {
-        const OrientedPoints turned = rolled(points, e.centre, roll);
-        const cv::Rect2d box = bounds(e.silhouette.empty() ? turned.points : rolled(e.silhouette, e.centre, roll));
-        const Placed p = align(turned, box_fit(box, query.box), *fine, centre, fine_step, 1);
-        if (p.cost < best.cost) best = p, best_roll = roll;
-      }
-    }
-    PoseFit& f = fits[k];
-    f.index = static_cast<int>(i);
-    f.chamfer = f.cost = best.cost;
-    f.extra_roll = best_roll;
-    f.to_query = best.to_query;
-    if (fine_region) {
-      f.region = fine_region->cost(placed_polygon(f, templates));
-      f.cost += s.region_weight * f.region;
-    }
-    f.R = Eigen::AngleAxisd(best_roll * M_PI / 180, Eigen::Vector3d::UnitZ()).toRotationMatrix() * e.R;
-    f.viewpoint = e.viewpoint;
-    f.viewpoint.psi = std::fmod(e.viewpoint.psi + best_roll + 360.0, 360.0);
+    fits[k] = fine.fit(entries[i], placed[i]);
+    fits[k].index = static_cast<int>(i);
   });
   for (const PoseFit& f : fits) {
     if (out.best.index < 0 || f.cost < out.best.cost) out.best = f;
+  }
+  // Views rendered about the winner, off the sphere's samples: turned about the camera's x and y
+  // axes by half the sampling's spacing, then by halves of that, while one fits better.
+  if (render != nullptr && s.render_rounds > 0) {
+    double step = s.render_step > 0 ? s.render_step : templates.view_spacing() / 2;
+    for (int round = 0; round < s.render_rounds; ++round, step /= 2) {
+      const PoseFit around = out.best;
+      const PoseTemplates::Entry& from = entry_of(around, templates);
+      std::vector<PoseFit> tries(4);
+      std::vector<std::shared_ptr<const PoseTemplates::Entry>> views(4);
+      for (int m = 0; m < 4; ++m) {
+        const Eigen::Vector3d axis = m < 2 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+        const double angle = (m % 2 == 0 ? step : -step) * M_PI / 180;
+        const Rotation R = Eigen::AngleAxisd(angle, axis).toRotationMatrix() * around.R;
+        views[static_cast<std::size_t>(m)] =
+            std::make_shared<const PoseTemplates::Entry>(PoseTemplates::entry_of((*render)(R, from.name + "_refined")));
+      }
+      tbb::parallel_for(0, 4, [&](int m) {
+        const auto& view = views[static_cast<std::size_t>(m)];
+        PoseFit& f = tries[static_cast<std::size_t>(m)];
+        f = fine.fit(*view, box_fit(view->box, query.box));
+        f.index = around.index;
+        f.rendered = view;
+      });
+      for (const PoseFit& f : tries) {
+        if (f.cost < out.best.cost) out.best = f;
+      }
+      out.rendered_views += 4;
+    }
   }
   auto t2 = std::chrono::steady_clock::now();
   out.coarse_ms = std::chrono::duration<double, std::milli>(t1 - t0).count();
@@ -269,7 +353,7 @@ LineSet placed_lines(const PoseFit& fit, const PoseTemplates& templates, cv::Siz
   LineSet out;
   out.size = size;
   if (fit.index < 0) return out;
-  const PoseTemplates::Entry& e = templates.entries()[static_cast<std::size_t>(fit.index)];
+  const PoseTemplates::Entry& e = entry_of(fit, templates);
   auto place = [&](cv::Point2f p) {
     const cv::Vec3d q = fit.to_query * cv::Vec3d(p.x, p.y, 1);
     return cv::Point2f(static_cast<float>(q[0] / q[2]), static_cast<float>(q[1] / q[2]));
@@ -281,10 +365,17 @@ LineSet placed_lines(const PoseFit& fit, const PoseTemplates& templates, cv::Siz
   return out;
 }
 
+const PoseTemplates::Entry& entry_of(const PoseFit& fit, const PoseTemplates& templates) {
+  return fit.rendered ? *fit.rendered : templates.entries().at(static_cast<std::size_t>(fit.index));
+}
+
 std::vector<cv::Point> placed_polygon(const PoseFit& fit, const PoseTemplates& templates) {
+  if (fit.index < 0) return {};
+  return placed_outline(fit, entry_of(fit, templates));
+}
+
+std::vector<cv::Point> placed_outline(const PoseFit& fit, const PoseTemplates::Entry& e) {
   std::vector<cv::Point> polygon;
-  if (fit.index < 0) return polygon;
-  const PoseTemplates::Entry& e = templates.entries()[static_cast<std::size_t>(fit.index)];
   for (const cv::Point2f& p : rolled(e.silhouette, e.centre, fit.extra_roll)) {
     const cv::Vec3d q = fit.to_query * cv::Vec3d(p.x, p.y, 1);
     polygon.emplace_back(static_cast<int>(std::lround(q[0] / q[2])), static_cast<int>(std::lround(q[1] / q[2])));

@@ -12,7 +12,11 @@
 //            sampling's roll step.
 // The templates' points are sampled along their segments; a template's pixel frame has its
 // principal point at its centre (render.ViewSphere's).
+#include <functional>
+#include <memory>
+#include <mutex>
 #include <opencv2/core.hpp>
+#include <optional>
 #include <vector>
 #include <vp/vision/template_set.hpp>
 
@@ -40,9 +44,11 @@ struct SearchSettings {
   int channels = 30;
   double truncation = 0.12;  // τ as a share of the box's larger side
   double direction_cost = 0.5;
-  int refine = 1;         // candidates refined at the fine size, the best of them winning (1: the selection's winner)
-  int refine_voters = 4;  // of each, this many nearest poses refined too
-  int roll_halvings = 2;  // ψ refined to the sphere's roll step / 2^(halvings + 1)
+  int refine = 1;          // candidates refined at the fine size, the best of them winning (1: the selection's winner)
+  int refine_voters = 4;   // of each, this many nearest poses refined too
+  int render_rounds = 2;   // with a renderer: rounds of views rendered about the winner
+  double render_step = 0;  // their first turn, degrees; 0: half the spacing of the sphere's views
+  int roll_halvings = 2;   // ψ refined to the sphere's roll step / 2^(halvings + 1)
   int coarse_region_size = 32;  // the part's size where the coarse stage measures the region term, pixels
   double region_weight = 1.0;   // of the region term (region_term.hpp) beside the chamfer cost, given an image or mask
   SelectionSettings selection;
@@ -70,12 +76,19 @@ class PoseTemplates {
   [[nodiscard]] const std::vector<Rotation>& rotations() const { return rotations_; }
   [[nodiscard]] const RotationIndex& index() const { return *index_; }
   [[nodiscard]] double roll_step() const { return roll_step_; }  // degrees between a view's rolls (360: none)
+  // The median angle between a view's direction and its nearest other view's, degrees.
+  [[nodiscard]] double view_spacing() const;
+
+  // One template prepared for searching; throws as the constructor does.
+  static Entry entry_of(const LineTemplate& t);
 
  private:
   std::vector<Entry> entries_;
   std::vector<Rotation> rotations_;
   std::unique_ptr<RotationIndex> index_;
   double roll_step_ = 360;
+  mutable std::optional<double> view_spacing_;
+  mutable std::mutex spacing_mutex_;
 };
 
 // One template placed on the query.
@@ -87,7 +100,8 @@ struct PoseFit {
   double extra_roll = 0;  // degrees added to the template's ψ by refinement
   cv::Matx33d to_query;   // the (rolled) template's pixels onto the query's
   Rotation R = Rotation::Identity();
-  Viewpoint viewpoint;  // with the refined ψ
+  Viewpoint viewpoint;                                   // with the refined ψ
+  std::shared_ptr<const PoseTemplates::Entry> rendered;  // a view rendered off the sphere's samples, if it won
 };
 
 struct PoseResult {
@@ -96,13 +110,24 @@ struct PoseResult {
   Selection selection;
   double iou = -1;  // of the best fit's silhouette with the query's mask; -1 without a mask
   double coarse_ms = 0, fine_ms = 0;
+  int rendered_views = 0;  // by the refinement off the sphere's samples
 };
 
-// Throws vp::Error when the query has no edge or an empty box.
-PoseResult search_pose(const PoseQuery& query, const PoseTemplates& templates, const SearchSettings& settings);
+// Renders the mesh's view with rotation R (model to camera) as a template named `name`, as the
+// view sphere's were: for the refinement off the sphere's samples.
+using ViewRenderer = std::function<LineTemplate(const Rotation& R, const std::string& name)>;
+
+// Throws vp::Error when the query has no edge or an empty box. With `render`, the winner is
+// refined by views rendered about it (SearchSettings::render_rounds).
+PoseResult search_pose(const PoseQuery& query, const PoseTemplates& templates, const SearchSettings& settings,
+                       const ViewRenderer* render = nullptr);
+
+// The template a fit placed: one of `templates`, or the view rendered for it.
+const PoseTemplates::Entry& entry_of(const PoseFit& fit, const PoseTemplates& templates);
 
 // The outline of `fit`'s silhouette placed on the query (pixels).
 std::vector<cv::Point> placed_polygon(const PoseFit& fit, const PoseTemplates& templates);
+std::vector<cv::Point> placed_outline(const PoseFit& fit, const PoseTemplates::Entry& entry);
 
 // The silhouette of `fit` drawn on the query (CV_8U, 255 inside).
 cv::Mat fitted_silhouette(const PoseFit& fit, const PoseTemplates& templates, cv::Size size);

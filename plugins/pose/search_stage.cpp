@@ -12,11 +12,13 @@
 // silhouette the IoU is measured against), else the edges' bounding box.
 #include <map>
 #include <mutex>
+#include <optional>
 #include <vp/types/image.hpp>
 
 #include "part_shape.hpp"
 #include "pose_search.hpp"
 #include "stages.hpp"
+#include "view_sphere_payload.hpp"
 
 namespace vp::pose {
 
@@ -63,6 +65,7 @@ class Search final : public Stage {
     int channels = 30;
     double truncation = 0.12;
     double region_weight = 1.0;
+    int render_rounds = 2;
     BoxSource box = BoxSource::contour;
     double inset = 0;
   };
@@ -83,6 +86,10 @@ class Search final : public Stage {
         "The photo or drawing the edges came from, at their size: the colours inside and about each "
         "pose's silhouette are compared (a pose whose outline follows background edges still cuts "
         "through the part's colour)");
+    c.optional_input<render::ViewSphereSource>(
+        "sphere",
+        "What the view sphere was rendered from (render.ViewSphere's `sphere`): views are rendered about the answer, "
+        "off the sphere's samples, so that it is not bound to them (needs an X server, as the sphere did)");
     c.output<PoseEstimate>("pose", "The viewpoint, rotation, cost, IoU and candidates");
     c.choice("mode", &Settings::mode, SelectionMode::voting,
              {{"voting", SelectionMode::voting}, {"argmin", SelectionMode::argmin}},
@@ -108,6 +115,10 @@ class Search final : public Stage {
             "Weight of the region term (how alike the colours inside and about a silhouette are, 0..1) beside the "
             "chamfer cost; 0 leaves it out. Needs `image`")
         .range(0, 100);
+    c.param("render_rounds", &Settings::render_rounds, 2,
+            "With `sphere`: rounds of 4 views rendered about the answer (turned by half the views' spacing, then by "
+            "halves of that); 0 renders none")
+        .range(0, 10);
     c.param("channels", &Settings::channels, 30, "Orientation channels of the chamfer fields").range(1, 180);
     c.param("truncation", &Settings::truncation, 0.12, "The chamfer distance's cap, as a share of the part's size")
         .range(0.01, 1);
@@ -122,6 +133,7 @@ class Search final : public Stage {
     settings_.channels = s.channels;
     settings_.truncation = s.truncation;
     settings_.region_weight = s.region_weight;
+    settings_.render_rounds = s.render_rounds;
     box_ = s.box;
     inset_ = s.inset;
   }
@@ -144,11 +156,27 @@ class Search final : public Stage {
       }
       query.image = pixels;
     }
-    const PoseResult r = search_pose(query, templates, settings_);
+    std::optional<ViewRenderer> render;
+    if (ctx.has("sphere")) {
+      const auto& sphere = ctx.in<render::ViewSphereSource>("sphere");
+      render::OffscreenRenderer& renderer = this->renderer();
+      render = [&sphere, &renderer](const Rotation& R, const std::string& name) {
+        const render::Camera camera = render::rotation_camera(sphere.full, R, sphere.settings);
+        return render::render_template(renderer, sphere.drawn, camera, sphere.settings, name, sphere.full.name);
+      };
+    }
+    const PoseResult r = search_pose(query, templates, settings_, render ? &*render : nullptr);
     ctx.out("pose", estimate_of(r, templates, query.size));
   }
 
  private:
+  // One renderer for the stage (its own thread and X connection), made when first needed.
+  render::OffscreenRenderer& renderer() {
+    std::lock_guard lock(mutex_);
+    if (!renderer_) renderer_ = std::make_unique<render::OffscreenRenderer>();
+    return *renderer_;
+  }
+
   // The view sphere is one payload for the whole run (a once-per-run stage's): prepared once.
   const PoseTemplates& prepared(const TemplateSet& set) {
     std::lock_guard lock(mutex_);
@@ -185,6 +213,7 @@ class Search final : public Stage {
   double inset_ = 0;
   std::mutex mutex_;
   std::map<const TemplateSet*, std::unique_ptr<PoseTemplates>> prepared_;
+  std::unique_ptr<render::OffscreenRenderer> renderer_;
 };
 
 }  // namespace

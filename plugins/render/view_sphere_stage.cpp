@@ -15,6 +15,7 @@
 
 #include "stages.hpp"
 #include "view_cache.hpp"
+#include "view_sphere_payload.hpp"
 #include "view_templates.hpp"
 
 namespace vp::render {
@@ -50,6 +51,9 @@ class ViewSphere final : public Stage {
     c.once_per_run();
     c.output<TemplateSet>("templates", "One template per (view, roll), view-major");
     c.output<Mesh>("mesh", "The mesh");
+    c.output<ViewSphereSource>("sphere",
+                               "The mesh and settings the views were rendered with (pose.Search renders more views "
+                               "like them about its answer)");
     c.required_param("mesh", &Settings::mesh, "The part's mesh: an OBJ, PLY or STL file").must_exist(PathKind::file);
     c.param("views", &Settings::views, 90,
             "Fibonacci: the number of viewpoints; icosahedral: subdivisions of the icosahedron (0..7)")
@@ -149,6 +153,7 @@ class ViewSphere final : public Stage {
     set.source = s_.mesh;
     set.templates = with_rolls(*views, sphere_.rolls);
     ctx.out("templates", std::move(set));
+    ctx.out("sphere", ViewSphereSource{mesh, decimated(mesh, sphere_.max_triangles), sphere_});
     ctx.out("mesh", std::move(mesh));
   }
 

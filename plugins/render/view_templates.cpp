@@ -60,6 +60,48 @@ Camera view_camera(const Mesh& mesh, const Viewpoint& v, const ViewSphereSetting
   return look_at(mesh.centre, v, distance, focal, s.size, s.size, s.up);
 }
 
+Camera rotation_camera(const Mesh& mesh, const Eigen::Matrix3d& R, const ViewSphereSettings& s) {
+  Camera c = view_camera(mesh, {0, 0, 0}, s);  // the distance, focal and image of the sphere's views
+  const double distance = (c.centre() - mesh.centre).norm();
+  c.R = R;
+  // The camera's z axis, in model coordinates, points from the camera to the centre.
+  c.t = -R * (mesh.centre - distance * R.transpose().col(2));
+  return c;
+}
+
+Viewpoint viewpoint_of(const Eigen::Matrix3d& R, UpAxis up) {
+  Eigen::Matrix3d to_model = Eigen::Matrix3d::Identity();
+  if (up == UpAxis::y) to_model << 0, 1, 0, 0, 0, 1, 1, 0, 0;
+  const Eigen::Matrix3d Rz = R * to_model;  // the rotation in the z-up frame
+  const Eigen::Vector3d towards_camera = -Rz.row(2).transpose();
+  const double horizontal = std::hypot(towards_camera.x(), towards_camera.y());
+  Viewpoint v;
+  v.theta = horizontal < 1e-12 ? 0.0 : std::atan2(towards_camera.y(), towards_camera.x()) * 180 / M_PI;
+  if (v.theta < 0) v.theta += 360;
+  v.phi = std::atan2(towards_camera.z(), horizontal) * 180 / M_PI;
+  // ψ turns look_at's unrolled camera into this one about the viewing axis.
+  const Eigen::Matrix3d unrolled = look_at(Eigen::Vector3d::Zero(), {v.theta, v.phi, 0}, 1, 1, 2, 2, UpAxis::z).R;
+  const Eigen::Matrix3d roll = Rz * unrolled.transpose();
+  v.psi = std::atan2(roll(1, 0), roll(0, 0)) * 180 / M_PI;
+  if (v.psi < 0) v.psi += 360;
+  return v;
+}
+
+LineTemplate render_template(OffscreenRenderer& renderer, const Mesh& drawn, const Camera& camera,
+                             const ViewSphereSettings& s, std::string name, std::string part) {
+  const RenderedView view = renderer.render(drawn, camera, nullptr);
+  const cv::Mat lines = 255 - line_drawing(view, s.style);
+  LineTemplate t;
+  t.lines.segments = lines::fit_lines(lines, s.fit);
+  t.lines.size = lines.size();
+  t.name = std::move(name);
+  t.part = std::move(part);
+  t.silhouette = silhouette_outline(view.mask);
+  const Viewpoint v = viewpoint_of(camera.R, s.up);
+  t.viewpoint = vp::Viewpoint{v.theta, v.phi, v.psi, row_major(camera.R)};
+  return t;
+}
+
 std::vector<LineTemplate> render_views(OffscreenRenderer& renderer, const Mesh& full_mesh, const ViewSphereSettings& s,
                                        const std::function<void(int, int)>& progress) {
   const std::vector<Viewpoint> viewpoints = sample_sphere(s.zone, s.views, s.sampling);
@@ -69,15 +111,10 @@ std::vector<LineTemplate> render_views(OffscreenRenderer& renderer, const Mesh& 
   for (std::size_t i = 0; i < viewpoints.size(); ++i) {
     // The camera is placed for the full mesh, so that decimation does not move or scale the views.
     const Camera camera = view_camera(full_mesh, viewpoints[i], s);
-    const RenderedView view = renderer.render(drawn, camera, nullptr);
-    const cv::Mat lines = 255 - line_drawing(view, s.style);
-    LineTemplate t;
-    t.lines.segments = lines::fit_lines(lines, s.fit);
-    t.lines.size = lines.size();
-    t.name = "v" + std::to_string(i);
-    t.part = full_mesh.name;
-    t.silhouette = silhouette_outline(view.mask);
-    t.viewpoint = vp::Viewpoint{viewpoints[i].theta, viewpoints[i].phi, 0, row_major(camera.R)};
+    LineTemplate t = render_template(renderer, drawn, camera, s, "v" + std::to_string(i), full_mesh.name);
+    t.viewpoint->theta = viewpoints[i].theta;  // as sampled (at a pole, viewpoint_of would say θ = 0)
+    t.viewpoint->phi = viewpoints[i].phi;
+    t.viewpoint->psi = 0;
     out.push_back(std::move(t));
     if (progress) progress(static_cast<int>(i) + 1, static_cast<int>(viewpoints.size()));
   }

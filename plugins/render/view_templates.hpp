@@ -42,6 +42,17 @@ struct ViewSphereSettings {
 // inside the mesh's bounding sphere.
 Camera view_camera(const Mesh& mesh, const Viewpoint& v, const ViewSphereSettings& s);
 
+// The camera with rotation `R` (model to camera) looking at `mesh`'s centre from the distance of `s`.
+Camera rotation_camera(const Mesh& mesh, const Eigen::Matrix3d& R, const ViewSphereSettings& s);
+
+// The viewpoint (θ, φ, ψ) whose camera (look_at) has rotation `R`: the inverse of look_at's angles.
+Viewpoint viewpoint_of(const Eigen::Matrix3d& R, UpAxis up);
+
+// One view of `drawn` (the mesh as rendered: decimated) through `camera`, as a template named `name`
+// of part `part`.
+LineTemplate render_template(OffscreenRenderer& renderer, const Mesh& drawn, const Camera& camera,
+                             const ViewSphereSettings& s, std::string name, std::string part);
+
 // The views of `s`, rendered (ψ = 0), in sampling order; `progress(done, total)` after each.
 // Throws vp::Error when the sampling has no view or the camera is inside the mesh.
 std::vector<LineTemplate> render_views(OffscreenRenderer& renderer, const Mesh& mesh, const ViewSphereSettings& s,

@@ -10,6 +10,7 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <cstdio>
 #include <random>
 
 #include "canny.hpp"
@@ -122,6 +123,40 @@ TEST_F(PoseSearch, AViewpointBetweenTheSamplesIsFoundWithinTheSpacing) {
     if (geodesic_degrees(r.best.R, truth) <= spacing) ++within;
   }
   EXPECT_GE(within, 5) << "of " << tries << " viewpoints within " << spacing << "°";
+}
+
+// Views rendered about the answer take it off the sphere's samples: between the samples, the
+// median error falls below what the sphere's nearest template allows.
+TEST_F(PoseSearch, RenderedViewsRefineTheAnswerPastTheSampling) {
+  const ViewRenderer render = [&](const Rotation& R, const std::string& name) {
+    return render::render_template(*renderer_, mesh_, render::rotation_camera(mesh_, R, sphere_), sphere_, name,
+                                   mesh_.name);
+  };
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> theta(0, 360), height(-0.9, 0.9), psi(0, 360);
+  std::vector<double> sampled, refined, nearest;
+  for (int k = 0; k < 8; ++k) {
+    const render::Viewpoint v{theta(rng), std::asin(height(rng)) * 180 / M_PI, psi(rng)};
+    Rotation truth;
+    const PoseQuery query = drawn_query(v, &truth);
+    const PoseResult plain = search_pose(query, *templates_, {});
+    const PoseResult better = search_pose(query, *templates_, {}, &render);
+    if (geodesic_degrees(plain.best.R, truth) > 30) continue;  // a look-alike pose: nothing to refine
+    sampled.push_back(geodesic_degrees(plain.best.R, truth));
+    refined.push_back(geodesic_degrees(better.best.R, truth));
+    nearest.push_back(templates_->index().nearest(truth, 1).front().degrees);
+    EXPECT_EQ(better.rendered_views, 8);
+  }
+  ASSERT_GE(refined.size(), 4u);
+  auto median = [](std::vector<double> v) {
+    std::nth_element(v.begin(), v.begin() + static_cast<long>(v.size() / 2), v.end());
+    return v[v.size() / 2];
+  };
+  std::printf(
+      "median error over %zu viewpoints: %.1f° from the sphere, %.1f° refined by rendering; nearest template %.1f°\n",
+      refined.size(), median(sampled), median(refined), median(nearest));
+  EXPECT_LT(median(refined), median(sampled));
+  EXPECT_LT(median(refined), median(nearest)) << "the nearest template of the sphere is this far";
 }
 
 }  // namespace

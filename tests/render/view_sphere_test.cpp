@@ -2,6 +2,8 @@
 // look-at camera's axes (paper 000, Fig. 6) and the in-plane rolls of rendered templates. None of
 // these cases renders: they need no X server.
 #include <gtest/gtest.h>
+#include <vtkCubeSource.h>
+#include <vtkNew.h>
 
 #include <Eigen/Geometry>
 #include <algorithm>
@@ -281,6 +283,36 @@ TEST(TemplateRoll, RollsBelowOneThrow) {
   EXPECT_THROW((void)with_rolls(views, 0), vp::Error);
   EXPECT_THROW((void)with_rolls(views, -3), vp::Error);
   EXPECT_EQ(with_rolls(views, 1).size(), 1u);
+}
+
+}  // namespace
+}  // namespace vp::render
+
+namespace vp::render {
+namespace {
+
+// viewpoint_of inverts look_at's angles (both up axes, rolls included, away from the poles where θ
+// is arbitrary), and rotation_camera puts the camera where look_at does.
+TEST(ViewpointOf, InvertsLookAt) {
+  ViewSphereSettings s;
+  const Mesh cube = prepare_mesh(
+      [] {
+        vtkNew<vtkCubeSource> c;
+        c->Update();
+        return vtkSmartPointer<vtkPolyData>(c->GetOutput());
+      }(),
+      "cube");
+  for (const UpAxis up : {UpAxis::z, UpAxis::y}) {
+    s.up = up;
+    for (const Viewpoint v : {Viewpoint{10, 20, 30}, Viewpoint{200, -45, 300}, Viewpoint{359, 80, 5}}) {
+      const Camera c = view_camera(cube, v, s);
+      const Viewpoint back = viewpoint_of(c.R, up);
+      EXPECT_NEAR(back.theta, v.theta, 1e-6);
+      EXPECT_NEAR(back.phi, v.phi, 1e-6);
+      EXPECT_NEAR(back.psi, v.psi, 1e-6);
+      EXPECT_LT((rotation_camera(cube, c.R, s).centre() - c.centre()).norm(), 1e-9);
+    }
+  }
 }
 
 }  // namespace
