@@ -7,7 +7,7 @@
 //     applied and the templates prepared for searching);
 //   - per query: candidates + voting, argmin, and the exhaustive search (every template costed at
 //     the fine stage's size and points, no reduced-size candidate stage) — the paper reports
-//     28–34 s per query.
+//     28–34 s per query; and voting with the refinement by views rendered about the answer.
 // Median wall times; ratios against the exhaustive search, measured in the same run.
 #include <chrono>
 #include <cstdio>
@@ -98,7 +98,13 @@ int main(int argc, char** argv) {
   exhaustive.coarse_size = exhaustive.fine_size;
   exhaustive.coarse_points = exhaustive.fine_points;
   exhaustive.coarse_region_size = exhaustive.fine_size;
+  const render::Mesh drawn = render::decimated(mesh, sphere.max_triangles);
+  const pose::ViewRenderer render_view = [&](const pose::Rotation& R, const std::string& name) {
+    return render::render_template(renderer, drawn, render::rotation_camera(mesh, R, sphere), sphere, name, mesh.name);
+  };
   const double voting_ms = bench::median_ms([&] { pose::search_pose(query, *templates, voting); }, 2000);
+  const double rendered_ms =
+      bench::median_ms([&] { pose::search_pose(query, *templates, voting, &render_view); }, 2000);
   const double argmin_ms = bench::median_ms([&] { pose::search_pose(query, *templates, argmin); }, 2000);
   const double exhaustive_ms = bench::median_ms([&] { pose::search_pose(query, *templates, exhaustive); }, 4000);
 
@@ -110,6 +116,8 @@ int main(int argc, char** argv) {
   std::printf("  candidates + voting      %8.1f ms  (%.1fx faster than exhaustive)\n", voting_ms,
               exhaustive_ms / voting_ms);
   std::printf("  argmin                   %8.1f ms  (%.1fx)\n", argmin_ms, exhaustive_ms / argmin_ms);
+  std::printf("  voting + 8 rendered views%8.1f ms  (the refinement off the samples: +%.1f ms)\n", rendered_ms,
+              rendered_ms - voting_ms);
   std::printf("  exhaustive, fine size    %8.1f ms\n", exhaustive_ms);
   return 0;
 }

@@ -13,6 +13,12 @@ struct PoseCandidate {
   std::string name;  // the template's
   double theta = 0, phi = 0, psi = 0;
   double cost = 0, voted = 0;
+  std::vector<std::array<double, 2>> voters;  // (θ, φ) of the poses that voted on it (drawn, not written)
+};
+
+// A view of the sphere and its lowest coarse cost over its rolls (drawn, not written).
+struct ViewCost {
+  double theta = 0, phi = 0, cost = 1;
 };
 
 struct PoseEstimate {
@@ -26,6 +32,7 @@ struct PoseEstimate {
   std::string mode;                    // voting or argmin
   std::vector<PoseCandidate> candidates;
   LineSet drawing;  // the best view's lines placed on the query, for overlays
+  std::vector<ViewCost> sphere;
   double coarse_ms = 0, fine_ms = 0;
 };
 
@@ -65,6 +72,11 @@ inline void to_json(const PoseEstimate& p, JsonWriter& out) {
   out.field("fine_ms", p.fine_ms);
   out.end_object();
 }
+
+// The view sphere as a map for `--tap`: azimuth across, elevation up (equal areas: sin φ), each view
+// coloured by its lowest coarse cost, the candidates ringed with lines to their voters, the
+// selection's winner and the refined answer marked.
+void to_image(const PoseEstimate& p, cv::Mat& out);
 
 struct RelativePose {
   std::array<double, 9> R{};            // R1ᵀ·R2: part 2's model frame in part 1's (row-major)

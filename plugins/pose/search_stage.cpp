@@ -200,8 +200,21 @@ class Search final : public Stage {
     out.mode = settings_.selection.mode == SelectionMode::voting ? "voting" : "argmin";
     for (const Candidate& c : r.selection.candidates) {
       const PoseTemplates::Entry& ce = templates.entries().at(static_cast<std::size_t>(c.index));
-      out.candidates.push_back({ce.name, ce.viewpoint.theta, ce.viewpoint.phi, ce.viewpoint.psi, c.cost, c.voted});
+      PoseCandidate pc{ce.name, ce.viewpoint.theta, ce.viewpoint.phi, ce.viewpoint.psi, c.cost, c.voted, {}};
+      for (const Neighbour& v : c.voters) {
+        const Viewpoint& vp = templates.entries().at(static_cast<std::size_t>(v.index)).viewpoint;
+        pc.voters.push_back({vp.theta, vp.phi});
+      }
+      out.candidates.push_back(std::move(pc));
     }
+    // Each view's lowest coarse cost over its rolls, for the sphere's map.
+    std::map<std::pair<double, double>, double> views;
+    for (std::size_t i = 0; i < r.coarse.size(); ++i) {
+      const Viewpoint& v = templates.entries()[i].viewpoint;
+      auto [it, added] = views.try_emplace({v.theta, v.phi}, r.coarse[i]);
+      if (!added) it->second = std::min(it->second, r.coarse[i]);
+    }
+    for (const auto& [where, cost] : views) out.sphere.push_back({where.first, where.second, cost});
     out.drawing = placed_lines(r.best, templates, size);
     out.coarse_ms = r.coarse_ms;
     out.fine_ms = r.fine_ms;
