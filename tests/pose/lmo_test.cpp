@@ -94,22 +94,12 @@ TEST(Lmo, RotationOfEachObjectFromItsCroppedPhoto) {
   // A view sphere per object, over the whole sphere (the objects stand in any pose), at the
   // scene's typical distance so that perspective is like the photos'.
   render::ViewSphereSettings vs;
-  vs.views = std::getenv("VP_LMO_VIEWS") ? std::atoi(std::getenv("VP_LMO_VIEWS")) : 300;
+  vs.views = 300;
   vs.rolls = 36;
   vs.distance = 1000;  // mm: the scene's tabletop distance, not any object's
   std::map<int, std::unique_ptr<PoseTemplates>> spheres;
+  std::map<int, render::Mesh> meshes;
   SearchSettings ss;
-  auto env = [](const char* name, double fallback) {
-    return std::getenv(name) ? std::atof(std::getenv(name)) : fallback;
-  };
-  ss.refine = static_cast<int>(env("XP_REFINE", ss.refine));
-  ss.coarse_size = static_cast<int>(env("XP_CS", ss.coarse_size));
-  ss.coarse_points = static_cast<int>(env("XP_CP", ss.coarse_points));
-  ss.truncation = env("XP_TR", ss.truncation);
-  ss.direction_cost = env("XP_DC", ss.direction_cost);
-  ss.region_weight = env("XP_RW", ss.region_weight);
-  ss.coarse_region_size = static_cast<int>(env("XP_CRS", ss.coarse_region_size));
-  ss.refine_voters = static_cast<int>(env("XP_RV", ss.refine_voters));
   std::vector<Case> cases;
   for (const auto& [frame, objects] : truth.items()) {
     char file[32];
@@ -128,6 +118,7 @@ TEST(Lmo, RotationOfEachObjectFromItsCroppedPhoto) {
         char mesh[32];
         std::snprintf(mesh, sizeof mesh, "obj_%06d.ply", id);
         const render::Mesh m = render::read_mesh((lmo / "models" / mesh).string());
+        meshes[id] = render::decimated(m, vs.max_triangles);
         TemplateSet set;
         set.templates = render::with_rolls(render::render_views(*renderer, m, vs), vs.rolls);
         spheres[id] = std::make_unique<PoseTemplates>(set);
@@ -141,10 +132,15 @@ TEST(Lmo, RotationOfEachObjectFromItsCroppedPhoto) {
       c.name = frame + "/" + std::to_string(id);
       c.object = id;
       c.visible = gi["visib_fract"].get<double>();
-      const PoseResult voting = search_pose(query, templates, ss);
+      // Views rendered about the answer, as pose.Search renders them with render.ViewSphere's `sphere`.
+      const render::Mesh& drawn = meshes[id];
+      const ViewRenderer render = [&](const Rotation& R, const std::string& name) {
+        return render::render_template(*renderer, drawn, render::rotation_camera(drawn, R, vs), vs, name, drawn.name);
+      };
+      const PoseResult voting = search_pose(query, templates, ss, &render);
       SearchSettings as = ss;
       as.selection.mode = SelectionMode::argmin;
-      const PoseResult argmin = search_pose(query, templates, as);
+      const PoseResult argmin = search_pose(query, templates, as, &render);
       c.error_voting = geodesic_degrees(voting.best.R, expected);
       c.error_argmin = geodesic_degrees(argmin.best.R, expected);
       c.ms = voting.coarse_ms + voting.fine_ms;
@@ -153,24 +149,6 @@ TEST(Lmo, RotationOfEachObjectFromItsCroppedPhoto) {
       const double nearest_cost = voting.coarse[static_cast<std::size_t>(nearest.index)];
       c.nearest_rank = 1 + static_cast<int>(std::count_if(voting.coarse.begin(), voting.coarse.end(),
                                                           [&](double x) { return x < nearest_cost; }));
-      if (const char* dir = std::getenv("XP_DEBUG")) {
-        cv::Mat canvas(query.size, CV_8UC3, cv::Scalar(0, 0, 0));
-        for (const cv::Point2f& p : query.edges.points) canvas.at<cv::Vec3b>(cv::Point(p)) = {120, 120, 120};
-        PoseFit nf;
-        nf.index = nearest.index;
-        nf.to_query = cv::Matx33d::eye();
-        // the nearest template placed by box fit only
-        const auto& e = templates.entries()[static_cast<std::size_t>(nearest.index)];
-        const double sc = 0.5 * (query.box.width / e.box.width + query.box.height / e.box.height);
-        nf.to_query = cv::Matx33d(sc, 0, query.box.x + query.box.width / 2 - sc * (e.box.x + e.box.width / 2), 0, sc,
-                                  query.box.y + query.box.height / 2 - sc * (e.box.y + e.box.height / 2), 0, 0, 1);
-        for (const LineSegment& sg : placed_lines(voting.best, templates, query.size).segments)
-          cv::line(canvas, sg.a, sg.b, {0, 0, 255}, 1);
-        for (const LineSegment& sg : placed_lines(nf, templates, query.size).segments)
-          cv::line(canvas, sg.a, sg.b, {0, 255, 0}, 1);
-        cv::rectangle(canvas, query.box, {255, 0, 0});
-        cv::imwrite(std::string(dir) + "/" + frame + "_" + std::to_string(id) + ".png", canvas);
-      }
       cases.push_back(c);
     }
   }
