@@ -1,7 +1,7 @@
 // vp_pose_bench [MESH]   (under xvfb-run: it renders)
 //
 // The viewpoint pose search as estimate_pose.yaml runs it, on one LM-O photo (frame 3, the can,
-// cropped about its box, scaled to 160 px wide like the pipeline's queries) against MESH's view
+// cropped about its box, scaled to a 200 px longer side like the pipeline's queries) against MESH's view
 // sphere (default: LM-O's can), 90 views × 36 rolls:
 //   - the first rendering of the 90 views, and loading them from the disk cache (with the rolls
 //     applied and the templates prepared for searching);
@@ -43,7 +43,7 @@ pose::PoseQuery can_query(const fs::path& lmo) {
   const int room = std::max(box.width, box.height) / 10;
   const cv::Rect region =
       cv::Rect(box.x - room, box.y - room, box.width + 2 * room, box.height + 2 * room) & cv::Rect({}, photo.size());
-  const double scale = 160.0 / region.width;
+  const double scale = 200.0 / std::max(region.width, region.height);
   cv::Mat crop;
   cv::resize(photo(region), crop, cv::Size(), scale, scale, cv::INTER_LINEAR);
   edges::CannySettings canny;
@@ -112,7 +112,7 @@ int main(int argc, char** argv) {
               sphere.rolls, templates->entries().size());
   std::printf("  first rendering          %8.1f ms\n", render_ms);
   std::printf("  cached load + prepare    %8.1f ms\n", load_ms);
-  std::printf("per query (LM-O frame 3, can, 160 px crop):\n");
+  std::printf("per query (LM-O frame 3, can, 200 px crop):\n");
   std::printf("  candidates + voting      %8.1f ms  (%.1fx faster than exhaustive)\n", voting_ms,
               exhaustive_ms / voting_ms);
   std::printf("  argmin                   %8.1f ms  (%.1fx)\n", argmin_ms, exhaustive_ms / argmin_ms);

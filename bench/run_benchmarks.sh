@@ -95,4 +95,10 @@ if command -v xvfb-run >/dev/null; then
   echo "render: render.Views drawing of a kit part at 400x400 (ms per item after the first)"
   grep -o '"drawing":[0-9.]\+' build-bench/kit/drawings/drawings.jsonl | cut -d: -f2 | sort -n | head -8 | tr '\n' ' '
   echo
+  # Viewpoint pose: a view sphere of LM-O's can (real data) and one of its photos.
+  if [ -d "${VP_DATA_DIR:-../shared/data}/lmo" ]; then
+    cmake --build build-bench -j2 --target vp_pose_bench >/dev/null
+    echo "pose: vp_pose_bench (LM-O's can, 90 views x 36 rolls)"
+    xvfb-run -a build-bench/bin/vp_pose_bench | sed 's/^/  /'
+  fi
 fi
