@@ -6,12 +6,15 @@ doc: >
   margin of about a tenth of its size (--set box=contour to find the part by its outer contour);
   --set mesh=FILE its mesh (OBJ, PLY, STL). The mesh's view sphere is rendered once per run as line
   drawings (cached on disk for the next run), each view turned by in-plane rolls; every query's
-  edges are matched against all of them by directional chamfer at a reduced size, the sqrt(n)
-  lowest are the candidates, each voted on by its nearest poses (by rotation), and the best are
-  refined at full size. Writes per image theta, phi, psi, R (row-major, model to camera: OpenCV's
-  camera frame for a camera looking at the mesh's centre), the cost, the silhouettes' IoU and the
-  candidates to results.jsonl, and the best view's lines over the query to overlays/. Renders with
-  VTK through an X server: run under `xvfb-run -a`.
+  edges are matched against all of them by directional chamfer plus a region term (the colours
+  inside and about each silhouette, or with box=contour its IoU with the part's region) at a
+  reduced size, the sqrt(n) lowest are the candidates, each voted on by its nearest poses (by
+  rotation), and the winner is refined at full size and by views rendered about it. Writes per
+  image theta, phi, psi, R (row-major, model to camera: OpenCV's camera frame for a camera looking
+  at the mesh's centre), the chamfer cost, the region term, the score, the silhouettes' IoU (with
+  box=contour) and the candidates to results.jsonl, and the best view's lines over the query to
+  overlays/ (--tap pose.pose draws the search on the sphere). Renders with VTK through an X
+  server: run under `xvfb-run -a`.
 
 variables:
   mesh: {doc: "The part's mesh: an OBJ, PLY or STL file", required: true}

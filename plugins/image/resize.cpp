@@ -44,7 +44,7 @@ class Resize final : public Stage {
         .range(0.0, 64.0);
     c.param("interpolation", &Settings::interpolation, "area", "area (best for shrinking), linear, cubic or nearest")
         .one_of({"area", "linear", "cubic", "nearest"});
-    c.rule<Settings>("width, height or scale is set", [](const Settings& s) -> ParamProblem {
+    c.rule<Settings>("width, height, longest_side or scale is set", [](const Settings& s) -> ParamProblem {
       if (s.width == 0 && s.height == 0 && s.longest_side == 0 && s.scale == 0.0) {
         return {"scale", "set 'width', 'height', 'longest_side' or 'scale'"};
       }

@@ -16,7 +16,7 @@ struct PoseCandidate {
   std::vector<std::array<double, 2>> voters;  // (θ, φ) of the poses that voted on it (drawn, not written)
 };
 
-// A view of the sphere and its lowest coarse cost over its rolls (drawn, not written).
+// A view of the sphere and its lowest coarse score over its rolls (drawn, not written).
 struct ViewCost {
   double theta = 0, phi = 0, cost = 1;
 };
@@ -74,7 +74,7 @@ inline void to_json(const PoseEstimate& p, JsonWriter& out) {
 }
 
 // The view sphere as a map for `--tap`: azimuth across, elevation up (equal areas: sin φ), each view
-// coloured by its lowest coarse cost, the candidates ringed with lines to their voters, the
+// coloured by its lowest coarse score, the candidates ringed with lines to their voters, the
 // selection's winner and the refined answer marked.
 void to_image(const PoseEstimate& p, cv::Mat& out);
 

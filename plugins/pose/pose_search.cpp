@@ -183,21 +183,24 @@ PoseTemplates::PoseTemplates(const TemplateSet& set) {
 double PoseTemplates::view_spacing() const {
   std::lock_guard lock(spacing_mutex_);
   if (!view_spacing_) {
-    // The viewing directions (the cameras' z axes in the model's frame), each view once.
+    // The viewing directions (the cameras' z axes in the model's frame), each view once: a view's
+    // rolls share one.
+    std::set<std::array<long, 3>> seen;
     std::vector<Eigen::Vector3d> directions;
     for (const Rotation& R : rotations_) {
       const Eigen::Vector3d d = R.row(2).transpose();
-      const bool seen = std::any_of(directions.begin(), directions.end(),
-                                    [&](const Eigen::Vector3d& o) { return o.dot(d) > 1 - 1e-9; });
-      if (!seen) directions.push_back(d);
+      const std::array<long, 3> key{std::lround(d.x() * 1e6), std::lround(d.y() * 1e6), std::lround(d.z() * 1e6)};
+      if (seen.insert(key).second) directions.push_back(d);
     }
+    // The median over at most 512 of them (evenly strided): a dense sphere has 10^5 views.
     std::vector<double> gaps;
-    for (const Eigen::Vector3d& d : directions) {
-      double nearest = M_PI;
-      for (const Eigen::Vector3d& o : directions) {
-        if (&o != &d) nearest = std::min(nearest, std::acos(std::clamp(d.dot(o), -1.0, 1.0)));
+    const std::size_t stride = std::max<std::size_t>(1, directions.size() / 512);
+    for (std::size_t i = 0; i < directions.size(); i += stride) {
+      double closest = -1;  // the largest cosine: the nearest other view
+      for (std::size_t j = 0; j < directions.size(); ++j) {
+        if (j != i) closest = std::max(closest, directions[i].dot(directions[j]));
       }
-      gaps.push_back(nearest * 180 / M_PI);
+      gaps.push_back(std::acos(std::clamp(closest, -1.0, 1.0)) * 180 / M_PI);
     }
     std::nth_element(gaps.begin(), gaps.begin() + static_cast<std::ptrdiff_t>(gaps.size() / 2), gaps.end());
     view_spacing_ = directions.size() < 2 ? 180.0 : gaps[gaps.size() / 2];
@@ -312,18 +315,24 @@ PoseResult search_pose(const PoseQuery& query, const PoseTemplates& templates, c
   // Views rendered about the winner, off the sphere's samples: turned about the camera's x and y
   // axes by half the sampling's spacing, then by halves of that, while one fits better.
   if (render != nullptr && s.render_rounds > 0) {
-    double step = s.render_step > 0 ? s.render_step : templates.view_spacing() / 2;
+    double step = templates.view_spacing() / 2;
     for (int round = 0; round < s.render_rounds; ++round, step /= 2) {
       const PoseFit around = out.best;
       const PoseTemplates::Entry& from = entry_of(around, templates);
       std::vector<PoseFit> tries(4);
       std::vector<std::shared_ptr<const PoseTemplates::Entry>> views(4);
-      for (int m = 0; m < 4; ++m) {
-        const Eigen::Vector3d axis = m < 2 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
-        const double angle = (m % 2 == 0 ? step : -step) * M_PI / 180;
-        const Rotation R = Eigen::AngleAxisd(angle, axis).toRotationMatrix() * around.R;
-        views[static_cast<std::size_t>(m)] =
-            std::make_shared<const PoseTemplates::Entry>(PoseTemplates::entry_of((*render)(R, from.name + "_refined")));
+      try {
+        for (int m = 0; m < 4; ++m) {
+          const Eigen::Vector3d axis = m < 2 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+          const double angle = (m % 2 == 0 ? step : -step) * M_PI / 180;
+          const Rotation R = Eigen::AngleAxisd(angle, axis).toRotationMatrix() * around.R;
+          views[static_cast<std::size_t>(m)] = std::make_shared<const PoseTemplates::Entry>(
+              PoseTemplates::entry_of((*render)(R, from.name + "_refined")));
+        }
+      } catch (const Error& e) {
+        // The refinement is a refinement: the sphere's answer stands, and the item says why.
+        out.refinement_problem = std::string("views rendered about the answer: ") + e.what();
+        break;
       }
       tbb::parallel_for(0, 4, [&](int m) {
         const auto& view = views[static_cast<std::size_t>(m)];

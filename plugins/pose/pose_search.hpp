@@ -3,13 +3,15 @@
 // query (a photo of the part, or its manual drawing) looks like, and so the camera's rotation.
 //
 //   coarse — every template's points, placed on the query by fitting the template's silhouette
-//            box to the query's part box, then aligned by a local search (shift, scale), costed
-//            by directional chamfer (FDCM's DT3) against the query's edges at a reduced size;
-//   select — the ⌈√n⌉ lowest costs are the candidates, voted on by their nearest poses
-//            (pose_selection.hpp), or the plain lowest costs (argmin mode);
-//   refine — the best few candidates and their nearest poses again at the full size, with the
-//            roll ψ refined between the sphere's roll steps: the answer is not bound to the
-//            sampling's roll step.
+//            box to the query's part box, then aligned by a local search (shift, scale), scored
+//            by directional chamfer (FDCM's DT3) against the query's edges at a reduced size,
+//            plus the region term (region_term.hpp) when the query has an image or a silhouette;
+//   select — the ⌈√n⌉ lowest scores are the candidates, voted on by their nearest poses
+//            (pose_selection.hpp), or the plain lowest scores (argmin mode);
+//   refine — the winner (`refine` candidates, 1 by default) and its nearest poses again at the full
+//            size, with the roll ψ refined between the sphere's roll steps; then, given a renderer,
+//            views rendered about the answer off the sphere's samples: the answer is bound neither
+//            to the roll step nor to the views' spacing.
 // The templates' points are sampled along their segments; a template's pixel frame has its
 // principal point at its centre (render.ViewSphere's).
 #include <functional>
@@ -110,7 +112,8 @@ struct PoseResult {
   Selection selection;
   double iou = -1;  // of the best fit's silhouette with the query's mask; -1 without a mask
   double coarse_ms = 0, fine_ms = 0;
-  int rendered_views = 0;  // by the refinement off the sphere's samples
+  int rendered_views = 0;          // by the refinement off the sphere's samples
+  std::string refinement_problem;  // why that refinement stopped early (a view that would not render), if it did
 };
 
 // Renders the mesh's view with rotation R (model to camera) as a template named `name`, as the

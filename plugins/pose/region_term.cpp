@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <opencv2/imgproc.hpp>
 
 namespace vp::pose {
@@ -71,7 +72,7 @@ double RegionTerm::mask_misfit(const cv::Mat& inside) const {
 }
 
 double RegionTerm::colour_overlap(const cv::Mat& inside) const {
-  std::array<float, kLevels * kLevels * kLevels> in{}, out{};
+  std::array<std::uint32_t, kLevels * kLevels * kLevels> in{}, out{};
   double n_in = 0, n_out = 0;
   for (int y = 0; y < area_.height; ++y) {
     const auto* b = bins_.ptr<std::uint16_t>(y);
@@ -88,7 +89,9 @@ double RegionTerm::colour_overlap(const cv::Mat& inside) const {
   }
   if (n_in == 0 || n_out == 0) return 1.0;
   double coefficient = 0;
-  for (std::size_t i = 0; i < in.size(); ++i) coefficient += std::sqrt(static_cast<double>(in[i]) * out[i]);
+  for (std::size_t i = 0; i < in.size(); ++i) {
+    coefficient += std::sqrt(static_cast<double>(in[i]) * static_cast<double>(out[i]));
+  }
   return coefficient / std::sqrt(n_in * n_out);
 }
 

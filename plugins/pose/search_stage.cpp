@@ -1,15 +1,17 @@
 // Example config:
 //   - id: pose
 //     type: pose.Search
-//     in: {edges: edges.edges, contour: contour.contour, templates: sphere.templates}
-//     params: {mode: voting, voters: 8, lambda: 0.1}
+//     in: {edges: edges.edges, contour: contour.contour, image: scaled.image, templates: sphere.templates,
+//          sphere: sphere.sphere}
+//     params: {mode: voting, voters: 8, lambda: 0.1, box: image, inset: 0.1}
 //
 // The viewpoint from which a part's mesh looks like the query (a photo of the part, or its manual
 // drawing), against a view sphere of templates (render.ViewSphere): paper 000's Algorithm 1 —
-// coarse directional chamfer costs of every (view, roll), the √n lowest as candidates, each voted
-// on by its nearest poses (by rotation, through FLANN), then the best refined at full size with
-// a finer roll. The part's box is the outer contour's when one is connected (and its region is the
-// silhouette the IoU is measured against), else the edges' bounding box.
+// coarse scores of every (view, roll) (directional chamfer plus the region term), the √n lowest as
+// candidates, each voted on by its nearest poses (by rotation, through FLANN), then the winner
+// refined at full size with a finer roll and, with `sphere`, by views rendered about it. The part's
+// box is the image less an inset (a crop about the part), the outer contour's region (which is
+// then the silhouette the IoU and the region term are measured against), or the edges' box.
 #include <map>
 #include <mutex>
 #include <optional>
@@ -73,9 +75,9 @@ class Search final : public Stage {
   static void declare(Contract& c) {
     c.doc(
         "Finds the viewpoint (theta, phi, psi) and rotation from which a part's mesh looks like the query, against "
-        "a view sphere of templates: coarse directional chamfer costs of every template, the sqrt(n) lowest as "
-        "candidates voted on by their nearest poses (paper 000, Algorithm 1 and Eq. 2), the best refined at full "
-        "size with a finer roll.");
+        "a view sphere of templates: coarse scores of every template (directional chamfer plus a region term), the "
+        "sqrt(n) lowest as candidates voted on by their nearest poses (paper 000, Algorithm 1 and Eq. 2), the winner "
+        "refined at full size with a finer roll and, with `sphere`, by views rendered about it.");
     c.input<EdgeMap>("edges", "The query's edges (edges.Canny)");
     c.input<TemplateSet>("templates", "A view sphere: templates with rotations (render.ViewSphere)");
     c.optional_input<Contour>("contour",
@@ -111,9 +113,10 @@ class Search final : public Stage {
     c.param("inset", &Settings::inset, 0.0,
             "With box: image, the margin about the part on each side, as a share of the image's larger side")
         .range(0, 0.45);
-    c.param("region_weight", &Settings::region_weight, 1.0,
-            "Weight of the region term (how alike the colours inside and about a silhouette are, 0..1) beside the "
-            "chamfer cost; 0 leaves it out. Needs `image`")
+    c.param(
+         "region_weight", &Settings::region_weight, 1.0,
+         "Weight of the region term (how badly a placed silhouette fits the part's region, 0..1) beside the "
+         "chamfer cost; 0 leaves it out. Measured as 1 - IoU with the contour's region (box: contour), else on `image`")
         .range(0, 100);
     c.param("render_rounds", &Settings::render_rounds, 2,
             "With `sphere`: rounds of 4 views rendered about the answer (turned by half the views' spacing, then by "
@@ -145,7 +148,8 @@ class Search final : public Stage {
     if (contour != nullptr) {
       if (std::string problem = contour_problem(*contour); !problem.empty()) throw Error("pose.Search: " + problem);
     }
-    const PoseTemplates& templates = prepared(ctx.in<TemplateSet>("templates"));
+    const std::shared_ptr<const PoseTemplates> kept = prepared(ctx.in<TemplateSet>("templates"));
+    const PoseTemplates& templates = *kept;
     PoseQuery query = query_of(edges, contour, box_, inset_);
     if (ctx.has("image")) {
       const cv::Mat& pixels = ctx.in<Image>("image").pixels;
@@ -156,16 +160,17 @@ class Search final : public Stage {
       }
       query.image = pixels;
     }
-    std::optional<ViewRenderer> render;
+    std::optional<ViewRenderer> render_view;
     if (ctx.has("sphere")) {
       const auto& sphere = ctx.in<render::ViewSphereSource>("sphere");
-      render::OffscreenRenderer& renderer = this->renderer();
-      render = [&sphere, &renderer](const Rotation& R, const std::string& name) {
+      render::OffscreenRenderer& views = renderer();
+      render_view = [&sphere, &views](const Rotation& R, const std::string& name) {
         const render::Camera camera = render::rotation_camera(sphere.full, R, sphere.settings);
-        return render::render_template(renderer, sphere.drawn, camera, sphere.settings, name, sphere.full.name);
+        return render::render_template(views, sphere.drawn, camera, sphere.settings, name, sphere.full.name);
       };
     }
-    const PoseResult r = search_pose(query, templates, settings_, render ? &*render : nullptr);
+    const PoseResult r = search_pose(query, templates, settings_, render_view ? &*render_view : nullptr);
+    if (!r.refinement_problem.empty()) ctx.warn("pose.Search: " + r.refinement_problem);
     ctx.out("pose", estimate_of(r, templates, query.size));
   }
 
@@ -177,12 +182,15 @@ class Search final : public Stage {
     return *renderer_;
   }
 
-  // The view sphere is one payload for the whole run (a once-per-run stage's): prepared once.
-  const PoseTemplates& prepared(const TemplateSet& set) {
+  // A view sphere is one payload for the whole run (render.ViewSphere runs once per run): prepared
+  // once. A set that changes from item to item is prepared again for each (the last one is kept).
+  std::shared_ptr<const PoseTemplates> prepared(const TemplateSet& set) {
     std::lock_guard lock(mutex_);
-    auto& slot = prepared_[&set];
-    if (!slot) slot = std::make_unique<PoseTemplates>(set);
-    return *slot;
+    if (!prepared_ || prepared_for_ != &set || prepared_->entries().size() != set.templates.size()) {
+      prepared_ = std::make_shared<const PoseTemplates>(set);
+      prepared_for_ = &set;
+    }
+    return prepared_;
   }
 
   PoseEstimate estimate_of(const PoseResult& r, const PoseTemplates& templates, cv::Size size) const {
@@ -225,7 +233,8 @@ class Search final : public Stage {
   BoxSource box_ = BoxSource::contour;
   double inset_ = 0;
   std::mutex mutex_;
-  std::map<const TemplateSet*, std::unique_ptr<PoseTemplates>> prepared_;
+  std::shared_ptr<const PoseTemplates> prepared_;
+  const TemplateSet* prepared_for_ = nullptr;
   std::unique_ptr<render::OffscreenRenderer> renderer_;
 };
 

@@ -27,9 +27,12 @@ struct Element {
 std::string ply_header_problem(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   std::string line;
-  if (!std::getline(in, line) || line.substr(0, 3) != "ply") return "no 'ply' line: not a PLY file";
+  if (!std::getline(in, line)) return "no 'ply' line: not a PLY file";
+  if (!line.empty() && line.back() == '\r') line.pop_back();
+  if (line != "ply") return "no 'ply' line: not a PLY file";
   std::error_code ec;
   const auto bytes = static_cast<double>(std::filesystem::file_size(path, ec));
+  if (ec) return "cannot tell the file's size";
   std::vector<Element> elements;
   bool format = false;
   for (int number = 2; std::getline(in, line); ++number) {
@@ -42,12 +45,12 @@ std::string ply_header_problem(const std::string& path) {
       if (!format) return where + "no format line before end_header";
       if (elements.empty()) return where + "no element";
       for (const Element& e : elements) {
-        if (e.properties.empty()) return "element '" + e.name + "' has no property";
+        if (e.properties.empty()) return where + "element '" + e.name + "' has no property";
       }
       const Element& vertex = elements.front();
       if (vertex.name != "vertex" || !vertex.properties.count("x") || !vertex.properties.count("y") ||
           !vertex.properties.count("z")) {
-        return "the first element is not a vertex with x, y and z";
+        return where + "the first element is not a vertex with x, y and z";
       }
       return "";
     }

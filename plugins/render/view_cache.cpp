@@ -1,5 +1,6 @@
 #include "view_cache.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
@@ -15,7 +16,9 @@ namespace vp::render {
 namespace {
 
 constexpr char kMagic[8] = {'V', 'P', 'V', 'I', 'E', 'W', 'S', '1'};
-constexpr std::uint32_t kMaxCount = 1u << 24;  // more of anything than a sane cache holds: malformed
+constexpr std::uint32_t kMaxCount = 1u << 24;     // more of anything than a sane cache holds: malformed
+constexpr std::uintmax_t kMaxBytes = 1ull << 30;  // a view sphere of a million views is a few hundred MB
+constexpr float kMaxCoordinate = 1e6f;            // pixels: beyond this a point is garbage
 
 std::uint64_t fnv1a(const std::string& bytes, std::uint64_t h = 1469598103934665603ull) {
   for (unsigned char c : bytes) h = (h ^ c) * 1099511628211ull;
@@ -64,13 +67,19 @@ class Reader {
     at_ += n;
     return out;
   }
-  std::uint32_t count() {
+  // A count of elements that take at least `smallest` bytes each: what the bytes left can hold.
+  std::uint32_t count(std::size_t smallest = 1) {
     const auto n = get<std::uint32_t>();
-    if (n > kMaxCount || n > bytes_.size() - at_) ok_ = false;  // every element takes at least one byte
+    if (n > kMaxCount || n * smallest > bytes_.size() - at_) ok_ = false;
     return ok_ ? n : 0;
   }
-  float finite() {
+  float coordinate() {
     const auto v = get<float>();
+    if (!(std::abs(v) <= kMaxCoordinate)) ok_ = false;  // also NaN
+    return v;
+  }
+  double finite() {
+    const auto v = get<double>();
     if (!std::isfinite(v)) ok_ = false;
     return v;
   }
@@ -142,12 +151,24 @@ void write_view_cache(const std::filesystem::path& file, const std::string& key,
 
 std::optional<std::vector<LineTemplate>> read_view_cache(const std::filesystem::path& file, const std::string& key,
                                                          std::string* why) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(file, ec)) {
     *why = "no cache file '" + file.string() + "'";
     return std::nullopt;
   }
-  Reader r(std::string(std::istreambuf_iterator<char>(in), {}));
+  const std::uintmax_t size = std::filesystem::file_size(file, ec);
+  std::ifstream in(file, std::ios::binary);
+  if (ec || size > kMaxBytes || !in) {
+    *why = "'" + file.string() + "' cannot be read, or is larger than any view cache";
+    return std::nullopt;
+  }
+  std::string bytes(static_cast<std::size_t>(size), '\0');
+  in.read(bytes.data(), static_cast<std::streamsize>(size));
+  if (in.gcount() != static_cast<std::streamsize>(size)) {
+    *why = "'" + file.string() + "' changed while it was read";
+    return std::nullopt;
+  }
+  Reader r(std::move(bytes));
   for (char c : kMagic) {
     if (r.get<char>() != c) {
       *why = "'" + file.string() + "' is not a view cache (or of an older format)";
@@ -158,28 +179,36 @@ std::optional<std::vector<LineTemplate>> read_view_cache(const std::filesystem::
     *why = "'" + file.string() + "' holds another mesh or other settings";
     return std::nullopt;
   }
-  std::vector<LineTemplate> views(r.count());
+  // The smallest record: two empty names, the flags, 12 doubles, the size and two empty counts.
+  std::vector<LineTemplate> views(r.count(4 + 4 + 1 + 3 * 8 + 1 + 9 * 8 + 8 + 4 + 4));
   for (LineTemplate& t : views) {
     t.name = r.text();
     t.part = r.text();
     const bool has_viewpoint = r.get<std::uint8_t>() != 0;
     Viewpoint v;
-    v.theta = r.get<double>();
-    v.phi = r.get<double>();
-    v.psi = r.get<double>();
+    v.theta = r.finite();
+    v.phi = r.finite();
+    v.psi = r.finite();
     const bool has_rotation = r.get<std::uint8_t>() != 0;
     std::array<double, 9> R{};
-    for (double& x : R) x = r.get<double>();
+    for (double& x : R) x = r.finite();
     if (has_rotation) v.rotation = R;
     if (has_viewpoint) t.viewpoint = v;
     t.lines.size = {r.get<std::int32_t>(), r.get<std::int32_t>()};
-    t.lines.segments.resize(r.count());
-    for (LineSegment& s : t.lines.segments) s = {{r.finite(), r.finite()}, {r.finite(), r.finite()}};
-    t.silhouette.resize(r.count());
-    for (cv::Point2f& p : t.silhouette) p = {r.finite(), r.finite()};
+    if (t.lines.size.width < 1 || t.lines.size.height < 1 || t.lines.size.width > 65536 ||
+        t.lines.size.height > 65536) {
+      break;  // not a view: malformed
+    }
+    t.lines.segments.resize(r.count(16));
+    for (LineSegment& s : t.lines.segments) s = {{r.coordinate(), r.coordinate()}, {r.coordinate(), r.coordinate()}};
+    t.silhouette.resize(r.count(8));
+    for (cv::Point2f& p : t.silhouette) p = {r.coordinate(), r.coordinate()};
     if (!r.ok()) break;
   }
-  if (!r.ok() || !r.at_end()) {
+  const bool sizes_sound = std::all_of(views.begin(), views.end(), [](const LineTemplate& t) {
+    return t.lines.size.width >= 1 && t.lines.size.height >= 1;
+  });
+  if (!r.ok() || !r.at_end() || !sizes_sound) {
     *why = "'" + file.string() + "' is truncated or malformed";
     return std::nullopt;
   }

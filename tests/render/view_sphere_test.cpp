@@ -2,18 +2,23 @@
 // look-at camera's axes (paper 000, Fig. 6) and the in-plane rolls of rendered templates. None of
 // these cases renders: they need no X server.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <vtkCubeSource.h>
 #include <vtkNew.h>
 
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
 #include <numeric>
 #include <random>
 #include <vector>
 #include <vp/error.hpp>
 
 #include "camera.hpp"
+#include "view_cache.hpp"
 #include "view_sphere.hpp"
 #include "view_templates.hpp"
 
@@ -313,6 +318,59 @@ TEST(ViewpointOf, InvertsLookAt) {
       EXPECT_LT((rotation_camera(cube, c.R, s).centre() - c.centre()).norm(), 1e-9);
     }
   }
+}
+
+}  // namespace
+}  // namespace vp::render
+
+namespace vp::render {
+namespace {
+
+// A view cache is used only when it is whole and holds the key; a truncated file, a count beyond
+// what the file holds, a coordinate that is no number or a FIFO in its place is not, and reading
+// it neither hangs nor allocates what the counts claim.
+TEST(ViewCache, OnlyWholeFilesWithTheKeyAreUsed) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "vp_view_cache_test";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  std::vector<LineTemplate> views(2);
+  for (LineTemplate& t : views) {
+    t.name = "v";
+    t.lines.size = {20, 20};
+    t.lines.segments = {{{1, 2}, {3, 4}}};
+    t.silhouette = {{1, 1}, {5, 1}, {5, 5}};
+    t.viewpoint = vp::Viewpoint{10, 20, 0, std::array<double, 9>{1, 0, 0, 0, 1, 0, 0, 0, 1}};
+  }
+  const std::filesystem::path file = dir / "a.views";
+  write_view_cache(file, "key", views);
+  std::string why;
+  ASSERT_TRUE(read_view_cache(file, "key", &why).has_value()) << why;
+  EXPECT_FALSE(read_view_cache(file, "other key", &why).has_value());
+
+  std::ifstream in(file, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), {});
+  const std::filesystem::path bad = dir / "bad.views";
+  for (std::size_t n = 0; n < bytes.size(); n += 5) {
+    std::ofstream(bad, std::ios::binary) << bytes.substr(0, n);
+    EXPECT_FALSE(read_view_cache(bad, "key", &why).has_value()) << "truncated at " << n;
+  }
+  // The views' count (after the magic, the key's length and the key) made huge.
+  std::string huge = bytes;
+  const std::size_t at = 8 + 4 + 3;
+  huge[at] = huge[at + 1] = huge[at + 2] = static_cast<char>(0xff);
+  std::ofstream(bad, std::ios::binary) << huge;
+  EXPECT_FALSE(read_view_cache(bad, "key", &why).has_value());
+  // A segment's first coordinate made NaN.
+  std::string nan = bytes;
+  const float not_a_number = std::nanf("");
+  const std::size_t segment = nan.size() - (3 * 8 + 4) - (16 + 4) + 4;  // the last view's first segment
+  std::memcpy(nan.data() + segment, &not_a_number, sizeof not_a_number);
+  std::ofstream(bad, std::ios::binary) << nan;
+  EXPECT_FALSE(read_view_cache(bad, "key", &why).has_value());
+  const std::filesystem::path fifo = dir / "fifo.views";
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+  EXPECT_FALSE(read_view_cache(fifo, "key", &why).has_value());
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace
