@@ -5,6 +5,10 @@ target_include_directories(vp_pose_realdata_tests PRIVATE ${PROJECT_SOURCE_DIR}/
 target_compile_definitions(vp_pose_realdata_tests PRIVATE VP_LMO_FLOOR=5)  # measured: 6 of 16
 vp_display_test(vp_pose_realdata_tests FIRST_SERVER 340 COMMAND $<TARGET_FILE:vp_pose_realdata_tests>)
 set_tests_properties(vp_pose_realdata_tests PROPERTIES LABELS "realdata;render" TIMEOUT 600)
+if(VP_SANITIZE)
+  # Mesa's GL driver (its shader cache: sqlite, crypto) leaves a few hundred bytes at exit.
+  set_tests_properties(vp_pose_realdata_tests PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+endif()
 add_executable(vp_pose_tests selection_test.cpp relative_test.cpp)
 target_link_libraries(vp_pose_tests PRIVATE vp_pose_core vp_render_core GTest::gtest GTest::gtest_main)
 vp_set_warnings(vp_pose_tests)

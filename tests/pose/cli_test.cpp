@@ -14,6 +14,8 @@ namespace vp::test {
 namespace {
 
 const std::string kPipeline = std::string(VP_SOURCE_DIR) + "/pipelines/estimate_pose.yaml";
+// Under the sanitizers the rendering runs check no leaks: Mesa's GL driver leaves allocations at exit.
+const std::string kNoLeakCheck = "ASAN_OPTIONS=\"${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0\"";
 
 // A box with a post on one end, as OBJ; `height` changes the mesh's bytes and shape.
 void write_part(const fs::path& file, double height) {
@@ -55,7 +57,7 @@ class EstimatePose : public ::testing::Test {
         "run",      kPipeline, "-i",     (scratch_ / "in").string(), "-o", (scratch_ / "out").string(), "--set",
         "views=12", "--set",   "rolls=4"};
     args.insert(args.end(), extra.begin(), extra.end());
-    return vpipe(args, "XDG_CACHE_HOME=" + quote((scratch_ / "cache").string()));
+    return vpipe(args, kNoLeakCheck + " XDG_CACHE_HOME=" + quote((scratch_ / "cache").string()));
   }
 
   Scratch scratch_;
@@ -91,6 +93,15 @@ TEST_F(EstimatePose, MeshThatDoesNotParseIsNamed) {
   EXPECT_FALSE(fs::exists(scratch_ / "out/results.jsonl"));
 }
 
+TEST_F(EstimatePose, EmptyMeshIsNamed) {
+  std::ofstream(scratch_ / "empty.obj") << "# no vertices, no faces\n";
+  Result r = run({"--set", "mesh=" + (scratch_ / "empty.obj").string()});
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.err.find("empty.obj"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("no surface"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(scratch_ / "out/results.jsonl"));
+}
+
 TEST_F(EstimatePose, FlatMeshIsRefused) {
   std::ofstream(scratch_ / "flat.obj") << "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n";
   Result r = run({"--set", "mesh=" + (scratch_ / "flat.obj").string()});
@@ -115,7 +126,7 @@ TEST_F(EstimatePose, CameraInsideTheMeshIsRefused) {
   std::ofstream(pipeline) << text;
   Result r = vpipe({"run", pipeline.string(), "-i", (scratch_ / "in").string(), "-o", (scratch_ / "out").string(),
                     "--set", "mesh=" + (scratch_ / "part.obj").string(), "--set", "views=4"},
-                   "XDG_CACHE_HOME=" + quote((scratch_ / "cache").string()));
+                   kNoLeakCheck + " XDG_CACHE_HOME=" + quote((scratch_ / "cache").string()));
   EXPECT_NE(r.exit_code, 0);
   EXPECT_NE(r.err.find("inside the bounding sphere"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("distance"), std::string::npos) << r.err;
