@@ -29,12 +29,8 @@ struct Estimate {
 };
 
 TEST(StefanPose, EachPartsViewpointMatchesItsDrawing) {
-  REQUIRE_DATA("ikea/Chair/stefan/labels.json");
-  if (std::getenv("DISPLAY") == nullptr) {
-    if (std::getenv("CI") != nullptr) FAIL() << "CI needs an X server (xvfb-run) to render the STEFAN parts";
-    GTEST_SKIP() << "no X display to render the STEFAN parts with (ctest runs this under xvfb-run)";
-  }
-  const fs::path stefan = data_dir() / "ikea/Chair/stefan";
+  REQUIRE_STEFAN_AND_DISPLAY();
+  const fs::path stefan = stefan_dir();
   const nlohmann::json labels = nlohmann::json::parse(slurp(stefan / "labels.json"));
   Scratch dir;
   std::vector<Estimate> estimates;

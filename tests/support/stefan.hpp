@@ -8,6 +8,24 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "support/cli.hpp"
+#include "support/real_data.hpp"
+
+namespace vp::test {
+
+inline fs::path stefan_dir() { return data_dir() / "ikea/Chair/stefan"; }
+
+}  // namespace vp::test
+
+// Skips without the STEFAN data (fails under CI, as REQUIRE_DATA does) or without an X server to
+// render its parts with (ctest runs these tests under xvfb-run).
+#define REQUIRE_STEFAN_AND_DISPLAY()                                                                            \
+  do {                                                                                                          \
+    REQUIRE_DATA("ikea/Chair/stefan/labels.json");                                                              \
+    if (std::getenv("DISPLAY") == nullptr) {                                                                    \
+      if (std::getenv("CI") != nullptr) FAIL() << "CI needs an X server (xvfb-run) to render the STEFAN parts"; \
+      GTEST_SKIP() << "no X display to render the STEFAN parts with (ctest runs this under xvfb-run)";          \
+    }                                                                                                           \
+  } while (0)
 
 namespace vp::test {
 
