@@ -2,6 +2,7 @@
 // vp.PoseEstimate: the viewpoint from which a part's mesh looks like the query, and vp.RelativePose:
 // the rotation between two parts' estimates (paper 000, section IV).
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 #include <vp/payload.hpp>
@@ -31,7 +32,11 @@ struct PoseEstimate {
   double iou = -1;                     // of the silhouettes; -1 when the query's is unknown
   std::string mode;                    // voting or argmin
   std::vector<PoseCandidate> candidates;
-  LineSet drawing;  // the best view's lines placed on the query, for overlays
+  // The best candidate at least 45° from the voted winner, and the margin to it:
+  // (its voted score − the winner's) / the winner's. Small: a symmetric part, or a flip.
+  std::optional<PoseCandidate> look_alike;
+  double robustness = -1;  // -1 without a look-alike
+  LineSet drawing;         // the best view's lines placed on the query, for overlays
   std::vector<ViewCost> sphere;
   double coarse_ms = 0, fine_ms = 0;
 };
@@ -55,6 +60,16 @@ inline void to_json(const PoseEstimate& p, JsonWriter& out) {
   out.field("score", p.score);
   if (p.iou >= 0) out.field("iou", p.iou);
   out.field("mode", p.mode);
+  if (p.look_alike) {
+    out.key("look_alike");
+    out.begin_object();
+    out.field("theta", p.look_alike->theta);
+    out.field("phi", p.look_alike->phi);
+    out.field("psi", p.look_alike->psi);
+    out.field("voted", p.look_alike->voted);
+    out.end_object();
+    out.field("robustness", p.robustness);
+  }
   out.key("candidates");
   out.begin_array();
   for (const PoseCandidate& c : p.candidates) {

@@ -7,6 +7,15 @@
 
 namespace vp::pose {
 
+const Candidate* look_alike(const Selection& selection, const std::vector<Rotation>& rotations, double min_degrees) {
+  if (selection.candidates.empty()) return nullptr;
+  const Rotation& best = rotations.at(static_cast<std::size_t>(selection.candidates.front().index));
+  for (const Candidate& c : selection.candidates) {  // best first
+    if (geodesic_degrees(best, rotations.at(static_cast<std::size_t>(c.index))) >= min_degrees) return &c;
+  }
+  return nullptr;
+}
+
 Selection select_pose(const std::vector<double>& costs, const std::vector<Rotation>& rotations,
                       const RotationIndex& index, const SelectionSettings& s) {
   const int n = static_cast<int>(costs.size());

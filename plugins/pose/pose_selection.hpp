@@ -37,6 +37,11 @@ struct Selection {
   [[nodiscard]] int best() const { return candidates.empty() ? -1 : candidates.front().index; }
 };
 
+// The best candidate at least `min_degrees` from the winner: a distant pose that fits nearly as
+// well says the part is symmetric, or looks alike from the other side (a flip). Null when every
+// candidate is near the winner.
+const Candidate* look_alike(const Selection& selection, const std::vector<Rotation>& rotations, double min_degrees);
+
 // Throws vp::Error when `costs` and the index differ in size or are empty.
 Selection select_pose(const std::vector<double>& costs, const std::vector<Rotation>& rotations,
                       const RotationIndex& index, const SelectionSettings& settings);

@@ -57,6 +57,9 @@ PoseQuery query_of(const EdgeMap& edges, const Contour* contour, BoxSource sourc
   return q;
 }
 
+// A pose this far from the winner is another answer, not a neighbour of it.
+constexpr double kLookAlikeDegrees = 45;
+
 class Search final : public Stage {
  public:
   struct Settings {
@@ -214,6 +217,12 @@ class Search final : public Stage {
         pc.voters.push_back({vp.theta, vp.phi});
       }
       out.candidates.push_back(std::move(pc));
+    }
+    if (const Candidate* other = look_alike(r.selection, templates.rotations(), kLookAlikeDegrees)) {
+      const std::size_t k = static_cast<std::size_t>(other - r.selection.candidates.data());
+      out.look_alike = out.candidates.at(k);
+      const double best = r.selection.candidates.front().voted;
+      out.robustness = best > 0 ? (other->voted - best) / best : 0;
     }
     // Each view's lowest coarse cost over its rolls, for the sphere's map.
     std::map<std::pair<double, double>, double> views;

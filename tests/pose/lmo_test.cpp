@@ -51,6 +51,7 @@ struct Case {
   int object = 0;
   double visible = 1;
   double error_voting = 0, error_argmin = 0, nearest_degrees = 0;
+  double error_look_alike = 180;  // of the best candidate at least 45° from the winner
   int nearest_rank = 0;
   double ms = 0;
 };
@@ -144,6 +145,9 @@ TEST(Lmo, RotationOfEachObjectFromItsCroppedPhoto) {
       c.error_voting = geodesic_degrees(voting.best.R, expected);
       c.error_argmin = geodesic_degrees(argmin.best.R, expected);
       c.ms = voting.coarse_ms + voting.fine_ms;
+      if (const Candidate* other = look_alike(voting.selection, templates.rotations(), 45)) {
+        c.error_look_alike = geodesic_degrees(templates.rotations()[static_cast<std::size_t>(other->index)], expected);
+      }
       const Neighbour nearest = templates.index().nearest(expected, 1).front();
       c.nearest_degrees = nearest.degrees;
       const double nearest_cost = voting.coarse[static_cast<std::size_t>(nearest.index)];
@@ -153,15 +157,16 @@ TEST(Lmo, RotationOfEachObjectFromItsCroppedPhoto) {
     }
   }
   ASSERT_FALSE(cases.empty());
-  std::printf("%-10s %6s %8s %8s %8s %6s %7s\n", "case", "visib", "voting", "argmin", "nearest", "rank", "ms");
+  std::printf("%-10s %6s %8s %8s %8s %6s %7s %8s\n", "case", "visib", "voting", "argmin", "nearest", "rank", "ms",
+              "alike");
   auto share = [&](double Case::*error, double limit) {
     return static_cast<double>(
                std::count_if(cases.begin(), cases.end(), [&](const Case& c) { return c.*error <= limit; })) /
            static_cast<double>(cases.size());
   };
   for (const Case& c : cases) {
-    std::printf("%-10s %6.2f %7.1f° %7.1f° %7.1f° %6d %7.1f\n", c.name.c_str(), c.visible, c.error_voting,
-                c.error_argmin, c.nearest_degrees, c.nearest_rank, c.ms);
+    std::printf("%-10s %6.2f %7.1f° %7.1f° %7.1f° %6d %7.1f %7.1f°\n", c.name.c_str(), c.visible, c.error_voting,
+                c.error_argmin, c.nearest_degrees, c.nearest_rank, c.ms, c.error_look_alike);
   }
   std::vector<double> errors;
   for (const Case& c : cases) errors.push_back(c.error_voting);
@@ -170,6 +175,9 @@ TEST(Lmo, RotationOfEachObjectFromItsCroppedPhoto) {
               cases.size(), 100 * share(&Case::error_voting, 10), 100 * share(&Case::error_voting, 20),
               100 * share(&Case::error_voting, 30), 100 * share(&Case::error_argmin, 10),
               100 * share(&Case::error_argmin, 20), 100 * share(&Case::error_argmin, 30), errors[errors.size() / 2]);
+  const auto either = std::count_if(cases.begin(), cases.end(),
+                                    [](const Case& c) { return std::min(c.error_voting, c.error_look_alike) <= 20; });
+  std::printf("the answer or its look-alike within 20°: %ld of %zu\n", static_cast<long>(either), cases.size());
   const auto within_30 = std::count_if(cases.begin(), cases.end(), [](const Case& c) { return c.error_voting <= 30; });
   EXPECT_GE(within_30, VP_LMO_FLOOR) << "poses within 30° (voting), of " << cases.size();
 }

@@ -289,3 +289,29 @@ TEST(Selection, SizeMismatchOrNoCostsThrows) {
 
 }  // namespace
 }  // namespace vp::pose
+
+namespace vp::pose {
+namespace {
+
+// The look-alike is the best candidate far from the winner (a second basin), not a neighbour.
+TEST(Selection, LookAlikeIsTheBestDistantCandidate) {
+  std::vector<Rotation> rotations;
+  std::vector<double> costs;
+  for (int a = 0; a < 360; a += 5) {
+    rotations.push_back(Eigen::AngleAxisd(a * M_PI / 180, Eigen::Vector3d::UnitZ()).toRotationMatrix());
+    const double from_0 = std::min(a, 360 - a), from_180 = std::abs(a - 180);
+    costs.push_back(std::min(1.0 + from_0 / 10.0, 1.2 + from_180 / 10.0));  // basins at 0° and 180°
+  }
+  const RotationIndex index(rotations);
+  SelectionSettings s;
+  s.voters = 2;
+  const Selection sel = select_pose(costs, rotations, index, s);
+  ASSERT_EQ(sel.best(), 0);
+  const Candidate* other = look_alike(sel, rotations, 45);
+  ASSERT_NE(other, nullptr);
+  EXPECT_EQ(other->index, 36) << "the bottom of the second basin, at 180°";
+  EXPECT_EQ(look_alike(sel, rotations, 181), nullptr);
+}
+
+}  // namespace
+}  // namespace vp::pose
