@@ -1,4 +1,4 @@
-// vp_pose_bench [MESH]   (under xvfb-run: it renders)
+// vp_pose_bench [MESH [MAX_TRIANGLES]]   (under xvfb-run: it renders; MAX_TRIANGLES 0 keeps every triangle)
 //
 // The viewpoint pose search as estimate_pose.yaml runs it, on one LM-O photo (frame 3, the can,
 // cropped about its box, scaled to a 200 px longer side like the pipeline's queries) against MESH's view
@@ -11,6 +11,7 @@
 // Median wall times; ratios against the exhaustive search, measured in the same run.
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -54,13 +55,7 @@ pose::PoseQuery can_query(const fs::path& lmo) {
   pose::PoseQuery q;
   q.size = crop.size();
   q.image = crop;
-  for (int y = 0; y < crop.rows; ++y) {
-    for (int x = 0; x < crop.cols; ++x) {
-      if (e.map.edges.at<uchar>(y, x) == 0) continue;
-      q.edges.points.emplace_back(static_cast<float>(x), static_cast<float>(y));
-      q.edges.orientations.push_back(e.map.orientation.at<float>(y, x));
-    }
-  }
+  q.edges = pose::edge_points(e.map);
   q.box = cv::Rect2d((box.x - region.x) * scale, (box.y - region.y) * scale, box.width * scale, box.height * scale);
   return q;
 }
@@ -73,10 +68,13 @@ int main(int argc, char** argv) {
   render::OffscreenRenderer renderer;
   const render::Mesh mesh = render::read_mesh(mesh_file);
   render::ViewSphereSettings sphere;  // 90 views × 36 rolls, the whole sphere
+  if (argc > 2) sphere.max_triangles = std::atoi(argv[2]);
 
   // The first rendering is what a run without a cache pays (GL start-up included): timed once.
+  // As render.ViewSphere does: the mesh decimated, then every view rendered.
   const auto start = std::chrono::steady_clock::now();
-  const std::vector<LineTemplate> views = render::render_views(renderer, mesh, sphere);
+  const render::Mesh drawn = render::decimated(mesh, sphere.max_triangles);
+  const std::vector<LineTemplate> views = render::render_views(renderer, mesh, drawn, sphere);
   const double render_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   const fs::path cache = fs::temp_directory_path() / "vp_pose_bench.views";
   const std::string key = "bench";
@@ -98,7 +96,6 @@ int main(int argc, char** argv) {
   exhaustive.coarse_size = exhaustive.fine_size;
   exhaustive.coarse_points = exhaustive.fine_points;
   exhaustive.coarse_region_size = exhaustive.fine_size;
-  const render::Mesh drawn = render::decimated(mesh, sphere.max_triangles);
   const pose::ViewRenderer render_view = [&](const pose::Rotation& R, const std::string& name) {
     return render::render_template(renderer, drawn, render::rotation_camera(mesh, R, sphere), sphere, name, mesh.name);
   };
@@ -110,7 +107,9 @@ int main(int argc, char** argv) {
 
   std::printf("view sphere of %s: %zu views x %d rolls = %zu templates\n", mesh.name.c_str(), views.size(),
               sphere.rolls, templates->entries().size());
-  std::printf("  first rendering          %8.1f ms\n", render_ms);
+  std::printf("  first rendering          %8.1f ms  (%lld of %lld triangles)\n", render_ms,
+              static_cast<long long>(drawn.triangles->GetNumberOfPolys()),
+              static_cast<long long>(mesh.triangles->GetNumberOfPolys()));
   std::printf("  cached load + prepare    %8.1f ms\n", load_ms);
   std::printf("per query (LM-O frame 3, can, 200 px crop):\n");
   std::printf("  candidates + voting      %8.1f ms  (%.1fx faster than exhaustive)\n", voting_ms,

@@ -8,6 +8,14 @@ namespace vp::detect {
 
 namespace {
 
+float folded(double angle) {
+  double a = std::fmod(angle, M_PI);
+  if (a < 0) a += M_PI;
+  return static_cast<float>(a >= M_PI ? 0.0 : a);
+}
+
+}  // namespace
+
 OrientedPoints thinned(const OrientedPoints& in, int max_points) {
   if (static_cast<int>(in.size()) <= max_points) return in;
   OrientedPoints out;
@@ -19,14 +27,6 @@ OrientedPoints thinned(const OrientedPoints& in, int max_points) {
   }
   return out;
 }
-
-float folded(double angle) {
-  double a = std::fmod(angle, M_PI);
-  if (a < 0) a += M_PI;
-  return static_cast<float>(a >= M_PI ? 0.0 : a);
-}
-
-}  // namespace
 
 OrientedPoints map_points(const OrientedPoints& in, const cv::Matx33d& H) {
   OrientedPoints out;

@@ -50,6 +50,9 @@ class ShapeFrame {
   cv::Rect costs_box_;
 };
 
+// At most `max_points` of the points, evenly along their list (so evenly along a contour).
+OrientedPoints thinned(const OrientedPoints& points, int max_points);
+
 // Points mapped by the homography H, each tangent by H's local linear map there.
 OrientedPoints map_points(const OrientedPoints& points, const cv::Matx33d& H);
 

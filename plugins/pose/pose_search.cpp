@@ -17,16 +17,11 @@ namespace vp::pose {
 namespace {
 
 using detect::ShapeFrame;
+using detect::thinned;
 
 // Frames hold the box's larger side at their stage's size with this much room about it, so that a
 // template a little larger than the box (or shifted) still lands on the transform.
 constexpr double kFrameRoom = 1.5;
-
-float folded(double angle) {
-  double a = std::fmod(angle, M_PI);
-  if (a < 0) a += M_PI;
-  return static_cast<float>(a >= M_PI ? 0.0 : a);
-}
 
 Rotation rotation_of(const std::array<double, 9>& r) { return Eigen::Matrix<double, 3, 3, Eigen::RowMajor>(r.data()); }
 
@@ -50,7 +45,7 @@ OrientedPoints rolled(const OrientedPoints& in, cv::Point2f centre, double degre
   for (std::size_t i = 0; i < in.size(); ++i) {
     const cv::Point2f d = in.points[i] - centre;
     out.points.push_back(centre + cv::Point2f(c * d.x - s * d.y, s * d.x + c * d.y));
-    out.orientations.push_back(folded(in.orientations[i] + a));
+    out.orientations.push_back(vision::fold_orientation(in.orientations[i] + static_cast<float>(a)));
   }
   return out;
 }
@@ -63,19 +58,6 @@ std::vector<cv::Point2f> rolled(const std::vector<cv::Point2f>& in, cv::Point2f 
   for (const cv::Point2f& p : in) {
     const cv::Point2f d = p - centre;
     out.push_back(centre + cv::Point2f(c * d.x - s * d.y, s * d.x + c * d.y));
-  }
-  return out;
-}
-
-// At most `count` of the points, evenly along their list (so evenly along the segments).
-OrientedPoints thinned(const OrientedPoints& in, int count) {
-  if (static_cast<int>(in.size()) <= count) return in;
-  OrientedPoints out;
-  const double step = static_cast<double>(in.size()) / count;
-  for (int i = 0; i < count; ++i) {
-    const auto k = static_cast<std::size_t>(i * step);
-    out.points.push_back(in.points[k]);
-    out.orientations.push_back(in.orientations[k]);
   }
   return out;
 }
@@ -354,6 +336,20 @@ PoseResult search_pose(const PoseQuery& query, const PoseTemplates& templates, c
     const cv::Mat fitted = fitted_silhouette(out.best, templates, query.mask.size());
     const double inter = cv::countNonZero(fitted & query.mask), uni = cv::countNonZero(fitted | query.mask);
     out.iou = uni > 0 ? inter / uni : 0;
+  }
+  return out;
+}
+
+OrientedPoints edge_points(const EdgeMap& edges) {
+  OrientedPoints out;
+  for (int y = 0; y < edges.edges.rows; ++y) {
+    const auto* e = edges.edges.ptr<uchar>(y);
+    const auto* o = edges.orientation.ptr<float>(y);
+    for (int x = 0; x < edges.edges.cols; ++x) {
+      if (e[x] == 0) continue;
+      out.points.emplace_back(static_cast<float>(x), static_cast<float>(y));
+      out.orientations.push_back(o[x]);
+    }
   }
   return out;
 }

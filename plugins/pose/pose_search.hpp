@@ -20,6 +20,7 @@
 #include <opencv2/core.hpp>
 #include <optional>
 #include <vector>
+#include <vp/vision/edge_map.hpp>
 #include <vp/vision/template_set.hpp>
 
 #include "pose_selection.hpp"
@@ -119,6 +120,9 @@ struct PoseResult {
 // Renders the mesh's view with rotation R (model to camera) as a template named `name`, as the
 // view sphere's were: for the refinement off the sphere's samples.
 using ViewRenderer = std::function<LineTemplate(const Rotation& R, const std::string& name)>;
+
+// The edge pixels of `edges` with their orientations, as a query's points.
+OrientedPoints edge_points(const EdgeMap& edges);
 
 // Throws vp::Error when the query has no edge or an empty box. With `render`, the winner is
 // refined by views rendered about it (SearchSettings::render_rounds).

@@ -31,28 +31,18 @@ enum class BoxSource { contour, edges, image };
 PoseQuery query_of(const EdgeMap& edges, const Contour* contour, BoxSource source, double inset) {
   PoseQuery q;
   q.size = edges.edges.size();
-  cv::Rect box;
-  for (int y = 0; y < edges.edges.rows; ++y) {
-    const uchar* e = edges.edges.ptr<uchar>(y);
-    const float* o = edges.orientation.ptr<float>(y);
-    for (int x = 0; x < edges.edges.cols; ++x) {
-      if (e[x] == 0) continue;
-      q.edges.points.emplace_back(static_cast<float>(x), static_cast<float>(y));
-      q.edges.orientations.push_back(o[x]);
-      box |= cv::Rect(x, y, 1, 1);
-    }
-  }
+  q.edges = edge_points(edges);
   if (q.edges.size() == 0) throw Error("pose.Search: the query has no edges");
-  if (source == BoxSource::contour && contour != nullptr) {
-    const detect::PartShape shape = detect::part_shape(edges, *contour);
-    q.mask = shape.mask;
-    box = cv::boundingRect(shape.mask);
-  }
-  q.box = box;
   if (source == BoxSource::image) {
     const double margin = inset * std::max(q.size.width, q.size.height);
     q.box = cv::Rect2d(margin, margin, q.size.width - 2 * margin, q.size.height - 2 * margin);
     if (q.box.width < 1 || q.box.height < 1) throw Error("pose.Search: the inset leaves no box in the image");
+  } else if (source == BoxSource::contour && contour != nullptr) {
+    const detect::PartShape shape = detect::part_shape(edges, *contour);
+    q.mask = shape.mask;
+    q.box = cv::boundingRect(shape.mask);
+  } else {
+    q.box = cv::boundingRect(edges.edges);
   }
   return q;
 }

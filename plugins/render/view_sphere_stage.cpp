@@ -132,6 +132,7 @@ class ViewSphere final : public Stage {
                   "side are mirror images, so its view sphere cannot tell poses apart");
     }
 
+    Mesh drawn = decimated(mesh, sphere_.max_triangles);
     std::optional<std::vector<LineTemplate>> views;
     std::string why;
     if (!file.empty()) views = read_view_cache(file, key, &why);
@@ -139,7 +140,7 @@ class ViewSphere final : public Stage {
       log_info("render.ViewSphere: " + std::to_string(views->size()) + " views of '" + s_.mesh + "' from the cache " +
                file.string());
     } else {
-      views = render(mesh);
+      views = render(mesh, drawn);
       if (!file.empty()) {
         try {
           write_view_cache(file, key, *views);
@@ -153,16 +154,16 @@ class ViewSphere final : public Stage {
     set.source = s_.mesh;
     set.templates = with_rolls(*views, sphere_.rolls);
     ctx.out("templates", std::move(set));
-    ctx.out("sphere", ViewSphereSource{mesh, decimated(mesh, sphere_.max_triangles), sphere_});
+    ctx.out("sphere", ViewSphereSource{mesh, std::move(drawn), sphere_});
     ctx.out("mesh", std::move(mesh));
   }
 
  private:
-  std::vector<LineTemplate> render(const Mesh& mesh) {
+  std::vector<LineTemplate> render(const Mesh& mesh, const Mesh& drawn) {
     OffscreenRenderer renderer;
     const auto start = std::chrono::steady_clock::now();
     auto last = start;
-    std::vector<LineTemplate> views = render_views(renderer, mesh, sphere_, [&](int done, int total) {
+    std::vector<LineTemplate> views = render_views(renderer, mesh, drawn, sphere_, [&](int done, int total) {
       const auto now = std::chrono::steady_clock::now();
       if (now - last > std::chrono::seconds(2) || done == total) {
         last = now;

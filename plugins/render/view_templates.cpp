@@ -102,14 +102,12 @@ LineTemplate render_template(OffscreenRenderer& renderer, const Mesh& drawn, con
   return t;
 }
 
-std::vector<LineTemplate> render_views(OffscreenRenderer& renderer, const Mesh& full_mesh, const ViewSphereSettings& s,
-                                       const std::function<void(int, int)>& progress) {
+std::vector<LineTemplate> render_views(OffscreenRenderer& renderer, const Mesh& full_mesh, const Mesh& drawn,
+                                       const ViewSphereSettings& s, const std::function<void(int, int)>& progress) {
   const std::vector<Viewpoint> viewpoints = sample_sphere(s.zone, s.views, s.sampling);
-  const Mesh drawn = decimated(full_mesh, s.max_triangles);
   std::vector<LineTemplate> out;
   out.reserve(viewpoints.size());
   for (std::size_t i = 0; i < viewpoints.size(); ++i) {
-    // The camera is placed for the full mesh, so that decimation does not move or scale the views.
     const Camera camera = view_camera(full_mesh, viewpoints[i], s);
     LineTemplate t = render_template(renderer, drawn, camera, s, "v" + std::to_string(i), full_mesh.name);
     t.viewpoint->theta = viewpoints[i].theta;  // as sampled (at a pole, viewpoint_of would say θ = 0)

@@ -54,9 +54,11 @@ LineTemplate render_template(OffscreenRenderer& renderer, const Mesh& drawn, con
                              const ViewSphereSettings& s, std::string name, std::string part);
 
 // The views of `s`, rendered (ψ = 0), in sampling order; `progress(done, total)` after each.
-// Throws vp::Error when the sampling has no view or the camera is inside the mesh.
-std::vector<LineTemplate> render_views(OffscreenRenderer& renderer, const Mesh& mesh, const ViewSphereSettings& s,
-                                       const std::function<void(int, int)>& progress = {});
+// `drawn` is the mesh as rendered (decimated(mesh, s.max_triangles)); the cameras are placed for
+// `mesh`, so that decimation neither moves nor scales the views. Throws vp::Error when the sampling
+// has no view or the camera is inside the mesh.
+std::vector<LineTemplate> render_views(OffscreenRenderer& renderer, const Mesh& mesh, const Mesh& drawn,
+                                       const ViewSphereSettings& s, const std::function<void(int, int)>& progress = {});
 
 // `views` each turned by ψ = k·360°/rolls, k = 0..rolls-1 (view-major order), named
 // "<view>_r<k>"; viewpoint.psi and the rotation follow.

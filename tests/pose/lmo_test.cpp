@@ -72,13 +72,7 @@ PoseQuery crop_query(const cv::Mat& photo, const cv::Rect& box, int side) {
   const edges::CannyResult r = edges::canny_edges(crop, cs);
   PoseQuery q;
   q.size = crop.size();
-  for (int y = 0; y < crop.rows; ++y) {
-    for (int x = 0; x < crop.cols; ++x) {
-      if (r.map.edges.at<uchar>(y, x) == 0) continue;
-      q.edges.points.emplace_back(static_cast<float>(x), static_cast<float>(y));
-      q.edges.orientations.push_back(r.map.orientation.at<float>(y, x));
-    }
-  }
+  q.edges = edge_points(r.map);
   q.image = crop;
   q.box = cv::Rect2d((box.x - region.x) * scale, (box.y - region.y) * scale, box.width * scale, box.height * scale);
   return q;
@@ -121,7 +115,7 @@ TEST(Lmo, RotationOfEachObjectFromItsCroppedPhoto) {
         const render::Mesh m = render::read_mesh((lmo / "models" / mesh).string());
         meshes[id] = render::decimated(m, vs.max_triangles);
         TemplateSet set;
-        set.templates = render::with_rolls(render::render_views(*renderer, m, vs), vs.rolls);
+        set.templates = render::with_rolls(render::render_views(*renderer, m, meshes[id], vs), vs.rolls);
         spheres[id] = std::make_unique<PoseTemplates>(set);
       }
       const PoseTemplates& templates = *spheres[id];

@@ -51,7 +51,7 @@ class PoseSearch : public ::testing::Test {
     sphere_.views = 120;
     sphere_.rolls = 24;
     TemplateSet set;
-    set.templates = render::with_rolls(render::render_views(*renderer_, mesh_, sphere_), sphere_.rolls);
+    set.templates = render::with_rolls(render::render_views(*renderer_, mesh_, mesh_, sphere_), sphere_.rolls);
     templates_ = std::make_unique<PoseTemplates>(set);
   }
 
@@ -67,13 +67,7 @@ class PoseSearch : public ::testing::Test {
     const edges::CannyResult e = edges::canny_edges(drawing, {});
     PoseQuery out;
     out.size = drawing.size();
-    for (int y = 0; y < drawing.rows; ++y) {
-      for (int x = 0; x < drawing.cols; ++x) {
-        if (e.map.edges.at<uchar>(y, x) == 0) continue;
-        out.edges.points.emplace_back(static_cast<float>(x), static_cast<float>(y));
-        out.edges.orientations.push_back(e.map.orientation.at<float>(y, x));
-      }
-    }
+    out.edges = edge_points(e.map);
     out.box = cv::boundingRect(view.mask);
     out.mask = view.mask;
     return out;
