@@ -156,10 +156,10 @@ class Search final : public Stage {
     std::optional<ViewRenderer> render_view;
     if (ctx.has("sphere")) {
       const auto& sphere = ctx.in<render::ViewSphereSource>("sphere");
-      render::OffscreenRenderer& views = renderer();
+      Renderer& views = renderer(sphere);
       render_view = [&sphere, &views](const Rotation& R, const std::string& name) {
         const render::Camera camera = render::rotation_camera(sphere.full, R, sphere.settings);
-        return render::render_template(views, sphere.drawn, camera, sphere.settings, name, sphere.full.name);
+        return render::render_template(*views.renderer, views.drawn, camera, sphere.settings, name, sphere.full.name);
       };
     }
     const PoseResult r = search_pose(query, templates, settings_, render_view ? &*render_view : nullptr);
@@ -168,11 +168,22 @@ class Search final : public Stage {
   }
 
  private:
-  // One renderer for the stage (its own thread and X connection), made when first needed.
-  render::OffscreenRenderer& renderer() {
+  // One renderer for the stage instance (its own thread and X connection), made when first needed,
+  // with its own copy of the mesh: the engine runs an instance per lane, and their renderers' threads
+  // must not read one VTK object at once.
+  struct Renderer {
+    std::unique_ptr<render::OffscreenRenderer> renderer;
+    const vtkPolyData* copied_from = nullptr;
+    render::Mesh drawn;
+  };
+  Renderer& renderer(const render::ViewSphereSource& sphere) {
     std::lock_guard lock(mutex_);
-    if (!renderer_) renderer_ = std::make_unique<render::OffscreenRenderer>();
-    return *renderer_;
+    if (!renderer_.renderer) renderer_.renderer = std::make_unique<render::OffscreenRenderer>();
+    if (renderer_.copied_from != sphere.drawn.triangles.Get()) {
+      renderer_.drawn = render::independent_copy(sphere.drawn);
+      renderer_.copied_from = sphere.drawn.triangles.Get();
+    }
+    return renderer_;
   }
 
   // A view sphere is one payload for the whole run (render.ViewSphere runs once per run): prepared
@@ -234,7 +245,7 @@ class Search final : public Stage {
   std::mutex mutex_;
   std::shared_ptr<const PoseTemplates> prepared_;
   const TemplateSet* prepared_for_ = nullptr;
-  std::unique_ptr<render::OffscreenRenderer> renderer_;
+  Renderer renderer_;
 };
 
 }  // namespace

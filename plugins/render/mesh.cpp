@@ -133,6 +133,13 @@ Mesh prepare_mesh(vtkSmartPointer<vtkPolyData> surface, std::string name) {
   return mesh;
 }
 
+Mesh independent_copy(const Mesh& mesh) {
+  Mesh out = mesh;
+  out.triangles = vtkSmartPointer<vtkPolyData>::New();
+  out.triangles->DeepCopy(mesh.triangles);
+  return out;
+}
+
 Mesh decimated(const Mesh& mesh, int max_triangles) {
   const vtkIdType count = mesh.triangles->GetNumberOfPolys();
   if (max_triangles <= 0 || count <= max_triangles) return mesh;

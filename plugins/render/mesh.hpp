@@ -27,6 +27,10 @@ Mesh read_mesh(const std::string& path);
 // triangle with an area.
 Mesh prepare_mesh(vtkSmartPointer<vtkPolyData> surface, std::string name);
 
+// A copy that shares no VTK object with `mesh`: VTK's data objects fill lazy caches (bounds, cells)
+// when read, so two renderers on two threads must not draw one object.
+Mesh independent_copy(const Mesh& mesh);
+
 // The mesh with at most `max_triangles` triangles (quadric decimation, VTK's), its normals and
 // bounding sphere computed again; the mesh itself when it has no more.
 Mesh decimated(const Mesh& mesh, int max_triangles);

@@ -5,6 +5,7 @@
 #include <vtkActor.h>
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
+#include <vtkCellArrayIterator.h>
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
 #include <vtkFloatArray.h>
@@ -80,7 +81,11 @@ vtkSmartPointer<vtkPolyData> normal_coloured(const Mesh& mesh, const Camera& cam
   colours->SetNumberOfTuples(normals->GetNumberOfTuples());
   vtkIdType cell = 0, count = 0;
   const vtkIdType* ids = nullptr;
-  for (triangles->InitTraversal(); triangles->GetNextCell(count, ids); ++cell) {
+  // An iterator of its own, not the cell array's traversal state: renderers on several threads (a
+  // stage instance each) draw one mesh at once.
+  const vtkSmartPointer<vtkCellArrayIterator> it = vtk::TakeSmartPointer(triangles->NewIterator());
+  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell(), ++cell) {
+    it->GetCurrentCell(count, ids);
     double n[3], p[3];
     normals->GetTuple(cell, n);
     points->GetPoint(ids[0], p);

@@ -85,6 +85,19 @@ TEST_F(EstimatePose, SecondRunLoadsTheCacheAndChangesRenderAgain) {
   EXPECT_NE(other_mesh.err.find("rendered 12 of 12 views"), std::string::npos) << other_mesh.err;
 }
 
+// Items searched on two lanes each render views about their answers at once: each lane's renderer
+// draws its own copy of the mesh (two render threads reading one VTK object corrupted the heap).
+TEST_F(EstimatePose, TwoLanesRenderAtOnce) {
+  for (int k = 1; k < 6; ++k)
+    fs::copy_file(scratch_ / "in/query.png", scratch_ / ("in/query" + std::to_string(k) + ".png"));
+  const std::string mesh = "mesh=" + (scratch_ / "part.obj").string();
+  for (int run_index = 0; run_index < 3; ++run_index) {
+    Result r = run({"--set", mesh, "--jobs", "2"});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(read_jsonl(scratch_ / "out/results.jsonl").size(), 6u);
+  }
+}
+
 TEST_F(EstimatePose, MeshThatDoesNotParseIsNamed) {
   std::ofstream(scratch_ / "broken.ply") << "ply\nformat ascii 1.0\nelement vertex 3\nend_header\n1 2\n";
   Result r = run({"--set", "mesh=" + (scratch_ / "broken.ply").string()});
