@@ -11,5 +11,6 @@ void register_resize(Registrar& r);
 void register_threshold(Registrar& r);
 void register_stats(Registrar& r);
 void register_cut_out(Registrar& r);
+void register_morphology(Registrar& r);
 
 }  // namespace vp::image

@@ -1,3 +1,10 @@
+# The camera-file reader is a library of its own so that tests and other plugins' tests call it.
+add_library(vp_io_core STATIC cameras_file.cpp)
+set_target_properties(vp_io_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_include_directories(vp_io_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(vp_io_core PUBLIC vpipe vp_vision_types yaml-cpp)
+vp_set_warnings(vp_io_core)
+
 vp_plugin(io
-  SOURCES plugin.cpp image_folder.cpp image_file.cpp json_lines.cpp image_writer.cpp
-  LIBRARIES nlohmann_json::nlohmann_json)
+  SOURCES plugin.cpp image_folder.cpp image_file.cpp json_lines.cpp image_writer.cpp cameras_stage.cpp
+  LIBRARIES nlohmann_json::nlohmann_json vp_io_core)

@@ -11,6 +11,7 @@ void register_image_folder(Registrar& r);
 void register_image_file(Registrar& r);
 void register_json_lines(Registrar& r);
 void register_image_writer(Registrar& r);
+void register_cameras(Registrar& r);
 
 // The `mode` parameter's choices.
 inline const std::vector<std::pair<std::string, ReadMode>> kReadModes{

@@ -1,0 +1,153 @@
+#include "back_project.hpp"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <vp/error.hpp>
+#include <vp/types/image.hpp>
+
+namespace vp::voxel {
+
+namespace {
+
+constexpr double kNearest = 1e-9;  // a voxel this close to a camera's plane (or behind it) is not seen
+
+// The feature of `view` at (u, v), or false when (u, v) is outside its image.
+struct Sampler {
+  const cv::Mat& image;
+  int channels;
+  Sampling sampling;
+
+  bool operator()(double u, double v, float* out) const {
+    const int w = image.cols, h = image.rows;
+    if (!(u >= -0.5 && v >= -0.5 && u < w - 0.5 && v < h - 0.5)) return false;
+    if (sampling == Sampling::nearest) {
+      const float* p = image.ptr<float>(static_cast<int>(v + 0.5)) + static_cast<int>(u + 0.5) * channels;
+      std::copy(p, p + channels, out);
+      return true;
+    }
+    const double uc = std::clamp(u, 0.0, w - 1.0), vc = std::clamp(v, 0.0, h - 1.0);
+    const int x0 = std::min(static_cast<int>(uc), w - 1), y0 = std::min(static_cast<int>(vc), h - 1);
+    const int x1 = std::min(x0 + 1, w - 1), y1 = std::min(y0 + 1, h - 1);
+    const auto fx = static_cast<float>(uc - x0), fy = static_cast<float>(vc - y0);
+    const float* a = image.ptr<float>(y0) + x0 * channels;
+    const float* b = image.ptr<float>(y0) + x1 * channels;
+    const float* c = image.ptr<float>(y1) + x0 * channels;
+    const float* d = image.ptr<float>(y1) + x1 * channels;
+    for (int k = 0; k < channels; ++k) {
+      out[k] = (1 - fy) * ((1 - fx) * a[k] + fx * b[k]) + fy * ((1 - fx) * c[k] + fx * d[k]);
+    }
+    return true;
+  }
+};
+
+}  // namespace
+
+GridSpec grid_over(const Box& box, int resolution) {
+  const cv::Vec3d &lo = box.lo, &hi = box.hi;
+  const cv::Vec3d extent = hi - lo;
+  for (int i = 0; i < 3; ++i) {
+    if (!std::isfinite(lo[i]) || !std::isfinite(hi[i]) || !(extent[i] > 0)) {
+      throw Error("the grid's box is empty or not finite (each max must exceed its min)");
+    }
+  }
+  if (resolution < 1) throw Error("a grid needs at least one voxel along its longest side");
+  GridSpec g;
+  g.voxel = std::max({extent[0], extent[1], extent[2]}) / resolution;
+  for (int i = 0; i < 3; ++i) {
+    g.size[static_cast<std::size_t>(i)] = std::max(1, static_cast<int>(std::ceil(extent[i] / g.voxel - 1e-9)));
+    // Centred on the box: the voxels cover it, overhanging evenly where the extent is not a whole number of voxels.
+    g.origin[i] = (lo[i] + hi[i]) / 2 - g.voxel * (g.size[static_cast<std::size_t>(i)] - 1) / 2.0;
+  }
+  return g;
+}
+
+cv::Mat as_feature(const cv::Mat& image) {
+  if (image.empty()) throw Error("a view's feature image is empty");
+  cv::Mat out;
+  switch (image.depth()) {
+    case CV_8U: image.convertTo(out, CV_32F, 1.0 / 255); break;
+    case CV_16U: image.convertTo(out, CV_32F, 1.0 / 65535); break;
+    case CV_32F: out = image; break;
+    default: throw Error(std::string("a view's feature must be 8-bit, 16-bit or 32-bit float, not ") + depth_name(image.depth()));
+  }
+  return out.isContinuous() ? out : out.clone();
+}
+
+VoxelGrid back_project(const GridSpec& spec, const std::vector<FeatureView>& views, Pooling pooling,
+                       Sampling sampling) {
+  if (views.empty()) throw Error("back-projection needs at least one view");
+  if (views.size() > 65535) throw Error("back-projection takes at most 65,535 views");
+  if (spec.size[0] < 1 || spec.size[1] < 1 || spec.size[2] < 1 || !(spec.voxel > 0)) {
+    throw Error("the grid has zero size");
+  }
+  const int channels = views.front().feature.channels();
+  for (const FeatureView& v : views) {
+    if (v.feature.empty() || v.feature.depth() != CV_32F) throw Error("view '" + v.camera.view + "': its feature is not 32-bit float");
+    if (v.feature.channels() != channels) {
+      throw Error("view '" + v.camera.view + "' has " + std::to_string(v.feature.channels()) + " channels, the first view " +
+                  std::to_string(channels));
+    }
+  }
+  VoxelGrid g;
+  g.origin = spec.origin;
+  g.voxel = spec.voxel;
+  g.size = spec.size;
+  g.channels = channels;
+  const float start = pooling == Pooling::max   ? -std::numeric_limits<float>::infinity()
+                      : pooling == Pooling::min ? std::numeric_limits<float>::infinity()
+                                                : 0.0f;
+  g.values.assign(g.count() * static_cast<std::size_t>(channels), start);
+  g.seen.assign(g.count(), 0);
+  std::vector<cv::Matx34d> P;
+  for (const FeatureView& v : views) P.push_back(v.camera.projection());
+  const int nx = spec.size[0], ny = spec.size[1];
+  tbb::parallel_for(tbb::blocked_range<int>(0, spec.size[2]), [&](const tbb::blocked_range<int>& slices) {
+    std::vector<float> sample(static_cast<std::size_t>(channels));
+    for (int z = slices.begin(); z != slices.end(); ++z) {
+      for (int y = 0; y < ny; ++y) {
+        const cv::Vec3d row = g.centre(0, y, z);
+        for (std::size_t k = 0; k < views.size(); ++k) {
+          const cv::Matx34d& p = P[k];
+          const Sampler sample_at{views[k].feature, channels, sampling};
+          // Along the row, the homogeneous projection moves by a constant step.
+          const cv::Vec3d h0(p(0, 0) * row[0] + p(0, 1) * row[1] + p(0, 2) * row[2] + p(0, 3),
+                             p(1, 0) * row[0] + p(1, 1) * row[1] + p(1, 2) * row[2] + p(1, 3),
+                             p(2, 0) * row[0] + p(2, 1) * row[1] + p(2, 2) * row[2] + p(2, 3));
+          const cv::Vec3d step(p(0, 0) * spec.voxel, p(1, 0) * spec.voxel, p(2, 0) * spec.voxel);
+          const std::size_t first = g.index(0, y, z);
+          for (int x = 0; x < nx; ++x) {
+            const cv::Vec3d h = h0 + x * step;
+            if (!(h[2] > kNearest)) continue;
+            if (!sample_at(h[0] / h[2], h[1] / h[2], sample.data())) continue;
+            const std::size_t i = first + static_cast<std::size_t>(x);
+            float* out = &g.values[i * static_cast<std::size_t>(channels)];
+            for (int c = 0; c < channels; ++c) {
+              const float s = sample[static_cast<std::size_t>(c)];
+              out[c] = pooling == Pooling::max ? std::max(out[c], s) : pooling == Pooling::min ? std::min(out[c], s) : out[c] + s;
+            }
+            ++g.seen[i];
+          }
+        }
+        // Finish the row: means divided, unseen voxels 0.
+        for (int x = 0; x < nx; ++x) {
+          const std::size_t i = g.index(x, y, z);
+          float* out = &g.values[i * static_cast<std::size_t>(channels)];
+          for (int c = 0; c < channels; ++c) {
+            if (g.seen[i] == 0) {
+              out[c] = 0;
+            } else if (pooling == Pooling::mean) {
+              out[c] /= static_cast<float>(g.seen[i]);
+            }
+          }
+        }
+      }
+    }
+  });
+  return g;
+}
+
+}  // namespace vp::voxel

@@ -1,0 +1,39 @@
+#include <sstream>
+
+#include "stages.hpp"
+
+namespace vp::voxel {
+
+std::vector<FeatureView> views_with_cameras(const Views<Image>& images, const Cameras& cameras, const char* stage) {
+  std::vector<FeatureView> out;
+  for (auto [view, image] : images) {
+    const Camera* camera = cameras.find(view.name);
+    if (camera == nullptr) {
+      throw Error(std::string(stage) + ": view '" + view.name + "' (" + view.path + ") has no camera in " +
+                  cameras.source + " (views are matched to cameras by file name)");
+    }
+    try {
+      out.push_back({*camera, as_feature(image.pixels)});
+    } catch (const Error& e) {
+      throw Error(std::string(stage) + ": view '" + view.name + "' (" + view.path + "): " + e.what());
+    }
+  }
+  return out;
+}
+
+std::optional<Box> parse_box(const std::string& text) {
+  std::istringstream in(text);
+  std::vector<double> v;
+  for (double x; in >> x;) v.push_back(x);
+  if (v.empty() && in.eof()) return std::nullopt;
+  if (v.size() != 6 || !in.eof()) throw Error("a box is six numbers, 'xmin ymin zmin xmax ymax zmax', not '" + text + "'");
+  const cv::Vec3d lo(v[0], v[1], v[2]), hi(v[3], v[4], v[5]);
+  for (int i = 0; i < 3; ++i) {
+    if (!std::isfinite(lo[i]) || !std::isfinite(hi[i]) || !(hi[i] > lo[i])) {
+      throw Error("the box '" + text + "' is empty: each max must exceed its min");
+    }
+  }
+  return Box{lo, hi};
+}
+
+}  // namespace vp::voxel
