@@ -44,6 +44,54 @@ struct Sampler {
   }
 };
 
+// The voxels [lo, hi) of a row whose projections h0 + x·step (homogeneous) lie in front of the
+// camera and inside an image of `size`: each bound is a linear inequality a + b·x > 0 in x, so
+// the run is found without projecting the voxels outside it.
+std::pair<int, int> visible_run(const cv::Vec3d& h0, const cv::Vec3d& step, int n, cv::Size size) {
+  double lo = 0, hi = n;  // x in [lo, hi)
+  auto keep = [&](double a, double b) {  // a + b·x > 0
+    if (b == 0) {
+      if (!(a > 0)) hi = lo;
+    } else if (b > 0) {
+      lo = std::max(lo, -a / b);
+    } else {
+      hi = std::min(hi, -a / b);
+    }
+  };
+  const double w = size.width - 0.5, h = size.height - 0.5;
+  keep(h0[2] - kNearest, step[2]);                      // in front
+  keep(h0[0] + 0.5 * h0[2], step[0] + 0.5 * step[2]);   // u > −0.5
+  keep(w * h0[2] - h0[0], w * step[2] - step[0]);       // u < w − 0.5
+  keep(h0[1] + 0.5 * h0[2], step[1] + 0.5 * step[2]);   // v > −0.5
+  keep(h * h0[2] - h0[1], h * step[2] - step[1]);       // v < h − 0.5
+  if (!(hi > lo)) return {0, 0};
+  // One voxel of slack either way: the sampler checks the ends exactly.
+  return {std::max(0, static_cast<int>(std::floor(lo)) - 1), std::min(n, static_cast<int>(std::ceil(hi)) + 1)};
+}
+
+// The hot case (one channel: silhouettes, a single score map; nearest sampling) without the
+// general sampler's per-channel loop.
+void pool_single_nearest(const cv::Vec3d& h0, const cv::Vec3d& step, int lo, int hi, const cv::Mat& image,
+                         Pooling pooling, float* values, std::uint16_t* seen) {
+  // Single precision: a 1024-voxel row's pixels are still placed to a thousandth of a pixel.
+  const float w = static_cast<float>(image.cols) - 0.5f, h = static_cast<float>(image.rows) - 0.5f;
+  const auto* pixels = image.ptr<float>();
+  const auto stride = static_cast<std::ptrdiff_t>(image.step1());
+  const cv::Vec3f a(h0), b(step);
+  for (int x = lo; x < hi; ++x) {
+    const float fx = static_cast<float>(x);
+    const float pz = a[2] + fx * b[2];
+    if (!(pz > static_cast<float>(kNearest))) continue;
+    const float r = 1 / pz;
+    const float u = (a[0] + fx * b[0]) * r, v = (a[1] + fx * b[1]) * r;
+    if (!(u >= -0.5f && v >= -0.5f && u < w && v < h)) continue;
+    const float s = pixels[static_cast<std::ptrdiff_t>(v + 0.5f) * stride + static_cast<std::ptrdiff_t>(u + 0.5f)];
+    float& out = values[x];
+    out = pooling == Pooling::max ? std::max(out, s) : pooling == Pooling::min ? std::min(out, s) : out + s;
+    ++seen[x];
+  }
+}
+
 }  // namespace
 
 GridSpec grid_over(const Box& box, int resolution) {
@@ -119,17 +167,24 @@ VoxelGrid back_project(const GridSpec& spec, const std::vector<FeatureView>& vie
                              p(2, 0) * row[0] + p(2, 1) * row[1] + p(2, 2) * row[2] + p(2, 3));
           const cv::Vec3d step(p(0, 0) * spec.voxel, p(1, 0) * spec.voxel, p(2, 0) * spec.voxel);
           const std::size_t first = g.index(0, y, z);
-          for (int x = 0; x < nx; ++x) {
+          const auto [lo, hi] = visible_run(h0, step, nx, views[k].feature.size());
+          float* row_values = &g.values[first * static_cast<std::size_t>(channels)];
+          std::uint16_t* row_seen = &g.seen[first];
+          if (channels == 1 && sampling == Sampling::nearest) {
+            pool_single_nearest(h0, step, lo, hi, views[k].feature, pooling, row_values, row_seen);
+            continue;
+          }
+          for (int x = lo; x < hi; ++x) {
             const cv::Vec3d h = h0 + x * step;
             if (!(h[2] > kNearest)) continue;
-            if (!sample_at(h[0] / h[2], h[1] / h[2], sample.data())) continue;
-            const std::size_t i = first + static_cast<std::size_t>(x);
-            float* out = &g.values[i * static_cast<std::size_t>(channels)];
+            const double r = 1 / h[2];
+            if (!sample_at(h[0] * r, h[1] * r, sample.data())) continue;  // rounding at the run's ends
+            float* out = row_values + static_cast<std::size_t>(x) * static_cast<std::size_t>(channels);
             for (int c = 0; c < channels; ++c) {
               const float s = sample[static_cast<std::size_t>(c)];
               out[c] = pooling == Pooling::max ? std::max(out[c], s) : pooling == Pooling::min ? std::min(out[c], s) : out[c] + s;
             }
-            ++g.seen[i];
+            ++row_seen[x];
           }
         }
         // Finish the row: means divided, unseen voxels 0.
