@@ -1,7 +1,8 @@
 #include "stages.hpp"
 
 VP_PLUGIN("image", "0.1.0",
-          "Basic image stages: grayscale, Gaussian blur, resize, threshold, morphology, statistics, cut-out by a mask", registrar) {
+          "Basic image stages: grayscale, Gaussian blur, resize, threshold, morphology, statistics, cut-out by a mask",
+          registrar) {
   vp::image::register_grayscale(registrar);
   vp::image::register_gaussian_blur(registrar);
   vp::image::register_resize(registrar);

@@ -15,8 +15,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr std::uintmax_t kMaxCameraFileBytes = 64u << 20;  // a million cameras' lines are about 200 MB; 64 MiB is plenty
-constexpr double kRotationTolerance = 1e-4;                // files print R to 6 or more digits
+constexpr std::uintmax_t kMaxCameraFileBytes = 64u
+                                               << 20;  // a million cameras' lines are about 200 MB; 64 MiB is plenty
+constexpr double kRotationTolerance = 1e-4;            // files print R to 6 or more digits
 
 [[noreturn]] void fail(const fs::path& file, int line, const std::string& message) {
   throw Error("camera file " + file.string() + (line > 0 ? ":" + std::to_string(line) : "") + ": " + message);
@@ -75,7 +76,8 @@ Cameras middlebury(const fs::path& file) {
     if (expected < 0) {
       char* end = nullptr;
       expected = std::strtol(first.c_str(), &end, 10);
-      if (*end != '\0' || expected <= 0) fail(file, number, "must start with the number of cameras, not '" + first + "'");
+      if (*end != '\0' || expected <= 0)
+        fail(file, number, "must start with the number of cameras, not '" + first + "'");
       continue;
     }
     std::vector<double> v;
@@ -93,8 +95,8 @@ Cameras middlebury(const fs::path& file) {
   }
   if (expected < 0) fail(file, 0, "holds no camera");
   if (static_cast<long>(out.cameras.size()) != expected) {
-    fail(file, number, "announces " + std::to_string(expected) + " cameras but holds " +
-                           std::to_string(out.cameras.size()));
+    fail(file, number,
+         "announces " + std::to_string(expected) + " cameras but holds " + std::to_string(out.cameras.size()));
   }
   return out;
 }
@@ -186,7 +188,9 @@ Cameras read_cameras(const fs::path& file, CameraFormat format) {
       fail(file, 0, "is of no known camera format (Middlebury *_par.txt, BOP *.json, *.yaml); set `format`");
     }
   }
-  Cameras out = format == CameraFormat::middlebury ? middlebury(file) : format == CameraFormat::bop ? bop(file) : yaml(file);
+  Cameras out = format == CameraFormat::middlebury ? middlebury(file)
+                : format == CameraFormat::bop      ? bop(file)
+                                                   : yaml(file);
   if (out.cameras.empty()) fail(file, 0, "holds no camera");
   out.source = file.string();
   return out;

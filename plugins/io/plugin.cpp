@@ -2,7 +2,8 @@
 
 #include "stages.hpp"
 
-VP_PLUGIN("io", "0.1.0", "Image-folder source, single-image resource, camera files, JSON-lines results and image sinks", registrar) {
+VP_PLUGIN("io", "0.1.0", "Image-folder source, single-image resource, camera files, JSON-lines results and image sinks",
+          registrar) {
   registrar.type<vp::Cameras>();
   vp::io::register_image_folder(registrar);
   vp::io::register_image_file(registrar);

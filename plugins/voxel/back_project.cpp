@@ -48,7 +48,7 @@ struct Sampler {
 // camera and inside an image of `size`: each bound is a linear inequality a + b·x > 0 in x, so
 // the run is found without projecting the voxels outside it.
 std::pair<int, int> visible_run(const cv::Vec3d& h0, const cv::Vec3d& step, int n, cv::Size size) {
-  double lo = 0, hi = n;  // x in [lo, hi)
+  double lo = 0, hi = n;                 // x in [lo, hi)
   auto keep = [&](double a, double b) {  // a + b·x > 0
     if (b == 0) {
       if (!(a > 0)) hi = lo;
@@ -59,11 +59,11 @@ std::pair<int, int> visible_run(const cv::Vec3d& h0, const cv::Vec3d& step, int 
     }
   };
   const double w = size.width - 0.5, h = size.height - 0.5;
-  keep(h0[2] - kNearest, step[2]);                      // in front
-  keep(h0[0] + 0.5 * h0[2], step[0] + 0.5 * step[2]);   // u > −0.5
-  keep(w * h0[2] - h0[0], w * step[2] - step[0]);       // u < w − 0.5
-  keep(h0[1] + 0.5 * h0[2], step[1] + 0.5 * step[2]);   // v > −0.5
-  keep(h * h0[2] - h0[1], h * step[2] - step[1]);       // v < h − 0.5
+  keep(h0[2] - kNearest, step[2]);                     // in front
+  keep(h0[0] + 0.5 * h0[2], step[0] + 0.5 * step[2]);  // u > −0.5
+  keep(w * h0[2] - h0[0], w * step[2] - step[0]);      // u < w − 0.5
+  keep(h0[1] + 0.5 * h0[2], step[1] + 0.5 * step[2]);  // v > −0.5
+  keep(h * h0[2] - h0[1], h * step[2] - step[1]);      // v < h − 0.5
   if (!(hi > lo)) return {0, 0};
   // One voxel of slack either way: the sampler checks the ends exactly.
   return {std::max(0, static_cast<int>(std::floor(lo)) - 1), std::min(n, static_cast<int>(std::ceil(hi)) + 1)};
@@ -120,7 +120,9 @@ cv::Mat as_feature(const cv::Mat& image) {
     case CV_8U: image.convertTo(out, CV_32F, 1.0 / 255); break;
     case CV_16U: image.convertTo(out, CV_32F, 1.0 / 65535); break;
     case CV_32F: out = image; break;
-    default: throw Error(std::string("a view's feature must be 8-bit, 16-bit or 32-bit float, not ") + depth_name(image.depth()));
+    default:
+      throw Error(std::string("a view's feature must be 8-bit, 16-bit or 32-bit float, not ") +
+                  depth_name(image.depth()));
   }
   return out.isContinuous() ? out : out.clone();
 }
@@ -134,10 +136,11 @@ VoxelGrid back_project(const GridSpec& spec, const std::vector<FeatureView>& vie
   }
   const int channels = views.front().feature.channels();
   for (const FeatureView& v : views) {
-    if (v.feature.empty() || v.feature.depth() != CV_32F) throw Error("view '" + v.camera.view + "': its feature is not 32-bit float");
+    if (v.feature.empty() || v.feature.depth() != CV_32F)
+      throw Error("view '" + v.camera.view + "': its feature is not 32-bit float");
     if (v.feature.channels() != channels) {
-      throw Error("view '" + v.camera.view + "' has " + std::to_string(v.feature.channels()) + " channels, the first view " +
-                  std::to_string(channels));
+      throw Error("view '" + v.camera.view + "' has " + std::to_string(v.feature.channels()) +
+                  " channels, the first view " + std::to_string(channels));
     }
   }
   VoxelGrid g;
@@ -182,7 +185,9 @@ VoxelGrid back_project(const GridSpec& spec, const std::vector<FeatureView>& vie
             float* out = row_values + static_cast<std::size_t>(x) * static_cast<std::size_t>(channels);
             for (int c = 0; c < channels; ++c) {
               const float s = sample[static_cast<std::size_t>(c)];
-              out[c] = pooling == Pooling::max ? std::max(out[c], s) : pooling == Pooling::min ? std::min(out[c], s) : out[c] + s;
+              out[c] = pooling == Pooling::max   ? std::max(out[c], s)
+                       : pooling == Pooling::min ? std::min(out[c], s)
+                                                 : out[c] + s;
             }
             ++row_seen[x];
           }

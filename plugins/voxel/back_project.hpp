@@ -12,7 +12,7 @@
 
 namespace vp::voxel {
 
-enum class Pooling { max, mean, min };   // max: the paper's; min: AND of silhouettes (the visual hull)
+enum class Pooling { max, mean, min };  // max: the paper's; min: AND of silhouettes (the visual hull)
 enum class Sampling { nearest, bilinear };
 
 // A box in world units, by its min and max corners.

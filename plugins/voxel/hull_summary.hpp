@@ -37,7 +37,8 @@ inline void to_json(const HullSummary& h, JsonWriter& out) {
   out.key("reprojection_iou");
   out.begin_object();
   double sum = 0;
-  for (std::size_t i = 0; i < h.views.size(); ++i) out.field(h.views[i], h.reprojection_iou[i]), sum += h.reprojection_iou[i];
+  for (std::size_t i = 0; i < h.views.size(); ++i)
+    out.field(h.views[i], h.reprojection_iou[i]), sum += h.reprojection_iou[i];
   out.end_object();
   out.field("mean_reprojection_iou", h.views.empty() ? 0.0 : sum / static_cast<double>(h.views.size()));
   out.key("timings_ms");

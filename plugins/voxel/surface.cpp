@@ -1,8 +1,8 @@
 #include "surface.hpp"
 
 #include <vtkCellArray.h>
-#include <vtkFlyingEdges3D.h>
 #include <vtkFloatArray.h>
+#include <vtkFlyingEdges3D.h>
 #include <vtkImageData.h>
 #include <vtkPLYWriter.h>
 #include <vtkPointData.h>

@@ -26,7 +26,8 @@ std::optional<Box> parse_box(const std::string& text) {
   std::vector<double> v;
   for (double x; in >> x;) v.push_back(x);
   if (v.empty() && in.eof()) return std::nullopt;
-  if (v.size() != 6 || !in.eof()) throw Error("a box is six numbers, 'xmin ymin zmin xmax ymax zmax', not '" + text + "'");
+  if (v.size() != 6 || !in.eof())
+    throw Error("a box is six numbers, 'xmin ymin zmin xmax ymax zmax', not '" + text + "'");
   const cv::Vec3d lo(v[0], v[1], v[2]), hi(v[3], v[4], v[5]);
   for (int i = 0; i < 3; ++i) {
     if (!std::isfinite(lo[i]) || !std::isfinite(hi[i]) || !(hi[i] > lo[i])) {

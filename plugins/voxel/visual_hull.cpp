@@ -73,7 +73,8 @@ Box rig_box(const std::vector<Camera>& cameras) {
     const cv::Vec3d c = cam.centre();
     nearest = std::min(nearest, (Eigen::Vector3d(c[0], c[1], c[2]) - x).norm());
   }
-  if (!(nearest > 0) || !std::isfinite(nearest)) throw Error("a camera sits where the optical axes meet: give the object's box");
+  if (!(nearest > 0) || !std::isfinite(nearest))
+    throw Error("a camera sits where the optical axes meet: give the object's box");
   const cv::Vec3d centre(x(0), x(1), x(2));
   const double half = nearest / 2;
   return {centre - cv::Vec3d::all(half), centre + cv::Vec3d::all(half)};
@@ -99,8 +100,9 @@ Hull visual_hull(const std::vector<FeatureView>& silhouettes, const HullSettings
       const GridSpec spec = grid_over(box, s.coarse);
       const std::optional<Box> left = occupied_box(carve(spec, silhouettes, s));
       if (!left) {
-        throw Error("no voxel lies inside every silhouette (do the cameras belong to these views, and are the "
-                    "silhouettes white on black?)");
+        throw Error(
+            "no voxel lies inside every silhouette (do the cameras belong to these views, and are the "
+            "silhouettes white on black?)");
       }
       const Box next = grown(*left, 2 * spec.voxel);
       const bool settled = volume(next) > 0.9 * volume(box);
@@ -147,9 +149,10 @@ cv::Mat project_hull(const VoxelGrid& g, const Camera& camera, cv::Size size) {
         const double u = h[0] / h[2], v = h[1] / h[2];
         const double half = 0.5 * g.voxel * focal / h[2];
         if (!(std::abs(u) < 1e6 && std::abs(v) < 1e6 && half < 1e5)) continue;  // far off the image, or at the lens
-        cv::rectangle(out, cv::Point(static_cast<int>(std::floor(u - half + 0.5)), static_cast<int>(std::floor(v - half + 0.5))),
-                      cv::Point(static_cast<int>(std::ceil(u + half - 0.5)), static_cast<int>(std::ceil(v + half - 0.5))),
-                      255, cv::FILLED);
+        cv::rectangle(
+            out, cv::Point(static_cast<int>(std::floor(u - half + 0.5)), static_cast<int>(std::floor(v - half + 0.5))),
+            cv::Point(static_cast<int>(std::ceil(u + half - 0.5)), static_cast<int>(std::ceil(v + half - 0.5))), 255,
+            cv::FILLED);
       }
   return out;
 }

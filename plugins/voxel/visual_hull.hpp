@@ -12,10 +12,10 @@
 namespace vp::voxel {
 
 struct HullSettings {
-  int resolution = 128;  // voxels along the box's longest side
-  int coarse = 48;       // the same, while the box is being found
-  int min_views = 0;     // views that must see a voxel for it to be kept; 0: every view (strict carving)
-  double level = 0.5;    // a silhouette's value (0..1) above which a pixel is the object's
+  int resolution = 128;    // voxels along the box's longest side
+  int coarse = 48;         // the same, while the box is being found
+  int min_views = 0;       // views that must see a voxel for it to be kept; 0: every view (strict carving)
+  double level = 0.5;      // a silhouette's value (0..1) above which a pixel is the object's
   std::optional<Box> box;  // the object's box in world units; none: found from the rig
 };
 

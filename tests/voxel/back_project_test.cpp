@@ -19,7 +19,8 @@ constexpr double kFocal = 150;
 
 std::vector<FeatureView> constant_views(const std::vector<Camera>& cameras, const std::vector<float>& values) {
   std::vector<FeatureView> out;
-  for (std::size_t i = 0; i < cameras.size(); ++i) out.push_back({cameras[i], cv::Mat(kSize, CV_32F, cv::Scalar(values[i]))});
+  for (std::size_t i = 0; i < cameras.size(); ++i)
+    out.push_back({cameras[i], cv::Mat(kSize, CV_32F, cv::Scalar(values[i]))});
   return out;
 }
 
@@ -67,8 +68,8 @@ TEST(BackProject, VoxelsNoViewSeesAreMarkedNotInfinite) {
 
 TEST(BackProject, ACameraBehindTheGridSeesNothing) {
   const Camera cam = test::looking_at("c", {0, 3, 0}, {0, 10, 0}, kSize, kFocal);  // looks away from the grid
-  const VoxelGrid g = back_project(grid_over({{-1, -1, -1}, {1, 1, 1}}, 16), {{cam, cv::Mat(kSize, CV_32F, cv::Scalar(1))}},
-                                   Pooling::max);
+  const VoxelGrid g = back_project(grid_over({{-1, -1, -1}, {1, 1, 1}}, 16),
+                                   {{cam, cv::Mat(kSize, CV_32F, cv::Scalar(1))}}, Pooling::max);
   for (std::size_t i = 0; i < g.count(); ++i) ASSERT_EQ(g.seen[i], 0);
 }
 
@@ -99,10 +100,11 @@ TEST(BackProject, RefusesGridsOfZeroSizeAndViewsThatDisagree) {
   const Camera cam = test::looking_at("c", {0, -3, 0}, {0, 0, 0}, kSize, kFocal);
   EXPECT_THROW(grid_over({{0, 0, 0}, {1, 0, 1}}, 8), Error);
   EXPECT_THROW(back_project(GridSpec{}, {{cam, cv::Mat(kSize, CV_32F, cv::Scalar(1))}}, Pooling::max), Error);
-  EXPECT_THROW(back_project(grid_over({{0, 0, 0}, {1, 1, 1}}, 4),
-                            {{cam, cv::Mat(kSize, CV_32F, cv::Scalar(1))}, {cam, cv::Mat(kSize, CV_32FC2, cv::Scalar(1, 1))}},
-                            Pooling::max),
-               Error);
+  EXPECT_THROW(
+      back_project(grid_over({{0, 0, 0}, {1, 1, 1}}, 4),
+                   {{cam, cv::Mat(kSize, CV_32F, cv::Scalar(1))}, {cam, cv::Mat(kSize, CV_32FC2, cv::Scalar(1, 1))}},
+                   Pooling::max),
+      Error);
   EXPECT_THROW(as_feature(cv::Mat(4, 4, CV_64F)), Error);
 }
 

@@ -57,11 +57,13 @@ TEST_F(CameraFiles, MiddleburyLinesBecomeCamerasNamedByTheirImagesStem) {
 }
 
 TEST_F(CameraFiles, YamlAndBopFilesAreRead) {
-  const fs::path y = write("rig.yaml", std::string("cameras:\n  - {view: front, K: [") +
-                                           "1500, 0, 320, 0, 1500, 240, 0, 0, 1], R: [1, 0, 0, 0, 1, 0, 0, 0, 1], t: [0, 0, 1]}\n");
+  const fs::path y =
+      write("rig.yaml", std::string("cameras:\n  - {view: front, K: [") +
+                            "1500, 0, 320, 0, 1500, 240, 0, 0, 1], R: [1, 0, 0, 0, 1, 0, 0, 0, 1], t: [0, 0, 1]}\n");
   EXPECT_EQ(read_cameras(y).cameras.at(0).view, "front");
-  const fs::path b = write("scene_camera.json",
-                           R"({"3": {"cam_K": [572.4, 0.0, 325.3, 0.0, 573.6, 242.0, 0.0, 0.0, 1.0], "depth_scale": 0.1},
+  const fs::path b =
+      write("scene_camera.json",
+            R"({"3": {"cam_K": [572.4, 0.0, 325.3, 0.0, 573.6, 242.0, 0.0, 0.0, 1.0], "depth_scale": 0.1},
                                "8": {"cam_K": [572.4, 0.0, 325.3, 0.0, 573.6, 242.0, 0.0, 0.0, 1.0],
                                      "cam_R_w2c": [1, 0, 0, 0, 1, 0, 0, 0, 1], "cam_t_w2c": [0, 0, 500]}})");
   const Cameras c = read_cameras(b);
@@ -74,12 +76,14 @@ TEST_F(CameraFiles, BadCamerasAreNamedWithTheirFileLineAndView) {
   auto line = [&](const std::string& K, const std::string& R) {
     return write("bad_par.txt", "1\nv7.png " + K + " " + R + " 0 0 1\n");
   };
-  EXPECT_THAT(error_of(line("1500 0 320 5 1500 240 0 0 1", kR)), HasSubstr("bad_par.txt:2: view 'v7': K is not upper triangular"));
+  EXPECT_THAT(error_of(line("1500 0 320 5 1500 240 0 0 1", kR)),
+              HasSubstr("bad_par.txt:2: view 'v7': K is not upper triangular"));
   EXPECT_THAT(error_of(line("0 0 320 0 1500 240 0 0 1", kR)), HasSubstr("focal lengths must be positive"));
   EXPECT_THAT(error_of(line(kK, "1 0 0 0 2 0 0 0 1")), HasSubstr("R is not orthonormal"));
   EXPECT_THAT(error_of(line(kK, "1 0 0 0 1 0 0 0 -1")), HasSubstr("reflection"));
-  EXPECT_THAT(error_of(write("nan.yaml", "cameras:\n  - {view: a, K: [1, 0, 0, 0, 1, 0, 0, 0, 1], R: [1, 0, 0, 0, 1, 0, 0, 0, "
-                                         ".nan], t: [0, 0, 1]}\n")),
+  EXPECT_THAT(error_of(write("nan.yaml",
+                             "cameras:\n  - {view: a, K: [1, 0, 0, 0, 1, 0, 0, 0, 1], R: [1, 0, 0, 0, 1, 0, 0, 0, "
+                             ".nan], t: [0, 0, 1]}\n")),
               HasSubstr("nan.yaml:2: view 'a': K and R must be finite numbers"));
   EXPECT_THAT(error_of(write("short_par.txt", std::string("1\nv1.png ") + kK + " 1 0 0\n")),
               HasSubstr("short_par.txt:2: a camera line is"));

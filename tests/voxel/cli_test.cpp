@@ -38,9 +38,9 @@ std::vector<Camera> write_rig(const fs::path& dir) {
 TEST(VisualHullCli, ASphereSeenByTenCamerasGivesItsBoxAndSurface) {
   Scratch dir;
   write_rig(dir.path());
-  const Result r = vpipe({"run", pipeline_path("visual_hull.yaml"), "-i", (dir / "views").string(), "-o",
-                          (dir / "out").string(), "--set", "cameras=" + (dir / "cameras.yaml").string(), "--set",
-                          "resolution=64", "--quiet"});
+  const Result r =
+      vpipe({"run", pipeline_path("visual_hull.yaml"), "-i", (dir / "views").string(), "-o", (dir / "out").string(),
+             "--set", "cameras=" + (dir / "cameras.yaml").string(), "--set", "resolution=64", "--quiet"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::vector<nlohmann::json> records = read_jsonl(dir / "out/results.jsonl");
   ASSERT_EQ(records.size(), 1u) << "the views are one object's";
@@ -74,7 +74,8 @@ TEST(VisualHullCli, AViewWithoutACameraAndABadCameraFileAreNamed) {
   EXPECT_THAT(slurp(dir / "out/results.jsonl"), HasSubstr("has no camera in"));
   EXPECT_FALSE(fs::exists(dir / "out/obj_surface.ply")) << "no hull file for a failed item";
 
-  std::ofstream(dir / "bad.yaml") << "cameras:\n  - {view: obj_0, K: [1, 0, 0, 0, 1, 0, 0, 0, 1], R: [1, 0, 0, 0, 1, 0, 0, 0, -1], t: [0, 0, 1]}\n";
+  std::ofstream(dir / "bad.yaml")
+      << "cameras:\n  - {view: obj_0, K: [1, 0, 0, 0, 1, 0, 0, 0, 1], R: [1, 0, 0, 0, 1, 0, 0, 0, -1], t: [0, 0, 1]}\n";
   r = vpipe({"run", pipeline_path("visual_hull.yaml"), "-i", (dir / "views").string(), "-o", (dir / "out2").string(),
              "--set", "cameras=" + (dir / "bad.yaml").string(), "--quiet"});
   EXPECT_NE(r.exit_code, 0);

@@ -47,10 +47,11 @@ TEST(Dino, HullMatchesTheTightBoxAndReprojectsOntoEverySilhouette) {
   const double iou = box_iou(hull.bounds, tight);
   double mean = 0;
   for (double r : hull.reprojection_iou) mean += r / static_cast<double>(hull.reprojection_iou.size());
-  std::printf("dino: %zu views, %zu voxels of %.2f mm, box IoU %.3f with the tight box, mean reprojection IoU %.3f "
-              "(lowest %.3f), box found in %.0f ms, carved in %.0f ms\n",
-              views.size(), hull.voxels, 1000 * hull.occupancy.voxel, iou, mean,
-              *std::min_element(hull.reprojection_iou.begin(), hull.reprojection_iou.end()), hull.box_ms, hull.carve_ms);
+  std::printf(
+      "dino: %zu views, %zu voxels of %.2f mm, box IoU %.3f with the tight box, mean reprojection IoU %.3f "
+      "(lowest %.3f), box found in %.0f ms, carved in %.0f ms\n",
+      views.size(), hull.voxels, 1000 * hull.occupancy.voxel, iou, mean,
+      *std::min_element(hull.reprojection_iou.begin(), hull.reprojection_iou.end()), hull.box_ms, hull.carve_ms);
   EXPECT_GE(iou, 0.85);
   EXPECT_GE(mean, 0.93);  // measured: 0.971
 }

@@ -17,7 +17,7 @@ inline Camera looking_at(const std::string& name, const cv::Vec3d& centre, const
   cv::Vec3d up(0, 0, 1);
   if (std::abs(z.dot(up)) > 0.99) up = {0, 1, 0};
   const cv::Vec3d x = cv::normalize(z.cross(up));  // right
-  const cv::Vec3d y = z.cross(x);                   // down
+  const cv::Vec3d y = z.cross(x);                  // down
   Camera c;
   c.view = name;
   c.R = cv::Matx33d(x[0], x[1], x[2], y[0], y[1], y[2], z[0], z[1], z[2]);
@@ -36,8 +36,8 @@ inline std::vector<Camera> ring(int n, double radius, double height, cv::Size si
   }
   for (int i = 0; i < above; ++i) {
     const double a = 2 * M_PI * (i + 0.5) / above;
-    out.push_back(looking_at("top" + std::to_string(i), {0.4 * radius * std::cos(a), 0.4 * radius * std::sin(a), radius},
-                             {0, 0, 0}, size, f));
+    out.push_back(looking_at("top" + std::to_string(i),
+                             {0.4 * radius * std::cos(a), 0.4 * radius * std::sin(a), radius}, {0, 0, 0}, size, f));
   }
   return out;
 }

@@ -20,8 +20,8 @@ struct Camera {
   [[nodiscard]] cv::Matx34d projection() const {
     const cv::Matx33d KR = K * R;
     const cv::Vec3d Kt = K * t;
-    return {KR(0, 0), KR(0, 1), KR(0, 2), Kt[0], KR(1, 0), KR(1, 1), KR(1, 2), Kt[1],
-            KR(2, 0), KR(2, 1), KR(2, 2), Kt[2]};
+    return {KR(0, 0), KR(0, 1), KR(0, 2), Kt[0],    KR(1, 0), KR(1, 1),
+            KR(1, 2), Kt[1],    KR(2, 0), KR(2, 1), KR(2, 2), Kt[2]};
   }
   // The camera's centre in world coordinates, −Rᵀ·t.
   [[nodiscard]] cv::Vec3d centre() const { return -(R.t() * t); }
