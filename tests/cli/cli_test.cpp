@@ -93,8 +93,10 @@ TEST(Cli, PluginsListsLoadedAndRejectedWithVersionsAndFiles) {
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_THAT(r.out, HasSubstr("io 0.1.0  (ABI 2.0)"));
   EXPECT_THAT(r.out, HasSubstr("stages:  image.CutOut, image.GaussianBlur"));
-  EXPECT_THAT(r.out, HasSubstr("    sources: io.ImageFolder\n    stages:  io.ImageFile\n    sinks:   io.ImageWriter, "
-                               "io.JsonLines\n"))
+  EXPECT_THAT(
+      r.out,
+      HasSubstr("    sources: io.ImageFolder\n    stages:  io.Cameras, io.ImageFile\n    sinks:   io.ImageWriter, "
+                "io.JsonLines\n"))
       << "sources and sinks are not listed as stages";
   EXPECT_THAT(r.out, HasSubstr("REJECTED " + std::string(VP_TEST_BAD_PLUGINS) +
                                "/vp_bad_abi_major.so: incompatible: plugin ABI 999.0, vpipe ABI 2.0"));
