@@ -54,11 +54,10 @@ void compare(const char* what, int resolution, int views, int channels) {
   }
   const GridSpec spec = grid_over({{-0.5, -0.5, -0.5}, {0.5, 0.5, 0.5}}, resolution);
   const double ours = bench::median_ms([&] { (void)back_project(spec, fv, Pooling::max, Sampling::nearest); });
-  const double nearest_bilinear =
-      bench::median_ms([&] { (void)back_project(spec, fv, Pooling::max, Sampling::bilinear); });
+  const double bilinear = bench::median_ms([&] { (void)back_project(spec, fv, Pooling::max, Sampling::bilinear); });
   const double baseline = bench::median_ms([&] { (void)projected_by_opencv(spec, fv); }, 1000);
   std::printf("%-34s back_project %8.3f ms (bilinear %8.3f ms); cv::projectPoints baseline %9.3f ms: %.1fx\n", what,
-              ours, nearest_bilinear, baseline, baseline / ours);
+              ours, bilinear, baseline, baseline / ours);
 }
 
 void dino() {

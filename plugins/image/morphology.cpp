@@ -36,11 +36,14 @@ class Morphology final : public Stage {
   void open(const Params& p) override { s_ = p.settings<Settings>(); }
 
   void process(Context& ctx) override {
-    Image out{ctx.in<Image>("image").pixels.clone()};
+    // Each step writes a new image: the input is shared with other stages and is never changed.
+    Image out{ctx.in<Image>("image").pixels};
     auto apply = [&](int radius, cv::MorphTypes op) {
       if (radius == 0) return;
       const cv::Mat disc = cv::getStructuringElement(cv::MORPH_ELLIPSE, {2 * radius + 1, 2 * radius + 1});
-      cv::morphologyEx(out.pixels, out.pixels, op, disc);
+      cv::Mat next;
+      cv::morphologyEx(out.pixels, next, op, disc);
+      out.pixels = next;
     };
     if (s_.open_first) {
       apply(s_.erode, cv::MORPH_ERODE);

@@ -177,7 +177,6 @@ Cameras read_cameras(const fs::path& file, CameraFormat format) {
   }
   if (format == CameraFormat::automatic) {
     const std::string ext = lowercase_extension(file);
-    const std::string name = file.filename().string();
     if (ext == ".json") {
       format = CameraFormat::bop;
     } else if (ext == ".yaml" || ext == ".yml") {

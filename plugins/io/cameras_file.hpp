@@ -16,8 +16,8 @@ namespace vp::io {
 enum class CameraFormat { automatic, middlebury, bop, yaml };
 
 // Throws vp::Error naming the file (and line and view) for a file that is missing, too large,
-// malformed or holds an invalid camera. `automatic`: by the name — `*_par.txt` Middlebury,
-// `*.json` BOP, `*.yaml`/`*.yml` YAML.
+// malformed or holds an invalid camera. `automatic`: by the extension — `.txt` Middlebury
+// (`*_par.txt`), `.json` BOP, `.yaml`/`.yml` YAML.
 Cameras read_cameras(const std::filesystem::path& file, CameraFormat format = CameraFormat::automatic);
 
 // Why `camera` is not a valid camera, or empty.

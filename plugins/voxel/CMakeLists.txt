@@ -10,5 +10,5 @@ target_link_libraries(vp_voxel_core PUBLIC vpipe vp_vision_types Eigen3::Eigen T
 vtk_module_autoinit(TARGETS vp_voxel_core MODULES ${VTK_LIBRARIES})
 vp_set_warnings(vp_voxel_core)
 
-vp_plugin(voxel SOURCES plugin.cpp views_with_cameras.cpp back_project_stage.cpp visual_hull_stage.cpp ply_writer.cpp
+vp_plugin(voxel SOURCES plugin.cpp stage_inputs.cpp back_project_stage.cpp visual_hull_stage.cpp ply_writer.cpp
   LIBRARIES vp_voxel_core)

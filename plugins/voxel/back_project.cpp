@@ -15,6 +15,13 @@ namespace {
 
 constexpr double kNearest = 1e-9;  // a voxel this close to a camera's plane (or behind it) is not seen
 
+// One view's sample pooled into a voxel's value (a mean's sum is divided when the grid is done).
+inline float pooled(Pooling pooling, float value, float sample) {
+  return pooling == Pooling::max   ? std::max(value, sample)
+         : pooling == Pooling::min ? std::min(value, sample)
+                                   : value + sample;
+}
+
 // The feature of `view` at (u, v), or false when (u, v) is outside its image.
 struct Sampler {
   const cv::Mat& image;
@@ -86,8 +93,7 @@ void pool_single_nearest(const cv::Vec3d& h0, const cv::Vec3d& step, int lo, int
     const float u = (a[0] + fx * b[0]) * r, v = (a[1] + fx * b[1]) * r;
     if (!(u >= -0.5f && v >= -0.5f && u < w && v < h)) continue;
     const float s = pixels[static_cast<std::ptrdiff_t>(v + 0.5f) * stride + static_cast<std::ptrdiff_t>(u + 0.5f)];
-    float& out = values[x];
-    out = pooling == Pooling::max ? std::max(out, s) : pooling == Pooling::min ? std::min(out, s) : out + s;
+    values[x] = pooled(pooling, values[x], s);
     ++seen[x];
   }
 }
@@ -164,10 +170,8 @@ VoxelGrid back_project(const GridSpec& spec, const std::vector<FeatureView>& vie
         for (std::size_t k = 0; k < views.size(); ++k) {
           const cv::Matx34d& p = P[k];
           const Sampler sample_at{views[k].feature, channels, sampling};
-          // Along the row, the homogeneous projection moves by a constant step.
-          const cv::Vec3d h0(p(0, 0) * row[0] + p(0, 1) * row[1] + p(0, 2) * row[2] + p(0, 3),
-                             p(1, 0) * row[0] + p(1, 1) * row[1] + p(1, 2) * row[2] + p(1, 3),
-                             p(2, 0) * row[0] + p(2, 1) * row[1] + p(2, 2) * row[2] + p(2, 3));
+          // Along the row, the homogeneous projection moves by a constant step (the first column, per voxel).
+          const cv::Vec3d h0 = p * cv::Vec4d(row[0], row[1], row[2], 1);
           const cv::Vec3d step(p(0, 0) * spec.voxel, p(1, 0) * spec.voxel, p(2, 0) * spec.voxel);
           const std::size_t first = g.index(0, y, z);
           const auto [lo, hi] = visible_run(h0, step, nx, views[k].feature.size());
@@ -183,12 +187,7 @@ VoxelGrid back_project(const GridSpec& spec, const std::vector<FeatureView>& vie
             const double r = 1 / h[2];
             if (!sample_at(h[0] * r, h[1] * r, sample.data())) continue;  // rounding at the run's ends
             float* out = row_values + static_cast<std::size_t>(x) * static_cast<std::size_t>(channels);
-            for (int c = 0; c < channels; ++c) {
-              const float s = sample[static_cast<std::size_t>(c)];
-              out[c] = pooling == Pooling::max   ? std::max(out[c], s)
-                       : pooling == Pooling::min ? std::min(out[c], s)
-                                                 : out[c] + s;
-            }
+            for (int c = 0; c < channels; ++c) out[c] = pooled(pooling, out[c], sample[static_cast<std::size_t>(c)]);
             ++row_seen[x];
           }
         }

@@ -19,12 +19,16 @@ struct HullSettings {
   std::optional<Box> box;  // the object's box in world units; none: found from the rig
 };
 
-struct Hull {
-  VoxelGrid occupancy;  // 1 channel: 1 inside the hull, 0 outside
-  Box bounds;           // of the occupied voxels (their faces, not their centres)
+// What is measured of a hull (what voxel.VisualHull reports).
+struct HullMeasures {
+  Box bounds;  // of the occupied voxels (their faces, not their centres)
   std::size_t voxels = 0;
   std::vector<double> reprojection_iou;  // per view: the hull's projection against its silhouette
   double box_ms = 0, carve_ms = 0;
+};
+
+struct Hull : HullMeasures {
+  VoxelGrid occupancy;  // 1 channel: 1 inside the hull, 0 outside
 };
 
 // The box a rig of inward-looking cameras surrounds: a cube about the point nearest to their

@@ -68,15 +68,8 @@ class VisualHull final : public Stage {
                   std::to_string(views.size()) + " views");
     }
     Hull hull = visual_hull(views, hs_);
-    HullSummary summary;
-    summary.bounds = hull.bounds;
-    summary.voxels = hull.voxels;
-    summary.voxel = hull.occupancy.voxel;
-    summary.grid = hull.occupancy.size;
+    HullSummary summary{hull, hull.occupancy.voxel, hull.occupancy.size, {}};
     for (const View& v : images.views()) summary.views.push_back(v.name);
-    summary.reprojection_iou = hull.reprojection_iou;
-    summary.box_ms = hull.box_ms;
-    summary.carve_ms = hull.carve_ms;
     ctx.out("hull", std::move(summary));
     ctx.out("grid", std::move(hull.occupancy));
   }

@@ -1,3 +1,4 @@
+// What the voxel stages read from their inputs and parameters (stages.hpp).
 #include <sstream>
 
 #include "stages.hpp"
