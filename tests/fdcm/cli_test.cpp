@@ -110,9 +110,11 @@ sinks:
   // The figures docs/PERFORMANCE.md quotes.
   std::printf("1,000 items, --jobs 2: pools on %.0f MB in %.2f s, off %.0f MB in %.2f s; 100 items, on: %.0f MB\n",
               on.peak_mb, on.seconds, off.peak_mb, off.seconds, on_100.peak_mb);
-  EXPECT_LE(on.peak_mb, off.peak_mb + 1) << "pools on " << on.peak_mb << " MB, off " << off.peak_mb
-                                         << " MB (1 MB: the figures are rounded)";
-  EXPECT_LE(on.peak_mb, on_100.peak_mb + 1)
+  // Peak RSS moves by a MB or two with the threads' timing (CI saw 95 against 93 MB). One more kept
+  // field (60 channels of 400 x 300 cells) is larger than the margin; one kept per item, far larger.
+  const double margin_mb = 3;
+  EXPECT_LE(on.peak_mb, off.peak_mb + margin_mb) << "pools on " << on.peak_mb << " MB, off " << off.peak_mb << " MB";
+  EXPECT_LE(on.peak_mb, on_100.peak_mb + margin_mb)
       << "1,000 items " << on.peak_mb << " MB, 100 items " << on_100.peak_mb << " MB";
 }
 
