@@ -38,3 +38,8 @@ target_link_libraries(vp_voxel_bench PRIVATE vp_voxel_core vp_io_core opencv_img
 target_compile_definitions(vp_voxel_bench PRIVATE VP_BENCH_DATA_DIR="${VP_BENCH_DATA_DIR}")
 target_include_directories(vp_voxel_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 vp_set_warnings(vp_voxel_bench)
+
+add_executable(vp_assembly_bench assembly_bench.cpp)
+target_link_libraries(vp_assembly_bench PRIVATE vp_assembly_core)
+target_compile_definitions(vp_assembly_bench PRIVATE VP_BENCH_DATA_DIR="${VP_BENCH_DATA_DIR}")
+vp_set_warnings(vp_assembly_bench)
