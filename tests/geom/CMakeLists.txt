@@ -1,5 +1,5 @@
 # The homography kernels against known warps and their degenerate cases.
-add_executable(vp_geom_tests homography_test.cpp quadrant_test.cpp)
+add_executable(vp_geom_tests homography_test.cpp quadrant_test.cpp rigid_fit_test.cpp)
 target_link_libraries(vp_geom_tests PRIVATE vp_geom_core GTest::gtest GTest::gtest_main)
 vp_set_warnings(vp_geom_tests)
 gtest_discover_tests(vp_geom_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 30)
