@@ -17,29 +17,42 @@ namespace {
 
 constexpr std::uintmax_t kMaxCameraFileBytes = 64u
                                                << 20;  // a million cameras' lines are about 200 MB; 64 MiB is plenty
-constexpr double kRotationTolerance = 1e-4;            // files print R to 6 or more digits
+// Real files' rotations are rounded or were fitted loosely: LM-O's ground truth is off by up to
+// 2e-3 in R·Rᵀ. A rotation within this is accepted, then replaced by the nearest one.
+constexpr double kRotationTolerance = 1e-2;
 
 [[noreturn]] void fail(const fs::path& file, int line, const std::string& message) {
   throw Error("camera file " + file.string() + (line > 0 ? ":" + std::to_string(line) : "") + ": " + message);
 }
 
-void check(const fs::path& file, int line, const Camera& c, std::set<std::string>& seen) {
+// The rotation nearest to R in the Frobenius norm, U·Vᵀ of its SVD.
+cv::Matx33d nearest_rotation(const cv::Matx33d& R) {
+  cv::Mat w, u, vt;
+  cv::SVD::compute(R, w, u, vt);
+  return cv::Matx33d(cv::Mat(u * vt));
+}
+
+void check(const fs::path& file, int line, Camera& c, std::set<std::string>& seen) {
   if (const std::string problem = camera_problem(c); !problem.empty()) {
     fail(file, line, "view '" + c.view + "': " + problem);
   }
+  c.R = nearest_rotation(c.R);
   if (!seen.insert(c.view).second) fail(file, line, "view '" + c.view + "' has a camera already");
 }
 
-std::vector<double> numbers(const YAML::Node& node, std::size_t count, const fs::path& file, const char* what) {
-  const int line = node.Mark().line + 1;
+// parent[key] as `count` numbers. (A missing key is checked before its mark is read: yaml-cpp
+// throws its own exception for the mark of a node that is not there.)
+std::vector<double> numbers(const YAML::Node& parent, const char* key, std::size_t count, const fs::path& file) {
+  const YAML::Node node = parent[key];
+  const int line = (node ? node : parent).Mark().line + 1;
   if (!node || !node.IsSequence() || node.size() != count) {
-    fail(file, line, std::string(what) + " must be " + std::to_string(count) + " numbers");
+    fail(file, line, std::string(key) + " must be " + std::to_string(count) + " numbers");
   }
   std::vector<double> out;
   try {
     for (const YAML::Node& n : node) out.push_back(n.as<double>());
   } catch (const YAML::Exception&) {
-    fail(file, line, std::string(what) + " must be numbers");
+    fail(file, line, std::string(key) + " must be numbers");
   }
   return out;
 }
@@ -101,6 +114,25 @@ Cameras middlebury(const fs::path& file) {
   return out;
 }
 
+// "000003" for frame id "3"; fails naming the line on an id that is not a number.
+std::string frame_name(const std::string& id, const fs::path& file, int line) {
+  char name[32];
+  try {
+    std::snprintf(name, sizeof name, "%06ld", std::stol(id));
+  } catch (const std::exception&) {
+    fail(file, line, "frame id '" + id + "' is not a number");
+  }
+  return name;
+}
+
+void check_size(const fs::path& file) {
+  std::error_code ec;
+  if (!fs::is_regular_file(file, ec)) fail(file, 0, "does not exist or is not a file");
+  if (fs::file_size(file, ec) > kMaxCameraFileBytes || ec) {
+    fail(file, 0, "is larger than any camera file (" + std::to_string(kMaxCameraFileBytes >> 20) + " MiB)");
+  }
+}
+
 Cameras bop(const fs::path& file) {
   const YAML::Node root = load(file);
   if (!root.IsMap() || root.size() == 0) fail(file, root.Mark().line + 1, "must map frame ids to {cam_K, ...}");
@@ -110,18 +142,12 @@ Cameras bop(const fs::path& file) {
     const int line = frame.second.Mark().line + 1;
     Camera c;
     const std::string id = frame.first.as<std::string>();
-    char name[32];
-    try {
-      std::snprintf(name, sizeof name, "%06ld", std::stol(id));
-    } catch (const std::exception&) {
-      fail(file, line, "frame id '" + id + "' is not a number");
-    }
-    c.view = name;
+    c.view = frame_name(id, file, line);
     if (!frame.second.IsMap() || !frame.second["cam_K"]) fail(file, line, "frame " + id + " has no cam_K");
-    c.K = matrix(numbers(frame.second["cam_K"], 9, file, "cam_K"));
+    c.K = matrix(numbers(frame.second, "cam_K", 9, file));
     if (frame.second["cam_R_w2c"] || frame.second["cam_t_w2c"]) {
-      c.R = matrix(numbers(frame.second["cam_R_w2c"], 9, file, "cam_R_w2c"));
-      const std::vector<double> t = numbers(frame.second["cam_t_w2c"], 3, file, "cam_t_w2c");
+      c.R = matrix(numbers(frame.second, "cam_R_w2c", 9, file));
+      const std::vector<double> t = numbers(frame.second, "cam_t_w2c", 3, file);
       c.t = {t[0], t[1], t[2]};
     }
     check(file, line, c, seen);
@@ -142,9 +168,9 @@ Cameras yaml(const fs::path& file) {
     if (!node.IsMap() || !node["view"] || !node["view"].IsScalar()) fail(file, line, "a camera needs its `view`");
     Camera c;
     c.view = node["view"].as<std::string>();
-    c.K = matrix(numbers(node["K"], 9, file, "K"));
-    c.R = matrix(numbers(node["R"], 9, file, "R"));
-    const std::vector<double> t = numbers(node["t"], 3, file, "t");
+    c.K = matrix(numbers(node, "K", 9, file));
+    c.R = matrix(numbers(node, "R", 9, file));
+    const std::vector<double> t = numbers(node, "t", 3, file);
     c.t = {t[0], t[1], t[2]};
     check(file, line, c, seen);
     out.cameras.push_back(std::move(c));
@@ -170,11 +196,7 @@ std::string camera_problem(const Camera& c) {
 }
 
 Cameras read_cameras(const fs::path& file, CameraFormat format) {
-  std::error_code ec;
-  if (!fs::is_regular_file(file, ec)) fail(file, 0, "does not exist or is not a file");
-  if (fs::file_size(file, ec) > kMaxCameraFileBytes || ec) {
-    fail(file, 0, "is larger than any camera file (" + std::to_string(kMaxCameraFileBytes >> 20) + " MiB)");
-  }
+  check_size(file);
   if (format == CameraFormat::automatic) {
     const std::string ext = lowercase_extension(file);
     if (ext == ".json") {
@@ -192,6 +214,44 @@ Cameras read_cameras(const fs::path& file, CameraFormat format) {
                                                    : yaml(file);
   if (out.cameras.empty()) fail(file, 0, "holds no camera");
   out.source = file.string();
+  return out;
+}
+
+std::vector<ObjectPose> read_object_poses(const fs::path& file) {
+  check_size(file);
+  const YAML::Node root = load(file);
+  if (!root.IsMap() || root.size() == 0) {
+    fail(file, root.Mark().line + 1, "must map frame ids to lists of {cam_R_m2c, cam_t_m2c, obj_id}");
+  }
+  std::vector<ObjectPose> out;
+  for (const auto& frame : root) {
+    const int frame_line = frame.second.Mark().line + 1;
+    const std::string view = frame_name(frame.first.as<std::string>(), file, frame_line);
+    if (!frame.second.IsSequence()) fail(file, frame_line, "frame " + view + " must list its objects");
+    for (const YAML::Node& node : frame.second) {
+      const int line = node.Mark().line + 1;
+      if (!node.IsMap() || !node["obj_id"]) fail(file, line, "frame " + view + ": an object needs its obj_id");
+      ObjectPose pose;
+      pose.view = view;
+      try {
+        pose.object = node["obj_id"].as<int>();
+      } catch (const YAML::Exception&) {
+        fail(file, line, "frame " + view + ": obj_id must be a whole number");
+      }
+      if (pose.object <= 0) fail(file, line, "frame " + view + ": obj_id must be positive");
+      pose.R = matrix(numbers(node, "cam_R_m2c", 9, file));
+      const std::vector<double> t = numbers(node, "cam_t_m2c", 3, file);
+      pose.t = {t[0], t[1], t[2]};
+      Camera as_camera;  // the pose must pass a camera's checks of R and t
+      as_camera.R = pose.R;
+      as_camera.t = pose.t;
+      if (const std::string problem = camera_problem(as_camera); !problem.empty()) {
+        fail(file, line, "frame " + view + ", object " + std::to_string(pose.object) + ": " + problem);
+      }
+      pose.R = nearest_rotation(pose.R);
+      out.push_back(std::move(pose));
+    }
+  }
   return out;
 }
 

@@ -4,8 +4,8 @@ target_link_libraries(vp_voxel_tests PRIVATE vp_voxel_core vp_io_core GTest::gmo
 vp_set_warnings(vp_voxel_tests)
 gtest_discover_tests(vp_voxel_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 30)
 
-# The Middlebury dino's hull (real data).
-vp_test(vp_voxel_realdata_tests SOURCES dino_test.cpp LABELS realdata)
+# The Middlebury dino's hull and LM-O's ground-truth projections (real data).
+vp_test(vp_voxel_realdata_tests SOURCES dino_test.cpp lmo_projection_test.cpp LABELS realdata)
 target_link_libraries(vp_voxel_realdata_tests PRIVATE vp_voxel_core vp_io_core)
 
 # visual_hull.yaml through the CLI.

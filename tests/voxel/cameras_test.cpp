@@ -97,6 +97,41 @@ TEST_F(CameraFiles, BadCamerasAreNamedWithTheirFileLineAndView) {
               HasSubstr("nok.yaml:2: K must be 9 numbers"));
   EXPECT_THAT(error_of(write("rig.cams", "1\n")), HasSubstr("no known camera format"));
   EXPECT_THAT(error_of(dir_ / "missing_par.txt"), HasSubstr("does not exist"));
+  // A moving camera's translation without its rotation (yaml-cpp throws its own error for the mark
+  // of a key that is not there, which must not escape).
+  EXPECT_THAT(error_of(write("half.json", R"({"3": {"cam_K": [1500, 0, 320, 0, 1500, 240, 0, 0, 1],
+                                                    "cam_t_w2c": [0, 0, 1]}})")),
+              HasSubstr("half.json:1: cam_R_w2c must be 9 numbers"));
+}
+
+TEST_F(CameraFiles, BopGroundTruthPosesAreReadAndChecked) {
+  const std::vector<ObjectPose> poses = read_object_poses(write("scene_gt.json", R"({
+  "3": [{"cam_R_m2c": [0, 1, 0, -1, 0, 0, 0, 0, 1], "cam_t_m2c": [10, -20, 900], "obj_id": 5},
+        {"cam_R_m2c": [1, 0, 0, 0, 1, 0, 0, 0, 1], "cam_t_m2c": [0, 0, 800], "obj_id": 8}],
+  "17": [{"cam_R_m2c": [1, 0, 0, 0, 1, 0, 0, 0, 1], "cam_t_m2c": [1, 2, 3], "obj_id": 5}]})"));
+  ASSERT_EQ(poses.size(), 3U);
+  EXPECT_EQ(poses[0].view, "000003");
+  EXPECT_EQ(poses[0].object, 5);
+  EXPECT_EQ(poses[0].R(0, 1), 1);
+  EXPECT_EQ(poses[0].t[2], 900);
+  EXPECT_EQ(poses[1].object, 8);
+  EXPECT_EQ(poses[2].view, "000017");
+
+  auto error = [&](const std::string& text) {
+    try {
+      read_object_poses(write("bad_gt.json", text));
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_THAT(error(R"({"3": [{"cam_R_m2c": [1, 0, 0, 0, 1, 0, 0, 0, -1], "cam_t_m2c": [0, 0, 1], "obj_id": 1}]})"),
+              HasSubstr("bad_gt.json:1: frame 000003, object 1: R is a reflection"));
+  EXPECT_THAT(error(R"({"3": [{"cam_R_m2c": [1, 0, 0, 0, 1, 0, 0, 0, 1], "cam_t_m2c": [0, 0, 1], "obj_id": 0}]})"),
+              HasSubstr("obj_id must be positive"));
+  EXPECT_THAT(error("{\"3\": [{\"obj_id\": 2,\n  \"cam_t_m2c\": [0, 0, 1]}]}"), HasSubstr("bad_gt.json:1: cam_R_m2c"));
+  EXPECT_THAT(error(R"({"x": []})"), HasSubstr("frame id 'x' is not a number"));
+  EXPECT_THAT(error(R"({"3": {"obj_id": 1}})"), HasSubstr("frame 000003 must list its objects"));
 }
 
 }  // namespace
