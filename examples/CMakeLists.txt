@@ -20,3 +20,10 @@ target_link_libraries(vp_detection_table PRIVATE nlohmann_json::nlohmann_json)
 vp_installed_rpath(vp_detection_table)
 vp_set_warnings(vp_detection_table)
 install(TARGETS vp_detection_table RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# vp_make_assembly: the synthetic multi-part assembly and its rendered scenes (the assembly-state demo).
+add_executable(vp_make_assembly make_assembly.cpp)
+target_link_libraries(vp_make_assembly PRIVATE vp_assembly_core vp_render_core opencv_imgcodecs)
+vp_installed_rpath(vp_make_assembly "$ORIGIN/${VP_LIB_RELDIR}")
+vp_set_warnings(vp_make_assembly)
+install(TARGETS vp_make_assembly RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -16,23 +16,22 @@ class Enumeration {
   Enumeration(const AssemblyGraph& g, const std::function<void(const PartSet&)>& visit, std::int64_t limit)
       : g_(g), visit_(visit), limit_(limit) {}
 
-  void from(int root) {
+  // False once more than the limit are found.
+  bool from(int root) {
     above_ = PartSet{};
     for (int p = root + 1; p < g_.size(); ++p) above_.insert(p);
     PartSet state;
     state.insert(root);
     extend(state, g_.neighbours(root) & above_, g_.neighbours(root));
+    return count_ <= limit_;
   }
   [[nodiscard]] std::int64_t count() const { return count_; }
 
  private:
   void extend(const PartSet& state, PartSet extension, const PartSet& touching) {
-    if (++count_ > limit_) {
-      throw Error("the assembly has more than " + std::to_string(limit_) +
-                  " valid states: too many to enumerate (sample them instead)");
-    }
+    if (++count_ > limit_) return;
     visit_(state);
-    while (!extension.empty()) {
+    while (!extension.empty() && count_ <= limit_) {
       const int w = extension.first();
       extension.erase(w);
       PartSet grown = state;
@@ -50,11 +49,21 @@ class Enumeration {
 
 }  // namespace
 
+std::optional<std::int64_t> for_each_valid_state_within(const AssemblyGraph& graph,
+                                                        const std::function<void(const PartSet&)>& visit,
+                                                        std::int64_t limit) {
+  Enumeration e(graph, visit, limit);
+  for (int root = 0; root < graph.size(); ++root) {
+    if (!e.from(root)) return std::nullopt;
+  }
+  return e.count();
+}
+
 std::int64_t for_each_valid_state(const AssemblyGraph& graph, const std::function<void(const PartSet&)>& visit,
                                   std::int64_t limit) {
-  Enumeration e(graph, visit, limit);
-  for (int root = 0; root < graph.size(); ++root) e.from(root);
-  return e.count();
+  if (const auto n = for_each_valid_state_within(graph, visit, limit)) return *n;
+  throw Error("the assembly has more than " + std::to_string(limit) +
+              " valid states: too many to enumerate (sample them instead)");
 }
 
 StateSampler::StateSampler(const AssemblyGraph& graph, std::uint64_t seed, int steps_per_sample)

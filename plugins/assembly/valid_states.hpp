@@ -4,6 +4,7 @@
 // there are (the paper counts two million for its engine this way).
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <random>
 
 #include "assembly_graph.hpp"
@@ -14,6 +15,11 @@ namespace vp::assembly {
 // once more than `limit` are found: the count grows exponentially with the parts.
 std::int64_t for_each_valid_state(const AssemblyGraph& graph, const std::function<void(const PartSet&)>& visit,
                                   std::int64_t limit);
+// The same, but stops once more than `limit` are found and returns nothing: the caller then
+// knows that they are too many, having visited some of them.
+std::optional<std::int64_t> for_each_valid_state_within(const AssemblyGraph& graph,
+                                                        const std::function<void(const PartSet&)>& visit,
+                                                        std::int64_t limit);
 
 // Valid states drawn uniformly: a Metropolis chain that toggles one part chosen uniformly and
 // keeps the result when it is still valid. The proposal is symmetric and the chain irreducible

@@ -195,9 +195,14 @@ double flatness(const Mesh& mesh) {
 
 void write_obj(const Mesh& mesh, const std::string& path) {
   const std::string partial = path + ".partial";  // renamed once whole, so no half file looks complete
+  // Without texture coordinates: Debian's VTK 9.1 OBJ reader overruns its buffer on some files
+  // that have them (a cube from vtkCubeSource, once its points are merged).
+  vtkNew<vtkPolyData> geometry;
+  geometry->ShallowCopy(mesh.triangles);
+  geometry->GetPointData()->SetTCoords(nullptr);
   vtkNew<vtkOBJWriter> writer;
   ErrorCollector errors(writer);
-  writer->SetInputData(mesh.triangles);
+  writer->SetInputData(geometry);
   writer->SetFileName(partial.c_str());
   std::error_code ec;
   if (writer->Write() != 1 || !errors.text().empty()) {

@@ -2,7 +2,7 @@
 find_package(VTK 9 REQUIRED COMPONENTS CommonCore CommonDataModel FiltersCore IOPLY)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
-add_library(vp_voxel_core STATIC back_project.cpp visual_hull.cpp surface.cpp)
+add_library(vp_voxel_core STATIC back_project.cpp visual_hull.cpp surface.cpp stage_inputs.cpp)
 set_target_properties(vp_voxel_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(vp_voxel_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(vp_voxel_core SYSTEM PUBLIC ${VTK_INCLUDE_DIRS})
@@ -10,5 +10,5 @@ target_link_libraries(vp_voxel_core PUBLIC vpipe vp_vision_types Eigen3::Eigen T
 vtk_module_autoinit(TARGETS vp_voxel_core MODULES ${VTK_LIBRARIES})
 vp_set_warnings(vp_voxel_core)
 
-vp_plugin(voxel SOURCES plugin.cpp stage_inputs.cpp back_project_stage.cpp visual_hull_stage.cpp ply_writer.cpp
+vp_plugin(voxel SOURCES plugin.cpp back_project_stage.cpp visual_hull_stage.cpp ply_writer.cpp
   LIBRARIES vp_voxel_core)

@@ -1,7 +1,7 @@
-// What the voxel stages read from their inputs and parameters (stages.hpp).
-#include <sstream>
+#include "stage_inputs.hpp"
 
-#include "stages.hpp"
+#include <cmath>
+#include <sstream>
 
 namespace vp::voxel {
 

@@ -5,18 +5,12 @@
 #include <vp/vp.hpp>
 
 #include "back_project.hpp"
+#include "stage_inputs.hpp"
 
 namespace vp::voxel {
 
 void register_back_project(Registrar& r);
 void register_visual_hull(Registrar& r);
 void register_ply_writer(Registrar& r);
-
-// The item's views paired with their cameras (by view name) and made features; throws vp::Error
-// naming the view that has no camera, or the stage's problem with its image.
-std::vector<FeatureView> views_with_cameras(const Views<Image>& images, const Cameras& cameras, const char* stage);
-
-// "x y z x y z" (the box's min and max corners) as a box; empty text: none. Throws vp::Error.
-std::optional<Box> parse_box(const std::string& text);
 
 }  // namespace vp::voxel

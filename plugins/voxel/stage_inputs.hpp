@@ -1,0 +1,20 @@
+#pragma once
+// What stages that pool views into voxels read from their inputs and parameters (the voxel and
+// assembly plugins' stages share them).
+#include <optional>
+#include <string>
+#include <vp/vision/cameras.hpp>
+#include <vp/vp.hpp>
+
+#include "back_project.hpp"
+
+namespace vp::voxel {
+
+// The item's views paired with their cameras (by view name) and made features; throws vp::Error
+// naming the view that has no camera, or the stage's problem with its image.
+std::vector<FeatureView> views_with_cameras(const Views<Image>& images, const Cameras& cameras, const char* stage);
+
+// "x y z x y z" (the box's min and max corners) as a box; empty text: none. Throws vp::Error.
+std::optional<Box> parse_box(const std::string& text);
+
+}  // namespace vp::voxel
