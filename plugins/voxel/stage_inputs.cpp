@@ -13,6 +13,15 @@ std::vector<FeatureView> views_with_cameras(const Views<Image>& images, const Ca
       throw Error(std::string(stage) + ": view '" + view.name + "' (" + view.path + ") has no camera in " +
                   cameras.source + " (views are matched to cameras by file name)");
     }
+    // A rig's K puts the principal point near the image's centre: outside the image, the camera
+    // was calibrated for images of another size (or the views are another rig's).
+    const double cx = camera->K(0, 2), cy = camera->K(1, 2);
+    if (cx < 0 || cy < 0 || cx > image.pixels.cols || cy > image.pixels.rows) {
+      throw Error(std::string(stage) + ": view '" + view.name + "' (" + view.path + ") is " +
+                  std::to_string(image.pixels.cols) + "x" + std::to_string(image.pixels.rows) +
+                  " but its camera's principal point (" + std::to_string(cx) + ", " + std::to_string(cy) +
+                  ") lies outside it: the camera is for images of another size");
+    }
     try {
       out.push_back({*camera, as_feature(image.pixels)});
     } catch (const Error& e) {

@@ -11,7 +11,8 @@
 namespace vp::voxel {
 
 // The item's views paired with their cameras (by view name) and made features; throws vp::Error
-// naming the view that has no camera, or the stage's problem with its image.
+// naming the view that has no camera, whose image its camera cannot be for (the principal point
+// outside it), or the stage's problem with its image.
 std::vector<FeatureView> views_with_cameras(const Views<Image>& images, const Cameras& cameras, const char* stage);
 
 // "x y z x y z" (the box's min and max corners) as a box; empty text: none. Throws vp::Error.

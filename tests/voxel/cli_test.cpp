@@ -87,5 +87,17 @@ TEST(VisualHullCli, AViewWithoutACameraAndABadCameraFileAreNamed) {
   EXPECT_THAT(r.err, HasSubstr("a box is six numbers"));
 }
 
+// A view of another size than its camera was calibrated for (its principal point outside it).
+TEST(VisualHullCli, AViewOfAnotherSizeThanItsCameraIsNamed) {
+  Scratch dir;
+  write_rig(dir.path());
+  cv::imwrite((dir / "views/obj_3.png").string(), cv::Mat(40, 60, CV_8U, cv::Scalar(0)));
+  const Result r = vpipe({"run", pipeline_path("visual_hull.yaml"), "-i", (dir / "views").string(), "-o",
+                          (dir / "out").string(), "--set", "cameras=" + (dir / "cameras.yaml").string(), "--quiet"});
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_THAT(slurp(dir / "out/results.jsonl"), HasSubstr("view 'obj_3'"));
+  EXPECT_THAT(slurp(dir / "out/results.jsonl"), HasSubstr("is 60x40 but its camera's principal point"));
+}
+
 }  // namespace
 }  // namespace vp::test
