@@ -140,6 +140,7 @@ AssemblyModel read_assembly(const fs::path& file) {
     parts.push_back(std::move(part));
   }
   AssemblyModel model{file.string(), std::move(parts), graph_of(names, file, line_of(root["parts"]))};
+  model.world_from_assembly = world;
   if (const YAML::Node contacts = root["contacts"]) {
     if (!contacts.IsSequence()) fail(file, line_of(contacts), "contacts is a list of [part, part] pairs");
     for (const YAML::Node& pair : contacts) {

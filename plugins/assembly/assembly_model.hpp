@@ -8,6 +8,7 @@
 //     - {name: leg_1, mesh: meshes/leg.obj, R: [1, 0, 0, 0, 1, 0, 0, 0, 1], t: [0.1, 0, 0]}
 //   contact_epsilon: 0.002          # world units; or, instead, contacts: [[base, leg_1], ...]
 //   pose: {R: [9 numbers], t: [3]}  # the assembly frame in the world (default: the world's)
+#include <Eigen/Core>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -28,7 +29,8 @@ struct AssemblyModel {
   std::string source;
   std::vector<Part> parts;
   AssemblyGraph graph;
-  double contact_epsilon = 0;  // 0 when the file gave the contacts
+  double contact_epsilon = 0;                                         // 0 when the file gave the contacts
+  Eigen::Matrix4d world_from_assembly = Eigen::Matrix4d::Identity();  // the file's `pose`
 
   // The box about every part, world units.
   [[nodiscard]] voxel::Box box() const;

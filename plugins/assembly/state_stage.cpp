@@ -10,8 +10,10 @@
 // file, the paper's assembly accuracy.
 #include <yaml-cpp/yaml.h>
 
+#include <Eigen/Dense>
 #include <map>
 #include <vp/vision/cameras.hpp>
+#include <vp/vision/rigid_pose.hpp>
 #include <vp/vision/voxel_grid.hpp>
 
 #include "assembly_model.hpp"
@@ -68,6 +70,9 @@ class State final : public Stage {
         "greedy search. With a truth file, the accuracy (the fraction of parts classified right).");
     c.input<Views<Image>>("silhouettes", "One silhouette per view: white (or 1) on the assembly");
     c.input<Cameras>("cameras", "The views' cameras, matched by view name (io.Cameras)");
+    c.optional_input<RigidPose>("pose",
+                                "The assembly frame's pose in the world for this item (geom.RigidRansac), instead of "
+                                "the assembly file's `pose`");
     c.output<AssemblyState>("state", "present, absent, scores per part, accuracy and misclassified with a truth");
     c.output<VoxelGrid>("evidence", "The mean-pooled silhouettes over the assembly's grid");
     c.required_param("assembly", &Settings::assembly, "The assembly file: parts, meshes, contacts (docs/multiview.md)")
@@ -106,8 +111,25 @@ class State final : public Stage {
 
   void process(Context& ctx) override {
     const auto& images = ctx.in<Views<Image>>("silhouettes");
-    const std::vector<voxel::FeatureView> views =
+    std::vector<voxel::FeatureView> views =
         voxel::views_with_cameras(images, ctx.in<Cameras>("cameras"), "assembly.State");
+    if (ctx.has("pose")) {
+      // The grid and the parts' voxels stay where the file put the assembly; each camera moves
+      // instead: it sees the file's world through the item's pose times the file's pose inverted.
+      Eigen::Matrix4d item = Eigen::Matrix4d::Identity();
+      const RigidPose& pose = ctx.in<RigidPose>("pose");
+      for (int r = 0; r < 3; ++r) {
+        for (int c = 0; c < 3; ++c) item(r, c) = pose.R(r, c);
+        item(r, 3) = pose.t[r];
+      }
+      const Eigen::Matrix4d moved = item * model_->world_from_assembly.inverse();
+      for (voxel::FeatureView& v : views) {
+        const cv::Matx33d R(moved(0, 0), moved(0, 1), moved(0, 2), moved(1, 0), moved(1, 1), moved(1, 2), moved(2, 0),
+                            moved(2, 1), moved(2, 2));
+        v.camera.t = v.camera.R * cv::Vec3d(moved(0, 3), moved(1, 3), moved(2, 3)) + v.camera.t;
+        v.camera.R = v.camera.R * R;
+      }
+    }
     VoxelGrid evidence = voxel::back_project(grid_, views, voxel::Pooling::mean);
     AssemblyState state;
     for (const Part& part : model_->parts) state.parts.push_back(part.name);

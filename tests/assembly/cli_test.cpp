@@ -4,8 +4,11 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
+#include <map>
 #include <set>
+#include <sstream>
 
 #include "support/cli.hpp"
 
@@ -85,6 +88,88 @@ TEST_F(AssemblyState, BadAssemblyTruthAndCameraFilesAreNamed) {
   r = run({"--set", "cameras=" + (dir_ / "some.yaml").string()});
   EXPECT_NE(r.exit_code, 0);
   EXPECT_THAT(slurp(dir_ / "out/results.jsonl"), HasSubstr("view 's01_v00'"));
+}
+
+// Paper 001's chain: the assembly's pose from 3D-3D correspondences with outliers (geom.RigidRansac),
+// then its state. The rig is moved by a rigid transform the assembly file does not know; with the
+// pose found from the pairs, every scene's state is the one found in the unmoved rig.
+TEST_F(AssemblyState, APoseFromCorrespondencesPlacesTheAssembly) {
+  ASSERT_EQ(run({}).exit_code, 0);
+  std::map<std::string, nlohmann::json> unmoved;
+  for (const nlohmann::json& rec : read_jsonl(dir_ / "out/results.jsonl")) {
+    unmoved[rec["item"]] = rec["outputs"]["state"]["present"];
+  }
+  // The world moved by T: a camera that saw X now sees T·X, so R' = R·R_Tᵀ and t' = t − R'·t_T.
+  const cv::Matx33d RT(std::cos(0.5), -std::sin(0.5), 0, std::sin(0.5), std::cos(0.5), 0, 0, 0, 1);
+  const cv::Vec3d tT(1.0, 2.0, 0.5);
+  std::ifstream in(dir_ / "kit/cameras.yaml");
+  std::ofstream moved(dir_ / "moved.yaml");
+  moved.precision(12);
+  moved << "cameras:\n";
+  for (std::string line; std::getline(in, line);) {
+    std::vector<double> v;
+    std::string name;
+    const auto view = line.find("view: ");
+    if (view == std::string::npos) continue;
+    name = line.substr(view + 6, line.find(',', view) - view - 6);
+    line = line.substr(line.find("K:"));
+    for (char& c : line) {
+      if (!(std::isdigit(static_cast<unsigned char>(c)) || c == '.' || c == '-' || c == 'e')) c = ' ';
+    }
+    std::istringstream numbers(line);
+    for (double x; numbers >> x;) v.push_back(x);
+    ASSERT_EQ(v.size(), 21U) << line;
+    const cv::Matx33d R(v.data() + 9), Rm = R * RT.t();
+    const cv::Vec3d t(v[18], v[19], v[20]), tm = t - Rm * tT;
+    moved << "  - {view: " << name << ", K: [";
+    for (int k = 0; k < 9; ++k) moved << (k ? ", " : "") << v[static_cast<std::size_t>(k)];
+    moved << "], R: [";
+    for (int k = 0; k < 9; ++k) moved << (k ? ", " : "") << Rm.val[k];
+    moved << "], t: [" << tm[0] << ", " << tm[1] << ", " << tm[2] << "]}\n";
+  }
+  moved.close();
+  // 120 pairs on the assembly (model frame) and where they are in the moved world; 120 more random.
+  std::ofstream pairs(dir_ / "pairs.txt");
+  pairs.precision(12);
+  cv::RNG rng(3);
+  for (int i = 0; i < 240; ++i) {
+    const cv::Vec3d X(rng.uniform(-0.3, 0.3), rng.uniform(-0.16, 0.16), rng.uniform(0.0, 0.64));
+    const cv::Vec3d W = i % 2 ? cv::Vec3d(rng.uniform(-2.0, 2.0), rng.uniform(-2.0, 2.0), rng.uniform(-2.0, 2.0))
+                              : cv::Vec3d(RT * X + tT);
+    pairs << X[0] << " " << X[1] << " " << X[2] << " " << W[0] << " " << W[1] << " " << W[2] << "\n";
+  }
+  pairs.close();
+  std::ofstream(dir_ / "posed.yaml") << R"(vpipe: 1
+name: posed_assembly_state
+source: {type: io.ImageFolder, params: {dir: "${input}", group: "(.*)_v[0-9]+"}}
+stages:
+  - {id: cameras, type: io.Cameras, params: {file: ")" +
+                                            (dir_ / "moved.yaml").string() + R"("}}
+  - {id: pairs, type: geom.PointPairsFile, params: {path: ")" +
+                                            (dir_ / "pairs.txt").string() + R"("}}
+  - {id: pose, type: geom.RigidRansac, in: {pairs: pairs.pairs}, params: {inlier_distance: 0.002}}
+  - id: each_view
+    map: source.views
+    stages:
+      - {id: grey, type: image.Grayscale, in: {image: each_view.each}}
+      - {id: silhouette, type: image.Threshold, in: {image: grey.image}, params: {threshold: 20}}
+  - id: state
+    type: assembly.State
+    in: {silhouettes: silhouette.image, cameras: cameras.cameras, pose: pose.pose}
+    params: {assembly: ")" + (dir_ / "kit/assembly.yaml").string() +
+                                            R"("}
+sinks:
+  - {type: io.JsonLines, in: {state: state.state, pose: pose.pose}, params: {path: "${output}/results.jsonl"}}
+)";
+  const Result r = vpipe({"run", (dir_ / "posed.yaml").string(), "-i", (dir_ / "kit/views").string(), "-o",
+                          (dir_ / "posed").string(), "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto records = read_jsonl(dir_ / "posed/results.jsonl");
+  ASSERT_EQ(records.size(), unmoved.size());
+  for (const nlohmann::json& rec : records) {
+    EXPECT_EQ(rec["outputs"]["pose"]["inliers"].get<int>(), 120) << rec["outputs"]["pose"].dump();
+    EXPECT_EQ(rec["outputs"]["state"]["present"], unmoved[rec["item"]]) << rec["item"];
+  }
 }
 
 }  // namespace

@@ -2,8 +2,13 @@
 // degenerate samples; the MSD metric and its percentiles.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <Eigen/Geometry>
 #include <random>
+
+#include <filesystem>
+#include <fstream>
+#include <point_pairs_file.hpp>
 #include <rigid_fit.hpp>
 #include <vp/error.hpp>
 
@@ -117,6 +122,41 @@ TEST(RigidFit, MaxSurfaceDistanceAndItsPercentiles) {
   EXPECT_DOUBLE_EQ(p.p75, 8.5);
   EXPECT_DOUBLE_EQ(p.p90, 10);
   EXPECT_THROW(msd_percentiles({}), Error);
+}
+
+std::string error_of_missing(const std::filesystem::path& file) {
+  try {
+    read_point_pairs(file);
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(PointPairsFile, PairsAreReadAndBadLinesNamed) {
+  const auto file = std::filesystem::temp_directory_path() / ("vp_pairs_" + std::to_string(::getpid()) + ".txt");
+  auto read = [&](const std::string& text) {
+    std::ofstream(file) << text;
+    return read_point_pairs(file);
+  };
+  auto error = [&](const std::string& text) {
+    try {
+      read(text);
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  const PointPairs p = read("# model, then world\n0 0 0 1 2 3\n\n1, 0, 0, 2, 2, 3\n");
+  ASSERT_EQ(p.model.size(), 2U);
+  EXPECT_EQ(p.model[1][0], 1);
+  EXPECT_EQ(p.world[1][0], 2);
+  EXPECT_EQ(p.world[0][2], 3);
+  EXPECT_NE(error("0 0 0 1 2\n").find(":1: a pair is six numbers"), std::string::npos);
+  EXPECT_NE(error("0 0 0 1 2 3\n0 0 0 1 2 3 4\n").find(":2: a pair is six numbers"), std::string::npos);
+  EXPECT_NE(error("# nothing\n").find("holds no point pair"), std::string::npos);
+  std::filesystem::remove(file);
+  EXPECT_NE(error_of_missing(file).find("does not exist"), std::string::npos);
 }
 
 }  // namespace
