@@ -11,6 +11,7 @@
 #include "back_project.hpp"
 #include "bench_support.hpp"
 #include "cameras_file.hpp"
+#include "pool_row.hpp"
 #include "visual_hull.hpp"
 #include "voxel/synthetic_rig.hpp"
 
@@ -58,6 +59,12 @@ void compare(const char* what, int resolution, int views, int channels) {
   const double baseline = bench::median_ms([&] { (void)projected_by_opencv(spec, fv); }, 1000);
   std::printf("%-34s back_project %8.3f ms (bilinear %8.3f ms); cv::projectPoints baseline %9.3f ms: %.1fx\n", what,
               ours, bilinear, baseline, baseline / ours);
+  if (channels == 1) {  // the row loop has an AVX2 form for one channel
+    const bool was = allow_avx2_back_projection(false);
+    const double portable = bench::median_ms([&] { (void)back_project(spec, fv, Pooling::max, Sampling::nearest); });
+    allow_avx2_back_projection(was);
+    std::printf("%-34s portable row loop %8.3f ms: the AVX2 loop %.2fx\n", "", portable, portable / ours);
+  }
 }
 
 void dino() {

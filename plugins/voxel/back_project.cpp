@@ -1,5 +1,7 @@
 #include "back_project.hpp"
 
+#include "pool_row.hpp"
+
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
@@ -74,28 +76,6 @@ std::pair<int, int> visible_run(const cv::Vec3d& h0, const cv::Vec3d& step, int 
   if (!(hi > lo)) return {0, 0};
   // One voxel of slack either way: the sampler checks the ends exactly.
   return {std::max(0, static_cast<int>(std::floor(lo)) - 1), std::min(n, static_cast<int>(std::ceil(hi)) + 1)};
-}
-
-// The hot case (one channel: silhouettes, a single score map; nearest sampling) without the
-// general sampler's per-channel loop.
-void pool_single_nearest(const cv::Vec3d& h0, const cv::Vec3d& step, int lo, int hi, const cv::Mat& image,
-                         Pooling pooling, float* values, std::uint16_t* seen) {
-  // Single precision: a 1024-voxel row's pixels are still placed to a thousandth of a pixel.
-  const float w = static_cast<float>(image.cols) - 0.5f, h = static_cast<float>(image.rows) - 0.5f;
-  const auto* pixels = image.ptr<float>();
-  const auto stride = static_cast<std::ptrdiff_t>(image.step1());
-  const cv::Vec3f a(h0), b(step);
-  for (int x = lo; x < hi; ++x) {
-    const float fx = static_cast<float>(x);
-    const float pz = a[2] + fx * b[2];
-    if (!(pz > static_cast<float>(kNearest))) continue;
-    const float r = 1 / pz;
-    const float u = (a[0] + fx * b[0]) * r, v = (a[1] + fx * b[1]) * r;
-    if (!(u >= -0.5f && v >= -0.5f && u < w && v < h)) continue;
-    const float s = pixels[static_cast<std::ptrdiff_t>(v + 0.5f) * stride + static_cast<std::ptrdiff_t>(u + 0.5f)];
-    values[x] = pooled(pooling, values[x], s);
-    ++seen[x];
-  }
 }
 
 }  // namespace
@@ -178,7 +158,12 @@ VoxelGrid back_project(const GridSpec& spec, const std::vector<FeatureView>& vie
           float* row_values = &g.values[first * static_cast<std::size_t>(channels)];
           std::uint16_t* row_seen = &g.seen[first];
           if (channels == 1 && sampling == Sampling::nearest) {
-            pool_single_nearest(h0, step, lo, hi, views[k].feature, pooling, row_values, row_seen);
+            const cv::Mat& f = views[k].feature;
+            const RowProjection rp{
+                {static_cast<float>(h0[0]), static_cast<float>(h0[1]), static_cast<float>(h0[2])},
+                {static_cast<float>(step[0]), static_cast<float>(step[1]), static_cast<float>(step[2])}};
+            pool_row(rp, lo, hi, {f.ptr<float>(), static_cast<std::ptrdiff_t>(f.step1()), f.cols, f.rows}, pooling,
+                     row_values, row_seen);
             continue;
           }
           for (int x = lo; x < hi; ++x) {

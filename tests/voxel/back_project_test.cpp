@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "back_project.hpp"
+#include "pool_row.hpp"
 #include "surface.hpp"
 #include "synthetic_rig.hpp"
 #include "visual_hull.hpp"
@@ -94,6 +95,36 @@ TEST(BackProject, SamplesAtTheProjectionOfEachVoxel) {
         EXPECT_NEAR(bilinear.value(i), u, 1e-3);
         EXPECT_NEAR(nearest.value(i), std::round(u), 1e-3);
       }
+}
+
+// The AVX2 row loop against the portable one on random features from a ring of cameras (some of
+// which see only part of the grid, one from inside it), for every pooling: the same bits.
+TEST(BackProject, TheAvx2LoopAgreesWithThePortableOne) {
+  std::vector<Camera> cams = ring(7, 2.2, 0.6, kSize, kFocal);
+  cams.push_back(test::looking_at("inside", {0.05, 0.1, 0}, {1, 0, 0.2}, kSize, kFocal));
+  cv::RNG rng(5);
+  std::vector<FeatureView> views;
+  for (const Camera& c : cams) {
+    cv::Mat f(kSize, CV_32F);
+    rng.fill(f, cv::RNG::UNIFORM, 0, 1);
+    views.push_back({c, f});
+  }
+  const GridSpec spec = grid_over({{-0.7, -0.6, -0.5}, {0.7, 0.6, 0.5}}, 45);  // rows not a multiple of 8
+  for (const Pooling pooling : {Pooling::max, Pooling::mean, Pooling::min}) {
+    const VoxelGrid fast = back_project(spec, views, pooling);
+    const bool was = allow_avx2_back_projection(false);
+    const VoxelGrid portable = back_project(spec, views, pooling);
+    allow_avx2_back_projection(was);
+    ASSERT_EQ(fast.values.size(), portable.values.size());
+    EXPECT_EQ(fast.seen, portable.seen);
+    std::size_t differ = 0, partly_seen = 0;
+    for (std::size_t i = 0; i < fast.values.size(); ++i) {
+      differ += fast.values[i] != portable.values[i] ? 1 : 0;
+      partly_seen += portable.seen[i] > 0 && portable.seen[i] < cams.size() ? 1 : 0;
+    }
+    EXPECT_EQ(differ, 0U);
+    EXPECT_GT(partly_seen, 1000U) << "the rig must leave voxels some views do not see";
+  }
 }
 
 TEST(BackProject, RefusesGridsOfZeroSizeAndViewsThatDisagree) {
