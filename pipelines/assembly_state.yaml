@@ -11,7 +11,9 @@ doc: >
   `misses` of the silhouettes that see them, and the state is the valid (connected) one that best
   keeps the parts scoring above `presence`. With --set
   truth=FILE (scene name: [present parts]) each record has the accuracy. Writes results.jsonl
-  (present, absent, scores, accuracy, misclassified).
+  (present, absent, scores, accuracy, misclassified), drawn/<scene>.png (the assembly graph and
+  the state over the first view) and evidence/<scene>.png (the pooled silhouettes' middle slice
+  across x, z up).
 
 variables:
   assembly: {doc: "The assembly file: parts, their meshes and poses, contacts or contact_epsilon", required: true}
@@ -50,8 +52,22 @@ stages:
       presence: "${presence}"
       misses: "${misses}"
       resolution: "${resolution}"
+  - id: drawn
+    type: assembly.Draw
+    in: {views: source.views, cameras: cameras.cameras, state: state.state}
+    params: {assembly: "${assembly}"}
+  - id: evidence
+    type: voxel.Slice
+    in: {grid: state.evidence}
+    params: {axis: x, at: 0.5}
 
 sinks:
   - type: io.JsonLines
     in: {state: state.state}
     params: {path: "${output}/results.jsonl"}
+  - type: io.ImageWriter
+    in: {image: drawn.image}
+    params: {dir: "${output}/drawn"}
+  - type: io.ImageWriter
+    in: {image: evidence.image}
+    params: {dir: "${output}/evidence"}

@@ -10,7 +10,8 @@ doc: >
   inside every silhouette form the hull, on a grid over the object's box found from the cameras
   (--set box="xmin ymin zmin xmax ymax zmax" to give it). Writes per object results.jsonl (bbox_min,
   bbox_max in world units, voxels, each view's reprojection_iou, timings), <object>_surface.ply (the
-  hull's surface) and <object>_voxels.ply (its voxels' centres), and each view's silhouette to
+  hull's surface), <object>_voxels.ply (its voxels' centres) and <object>_grid.vti (the occupancy
+  grid, for ParaView), and each view's silhouette to
   silhouettes/.
 
 variables:
@@ -52,6 +53,9 @@ sinks:
     in: {hull: hull.hull}
     params: {path: "${output}/results.jsonl"}
   - type: voxel.PlyWriter
+    in: {grid: hull.grid}
+    params: {dir: "${output}"}
+  - type: voxel.VtiWriter
     in: {grid: hull.grid}
     params: {dir: "${output}"}
   - type: io.ImageWriter

@@ -12,4 +12,4 @@ target_link_libraries(vp_assembly_core PUBLIC vpipe vp_vision_types vp_voxel_cor
 vtk_module_autoinit(TARGETS vp_assembly_core MODULES ${VTK_LIBRARIES})
 vp_set_warnings(vp_assembly_core)
 
-vp_plugin(assembly SOURCES plugin.cpp state_stage.cpp LIBRARIES vp_assembly_core)
+vp_plugin(assembly SOURCES plugin.cpp state_stage.cpp draw_stage.cpp LIBRARIES vp_assembly_core)

@@ -6,4 +6,5 @@ VP_PLUGIN("assembly", "0.1.0",
           registrar) {
   registrar.type<vp::assembly::AssemblyState>();
   vp::assembly::register_state(registrar);
+  vp::assembly::register_draw(registrar);
 }

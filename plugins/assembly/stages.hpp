@@ -5,5 +5,6 @@
 namespace vp::assembly {
 
 void register_state(Registrar& r);
+void register_draw(Registrar& r);
 
 }  // namespace vp::assembly

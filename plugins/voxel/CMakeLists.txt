@@ -1,8 +1,9 @@
 # Multi-view voxels: the kernels are a library of their own so that tests and benchmarks call them.
-find_package(VTK 9 REQUIRED COMPONENTS CommonCore CommonDataModel FiltersCore IOPLY)
+find_package(VTK 9 REQUIRED COMPONENTS CommonCore CommonDataModel FiltersCore IOPLY IOXML)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
-add_library(vp_voxel_core STATIC back_project.cpp pool_row.cpp visual_hull.cpp surface.cpp stage_inputs.cpp)
+add_library(vp_voxel_core STATIC back_project.cpp pool_row.cpp visual_hull.cpp surface.cpp grid_slice.cpp
+  stage_inputs.cpp)
 # The back-projection row loop built again for AVX2; pool_row.cpp picks it at run time. VP_PORTABLE
 # builds the portable loop only.
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND NOT VP_PORTABLE)
@@ -17,5 +18,6 @@ target_link_libraries(vp_voxel_core PUBLIC vpipe vp_vision_types Eigen3::Eigen T
 vtk_module_autoinit(TARGETS vp_voxel_core MODULES ${VTK_LIBRARIES})
 vp_set_warnings(vp_voxel_core)
 
-vp_plugin(voxel SOURCES plugin.cpp back_project_stage.cpp visual_hull_stage.cpp ply_writer.cpp
+vp_plugin(voxel SOURCES plugin.cpp back_project_stage.cpp visual_hull_stage.cpp ply_writer.cpp vti_writer.cpp
+  slice_stage.cpp
   LIBRARIES vp_voxel_core)

@@ -9,7 +9,10 @@
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
+#include <vtkUnsignedShortArray.h>
+#include <vtkXMLImageDataWriter.h>
 
+#include <algorithm>
 #include <vp/error.hpp>
 
 namespace vp::voxel {
@@ -67,16 +70,16 @@ vtkSmartPointer<vtkPolyData> grid_points(const VoxelGrid& g, double level, int c
   return cloud;
 }
 
-void write_ply(vtkPolyData* data, const std::filesystem::path& path) {
+namespace {
+
+// Writes through `write` to a hidden file beside `path` (ending in `extension`, which VTK's writers
+// would otherwise append), then renames it over `path`.
+template <class Write>
+void atomically(const std::filesystem::path& path, const char* extension, Write&& write) {
   std::error_code ec;
   std::filesystem::create_directories(path.parent_path(), ec);
-  // Hidden and named as unfinished; it must end in .ply, or VTK's writer appends it.
-  const std::filesystem::path partial = path.parent_path() / ("." + path.filename().string() + ".partial.ply");
-  auto writer = vtkSmartPointer<vtkPLYWriter>::New();
-  writer->SetInputData(data);
-  writer->SetFileTypeToBinary();
-  writer->SetFileName(partial.c_str());
-  if (writer->Write() != 1 || writer->GetErrorCode() != 0) {
+  const std::filesystem::path partial = path.parent_path() / ("." + path.filename().string() + ".partial" + extension);
+  if (!write(partial)) {
     std::filesystem::remove(partial, ec);
     throw Error("cannot write '" + path.string() + "'");
   }
@@ -85,6 +88,46 @@ void write_ply(vtkPolyData* data, const std::filesystem::path& path) {
     std::filesystem::remove(partial, ec);
     throw Error("cannot write '" + path.string() + "': " + ec.message());
   }
+}
+
+}  // namespace
+
+void write_ply(vtkPolyData* data, const std::filesystem::path& path) {
+  atomically(path, ".ply", [&](const std::filesystem::path& partial) {
+    auto writer = vtkSmartPointer<vtkPLYWriter>::New();
+    writer->SetInputData(data);
+    writer->SetFileTypeToBinary();
+    writer->SetFileName(partial.c_str());
+    return writer->Write() == 1 && writer->GetErrorCode() == 0;
+  });
+}
+
+void write_vti(const VoxelGrid& grid, const std::filesystem::path& path) {
+  if (grid.count() == 0) throw Error("cannot write '" + path.string() + "': the grid is empty");
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(grid.size[0], grid.size[1], grid.size[2]);
+  image->SetOrigin(grid.origin[0], grid.origin[1], grid.origin[2]);
+  image->SetSpacing(grid.voxel, grid.voxel, grid.voxel);
+  auto feature = vtkSmartPointer<vtkFloatArray>::New();
+  feature->SetName("feature");
+  feature->SetNumberOfComponents(grid.channels);
+  feature->SetNumberOfTuples(static_cast<vtkIdType>(grid.count()));
+  std::copy(grid.values.begin(), grid.values.end(), feature->GetPointer(0));
+  auto seen = vtkSmartPointer<vtkUnsignedShortArray>::New();
+  seen->SetName("seen");
+  seen->SetNumberOfTuples(static_cast<vtkIdType>(grid.count()));
+  std::copy(grid.seen.begin(), grid.seen.end(), seen->GetPointer(0));
+  image->GetPointData()->AddArray(feature);
+  image->GetPointData()->AddArray(seen);
+  image->GetPointData()->SetActiveScalars("feature");
+  atomically(path, ".vti", [&](const std::filesystem::path& partial) {
+    auto writer = vtkSmartPointer<vtkXMLImageDataWriter>::New();
+    writer->SetInputData(image);
+    writer->SetFileName(partial.c_str());
+    writer->SetDataModeToAppended();
+    writer->SetCompressorTypeToZLib();
+    return writer->Write() == 1 && writer->GetErrorCode() == 0;
+  });
 }
 
 }  // namespace vp::voxel

@@ -1,5 +1,6 @@
 #pragma once
-// Surfaces and clouds of a voxel grid, for files a user opens in MeshLab, ParaView or Blender.
+// Surfaces, clouds and volumes of a voxel grid, for files a user opens in MeshLab, ParaView or
+// Blender.
 #include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
 
@@ -19,5 +20,10 @@ vtkSmartPointer<vtkPolyData> grid_points(const VoxelGrid& grid, double level = 0
 // Writes `data` as a binary PLY file, atomically (a temporary file beside it, renamed over it).
 // Throws vp::Error naming the file.
 void write_ply(vtkPolyData* data, const std::filesystem::path& path);
+
+// Writes the whole grid as VTK image data (.vti, ParaView's volume format): its channels as the
+// point array "feature" (one component per channel) and the views that saw each voxel as "seen",
+// at the voxels' centres in world units; atomically, as write_ply. Throws vp::Error naming the file.
+void write_vti(const VoxelGrid& grid, const std::filesystem::path& path);
 
 }  // namespace vp::voxel

@@ -10,6 +10,8 @@
 #include <set>
 #include <sstream>
 
+#include <opencv2/imgcodecs.hpp>
+
 #include "support/cli.hpp"
 
 namespace vp::test {
@@ -64,6 +66,8 @@ TEST_F(AssemblyState, EachSceneIsAValidStateAndOnlyHiddenAbsentPartsAreWrong) {
     }
   }
   std::printf("assembly accuracy over %zu scenes: %.3f\n", records.size(), accuracy);
+  EXPECT_EQ(cv::imread((dir_ / "out/drawn/s00.png").string()).size(), cv::Size(480, 400)) << "the first view, drawn on";
+  EXPECT_FALSE(cv::imread((dir_ / "out/evidence/s00.png").string()).empty());
   EXPECT_GE(accuracy, 0.85);
 }
 

@@ -3,7 +3,17 @@
 
 #include <cmath>
 
+#include <unistd.h>
+#include <vtkDataArray.h>
+#include <vtkImageData.h>
+#include <vtkPointData.h>
+#include <vtkSmartPointer.h>
+#include <vtkXMLImageDataReader.h>
+
+#include <filesystem>
+
 #include "back_project.hpp"
+#include "grid_slice.hpp"
 #include "pool_row.hpp"
 #include "surface.hpp"
 #include "synthetic_rig.hpp"
@@ -125,6 +135,51 @@ TEST(BackProject, TheAvx2LoopAgreesWithThePortableOne) {
     EXPECT_EQ(differ, 0U);
     EXPECT_GT(partly_seen, 1000U) << "the rig must leave voxels some views do not see";
   }
+}
+
+// A small grid with known values: the .vti file holds them where they are, and a slice shows them
+// brighter where they are higher, black where no view saw.
+TEST(GridFiles, VtiHoldsEveryChannelAndSliceShowsTheValues) {
+  VoxelGrid g;
+  g.size = {3, 2, 2};
+  g.channels = 2;
+  g.voxel = 0.5;
+  g.origin = {1, 2, 3};
+  for (std::size_t i = 0; i < g.count(); ++i) {
+    g.values.push_back(static_cast<float>(i) / 11);
+    g.values.push_back(-static_cast<float>(i));
+    g.seen.push_back(i == 4 ? 0 : 3);
+  }
+  const auto file = std::filesystem::temp_directory_path() / ("vp_grid_" + std::to_string(::getpid()) + ".vti");
+  write_vti(g, file);
+  auto reader = vtkSmartPointer<vtkXMLImageDataReader>::New();
+  reader->SetFileName(file.c_str());
+  reader->Update();
+  vtkImageData* image = reader->GetOutput();
+  int dims[3];
+  image->GetDimensions(dims);
+  EXPECT_EQ(dims[0], 3);
+  EXPECT_EQ(dims[2], 2);
+  EXPECT_DOUBLE_EQ(image->GetOrigin()[2], 3);
+  EXPECT_DOUBLE_EQ(image->GetSpacing()[0], 0.5);
+  vtkDataArray* feature = image->GetPointData()->GetArray("feature");
+  ASSERT_NE(feature, nullptr);
+  ASSERT_EQ(feature->GetNumberOfComponents(), 2);
+  EXPECT_FLOAT_EQ(static_cast<float>(feature->GetComponent(g.index(2, 1, 1), 1)), -11);
+  EXPECT_EQ(image->GetPointData()->GetArray("seen")->GetComponent(4, 0), 0);
+  std::filesystem::remove(file);
+
+  // The z = 0 slice, one pixel per voxel: voxel (1, 1, 0), index 4, unseen.
+  SliceSettings s;
+  s.at = 0;
+  s.scale = 1;
+  const cv::Mat slice = grid_slice(g, s);
+  ASSERT_EQ(slice.size(), cv::Size(3, 2));
+  EXPECT_EQ(slice.at<cv::Vec3b>(1, 1), cv::Vec3b(0, 0, 0));
+  const auto brightness = [&](int r, int c) { return cv::sum(slice.at<cv::Vec3b>(r, c))[0]; };
+  EXPECT_LT(brightness(0, 0), brightness(0, 2));  // viridis brightens with the value
+  s.channel = 2;
+  EXPECT_THROW(grid_slice(g, s), Error);
 }
 
 TEST(BackProject, RefusesGridsOfZeroSizeAndViewsThatDisagree) {
