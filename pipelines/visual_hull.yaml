@@ -10,8 +10,8 @@ doc: >
   inside every silhouette form the hull, on a grid over the object's box found from the cameras
   (--set box="xmin ymin zmin xmax ymax zmax" to give it). Writes per object results.jsonl (bbox_min,
   bbox_max in world units, voxels, each view's reprojection_iou, timings), <object>_surface.ply (the
-  hull's surface), <object>_voxels.ply (its voxels' centres) and <object>_grid.vti (the occupancy
-  grid, for ParaView), and each view's silhouette to
+  hull's surface), <object>_voxels.ply and <object>_voxels.pcd (its voxels' centres,
+  for MeshLab and for PCL) and <object>_grid.vti (the occupancy grid, for ParaView), and each view's silhouette to
   silhouettes/.
 
 variables:
@@ -56,6 +56,9 @@ sinks:
     in: {grid: hull.grid}
     params: {dir: "${output}"}
   - type: voxel.VtiWriter
+    in: {grid: hull.grid}
+    params: {dir: "${output}"}
+  - type: voxel.PcdWriter
     in: {grid: hull.grid}
     params: {dir: "${output}"}
   - type: io.ImageWriter

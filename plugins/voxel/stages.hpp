@@ -13,6 +13,7 @@ void register_back_project(Registrar& r);
 void register_visual_hull(Registrar& r);
 void register_ply_writer(Registrar& r);
 void register_vti_writer(Registrar& r);
+void register_pcd_writer(Registrar& r);
 void register_slice(Registrar& r);
 
 }  // namespace vp::voxel

@@ -1,5 +1,7 @@
 #include "surface.hpp"
 
+#include "atomic_file.hpp"
+
 #include <vtkCellArray.h>
 #include <vtkFloatArray.h>
 #include <vtkFlyingEdges3D.h>
@@ -70,30 +72,8 @@ vtkSmartPointer<vtkPolyData> grid_points(const VoxelGrid& g, double level, int c
   return cloud;
 }
 
-namespace {
-
-// Writes through `write` to a hidden file beside `path` (ending in `extension`, which VTK's writers
-// would otherwise append), then renames it over `path`.
-template <class Write>
-void atomically(const std::filesystem::path& path, const char* extension, Write&& write) {
-  std::error_code ec;
-  std::filesystem::create_directories(path.parent_path(), ec);
-  const std::filesystem::path partial = path.parent_path() / ("." + path.filename().string() + ".partial" + extension);
-  if (!write(partial)) {
-    std::filesystem::remove(partial, ec);
-    throw Error("cannot write '" + path.string() + "'");
-  }
-  std::filesystem::rename(partial, path, ec);
-  if (ec) {
-    std::filesystem::remove(partial, ec);
-    throw Error("cannot write '" + path.string() + "': " + ec.message());
-  }
-}
-
-}  // namespace
-
 void write_ply(vtkPolyData* data, const std::filesystem::path& path) {
-  atomically(path, ".ply", [&](const std::filesystem::path& partial) {
+  write_atomically(path, ".ply", [&](const std::filesystem::path& partial) {
     auto writer = vtkSmartPointer<vtkPLYWriter>::New();
     writer->SetInputData(data);
     writer->SetFileTypeToBinary();
@@ -120,7 +100,7 @@ void write_vti(const VoxelGrid& grid, const std::filesystem::path& path) {
   image->GetPointData()->AddArray(feature);
   image->GetPointData()->AddArray(seen);
   image->GetPointData()->SetActiveScalars("feature");
-  atomically(path, ".vti", [&](const std::filesystem::path& partial) {
+  write_atomically(path, ".vti", [&](const std::filesystem::path& partial) {
     auto writer = vtkSmartPointer<vtkXMLImageDataWriter>::New();
     writer->SetInputData(image);
     writer->SetFileName(partial.c_str());

@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include <pcl/io/pcd_io.h>
 #include <unistd.h>
 #include <vtkDataArray.h>
 #include <vtkImageData.h>
@@ -11,9 +12,11 @@
 #include <vtkXMLImageDataReader.h>
 
 #include <filesystem>
+#include <fstream>
 
 #include "back_project.hpp"
 #include "grid_slice.hpp"
+#include "point_cloud.hpp"
 #include "pool_row.hpp"
 #include "surface.hpp"
 #include "synthetic_rig.hpp"
@@ -137,6 +140,11 @@ TEST(BackProject, TheAvx2LoopAgreesWithThePortableOne) {
   }
 }
 
+std::string slurp_text(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
 // A small grid with known values: the .vti file holds them where they are, and a slice shows them
 // brighter where they are higher, black where no view saw.
 TEST(GridFiles, VtiHoldsEveryChannelAndSliceShowsTheValues) {
@@ -168,6 +176,18 @@ TEST(GridFiles, VtiHoldsEveryChannelAndSliceShowsTheValues) {
   EXPECT_FLOAT_EQ(static_cast<float>(feature->GetComponent(g.index(2, 1, 1), 1)), -11);
   EXPECT_EQ(image->GetPointData()->GetArray("seen")->GetComponent(4, 0), 0);
   std::filesystem::remove(file);
+
+  // The voxels above 0.5 as a PCD cloud PCL reads back: indices 6..11, but 4 is unseen (and low).
+  const auto cloud_file = std::filesystem::temp_directory_path() / ("vp_grid_" + std::to_string(::getpid()) + ".pcd");
+  write_pcd(grid_cloud(g, 0.5), cloud_file);
+  pcl::PointCloud<pcl::PointXYZI> back;
+  ASSERT_EQ(pcl::io::loadPCDFile(cloud_file.string(), back), 0);
+  ASSERT_EQ(back.size(), 6U);
+  EXPECT_FLOAT_EQ(back[0].intensity, 6.0f / 11);
+  EXPECT_FLOAT_EQ(back[0].z, 3.5f);           // index 6 is voxel (0, 0, 1)
+  write_pcd(grid_cloud(g, 2.0), cloud_file);  // none above: still a file of no points
+  EXPECT_NE(slurp_text(cloud_file).find("POINTS 0"), std::string::npos);
+  std::filesystem::remove(cloud_file);
 
   // The z = 0 slice, one pixel per voxel: voxel (1, 1, 0), index 4, unseen.
   SliceSettings s;

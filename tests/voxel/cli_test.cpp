@@ -61,6 +61,7 @@ TEST(VisualHullCli, ASphereSeenByTenCamerasGivesItsBoxAndSurface) {
   EXPECT_THAT(slurp(dir / "out/obj_surface.ply"), HasSubstr("element face"));
   EXPECT_TRUE(fs::exists(dir / "out/obj_voxels.ply"));
   EXPECT_GT(fs::file_size(dir / "out/obj_grid.vti"), 1000u);
+  EXPECT_THAT(slurp(dir / "out/obj_voxels.pcd"), HasSubstr("FIELDS x y z intensity"));
   EXPECT_TRUE(fs::exists(dir / "out/silhouettes/obj/obj_0.png"));
 }
 
