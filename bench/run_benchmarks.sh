@@ -102,3 +102,9 @@ if command -v xvfb-run >/dev/null; then
     xvfb-run -a build-bench/bin/vp_pose_bench | sed 's/^/  /'
   fi
 fi
+# Multi-view: back-projection, the visual hull (the dino when the data is there), assembly states.
+cmake --build build-bench -j2 --target vp_voxel_bench vp_assembly_bench >/dev/null
+echo "voxel: vp_voxel_bench"
+build-bench/bin/vp_voxel_bench | sed 's/^/  /'
+echo "assembly: vp_assembly_bench"
+build-bench/bin/vp_assembly_bench | sed 's/^/  /'
