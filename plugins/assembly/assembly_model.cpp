@@ -89,36 +89,11 @@ AssemblyGraph graph_of(const std::vector<std::string>& names, const fs::path& fi
   }
 }
 
-}  // namespace
-
-voxel::Box AssemblyModel::box() const {
-  voxel::Box b{cv::Vec3d::all(std::numeric_limits<double>::max()), cv::Vec3d::all(-std::numeric_limits<double>::max())};
-  for (const Part& p : parts) {
-    double bounds[6];
-    p.mesh.triangles->GetBounds(bounds);
-    for (int i = 0; i < 3; ++i) {
-      b.lo[i] = std::min(b.lo[i], bounds[2 * i]);
-      b.hi[i] = std::max(b.hi[i], bounds[2 * i + 1]);
-    }
-  }
-  return b;
-}
-
-AssemblyModel read_assembly(const fs::path& file) {
-  std::error_code ec;
-  if (!fs::is_regular_file(file, ec)) fail(file, 0, "does not exist or is not a file");
-  if (fs::file_size(file, ec) > kMaxFileBytes || ec) {
-    fail(file, 0, "is larger than any assembly file (" + std::to_string(kMaxFileBytes >> 20) + " MiB)");
-  }
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(file.string());
-  } catch (const YAML::Exception& e) {
-    fail(file, e.mark.line + 1, e.msg);
-  }
+AssemblyModel parse_assembly(const YAML::Node& root, const fs::path& file) {
   if (!root.IsMap() || !root["parts"] || !root["parts"].IsSequence() || root["parts"].size() == 0) {
     fail(file, root.IsDefined() ? line_of(root) : 0, "must hold `parts:`, a list of {name, mesh}");
   }
+  if (root["pose"] && !root["pose"].IsMap()) fail(file, line_of(root["pose"]), "pose is a map {R: [9], t: [3]}");
   const Eigen::Matrix4d world = root["pose"] ? pose_of(root["pose"], file, "pose") : Eigen::Matrix4d::Identity();
   std::vector<Part> parts;
   std::vector<std::string> names;
@@ -170,6 +145,34 @@ AssemblyModel read_assembly(const fs::path& file) {
     fail(file, line_of(root), "needs `contacts:` (pairs of part names) or `contact_epsilon:` to find them");
   }
   return model;
+}
+
+}  // namespace
+
+AssemblyModel read_assembly(const fs::path& file) {
+  std::error_code ec;
+  if (!fs::is_regular_file(file, ec)) fail(file, 0, "does not exist or is not a file");
+  if (fs::file_size(file, ec) > kMaxFileBytes || ec) {
+    fail(file, 0, "is larger than any assembly file (" + std::to_string(kMaxFileBytes >> 20) + " MiB)");
+  }
+  try {
+    return parse_assembly(YAML::LoadFile(file.string()), file);
+  } catch (const YAML::Exception& e) {  // a node of another shape than the checks above expect
+    fail(file, e.mark.line + 1, e.msg);
+  }
+}
+
+voxel::Box AssemblyModel::box() const {
+  voxel::Box b{cv::Vec3d::all(std::numeric_limits<double>::max()), cv::Vec3d::all(-std::numeric_limits<double>::max())};
+  for (const Part& p : parts) {
+    double bounds[6];
+    p.mesh.triangles->GetBounds(bounds);
+    for (int i = 0; i < 3; ++i) {
+      b.lo[i] = std::min(b.lo[i], bounds[2 * i]);
+      b.hi[i] = std::max(b.hi[i], bounds[2 * i + 1]);
+    }
+  }
+  return b;
 }
 
 }  // namespace vp::assembly

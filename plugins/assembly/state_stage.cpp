@@ -26,17 +26,10 @@ namespace vp::assembly {
 
 namespace {
 
-// A truth file: item key → the parts present, [name, ...].
-std::map<std::string, PartSet> read_truth(const std::string& file, const AssemblyGraph& graph) {
-  std::map<std::string, PartSet> out;
-  if (file.empty()) return out;
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(file);
-  } catch (const YAML::Exception& e) {
-    throw Error("truth file " + file + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
-  }
+// The items of a truth file, each mapped to the parts present, [name, ...].
+std::map<std::string, PartSet> truth_of(const YAML::Node& root, const std::string& file, const AssemblyGraph& graph) {
   if (!root.IsMap()) throw Error("truth file " + file + ": must map item names to lists of present parts");
+  std::map<std::string, PartSet> out;
   for (const auto& item : root) {
     const std::string where = "truth file " + file + ":" + std::to_string(item.second.Mark().line + 1) + ": ";
     if (!item.second.IsSequence()) throw Error(where + "item '" + item.first.Scalar() + "' must list its parts");
@@ -49,6 +42,16 @@ std::map<std::string, PartSet> read_truth(const std::string& file, const Assembl
     out[item.first.Scalar()] = present;
   }
   return out;
+}
+
+// The truth file's items, or none when no file is given.
+std::map<std::string, PartSet> read_truth(const std::string& file, const AssemblyGraph& graph) {
+  if (file.empty()) return {};
+  try {
+    return truth_of(YAML::LoadFile(file), file, graph);
+  } catch (const YAML::Exception& e) {  // malformed, or a node of another shape than the checks expect
+    throw Error("truth file " + file + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
+  }
 }
 
 class State final : public Stage {

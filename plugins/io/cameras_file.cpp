@@ -209,16 +209,20 @@ Cameras read_cameras(const fs::path& file, CameraFormat format) {
       fail(file, 0, "is of no known camera format (Middlebury *_par.txt, BOP *.json, *.yaml); set `format`");
     }
   }
-  Cameras out = format == CameraFormat::middlebury ? middlebury(file)
-                : format == CameraFormat::bop      ? bop(file)
-                                                   : yaml(file);
+  Cameras out;
+  try {
+    out = format == CameraFormat::middlebury ? middlebury(file) : format == CameraFormat::bop ? bop(file) : yaml(file);
+  } catch (const YAML::Exception& e) {  // a node of another shape than the checks expect
+    fail(file, e.mark.line + 1, e.msg);
+  }
   if (out.cameras.empty()) fail(file, 0, "holds no camera");
   out.source = file.string();
   return out;
 }
 
-std::vector<ObjectPose> read_object_poses(const fs::path& file) {
-  check_size(file);
+namespace {
+
+std::vector<ObjectPose> object_poses(const fs::path& file) {
   const YAML::Node root = load(file);
   if (!root.IsMap() || root.size() == 0) {
     fail(file, root.Mark().line + 1, "must map frame ids to lists of {cam_R_m2c, cam_t_m2c, obj_id}");
@@ -253,6 +257,17 @@ std::vector<ObjectPose> read_object_poses(const fs::path& file) {
     }
   }
   return out;
+}
+
+}  // namespace
+
+std::vector<ObjectPose> read_object_poses(const fs::path& file) {
+  check_size(file);
+  try {
+    return object_poses(file);
+  } catch (const YAML::Exception& e) {  // a node of another shape than the checks expect
+    fail(file, e.mark.line + 1, e.msg);
+  }
 }
 
 }  // namespace vp::io

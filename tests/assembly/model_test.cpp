@@ -105,6 +105,16 @@ TEST_F(AssemblyFile, BadFilesAreNamedWithTheirLine) {
   EXPECT_THAT(error_of("parts:\n  - {name: a, mesh: unit.obj}\ncontact_epsilon: -1\n"),
               HasSubstr("contact_epsilon must be a positive distance"));
   EXPECT_THAT(error_of("parts: [ {name: a\n"), HasSubstr("assembly.yaml:"));
+  // Hostile shapes: every one a vp::Error naming the file, none a yaml-cpp exception.
+  for (const char* text : {"pose: 5\nparts:\n  - {name: a, mesh: unit.obj}\ncontacts: []\n",
+                           "parts: [5]\ncontacts: []\n", "parts:\n  - {name: a, mesh: unit.obj}\ncontacts: 5\n",
+                           "parts:\n  - {name: a, mesh: unit.obj}\ncontact_epsilon: [1]\n",
+                           "parts:\n  - {name: [a], mesh: unit.obj}\ncontacts: []\n",
+                           "parts:\n  - {name: a, mesh: unit.obj, R: abc}\ncontacts: []\n",
+                           "parts:\n  - {name: a, mesh: unit.obj, t: [1, x, 2]}\ncontacts: []\n",
+                           "parts:\n  - {name: a, mesh: unit.obj}\ncontacts: [[a]]\n", "5\n", "", "[]\n"}) {
+    EXPECT_THAT(error_of(text), HasSubstr("assembly file")) << text;
+  }
 }
 
 TEST_F(AssemblyFile, PartVoxelsFillTheSolidAndKeepAThinPart) {

@@ -102,6 +102,9 @@ TEST_F(CameraFiles, BadCamerasAreNamedWithTheirFileLineAndView) {
   EXPECT_THAT(error_of(write("half.json", R"({"3": {"cam_K": [1500, 0, 320, 0, 1500, 240, 0, 0, 1],
                                                     "cam_t_w2c": [0, 0, 1]}})")),
               HasSubstr("half.json:1: cam_R_w2c must be 9 numbers"));
+  // A frame id that is a list: yaml-cpp's conversion error, named with the file.
+  EXPECT_THAT(error_of(write("odd.json", "{[1, 2]: {cam_K: [1, 0, 0, 0, 1, 0, 0, 0, 1]}}\n")),
+              HasSubstr("camera file "));
 }
 
 TEST_F(CameraFiles, BopGroundTruthPosesAreReadAndChecked) {
