@@ -30,17 +30,13 @@ TEST(DnnFeatureCli, ANetworksChannelsArePooledOverTheGrid) {
   ASSERT_TRUE(write_tiny_network(python, dir / "tiny.onnx", 1, dir.path()));
   const cv::Size size(160, 120);
   fs::create_directories(dir / "views");
-  std::ofstream cameras(dir / "cameras.yaml");
-  cameras << "cameras:\n";
-  for (Camera& c : ring(8, 3, 0.8, size, 150, 2)) {
+  std::vector<Camera> rig = ring(8, 3, 0.8, size, 150, 2);
+  for (Camera& c : rig) {
     c.view = "ball_" + c.view;
     cv::imwrite((dir / "views" / (c.view + ".png")).string(), sphere_silhouette(c, size, {0, 0, 0}, 0.5));
-    cameras << "  - {view: " << c.view << ", K: [";
-    for (int k = 0; k < 9; ++k) cameras << (k ? ", " : "") << c.K.val[k];
-    cameras << "], R: [";
-    for (int k = 0; k < 9; ++k) cameras << (k ? ", " : "") << c.R.val[k];
-    cameras << "], t: [" << c.t[0] << ", " << c.t[1] << ", " << c.t[2] << "]}\n";
   }
+  std::ofstream cameras(dir / "cameras.yaml");
+  write_cameras_yaml(cameras, rig);
   cameras.close();
   std::ofstream(dir / "pipeline.yaml") << R"(vpipe: 1
 name: network_features

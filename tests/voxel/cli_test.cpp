@@ -20,18 +20,12 @@ const cv::Size kSize(200, 150);
 std::vector<Camera> write_rig(const fs::path& dir) {
   fs::create_directories(dir / "views");
   std::vector<Camera> cams = ring(8, 3, 0.8, kSize, 190, 2);
-  std::ofstream yaml(dir / "cameras.yaml");
-  yaml << "cameras:\n";
   for (std::size_t i = 0; i < cams.size(); ++i) {
-    Camera& c = cams[i];
-    c.view = "obj_" + std::to_string(i);
-    cv::imwrite((dir / "views" / (c.view + ".png")).string(), sphere_silhouette(c, kSize, {0, 0, 0}, 0.5));
-    yaml << "  - {view: " << c.view << ", K: [";
-    for (int k = 0; k < 9; ++k) yaml << (k ? ", " : "") << c.K.val[k];
-    yaml << "], R: [";
-    for (int k = 0; k < 9; ++k) yaml << (k ? ", " : "") << c.R.val[k];
-    yaml << "], t: [" << c.t[0] << ", " << c.t[1] << ", " << c.t[2] << "]}\n";
+    cams[i].view = "obj_" + std::to_string(i);
+    cv::imwrite((dir / "views" / (cams[i].view + ".png")).string(), sphere_silhouette(cams[i], kSize, {0, 0, 0}, 0.5));
   }
+  std::ofstream yaml(dir / "cameras.yaml");
+  write_cameras_yaml(yaml, cams);
   return cams;
 }
 

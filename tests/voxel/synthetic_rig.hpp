@@ -3,6 +3,7 @@
 // and the exact silhouettes of a sphere in them (a pixel is inside when its ray meets the sphere).
 #include <cmath>
 #include <opencv2/core.hpp>
+#include <ostream>
 #include <string>
 #include <vector>
 #include <vp/vision/cameras.hpp>
@@ -55,6 +56,18 @@ inline cv::Mat sphere_silhouette(const Camera& camera, cv::Size size, const cv::
       if (along > 0 && oc.dot(oc) - along * along <= r * r) out.at<uchar>(v, u) = 255;
     }
   return out;
+}
+
+// The cameras as io.Cameras' YAML format.
+inline void write_cameras_yaml(std::ostream& out, const std::vector<Camera>& cameras) {
+  out << "cameras:\n";
+  for (const Camera& c : cameras) {
+    out << "  - {view: " << c.view << ", K: [";
+    for (int k = 0; k < 9; ++k) out << (k ? ", " : "") << c.K.val[k];
+    out << "], R: [";
+    for (int k = 0; k < 9; ++k) out << (k ? ", " : "") << c.R.val[k];
+    out << "], t: [" << c.t[0] << ", " << c.t[1] << ", " << c.t[2] << "]}\n";
+  }
 }
 
 }  // namespace vp::test
