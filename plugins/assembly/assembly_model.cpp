@@ -162,6 +162,20 @@ AssemblyModel read_assembly(const fs::path& file) {
   }
 }
 
+Camera seeing_posed(const Camera& camera, const AssemblyModel& model, const RigidPose& pose) {
+  Eigen::Matrix4d item = Eigen::Matrix4d::Identity();
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) item(r, c) = pose.R(r, c);
+    item(r, 3) = pose.t[r];
+  }
+  const Eigen::Matrix4d m = item * model.world_from_assembly.inverse();
+  Camera out = camera;
+  const cv::Matx33d R(m(0, 0), m(0, 1), m(0, 2), m(1, 0), m(1, 1), m(1, 2), m(2, 0), m(2, 1), m(2, 2));
+  out.t = camera.R * cv::Vec3d(m(0, 3), m(1, 3), m(2, 3)) + camera.t;
+  out.R = camera.R * R;
+  return out;
+}
+
 voxel::Box AssemblyModel::box() const {
   voxel::Box b{cv::Vec3d::all(std::numeric_limits<double>::max()), cv::Vec3d::all(-std::numeric_limits<double>::max())};
   for (const Part& p : parts) {

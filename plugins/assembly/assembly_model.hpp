@@ -13,6 +13,9 @@
 #include <string>
 #include <vector>
 
+#include <vp/vision/cameras.hpp>
+#include <vp/vision/rigid_pose.hpp>
+
 #include "assembly_graph.hpp"
 #include "back_project.hpp"
 #include "mesh.hpp"
@@ -35,6 +38,11 @@ struct AssemblyModel {
   // The box about every part, world units.
   [[nodiscard]] voxel::Box box() const;
 };
+
+// The camera that sees the assembly as the file placed it the way `camera` sees it where `pose`
+// (the assembly frame in the world, for one item) places it: K, R·R_m, R·t_m + t, with
+// m = pose · (the file's pose)⁻¹. Stages keep their grids where the file put the parts.
+Camera seeing_posed(const Camera& camera, const AssemblyModel& model, const RigidPose& pose);
 
 // Throws vp::Error naming the file and line for a file that is missing or malformed, a part
 // without a name or mesh, a mesh that does not parse, a pose that is not a rotation, a contact

@@ -36,7 +36,7 @@ bool any_surface_point(vtkPolyData& mesh, double spacing, F&& f) {
     Eigen::Vector3d v[3];
     for (int k = 0; k < 3; ++k) points->GetPoint(cell->GetPointId(k), v[k].data());
     const double longest = std::max({(v[1] - v[0]).norm(), (v[2] - v[1]).norm(), (v[0] - v[2]).norm()});
-    const int steps = std::clamp(static_cast<int>(std::ceil(longest / spacing)), 1, kMaxStepsPerEdge);
+    const int steps = static_cast<int>(std::clamp(std::ceil(longest / spacing), 1.0, double{kMaxStepsPerEdge}));
     for (int i = 0; i <= steps; ++i) {
       for (int j = 0; i + j <= steps; ++j) {
         const double a = static_cast<double>(i) / steps, b = static_cast<double>(j) / steps;

@@ -38,6 +38,7 @@ class Draw final : public Stage {
     c.input<Views<Image>>("views", "The item's photos (source.views)");
     c.input<Cameras>("cameras", "Their cameras (io.Cameras)");
     c.input<AssemblyState>("state", "The item's state (assembly.State)");
+    c.optional_input<RigidPose>("pose", "The assembly's pose for this item, as assembly.State was given it");
     c.output<Image>("image", "The view with the graph and the state drawn over it");
     c.required_param("assembly", &Settings::assembly, "The assembly file assembly.State read")
         .must_exist(PathKind::file);
@@ -61,19 +62,18 @@ class Draw final : public Stage {
                   " " + std::to_string(model_->parts.size()));
     }
     const auto [view, photo] = views.at(static_cast<std::size_t>(s_.view));
-    const Camera* camera = ctx.in<Cameras>("cameras").find(view.name);
-    if (camera == nullptr) throw Error("assembly.Draw: view '" + view.name + "' has no camera");
+    const Camera* listed = ctx.in<Cameras>("cameras").find(view.name);
+    if (listed == nullptr) throw Error("assembly.Draw: view '" + view.name + "' has no camera");
+    const Camera camera = ctx.has("pose") ? seeing_posed(*listed, *model_, ctx.in<RigidPose>("pose")) : *listed;
     cv::Mat canvas;
-    if (photo.pixels.channels() == 1) {
-      cv::cvtColor(photo.pixels, canvas, cv::COLOR_GRAY2BGR);
-    } else {
-      canvas = photo.pixels.clone();
-    }
-    canvas.convertTo(canvas, CV_8U);
+    to_image(photo, canvas);  // 8-bit BGR from any depth, as taps draw images
+    if (canvas.channels() == 1) cv::cvtColor(canvas, canvas, cv::COLOR_GRAY2BGR);
     canvas *= 0.6;  // dimmed, so that the drawing stands out
-    const cv::Matx34d P = camera->projection();
+    const cv::Matx34d P = camera.projection();
+    // A point behind the camera is put far off the image rather than divided through.
     auto project = [&](const double X[3]) {
       const cv::Vec3d h = P * cv::Vec4d(X[0], X[1], X[2], 1);
+      if (!(h[2] > 1e-9)) return cv::Point2f(-1e4f, -1e4f);
       return cv::Point2f(static_cast<float>(h[0] / h[2]), static_cast<float>(h[1] / h[2]));
     };
     std::vector<cv::Point2f> centres;

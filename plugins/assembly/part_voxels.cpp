@@ -47,7 +47,7 @@ std::vector<std::uint32_t> part_voxels(const render::Mesh& part, const voxel::Gr
     Eigen::Vector3d v[3];
     for (int k = 0; k < 3; ++k) points->GetPoint(cell->GetPointId(k), v[k].data());
     const double longest = std::max({(v[1] - v[0]).norm(), (v[2] - v[1]).norm(), (v[0] - v[2]).norm()});
-    const int steps = std::clamp(static_cast<int>(std::ceil(2 * longest / grid.voxel)), 1, 4096);
+    const int steps = static_cast<int>(std::clamp(std::ceil(2 * longest / grid.voxel), 1.0, 4096.0));
     for (int i = 0; i <= steps; ++i) {
       for (int j = 0; i + j <= steps; ++j) {
         const Eigen::Vector3d p = (v[0] + (v[1] - v[0]) * i / steps + (v[2] - v[0]) * j / steps - origin) / grid.voxel;

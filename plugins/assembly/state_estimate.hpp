@@ -16,7 +16,7 @@ namespace vp::assembly {
 
 struct PartEvidence {
   double score = 0;  // mean evidence over the part's seen voxels, 0..1 for silhouettes
-  int voxels = 0;    // the part's voxels that no other part shares
+  int voxels = 0;    // the part's voxels that no other part shares (all of them, when every one is shared)
   int seen = 0;      // of them, seen by at least one view
 };
 
@@ -41,8 +41,8 @@ struct StateChoice {
 };
 
 // The valid state that maximises Σ_{p ∈ state} (score_p − threshold): exactly, by enumerating
-// every valid state when there are at most `exact_limit`; else from the best connected piece of the
-// parts above the threshold, improved by single-part toggles that keep it valid.
+// every valid state when there are at most `exact_limit` (0: never); else from the best connected
+// piece of the parts above the threshold, improved by single-part toggles that keep it valid.
 StateChoice best_valid_state(const AssemblyGraph& graph, const std::vector<double>& scores, double threshold,
                              std::int64_t exact_limit = 1'000'000);
 

@@ -10,7 +10,6 @@
 // file, the paper's assembly accuracy.
 #include <yaml-cpp/yaml.h>
 
-#include <Eigen/Dense>
 #include <map>
 #include <vp/vision/cameras.hpp>
 #include <vp/vision/rigid_pose.hpp>
@@ -21,6 +20,7 @@
 #include "part_voxels.hpp"
 #include "stage_inputs.hpp"
 #include "stages.hpp"
+#include "valid_states.hpp"
 
 namespace vp::assembly {
 
@@ -32,6 +32,7 @@ std::map<std::string, PartSet> truth_of(const YAML::Node& root, const std::strin
   std::map<std::string, PartSet> out;
   for (const auto& item : root) {
     const std::string where = "truth file " + file + ":" + std::to_string(item.second.Mark().line + 1) + ": ";
+    if (!item.first.IsScalar()) throw Error(where + "an item's name must be text");
     if (!item.second.IsSequence()) throw Error(where + "item '" + item.first.Scalar() + "' must list its parts");
     PartSet present;
     for (const YAML::Node& name : item.second) {
@@ -71,7 +72,7 @@ class State final : public Stage {
         "(hull), or their mean (the paper's averaged per-view confidences) — and the valid (connected) state that "
         "best keeps the parts scoring above `presence`: every valid state compared when they are few enough, else a "
         "greedy search. With a truth file, the accuracy (the fraction of parts classified right).");
-    c.input<Views<Image>>("silhouettes", "One silhouette per view: white (or 1) on the assembly");
+    c.input<Views<Image>>("silhouettes", "One silhouette per view: 255 (8-bit) or 1.0 (float) on the assembly");
     c.input<Cameras>("cameras", "The views' cameras, matched by view name (io.Cameras)");
     c.optional_input<RigidPose>("pose",
                                 "The assembly frame's pose in the world for this item (geom.RigidRansac), instead of "
@@ -99,6 +100,10 @@ class State final : public Stage {
     s_ = p.settings<Settings>();
     model_ = std::make_unique<AssemblyModel>(read_assembly(s_.assembly));
     truth_ = read_truth(s_.truth, model_->graph);
+    // Whether every valid state can be compared depends on the graph alone: counted once.
+    exact_ = for_each_valid_state_within(
+                 model_->graph, [](const PartSet&) {}, s_.exact_limit)
+                 .has_value();
     voxel::Box box = model_->box();
     const double pad = std::max({box.hi[0] - box.lo[0], box.hi[1] - box.lo[1], box.hi[2] - box.lo[2]}) * 0.02;
     box.lo -= cv::Vec3d::all(pad);
@@ -117,21 +122,8 @@ class State final : public Stage {
     std::vector<voxel::FeatureView> views =
         voxel::views_with_cameras(images, ctx.in<Cameras>("cameras"), "assembly.State");
     if (ctx.has("pose")) {
-      // The grid and the parts' voxels stay where the file put the assembly; each camera moves
-      // instead: it sees the file's world through the item's pose times the file's pose inverted.
-      Eigen::Matrix4d item = Eigen::Matrix4d::Identity();
-      const RigidPose& pose = ctx.in<RigidPose>("pose");
-      for (int r = 0; r < 3; ++r) {
-        for (int c = 0; c < 3; ++c) item(r, c) = pose.R(r, c);
-        item(r, 3) = pose.t[r];
-      }
-      const Eigen::Matrix4d moved = item * model_->world_from_assembly.inverse();
-      for (voxel::FeatureView& v : views) {
-        const cv::Matx33d R(moved(0, 0), moved(0, 1), moved(0, 2), moved(1, 0), moved(1, 1), moved(1, 2), moved(2, 0),
-                            moved(2, 1), moved(2, 2));
-        v.camera.t = v.camera.R * cv::Vec3d(moved(0, 3), moved(1, 3), moved(2, 3)) + v.camera.t;
-        v.camera.R = v.camera.R * R;
-      }
+      // The grid and the parts' voxels stay where the file put the assembly; the cameras move.
+      for (voxel::FeatureView& v : views) v.camera = seeing_posed(v.camera, *model_, ctx.in<RigidPose>("pose"));
     }
     VoxelGrid evidence = voxel::back_project(grid_, views, voxel::Pooling::mean);
     AssemblyState state;
@@ -140,7 +132,7 @@ class State final : public Stage {
     std::vector<double> scores;
     for (const PartEvidence& e : state.evidence) scores.push_back(e.score);
     state.presence = s_.presence;
-    state.choice = best_valid_state(model_->graph, scores, s_.presence, s_.exact_limit);
+    state.choice = best_valid_state(model_->graph, scores, s_.presence, exact_ ? s_.exact_limit : 0);
     if (!s_.truth.empty()) {
       if (const auto it = truth_.find(ctx.item().key); it != truth_.end()) {
         state.truth = it->second;
@@ -157,6 +149,7 @@ class State final : public Stage {
   Settings s_;
   std::unique_ptr<AssemblyModel> model_;
   std::map<std::string, PartSet> truth_;
+  bool exact_ = true;
   voxel::GridSpec grid_;
   std::vector<std::vector<std::uint32_t>> voxels_;
 };

@@ -1,5 +1,6 @@
 #include "valid_states.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <unordered_set>
 #include <vp/error.hpp>
@@ -71,6 +72,11 @@ StateSampler::StateSampler(const AssemblyGraph& graph, std::uint64_t seed, int s
       rng_(seed),
       pick_(0, graph.size() - 1),
       steps_per_sample_(steps_per_sample > 0 ? steps_per_sample : 2 * graph.size()) {
+  if (!graph.is_valid_state(graph.all())) {
+    throw Error(
+        "the assembly's contact graph is not connected: a chain of one-part toggles stays in the piece it "
+        "starts in, so its samples would not be uniform over the valid states");
+  }
   state_.insert(pick_(rng_));
   for (int i = 0; i < 100 * steps_per_sample_; ++i) step();
 }

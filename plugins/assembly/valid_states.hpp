@@ -28,7 +28,8 @@ std::optional<std::int64_t> for_each_valid_state_within(const AssemblyGraph& gra
 class StateSampler {
  public:
   // `steps_per_sample` proposals between two samples (0: twice the parts), after a burn-in of a
-  // hundred samples' worth.
+  // hundred samples' worth. Throws vp::Error when the graph is not connected (the chain could not
+  // leave the piece it starts in).
   StateSampler(const AssemblyGraph& graph, std::uint64_t seed, int steps_per_sample = 0);
 
   const PartSet& next();

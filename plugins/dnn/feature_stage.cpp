@@ -6,7 +6,10 @@
 //
 // A network's feature map of each image (onnx_feature.hpp), for voxel.BackProject to pool: the
 // pluggable 2D feature of paper 001, from any ONNX model the user trained.
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <sstream>
 
 #include "onnx_feature.hpp"
 #include "stages.hpp"
@@ -27,15 +30,18 @@ cv::Size parse_size(const std::string& text) {
   return {w, h};
 }
 
+// Up to four finite numbers, separated by spaces or commas. Throws vp::Error.
 cv::Scalar parse_mean(const std::string& text) {
   cv::Scalar m(0, 0, 0, 0);
+  std::string spaced = text;
+  std::replace(spaced.begin(), spaced.end(), ',', ' ');
+  std::istringstream in(spaced);
   int n = 0;
-  for (std::size_t at = 0; at < text.size() && n < 4;) {
-    std::size_t used = 0;
-    m[n++] = std::stod(text.substr(at), &used);
-    at += used;
-    while (at < text.size() && (text[at] == ' ' || text[at] == ',')) ++at;
+  for (double v; in >> v; ++n) {
+    if (n == 4 || !std::isfinite(v)) throw Error("a mean is up to four finite numbers, not '" + text + "'");
+    m[n] = v;
   }
+  if (!in.eof()) throw Error("a mean is up to four finite numbers, not '" + text + "'");
   return m;
 }
 
@@ -69,8 +75,8 @@ class Feature final : public Stage {
       }
       try {
         (void)parse_mean(s.mean);
-      } catch (const std::exception&) {
-        return {"mean", "must be up to four numbers, e.g. '104 117 123'"};
+      } catch (const Error& e) {
+        return {"mean", e.what()};
       }
       return {};
     });

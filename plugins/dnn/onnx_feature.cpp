@@ -36,9 +36,9 @@ cv::Mat OnnxFeature::operator()(const cv::Mat& image) {
     throw Error("ONNX model " + s_.model + ": the network failed on a " + std::to_string(image.cols) + "x" +
                 std::to_string(image.rows) + " image: " + e.err);
   }
-  if (out.dims != 4 || out.size[0] != 1) {
-    throw Error("ONNX model " + s_.model + ": its output is not one map (1 x C x H x W) but has " +
-                std::to_string(out.dims) + " dimensions");
+  if (out.dims != 4 || out.size[0] != 1 || out.size[1] < 1 || out.size[2] < 1 || out.size[3] < 1 ||
+      out.depth() != CV_32F) {
+    throw Error("ONNX model " + s_.model + ": its output is not one float map (1 x C x H x W, none of them 0)");
   }
   const int channels = out.size[1], rows = out.size[2], cols = out.size[3];
   if (channels > CV_CN_MAX) {
@@ -47,17 +47,13 @@ cv::Mat OnnxFeature::operator()(const cv::Mat& image) {
   }
   // N×C×H×W planes to one H×W image of C interleaved channels, on the image's own pixels.
   std::vector<cv::Mat> planes;
-  for (int c = 0; c < channels; ++c) {
-    planes.emplace_back(rows, cols, CV_32F, out.ptr<float>(0, c));
-  }
+  for (int c = 0; c < channels; ++c) planes.emplace_back(rows, cols, CV_32F, out.ptr<float>(0, c));
   cv::Mat merged;
   cv::merge(planes, merged);
-  if (merged.size() != image.size()) {
-    cv::Mat resized;
-    cv::resize(merged, resized, image.size(), 0, 0, cv::INTER_LINEAR);
-    return resized;
-  }
-  return merged;
+  if (merged.size() == image.size()) return merged;
+  cv::Mat resized;
+  cv::resize(merged, resized, image.size(), 0, 0, cv::INTER_LINEAR);
+  return resized;
 }
 
 }  // namespace vp::dnn

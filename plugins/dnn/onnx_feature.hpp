@@ -13,7 +13,7 @@ struct OnnxSettings {
   std::string model;            // the .onnx file
   cv::Size input;               // the network's input size; empty: the image's own
   double scale = 1.0 / 255;     // pixels are multiplied by this after the mean is subtracted
-  cv::Scalar mean{0, 0, 0, 0};  // subtracted from each channel (in the image's order)
+  cv::Scalar mean{0, 0, 0, 0};  // subtracted from each channel, in the order fed (RGB with swap_rb)
   bool swap_rb = false;         // BGR images fed as RGB
   std::string output;           // the output layer's name; empty: the network's last
 };

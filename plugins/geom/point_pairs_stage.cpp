@@ -30,7 +30,10 @@ class PointPairsFile final : public Stage {
 
   void process(Context& ctx) override {
     std::string path = s_.path;
-    for (std::size_t at; (at = path.find("{item}")) != std::string::npos;) path.replace(at, 6, ctx.item().key);
+    const std::string& key = ctx.item().key;
+    for (std::size_t at = path.find("{item}"); at != std::string::npos; at = path.find("{item}", at + key.size())) {
+      path.replace(at, 6, key);
+    }
     ctx.out("pairs", read_point_pairs(path));
   }
 

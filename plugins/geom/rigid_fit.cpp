@@ -82,7 +82,13 @@ RigidFit rigid_ransac(const Eigen::Matrix3Xd& from, const Eigen::Matrix3Xd& to, 
       ++best.rejected;
       continue;
     }
-    const RigidTransform T = fit_rigid(columns(from, sample), columns(to, sample));
+    RigidTransform T;
+    try {
+      T = fit_rigid(columns(from, sample), columns(to, sample));
+    } catch (const Error&) {  // collinear after all (min_sine 0 lets exact lines through): redrawn
+      ++best.rejected;
+      continue;
+    }
     std::vector<int> inliers = agreeing(T, from, to, s.inlier_distance);
     if (inliers.size() <= best.inliers.size()) continue;
     best.transform = T;

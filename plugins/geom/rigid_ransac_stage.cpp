@@ -48,6 +48,10 @@ class RigidRansac final : public Stage {
 
   void process(Context& ctx) override {
     const auto& pairs = ctx.in<PointPairs>("pairs");
+    if (pairs.model.size() != pairs.world.size()) {
+      throw Error("geom.RigidRansac: " + pairs.source + " has " + std::to_string(pairs.model.size()) +
+                  " model points but " + std::to_string(pairs.world.size()) + " world points");
+    }
     const auto n = static_cast<Eigen::Index>(pairs.model.size());
     Eigen::Matrix3Xd model(3, n), world(3, n);
     for (Eigen::Index i = 0; i < n; ++i) {

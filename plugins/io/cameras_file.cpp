@@ -116,12 +116,16 @@ Cameras middlebury(const fs::path& file) {
 
 // "000003" for frame id "3"; fails naming the line on an id that is not a number.
 std::string frame_name(const std::string& id, const fs::path& file, int line) {
-  char name[32];
+  long frame = -1;
+  std::size_t used = 0;
   try {
-    std::snprintf(name, sizeof name, "%06ld", std::stol(id));
+    frame = std::stol(id, &used);
   } catch (const std::exception&) {
-    fail(file, line, "frame id '" + id + "' is not a number");
+    used = 0;
   }
+  if (used == 0 || used != id.size() || frame < 0) fail(file, line, "frame id '" + id + "' is not a whole number");
+  char name[32];
+  std::snprintf(name, sizeof name, "%06ld", frame);
   return name;
 }
 

@@ -36,7 +36,9 @@ void pool_row(const RowProjection& p, int lo, int hi, const RowImage& image, Poo
               std::uint16_t* seen) {
 #if defined(VP_VOXEL_X86_KERNELS)
   static const bool avx2 = __builtin_cpu_supports("avx2");
-  if (avx2 && avx2_allowed.load(std::memory_order_relaxed)) {
+  // The gather's offsets are 32-bit: an image of 2³¹ floats or more takes the portable loop.
+  const bool small = static_cast<double>(image.height) * static_cast<double>(image.stride) < 2147483647.0;
+  if (avx2 && small && avx2_allowed.load(std::memory_order_relaxed)) {
     pool_row_avx2(p, lo, hi, image, pooling, values, seen);
     return;
   }

@@ -35,8 +35,10 @@ void pool_row_avx2(const RowProjection& p, int lo, int hi, const RowImage& image
     const __m256i index = _mm256_add_epi32(_mm256_mullo_epi32(row, stride), column);
     const __m256 s = _mm256_mask_i32gather_ps(_mm256_setzero_ps(), image.pixels, index, in, 4);
     const __m256 old = _mm256_loadu_ps(values + x);
-    const __m256 pooled = pooling == Pooling::max   ? _mm256_max_ps(old, s)
-                          : pooling == Pooling::min ? _mm256_min_ps(old, s)
+    // max_ps(s, old) is s > old ? s : old, as std::max(old, s) is old < s ? s : old: the same on
+    // NaN and on ±0 (and min likewise).
+    const __m256 pooled = pooling == Pooling::max   ? _mm256_max_ps(s, old)
+                          : pooling == Pooling::min ? _mm256_min_ps(s, old)
                                                     : _mm256_add_ps(old, s);
     _mm256_storeu_ps(values + x, _mm256_blendv_ps(old, pooled, in));
     // Each seen lane's mask is −1: subtracting its 16-bit halves counts it.

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "support/cli.hpp"
 
@@ -162,8 +163,14 @@ stages:
     in: {silhouettes: silhouette.image, cameras: cameras.cameras, pose: pose.pose}
     params: {assembly: ")" + (dir_ / "kit/assembly.yaml").string() +
                                             R"("}
+  - id: drawn
+    type: assembly.Draw
+    in: {views: source.views, cameras: cameras.cameras, state: state.state, pose: pose.pose}
+    params: {assembly: ")" + (dir_ / "kit/assembly.yaml").string() +
+                                            R"("}
 sinks:
   - {type: io.JsonLines, in: {state: state.state, pose: pose.pose}, params: {path: "${output}/results.jsonl"}}
+  - {type: io.ImageWriter, in: {image: drawn.image}, params: {dir: "${output}/drawn"}}
 )";
   const Result r = vpipe({"run", (dir_ / "posed.yaml").string(), "-i", (dir_ / "kit/views").string(), "-o",
                           (dir_ / "posed").string(), "--quiet"});
@@ -174,6 +181,16 @@ sinks:
     EXPECT_EQ(rec["outputs"]["pose"]["inliers"].get<int>(), 120) << rec["outputs"]["pose"].dump();
     EXPECT_EQ(rec["outputs"]["state"]["present"], unmoved[rec["item"]]) << rec["item"];
   }
+  // The drawing places the parts by the same pose: the outlines of present parts lie on the assembly.
+  const cv::Mat drawn = cv::imread((dir_ / "posed/drawn/s00.png").string());
+  const cv::Mat photo = cv::imread((dir_ / "kit/views/s00_v00.png").string());
+  ASSERT_EQ(drawn.size(), photo.size());
+  cv::Mat green, object;
+  cv::inRange(drawn, cv::Scalar(60, 180, 60), cv::Scalar(100, 220, 100), green);
+  cv::inRange(photo, cv::Scalar(20, 20, 20), cv::Scalar(255, 255, 255), object);
+  cv::dilate(object, object, cv::Mat(), {-1, -1}, 3);
+  EXPECT_GT(cv::countNonZero(green), 200) << "outlines of present parts";
+  EXPECT_GT(cv::countNonZero(green & object), 0.9 * cv::countNonZero(green)) << "outlines on the assembly";
 }
 
 }  // namespace

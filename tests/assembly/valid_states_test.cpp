@@ -106,6 +106,9 @@ TEST(ValidStates, APartWithoutContactsIsAStateAlone) {
   EXPECT_FALSE(loose.is_valid_state(split));
   EXPECT_FALSE(loose.is_valid_state(PartSet{}));
   EXPECT_EQ(describe(loose, split), "{a, d}");
+  // The sampler's chain could not leave the piece it starts in: refused, not biased.
+  EXPECT_THROW(StateSampler(loose, 1), Error);
+  EXPECT_THROW(estimate_state_count(loose, 100, 1), Error);
 }
 
 TEST(ValidStates, TooManyToEnumerateIsAnError) {

@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
+#include <limits>
 
 #include <pcl/io/pcd_io.h>
 #include <unistd.h>
@@ -120,6 +122,11 @@ TEST(BackProject, TheAvx2LoopAgreesWithThePortableOne) {
   for (const Camera& c : cams) {
     cv::Mat f(kSize, CV_32F);
     rng.fill(f, cv::RNG::UNIFORM, 0, 1);
+    // A network's features may hold NaN and signed zeros, where max and min are easy to get unequal.
+    for (int i = 0; i < 400; ++i) {
+      f.at<float>(rng.uniform(0, kSize.height), rng.uniform(0, kSize.width)) =
+          i % 3 == 0 ? std::numeric_limits<float>::quiet_NaN() : (i % 3 == 1 ? -0.0f : 0.0f);
+    }
     views.push_back({c, f});
   }
   const GridSpec spec = grid_over({{-0.7, -0.6, -0.5}, {0.7, 0.6, 0.5}}, 45);  // rows not a multiple of 8
@@ -132,7 +139,7 @@ TEST(BackProject, TheAvx2LoopAgreesWithThePortableOne) {
     EXPECT_EQ(fast.seen, portable.seen);
     std::size_t differ = 0, partly_seen = 0;
     for (std::size_t i = 0; i < fast.values.size(); ++i) {
-      differ += fast.values[i] != portable.values[i] ? 1 : 0;
+      differ += std::memcmp(&fast.values[i], &portable.values[i], sizeof(float)) != 0 ? 1 : 0;  // bits, NaN too
       partly_seen += portable.seen[i] > 0 && portable.seen[i] < cams.size() ? 1 : 0;
     }
     EXPECT_EQ(differ, 0U);

@@ -133,7 +133,9 @@ TEST_F(CameraFiles, BopGroundTruthPosesAreReadAndChecked) {
   EXPECT_THAT(error(R"({"3": [{"cam_R_m2c": [1, 0, 0, 0, 1, 0, 0, 0, 1], "cam_t_m2c": [0, 0, 1], "obj_id": 0}]})"),
               HasSubstr("obj_id must be positive"));
   EXPECT_THAT(error("{\"3\": [{\"obj_id\": 2,\n  \"cam_t_m2c\": [0, 0, 1]}]}"), HasSubstr("bad_gt.json:1: cam_R_m2c"));
-  EXPECT_THAT(error(R"({"x": []})"), HasSubstr("frame id 'x' is not a number"));
+  EXPECT_THAT(error(R"({"x": []})"), HasSubstr("frame id 'x' is not a whole number"));
+  EXPECT_THAT(error(R"({"3abc": []})"), HasSubstr("frame id '3abc' is not a whole number"));
+  EXPECT_THAT(error(R"({"-3": []})"), HasSubstr("frame id '-3' is not a whole number"));
   EXPECT_THAT(error(R"({"3": {"obj_id": 1}})"), HasSubstr("frame 000003 must list its objects"));
 }
 
