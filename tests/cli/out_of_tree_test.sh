@@ -12,7 +12,10 @@ step "install into $work/prefix"
 cmake --install "$build" --prefix "$work/prefix" >"$work/install.log" || fail "install failed: $(tail -3 "$work/install.log")"
 vpipe=$work/prefix/bin/vpipe
 [ -x "$vpipe" ] || fail "no installed vpipe"
-"$vpipe" plugins | grep -q "^image 0.1.0" || fail "the installed vpipe does not find its own plugins"
+# Outputs are captured before grep reads them: `prog | grep -q` under pipefail fails whenever grep
+# quits at its match while the program is still writing (SIGPIPE).
+own=$("$vpipe" plugins) || fail "the installed vpipe cannot list its plugins"
+grep -q "^image 0.1.0" <<<"$own" || fail "the installed vpipe does not find its own plugins"
 bash "$src/tests/cli/runpath_test.sh" "$work/prefix" >/dev/null || fail "$(bash "$src/tests/cli/runpath_test.sh" "$work/prefix")"
 
 "$work/prefix/bin/vp_make_shapes" "$work/shapes" --count 4 >/dev/null
@@ -23,8 +26,8 @@ cmake -S "$src/examples/custom_matcher" -B "$work/cm" -DCMAKE_PREFIX_PATH="$work
 cmake --build "$work/cm" -j2 >>"$work/cm.log" 2>&1 || fail "build failed: $(grep -m3 -i error "$work/cm.log")"
 export VP_PLUGIN_PATH=$work/cm
 listing=$("$vpipe" plugins)
-echo "$listing" | grep -q "^custom_matcher 0.1.0" || fail "custom_matcher not listed: $listing"
-echo "$listing" | grep -q REJECTED && fail "a plugin was rejected: $listing"
+grep -q "^custom_matcher 0.1.0" <<<"$listing" || fail "custom_matcher not listed: $listing"
+grep -q REJECTED <<<"$listing" && fail "a plugin was rejected: $listing"
 template=$(ls "$work"/shapes/*.png | head -1)
 "$vpipe" run "$src/examples/custom_matcher/pipeline.yaml" --input "$work/shapes" --output "$work/cm-out" --set template="$template" --quiet \
   || fail "the custom matcher pipeline failed"
@@ -37,10 +40,11 @@ step "vpipe new-plugin scaffold, built with the command it prints (installed vpi
 for tree in installed build; do
   if [ $tree = installed ]; then exe=$vpipe; else exe=$build/bin/vpipe; fi
   printed=$("$exe" new-plugin demo_$tree --dir "$work" | sed -n 2p)
-  echo "$printed" | grep -q "CMAKE_PREFIX_PATH=/" || fail "new-plugin printed no CMAKE_PREFIX_PATH: $printed"
+  grep -q "CMAKE_PREFIX_PATH=/" <<<"$printed" || fail "new-plugin printed no CMAKE_PREFIX_PATH: $printed"
   (eval "$printed") >"$work/demo_$tree.log" 2>&1 || fail "the printed build command failed: $printed: $(grep -m3 -i error "$work/demo_$tree.log")"
   export VP_PLUGIN_PATH=$work/demo_$tree/build
-  "$exe" describe demo_$tree.Invert | grep -q "max_value" || fail "describe demo_$tree.Invert shows no parameter"
+  described=$("$exe" describe demo_$tree.Invert) || fail "describe demo_$tree.Invert failed"
+  grep -q "max_value" <<<"$described" || fail "describe demo_$tree.Invert shows no parameter"
   "$exe" run "$work/demo_$tree/pipeline.yaml" --input "$work/shapes" --output "$work/demo_$tree-out" --quiet \
     || fail "the scaffold's pipeline failed"
   [ "$(ls "$work/demo_$tree-out/inverted" | wc -l)" = 4 ] || fail "expected 4 inverted images"
