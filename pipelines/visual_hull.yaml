@@ -9,10 +9,10 @@ doc: >
   background, dilated by 10 pixels and eroded by 7 (Middlebury's recipe: conservative); the voxels
   inside every silhouette form the hull, on a grid over the object's box found from the cameras
   (--set box="xmin ymin zmin xmax ymax zmax" to give it). Writes per object results.jsonl (bbox_min,
-  bbox_max in world units, voxels, each view's reprojection_iou, timings), <object>_surface.ply (the
-  hull's surface), <object>_voxels.ply and <object>_voxels.pcd (its voxels' centres,
-  for MeshLab and for PCL) and <object>_grid.vti (the occupancy grid, for ParaView), and each view's silhouette to
-  silhouettes/.
+  bbox_max in world units, voxels, each view's reprojection_iou, timings), <object>_surface.ply
+  (the hull's surface), <object>_voxels.ply and <object>_voxels.pcd (its voxels' centres, for
+  MeshLab and for PCL), <object>_grid.vti (the occupancy grid, for ParaView), <object>_hull.png
+  (the hull drawn over the first view), and each view's silhouette to silhouettes/.
 
 variables:
   cameras: {doc: "The views' camera file (Middlebury *_par.txt, BOP scene_camera.json, or YAML)", required: true}
@@ -47,6 +47,9 @@ stages:
     type: voxel.VisualHull
     in: {silhouettes: silhouette.image, cameras: cameras.cameras}
     params: {resolution: "${resolution}", box: "${box}"}
+  - id: drawn
+    type: voxel.DrawHull
+    in: {grid: hull.grid, views: source.views, cameras: cameras.cameras}
 
 sinks:
   - type: io.JsonLines
@@ -61,6 +64,9 @@ sinks:
   - type: voxel.PcdWriter
     in: {grid: hull.grid}
     params: {dir: "${output}"}
+  - type: io.ImageWriter
+    in: {image: drawn.image}
+    params: {dir: "${output}", suffix: "_hull"}
   - type: io.ImageWriter
     in: {views: silhouette.image}
     params: {dir: "${output}/silhouettes"}

@@ -25,5 +25,5 @@ vtk_module_autoinit(TARGETS vp_voxel_core MODULES ${VTK_LIBRARIES})
 vp_set_warnings(vp_voxel_core)
 
 vp_plugin(voxel SOURCES plugin.cpp back_project_stage.cpp visual_hull_stage.cpp ply_writer.cpp vti_writer.cpp
-  pcd_writer.cpp slice_stage.cpp
+  pcd_writer.cpp slice_stage.cpp draw_hull_stage.cpp
   LIBRARIES vp_voxel_core)

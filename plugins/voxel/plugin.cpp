@@ -14,4 +14,5 @@ VP_PLUGIN(
   vp::voxel::register_vti_writer(registrar);
   vp::voxel::register_pcd_writer(registrar);
   vp::voxel::register_slice(registrar);
+  vp::voxel::register_draw_hull(registrar);
 }

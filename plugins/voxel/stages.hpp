@@ -15,5 +15,6 @@ void register_ply_writer(Registrar& r);
 void register_vti_writer(Registrar& r);
 void register_pcd_writer(Registrar& r);
 void register_slice(Registrar& r);
+void register_draw_hull(Registrar& r);
 
 }  // namespace vp::voxel

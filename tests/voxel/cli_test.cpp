@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "support/cli.hpp"
 #include "synthetic_rig.hpp"
@@ -56,6 +57,12 @@ TEST(VisualHullCli, ASphereSeenByTenCamerasGivesItsBoxAndSurface) {
   EXPECT_TRUE(fs::exists(dir / "out/obj_voxels.ply"));
   EXPECT_GT(fs::file_size(dir / "out/obj_grid.vti"), 1000u);
   EXPECT_THAT(slurp(dir / "out/obj_voxels.pcd"), HasSubstr("FIELDS x y z intensity"));
+  // The hull drawn over the first view: its red outline hugs the white disc of the sphere.
+  const cv::Mat drawn = cv::imread((dir / "out/obj_hull.png").string());
+  ASSERT_EQ(drawn.size(), kSize);
+  cv::Mat red;
+  cv::inRange(drawn, cv::Scalar(0, 0, 200), cv::Scalar(80, 80, 255), red);
+  EXPECT_GT(cv::countNonZero(red), 100);
   EXPECT_TRUE(fs::exists(dir / "out/silhouettes/obj/obj_0.png"));
 }
 
