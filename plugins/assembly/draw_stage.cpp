@@ -14,6 +14,7 @@
 
 #include "assembly_model.hpp"
 #include "assembly_state_payload.hpp"
+#include "stage_inputs.hpp"
 #include "stages.hpp"
 
 namespace vp::assembly {
@@ -51,23 +52,14 @@ class Draw final : public Stage {
   }
 
   void process(Context& ctx) override {
-    const auto& views = ctx.in<Views<Image>>("views");
     const AssemblyState& state = ctx.in<AssemblyState>("state");
-    if (static_cast<std::size_t>(s_.view) >= views.size()) {
-      throw Error("assembly.Draw: view " + std::to_string(s_.view) + " asked, the item has " +
-                  std::to_string(views.size()));
-    }
     if (state.parts.size() != model_->parts.size()) {
       throw Error("assembly.Draw: the state has " + std::to_string(state.parts.size()) + " parts, " + s_.assembly +
                   " " + std::to_string(model_->parts.size()));
     }
-    const auto [view, photo] = views.at(static_cast<std::size_t>(s_.view));
-    const Camera* listed = ctx.in<Cameras>("cameras").find(view.name);
-    if (listed == nullptr) throw Error("assembly.Draw: view '" + view.name + "' has no camera");
-    const Camera camera = ctx.has("pose") ? seeing_posed(*listed, *model_, ctx.in<RigidPose>("pose")) : *listed;
-    cv::Mat canvas;
-    to_image(photo, canvas);  // 8-bit BGR from any depth, as taps draw images
-    if (canvas.channels() == 1) cv::cvtColor(canvas, canvas, cv::COLOR_GRAY2BGR);
+    auto [listed, canvas] = voxel::view_to_draw_on(ctx.in<Views<Image>>("views"), static_cast<std::size_t>(s_.view),
+                                                   ctx.in<Cameras>("cameras"), "assembly.Draw");
+    const Camera camera = ctx.has("pose") ? seeing_posed(listed, *model_, ctx.in<RigidPose>("pose")) : listed;
     canvas *= 0.6;  // dimmed, so that the drawing stands out
     const cv::Matx34d P = camera.projection();
     // A point behind the camera is put far off the image rather than divided through.

@@ -33,18 +33,9 @@ class DrawHull final : public Stage {
   void open(const Params& p) override { s_ = p.settings<Settings>(); }
 
   void process(Context& ctx) override {
-    const auto& views = ctx.in<Views<Image>>("views");
-    if (static_cast<std::size_t>(s_.view) >= views.size()) {
-      throw Error("voxel.DrawHull: view " + std::to_string(s_.view) + " asked, the item has " +
-                  std::to_string(views.size()));
-    }
-    const auto [view, photo] = views.at(static_cast<std::size_t>(s_.view));
-    const Camera* camera = ctx.in<Cameras>("cameras").find(view.name);
-    if (camera == nullptr) throw Error("voxel.DrawHull: view '" + view.name + "' has no camera");
-    cv::Mat canvas;
-    to_image(photo, canvas);  // 8-bit from any depth
-    if (canvas.channels() == 1) cv::cvtColor(canvas, canvas, cv::COLOR_GRAY2BGR);
-    const cv::Mat inside = project_hull(ctx.in<VoxelGrid>("grid"), *camera, canvas.size());
+    auto [camera, canvas] = view_to_draw_on(ctx.in<Views<Image>>("views"), static_cast<std::size_t>(s_.view),
+                                            ctx.in<Cameras>("cameras"), "voxel.DrawHull");
+    const cv::Mat inside = project_hull(ctx.in<VoxelGrid>("grid"), camera, canvas.size());
     cv::Mat tinted = canvas.clone();
     tinted.setTo(cv::Scalar(40, 40, 230), inside);
     cv::addWeighted(canvas, 0.6, tinted, 0.4, 0, canvas);

@@ -1,6 +1,7 @@
 #include "stage_inputs.hpp"
 
 #include <cmath>
+#include <opencv2/imgproc.hpp>
 #include <sstream>
 
 namespace vp::voxel {
@@ -28,6 +29,20 @@ std::vector<FeatureView> views_with_cameras(const Views<Image>& images, const Ca
       throw Error(std::string(stage) + ": view '" + view.name + "' (" + view.path + "): " + e.what());
     }
   }
+  return out;
+}
+
+DrawnView view_to_draw_on(const Views<Image>& images, std::size_t index, const Cameras& cameras, const char* stage) {
+  if (index >= images.size()) {
+    throw Error(std::string(stage) + ": view " + std::to_string(index) + " asked, the item has " +
+                std::to_string(images.size()));
+  }
+  const auto [view, photo] = images.at(index);
+  const Camera* camera = cameras.find(view.name);
+  if (camera == nullptr) throw Error(std::string(stage) + ": view '" + view.name + "' has no camera");
+  DrawnView out{*camera, {}};
+  to_image(photo, out.canvas);
+  if (out.canvas.channels() == 1) cv::cvtColor(out.canvas, out.canvas, cv::COLOR_GRAY2BGR);
   return out;
 }
 
