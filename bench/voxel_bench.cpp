@@ -59,11 +59,15 @@ void compare(const char* what, int resolution, int views, int channels) {
   const double baseline = bench::median_ms([&] { (void)projected_by_opencv(spec, fv); }, 1000);
   std::printf("%-34s back_project %8.3f ms (bilinear %8.3f ms); cv::projectPoints baseline %9.3f ms: %.1fx\n", what,
               ours, bilinear, baseline, baseline / ours);
-  if (channels == 1) {  // the row loop has an AVX2 form for one channel
-    const bool was = allow_avx2_back_projection(false);
-    const double portable = bench::median_ms([&] { (void)back_project(spec, fv, Pooling::max, Sampling::nearest); });
-    allow_avx2_back_projection(was);
-    std::printf("%-34s portable row loop %8.3f ms: the AVX2 loop %.2fx\n", "", portable, portable / ours);
+  if (channels == 1) {  // the row loop has vector forms for one channel
+    for (RowKernel k = widest_row_kernel(); k != RowKernel::portable;) {
+      k = static_cast<RowKernel>(static_cast<int>(k) - 1);
+      const RowKernel was = limit_row_kernel(k);
+      const double narrower = bench::median_ms([&] { (void)back_project(spec, fv, Pooling::max, Sampling::nearest); });
+      limit_row_kernel(was);
+      std::printf("%-34s %s row loop %8.3f ms: the %s loop %.2fx\n", "", row_kernel_name(k), narrower,
+                  row_kernel_name(widest_row_kernel()), narrower / ours);
+    }
   }
 }
 

@@ -12,9 +12,12 @@ add_library(vp_voxel_core STATIC back_project.cpp pool_row.cpp visual_hull.cpp s
 # The back-projection row loop built again for AVX2; pool_row.cpp picks it at run time. VP_PORTABLE
 # builds the portable loop only.
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND NOT VP_PORTABLE)
-  target_sources(vp_voxel_core PRIVATE pool_row_avx2.cpp)
+  target_sources(vp_voxel_core PRIVATE pool_row_avx2.cpp pool_row_avx512.cpp)
   set_source_files_properties(pool_row_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2")
-  set_source_files_properties(pool_row.cpp pool_row_avx2.cpp PROPERTIES COMPILE_DEFINITIONS VP_VOXEL_X86_KERNELS)
+  set_source_files_properties(pool_row_avx512.cpp PROPERTIES COMPILE_OPTIONS
+    "-mavx512f;-mavx512bw;-mavx512vl;-ffp-contract=off")
+  set_source_files_properties(pool_row.cpp pool_row_avx2.cpp pool_row_avx512.cpp PROPERTIES COMPILE_DEFINITIONS
+    VP_VOXEL_X86_KERNELS)
 endif()
 set_target_properties(vp_voxel_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(vp_voxel_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

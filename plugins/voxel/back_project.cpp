@@ -18,26 +18,25 @@ namespace {
 constexpr double kNearest = 1e-9;  // a voxel this close to a camera's plane (or behind it) is not seen
 
 // One view's sample pooled into a voxel's value (a mean's sum is divided when the grid is done).
+template <Pooling P>
+inline float pooled(float value, float sample) {
+  return P == Pooling::max ? std::max(value, sample) : P == Pooling::min ? std::min(value, sample) : value + sample;
+}
 inline float pooled(Pooling pooling, float value, float sample) {
-  return pooling == Pooling::max   ? std::max(value, sample)
-         : pooling == Pooling::min ? std::min(value, sample)
-                                   : value + sample;
+  return pooling == Pooling::max   ? pooled<Pooling::max>(value, sample)
+         : pooling == Pooling::min ? pooled<Pooling::min>(value, sample)
+                                   : pooled<Pooling::mean>(value, sample);
 }
 
-// The feature of `view` at (u, v), or false when (u, v) is outside its image.
-struct Sampler {
+// The feature of `image` at (u, v), interpolated between its four nearest pixels, or false when
+// (u, v) is outside it.
+struct BilinearSampler {
   const cv::Mat& image;
   int channels;
-  Sampling sampling;
 
   bool operator()(double u, double v, float* out) const {
     const int w = image.cols, h = image.rows;
     if (!(u >= -0.5 && v >= -0.5 && u < w - 0.5 && v < h - 0.5)) return false;
-    if (sampling == Sampling::nearest) {
-      const float* p = image.ptr<float>(static_cast<int>(v + 0.5)) + static_cast<int>(u + 0.5) * channels;
-      std::copy(p, p + channels, out);
-      return true;
-    }
     const double uc = std::clamp(u, 0.0, w - 1.0), vc = std::clamp(v, 0.0, h - 1.0);
     const int x0 = std::min(static_cast<int>(uc), w - 1), y0 = std::min(static_cast<int>(vc), h - 1);
     const int x1 = std::min(x0 + 1, w - 1), y1 = std::min(y0 + 1, h - 1);
@@ -53,29 +52,85 @@ struct Sampler {
   }
 };
 
-// The voxels [lo, hi) of a row whose projections h0 + x·step (homogeneous) lie in front of the
-// camera and inside an image of `size`: each bound is a linear inequality a + b·x > 0 in x, so
-// the run is found without projecting the voxels outside it.
-std::pair<int, int> visible_run(const cv::Vec3d& h0, const cv::Vec3d& step, int n, cv::Size size) {
-  double lo = 0, hi = n;                 // x in [lo, hi)
-  auto keep = [&](double a, double b) {  // a + b·x > 0
-    if (b == 0) {
-      if (!(a > 0)) hi = lo;
-    } else if (b > 0) {
-      lo = std::max(lo, -a / b);
-    } else {
-      hi = std::min(hi, -a / b);
+// Nearest sampling of several channels, the pooling fixed at compile time: each seen voxel of
+// [lo, hi) pools its pixel's channels straight from the image (in double precision, as the bilinear loop).
+template <Pooling P>
+void pool_row_channels(const cv::Vec3d& h0, const cv::Vec3d& step, int lo, int hi, const cv::Mat& image, int channels,
+                       float* values, std::uint16_t* seen) {
+  const double w = image.cols - 0.5, h = image.rows - 0.5;
+  for (int x = lo; x < hi; ++x) {
+    const cv::Vec3d p = h0 + x * step;
+    if (!(p[2] > kNearest)) continue;
+    const double r = 1 / p[2];
+    const double u = p[0] * r, v = p[1] * r;
+    if (!(u >= -0.5 && v >= -0.5 && u < w && v < h)) continue;
+    const float* __restrict pixel = image.ptr<float>(static_cast<int>(v + 0.5)) + static_cast<int>(u + 0.5) * channels;
+    float* __restrict out = values + static_cast<std::ptrdiff_t>(x) * channels;
+    for (int c = 0; c < channels; ++c) out[c] = pooled<P>(out[c], pixel[c]);
+    ++seen[x];
+  }
+}
+
+// The voxels [lo, hi) of a row of n whose projections h0 + x·step (homogeneous) lie in front of a
+// view's camera and inside its image: five linear bounds a + b·x > 0 in x, whose b the view fixes
+// (its step along every row) and whose a the row does. So the run is found without projecting the
+// voxels outside it, and with no division per row.
+class VisibleRun {
+ public:
+  VisibleRun(const cv::Vec3d& step, cv::Size size, int n)
+      : w_(size.width - 0.5),
+        h_(size.height - 0.5),
+        n_(n),
+        b_{step[2], step[0] + 0.5 * step[2], w_ * step[2] - step[0], step[1] + 0.5 * step[2], h_ * step[2] - step[1]} {
+    for (int i = 0; i < 5; ++i) inverse_[i] = b_[i] == 0 ? 0 : 1 / b_[i];
+  }
+
+  [[nodiscard]] std::pair<int, int> operator()(const cv::Vec3d& h0) const {
+    const double a[5] = {h0[2] - kNearest,     // in front
+                         h0[0] + 0.5 * h0[2],  // u > −0.5
+                         w_ * h0[2] - h0[0],   // u < w − 0.5
+                         h0[1] + 0.5 * h0[2],  // v > −0.5
+                         h_ * h0[2] - h0[1]};  // v < h − 0.5
+    double lo = 0, hi = n_;
+    for (int i = 0; i < 5; ++i) {
+      if (b_[i] > 0) {
+        lo = std::max(lo, -a[i] * inverse_[i]);
+      } else if (b_[i] < 0) {
+        hi = std::min(hi, -a[i] * inverse_[i]);
+      } else if (!(a[i] > 0)) {
+        return {0, 0};
+      }
     }
-  };
-  const double w = size.width - 0.5, h = size.height - 0.5;
-  keep(h0[2] - kNearest, step[2]);                     // in front
-  keep(h0[0] + 0.5 * h0[2], step[0] + 0.5 * step[2]);  // u > −0.5
-  keep(w * h0[2] - h0[0], w * step[2] - step[0]);      // u < w − 0.5
-  keep(h0[1] + 0.5 * h0[2], step[1] + 0.5 * step[2]);  // v > −0.5
-  keep(h * h0[2] - h0[1], h * step[2] - step[1]);      // v < h − 0.5
-  if (!(hi > lo)) return {0, 0};
-  // One voxel of slack either way: the sampler checks the ends exactly.
-  return {std::max(0, static_cast<int>(std::floor(lo)) - 1), std::min(n, static_cast<int>(std::ceil(hi)) + 1)};
+    if (!(hi > lo)) return {0, 0};
+    // One voxel of slack either way: the row loops check the ends exactly.
+    return {std::max(0, static_cast<int>(std::floor(lo)) - 1), std::min(n_, static_cast<int>(std::ceil(hi)) + 1)};
+  }
+
+ private:
+  double w_, h_;
+  int n_;
+  double b_[5], inverse_[5];
+};
+
+// A row's pooling finished: means divided by their views, unseen voxels 0 (branch-free, one
+// channel a loop of its own, so that the compiler vectorises them).
+void finish_row(float* values, const std::uint16_t* seen, int n, int channels, bool mean) {
+  if (channels == 1) {
+    if (mean) {
+      for (int x = 0; x < n; ++x) values[x] = seen[x] == 0 ? 0.0f : values[x] / static_cast<float>(seen[x]);
+    } else {
+      for (int x = 0; x < n; ++x) values[x] = seen[x] == 0 ? 0.0f : values[x];
+    }
+    return;
+  }
+  for (int x = 0; x < n; ++x) {
+    float* out = values + static_cast<std::ptrdiff_t>(x) * channels;
+    if (seen[x] == 0) {
+      std::fill(out, out + channels, 0.0f);
+    } else if (mean) {
+      for (int c = 0; c < channels; ++c) out[c] /= static_cast<float>(seen[x]);
+    }
+  }
 }
 
 }  // namespace
@@ -140,7 +195,12 @@ VoxelGrid back_project(const GridSpec& spec, const std::vector<FeatureView>& vie
   g.values.assign(g.count() * static_cast<std::size_t>(channels), start);
   g.seen.assign(g.count(), 0);
   std::vector<cv::Matx34d> P;
-  for (const FeatureView& v : views) P.push_back(v.camera.projection());
+  std::vector<VisibleRun> runs;
+  for (const FeatureView& v : views) {
+    P.push_back(v.camera.projection());
+    const cv::Matx34d& p = P.back();
+    runs.emplace_back(cv::Vec3d(p(0, 0), p(1, 0), p(2, 0)) * spec.voxel, v.feature.size(), spec.size[0]);
+  }
   const int nx = spec.size[0], ny = spec.size[1];
   tbb::parallel_for(tbb::blocked_range<int>(0, spec.size[2]), [&](const tbb::blocked_range<int>& slices) {
     std::vector<float> sample(static_cast<std::size_t>(channels));
@@ -149,12 +209,12 @@ VoxelGrid back_project(const GridSpec& spec, const std::vector<FeatureView>& vie
         const cv::Vec3d row = g.centre(0, y, z);
         for (std::size_t k = 0; k < views.size(); ++k) {
           const cv::Matx34d& p = P[k];
-          const Sampler sample_at{views[k].feature, channels, sampling};
+          const BilinearSampler sample_at{views[k].feature, channels};
           // Along the row, the homogeneous projection moves by a constant step (the first column, per voxel).
           const cv::Vec3d h0 = p * cv::Vec4d(row[0], row[1], row[2], 1);
           const cv::Vec3d step(p(0, 0) * spec.voxel, p(1, 0) * spec.voxel, p(2, 0) * spec.voxel);
           const std::size_t first = g.index(0, y, z);
-          const auto [lo, hi] = visible_run(h0, step, nx, views[k].feature.size());
+          const auto [lo, hi] = runs[k](h0);
           float* row_values = &g.values[first * static_cast<std::size_t>(channels)];
           std::uint16_t* row_seen = &g.seen[first];
           if (channels == 1 && sampling == Sampling::nearest) {
@@ -164,6 +224,17 @@ VoxelGrid back_project(const GridSpec& spec, const std::vector<FeatureView>& vie
                 {static_cast<float>(step[0]), static_cast<float>(step[1]), static_cast<float>(step[2])}};
             pool_row(rp, lo, hi, {f.ptr<float>(), static_cast<std::ptrdiff_t>(f.step1()), f.cols, f.rows}, pooling,
                      row_values, row_seen);
+            continue;
+          }
+          if (sampling == Sampling::nearest) {
+            const cv::Mat& f = views[k].feature;
+            if (pooling == Pooling::max) {
+              pool_row_channels<Pooling::max>(h0, step, lo, hi, f, channels, row_values, row_seen);
+            } else if (pooling == Pooling::min) {
+              pool_row_channels<Pooling::min>(h0, step, lo, hi, f, channels, row_values, row_seen);
+            } else {
+              pool_row_channels<Pooling::mean>(h0, step, lo, hi, f, channels, row_values, row_seen);
+            }
             continue;
           }
           for (int x = lo; x < hi; ++x) {
@@ -176,18 +247,8 @@ VoxelGrid back_project(const GridSpec& spec, const std::vector<FeatureView>& vie
             ++row_seen[x];
           }
         }
-        // Finish the row: means divided, unseen voxels 0.
-        for (int x = 0; x < nx; ++x) {
-          const std::size_t i = g.index(x, y, z);
-          float* out = &g.values[i * static_cast<std::size_t>(channels)];
-          for (int c = 0; c < channels; ++c) {
-            if (g.seen[i] == 0) {
-              out[c] = 0;
-            } else if (pooling == Pooling::mean) {
-              out[c] /= static_cast<float>(g.seen[i]);
-            }
-          }
-        }
+        finish_row(g.values.data() + g.index(0, y, z) * static_cast<std::size_t>(channels), &g.seen[g.index(0, y, z)],
+                   nx, channels, pooling == Pooling::mean);
       }
     }
   });

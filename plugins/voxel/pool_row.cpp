@@ -8,7 +8,7 @@
 namespace vp::voxel {
 
 namespace {
-std::atomic<bool> avx2_allowed{true};
+std::atomic<RowKernel> kernel_limit{RowKernel::avx512};
 }
 
 void pool_row_portable(const RowProjection& p, int lo, int hi, const RowImage& image, Pooling pooling, float* values,
@@ -30,15 +30,36 @@ void pool_row_portable(const RowProjection& p, int lo, int hi, const RowImage& i
   }
 }
 
-bool allow_avx2_back_projection(bool allowed) { return avx2_allowed.exchange(allowed); }
+const char* row_kernel_name(RowKernel kernel) {
+  return kernel == RowKernel::avx512 ? "AVX-512" : kernel == RowKernel::avx2 ? "AVX2" : "portable";
+}
+
+RowKernel widest_row_kernel() {
+#if defined(VP_VOXEL_X86_KERNELS)
+  static const RowKernel widest =
+      __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") && __builtin_cpu_supports("avx512vl")
+          ? RowKernel::avx512
+      : __builtin_cpu_supports("avx2") ? RowKernel::avx2
+                                       : RowKernel::portable;
+  return widest;
+#else
+  return RowKernel::portable;
+#endif
+}
+
+RowKernel limit_row_kernel(RowKernel limit) { return kernel_limit.exchange(limit); }
 
 void pool_row(const RowProjection& p, int lo, int hi, const RowImage& image, Pooling pooling, float* values,
               std::uint16_t* seen) {
 #if defined(VP_VOXEL_X86_KERNELS)
-  static const bool avx2 = __builtin_cpu_supports("avx2");
-  // The gather's offsets are 32-bit: an image of 2³¹ floats or more takes the portable loop.
+  // The gathers' offsets are 32-bit: an image of 2³¹ floats or more takes the portable loop.
   const bool small = static_cast<double>(image.height) * static_cast<double>(image.stride) < 2147483647.0;
-  if (avx2 && small && avx2_allowed.load(std::memory_order_relaxed)) {
+  const RowKernel kernel = std::min(widest_row_kernel(), kernel_limit.load(std::memory_order_relaxed));
+  if (small && kernel == RowKernel::avx512) {
+    pool_row_avx512(p, lo, hi, image, pooling, values, seen);
+    return;
+  }
+  if (small && kernel == RowKernel::avx2) {
     pool_row_avx2(p, lo, hi, image, pooling, values, seen);
     return;
   }

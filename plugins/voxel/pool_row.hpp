@@ -2,8 +2,8 @@
 // The hot loop of back-projection: one view's single-channel feature, sampled at the nearest pixel,
 // pooled into one row of voxels. Along a row the homogeneous projection is a + x·b; a voxel is seen
 // when it lies in front of the camera (z > near) and projects inside the image. The portable loop
-// and the AVX2 one (8 voxels at a time, the pixels gathered) compute every voxel the same way in
-// single precision, so they agree to the bit.
+// and the vector ones (AVX2: 8 voxels at a time, AVX-512: 16, the pixels gathered) compute every
+// voxel the same way in single precision, so they agree to the bit.
 #include <cstddef>
 #include <cstdint>
 
@@ -26,11 +26,20 @@ void pool_row_portable(const RowProjection& p, int lo, int hi, const RowImage& i
 #if defined(VP_VOXEL_X86_KERNELS)
 void pool_row_avx2(const RowProjection& p, int lo, int hi, const RowImage& image, Pooling pooling, float* values,
                    std::uint16_t* seen);
+void pool_row_avx512(const RowProjection& p, int lo, int hi, const RowImage& image, Pooling pooling, float* values,
+                     std::uint16_t* seen);
 #endif
 
-// The kernel back_project uses: AVX2 where the CPU has it and it is allowed (by default it is).
-// Returns the previous setting; tests and benchmarks turn it off to run the portable loop.
-bool allow_avx2_back_projection(bool allowed);
+// The row loops, narrowest first.
+enum class RowKernel { portable, avx2, avx512 };
+const char* row_kernel_name(RowKernel kernel);
+
+// The widest loop this build and this CPU have.
+RowKernel widest_row_kernel();
+
+// pool_row takes the widest loop the CPU has, at most `limit` (by default no limit: tests and
+// benchmarks lower it to compare the loops). Returns the previous limit.
+RowKernel limit_row_kernel(RowKernel limit);
 void pool_row(const RowProjection& p, int lo, int hi, const RowImage& image, Pooling pooling, float* values,
               std::uint16_t* seen);
 

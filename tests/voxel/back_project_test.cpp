@@ -112,9 +112,11 @@ TEST(BackProject, SamplesAtTheProjectionOfEachVoxel) {
       }
 }
 
-// The AVX2 row loop against the portable one on random features from a ring of cameras (some of
-// which see only part of the grid, one from inside it), for every pooling: the same bits.
-TEST(BackProject, TheAvx2LoopAgreesWithThePortableOne) {
+// The vector row loops (AVX2, AVX-512, as far as this CPU has them) against the portable one on
+// random features from a ring of cameras (some of which see only part of the grid, one from inside
+// it), for every pooling: the same bits.
+TEST(BackProject, TheVectorLoopsAgreeWithThePortableOne) {
+  if (widest_row_kernel() == RowKernel::portable) GTEST_SKIP() << "this build or CPU has no vector row loop";
   std::vector<Camera> cams = ring(7, 2.2, 0.6, kSize, kFocal);
   cams.push_back(test::looking_at("inside", {0.05, 0.1, 0}, {1, 0, 0.2}, kSize, kFocal));
   cv::RNG rng(5);
@@ -129,22 +131,27 @@ TEST(BackProject, TheAvx2LoopAgreesWithThePortableOne) {
     }
     views.push_back({c, f});
   }
-  const GridSpec spec = grid_over({{-0.7, -0.6, -0.5}, {0.7, 0.6, 0.5}}, 45);  // rows not a multiple of 8
+  const GridSpec spec = grid_over({{-0.7, -0.6, -0.5}, {0.7, 0.6, 0.5}}, 45);  // rows not a multiple of 8 or 16
+  const RowKernel was = limit_row_kernel(RowKernel::portable);
   for (const Pooling pooling : {Pooling::max, Pooling::mean, Pooling::min}) {
-    const VoxelGrid fast = back_project(spec, views, pooling);
-    const bool was = allow_avx2_back_projection(false);
+    limit_row_kernel(RowKernel::portable);
     const VoxelGrid portable = back_project(spec, views, pooling);
-    allow_avx2_back_projection(was);
-    ASSERT_EQ(fast.values.size(), portable.values.size());
-    EXPECT_EQ(fast.seen, portable.seen);
-    std::size_t differ = 0, partly_seen = 0;
-    for (std::size_t i = 0; i < fast.values.size(); ++i) {
-      differ += std::memcmp(&fast.values[i], &portable.values[i], sizeof(float)) != 0 ? 1 : 0;  // bits, NaN too
-      partly_seen += portable.seen[i] > 0 && portable.seen[i] < cams.size() ? 1 : 0;
+    for (const RowKernel kernel : {RowKernel::avx2, RowKernel::avx512}) {
+      if (kernel > widest_row_kernel()) continue;
+      limit_row_kernel(kernel);
+      const VoxelGrid fast = back_project(spec, views, pooling);
+      ASSERT_EQ(fast.values.size(), portable.values.size());
+      EXPECT_EQ(fast.seen, portable.seen) << row_kernel_name(kernel);
+      std::size_t differ = 0, partly_seen = 0;
+      for (std::size_t i = 0; i < fast.values.size(); ++i) {
+        differ += std::memcmp(&fast.values[i], &portable.values[i], sizeof(float)) != 0 ? 1 : 0;  // bits, NaN too
+        partly_seen += portable.seen[i] > 0 && portable.seen[i] < cams.size() ? 1 : 0;
+      }
+      EXPECT_EQ(differ, 0U) << row_kernel_name(kernel);
+      EXPECT_GT(partly_seen, 1000U) << "the rig must leave voxels some views do not see";
     }
-    EXPECT_EQ(differ, 0U);
-    EXPECT_GT(partly_seen, 1000U) << "the rig must leave voxels some views do not see";
   }
+  limit_row_kernel(was);
 }
 
 std::string slurp_text(const std::filesystem::path& file) {
