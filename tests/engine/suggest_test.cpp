@@ -20,5 +20,16 @@ TEST(Suggest, StaysQuietForUnrelatedNames) {
   EXPECT_EQ(closest_match("anything", {}), "");
 }
 
+// Against one long list: a name asked again gets its answer again, and past the budget of distinct
+// names no more are worked out (their errors stand without a hint).
+TEST(Suggest, SuggestionsAnswerRepeatsAndStopAtTheirBudget) {
+  Suggestions ids({"source", "edges", "contour"}, 2);
+  EXPECT_EQ(ids.did_you_mean("sorce"), "; did you mean 'source'?");
+  EXPECT_EQ(ids.did_you_mean("edgs"), "; did you mean 'edges'?");
+  EXPECT_EQ(ids.did_you_mean("sorce"), "; did you mean 'source'?");
+  EXPECT_EQ(ids.did_you_mean("contur"), "");
+  EXPECT_EQ(ids.did_you_mean("edgs"), "; did you mean 'edges'?");
+}
+
 }  // namespace
 }  // namespace vp::engine

@@ -48,4 +48,10 @@ std::string did_you_mean(std::string_view name, const std::vector<std::string>& 
   return best.empty() ? std::string() : "; did you mean '" + best + "'?";
 }
 
+const std::string& Suggestions::did_you_mean(const std::string& name) {
+  if (auto it = answered_.find(name); it != answered_.end()) return it->second;
+  if (answered_.size() >= budget_) return none_;
+  return answered_.emplace(name, engine::did_you_mean(name, candidates_)).first->second;
+}
+
 }  // namespace vp::engine

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <map>
 #include <set>
+#include <unordered_map>
 
 #include "pipeline/graph.hpp"
 #include "pipeline/param_values.hpp"
@@ -56,6 +57,10 @@ class Validator {
     map_of_.assign(specs_.size(), -1);
 
     check_ids();
+    for (std::size_t i = 0; i < specs_.size(); ++i) node_index_.emplace(specs_[i]->id, i);  // the first of an id
+    for (std::size_t m = 0; m < doc_.maps.size(); ++m) {
+      if (!doc_.maps[m].id.empty()) map_index_.emplace(doc_.maps[m].id, static_cast<int>(m));
+    }
     for (std::size_t i = 0; i < specs_.size(); ++i) map_of_[i] = find_map(specs_[i]->map);
     for (std::size_t i = 0; i < specs_.size(); ++i) resolve(i);
     for (std::size_t i = 0; i < specs_.size(); ++i) assign_outputs(i);
@@ -218,16 +223,25 @@ class Validator {
   }
 
   std::size_t find_node(const std::string& id) const {
-    for (std::size_t j = 0; j < specs_.size(); ++j) {
-      if (specs_[j]->id == id) return j;
-    }
-    return specs_.size();
+    auto it = node_index_.find(id);
+    return it != node_index_.end() ? it->second : specs_.size();
   }
   int find_map(const std::string& id) const {
-    for (std::size_t m = 0; m < doc_.maps.size(); ++m) {
-      if (!id.empty() && doc_.maps[m].id == id) return static_cast<int>(m);
+    auto it = map_index_.find(id);
+    return it != map_index_.end() ? it->second : -1;
+  }
+
+  // What an unknown producer's name may have meant: the ids of the stages and maps, listed once.
+  Suggestions& producer_suggestions() {
+    if (!producer_suggestions_) {
+      std::vector<std::string> ids;
+      for (const NodeSpec* o : specs_) {
+        if (o->kind != NodeKind::sink) ids.push_back(o->id);
+      }
+      for (const MapSpec& m : doc_.maps) ids.push_back(m.id);
+      producer_suggestions_.emplace(std::move(ids));
     }
-    return -1;
+    return *producer_suggestions_;
   }
 
   // The node and output port a wire names, or nullopt after reporting why there is none.
@@ -238,14 +252,9 @@ class Validator {
   std::optional<Producer> producer_of(const Wire& w, const std::string& what, const std::string& label) {
     std::size_t j = find_node(w.from_node);
     if (j == specs_.size()) {
-      std::vector<std::string> ids;
-      for (const NodeSpec* o : specs_) {
-        if (o->kind != NodeKind::sink) ids.push_back(o->id);
-      }
-      for (const MapSpec& m : doc_.maps) ids.push_back(m.id);
       diag_.error(w.value_at, label,
                   what + ": unknown stage '" + w.from_node + "' in '" + w.from_node + "." + w.from_port + "'" +
-                      did_you_mean(w.from_node, ids));
+                      producer_suggestions().did_you_mean(w.from_node));
       return std::nullopt;
     }
     if (specs_[j]->kind == NodeKind::sink) {
@@ -403,13 +412,16 @@ class Validator {
     for (std::size_t m = 0; m < maps_.size(); ++m) members.push_back(specs_.size() + m);
     GraphOrder top = topological_order(members, unit_edges_);
     for (const std::vector<std::size_t>& cycle : top.cycles) report_cycle(cycle);
+    // Each map's stages and the edges between them, sorted out in one pass.
+    std::vector<std::vector<std::size_t>> inner(maps_.size());
+    std::vector<std::vector<Edge>> edges(maps_.size());
+    for (std::size_t i = 0; i < specs_.size(); ++i) {
+      if (map_of_[i] >= 0) inner[static_cast<std::size_t>(map_of_[i])].push_back(i);
+    }
+    for (const Edge& e : inner_edges_) edges[static_cast<std::size_t>(map_of_[e.from])].push_back(e);
     inner_order_.resize(maps_.size());
     for (std::size_t m = 0; m < maps_.size(); ++m) {
-      std::vector<std::size_t> inner;
-      for (std::size_t i = 0; i < specs_.size(); ++i) {
-        if (map_of_[i] == static_cast<int>(m)) inner.push_back(i);
-      }
-      GraphOrder order = topological_order(inner, inner_edges_);
+      GraphOrder order = topological_order(inner[m], edges[m]);
       for (const std::vector<std::size_t>& cycle : order.cycles) report_cycle(cycle);
       inner_order_[m] = order.order;
     }
@@ -542,6 +554,9 @@ class Validator {
   std::map<std::size_t, std::size_t> over_node_;  // map -> the node whose views it runs over
   std::vector<Edge> unit_edges_, inner_edges_;
   std::vector<std::vector<std::size_t>> inner_order_;
+  std::unordered_map<std::string, std::size_t> node_index_;
+  std::unordered_map<std::string, int> map_index_;
+  std::optional<Suggestions> producer_suggestions_;
 };
 
 }  // namespace
