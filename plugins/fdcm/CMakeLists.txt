@@ -1,6 +1,6 @@
 # The matcher's kernels (field, search, template files) are a library of their own so that tests
 # and benchmarks call them directly.
-add_library(vp_fdcm_core STATIC channels.cpp field.cpp page_buffer.cpp match.cpp row_sums.cpp row_sums_base.cpp
+add_library(vp_fdcm_core STATIC channels.cpp field.cpp page_buffer.cpp match.cpp suppression.cpp row_sums.cpp row_sums_base.cpp
   template_files.cpp)
 # The row kernel built again for each x86 instruction set it has a width for, and the x-major
 # prefix sums for AVX2; row_sums.cpp and field.cpp pick one at run time. VP_PORTABLE builds the

@@ -1,6 +1,7 @@
 #include "match.hpp"
 
 #include "row_sums.hpp"
+#include "suppression.hpp"
 
 #include <oneapi/tbb/enumerable_thread_specific.h>
 #include <oneapi/tbb/parallel_for.h>
@@ -103,11 +104,15 @@ double size_term(const TemplateVariant& v, double sigma, const SearchSettings& s
   return s.object_size_weight * (1.0 - apparent_pixels(v, sigma) / std::max(max_apparent, 1.0));
 }
 
+// Where a candidate lies in the query, in its pixels.
+cv::Rect box_of(const Candidate& c, const TemplateVariant& v, double sigma) {
+  return {static_cast<int>(std::lround(c.x / sigma)), static_cast<int>(std::lround(c.y / sigma)),
+          static_cast<int>(std::lround(v.box.width / sigma)), static_cast<int>(std::lround(v.box.height / sigma))};
+}
+
 Detection to_detection(const Candidate& c, const TemplateVariant& v, double sigma, const TemplateSet& templates) {
   Detection d;
-  d.box =
-      cv::Rect(static_cast<int>(std::lround(c.x / sigma)), static_cast<int>(std::lround(c.y / sigma)),
-               static_cast<int>(std::lround(v.box.width / sigma)), static_cast<int>(std::lround(v.box.height / sigma)));
+  d.box = box_of(c, v, sigma);
   d.cost = c.cost;
   d.template_index = v.template_index;
   d.template_name = templates.templates[static_cast<std::size_t>(v.template_index)].name;
@@ -120,19 +125,6 @@ Detection to_detection(const Candidate& c, const TemplateVariant& v, double sigm
   d.to_query(1, 2) += c.y;
   d.to_query *= 1.0 / sigma;
   return d;
-}
-
-// Greedy suppression over candidates sorted best first: keeps a candidate unless it overlaps a
-// kept one by nms_iou or more; stops at `keep`.
-std::vector<Detection> suppress(const std::vector<Detection>& sorted, double nms_iou, std::size_t keep) {
-  std::vector<Detection> kept;
-  for (const Detection& d : sorted) {
-    if (kept.size() >= keep) break;
-    const bool overlaps =
-        std::any_of(kept.begin(), kept.end(), [&](const Detection& k) { return iou(k.box, d.box) >= nms_iou; });
-    if (!overlaps) kept.push_back(d);
-  }
-  return kept;
 }
 
 }  // namespace
@@ -631,13 +623,19 @@ Detections search(const LazyField& native, const QueryEdges& edges, const Templa
       list.erase(std::find_if(list.begin(), list.end(), [&](const Candidate& c) { return c.cost > lowest; }),
                  list.end());
     }
-    std::vector<Detection> sorted;
-    sorted.reserve(list.size());
+    // Suppressed by their boxes; only the candidates kept become detections.
+    std::vector<cv::Rect> boxes;
+    boxes.reserve(list.size());
     for (const Candidate& c : list) {
-      sorted.push_back(to_detection(c, variants[static_cast<std::size_t>(c.variant)],
-                                    sigmas[static_cast<std::size_t>(c.scale)], templates));
+      boxes.push_back(
+          box_of(c, variants[static_cast<std::size_t>(c.variant)], sigmas[static_cast<std::size_t>(c.scale)]));
     }
-    std::vector<Detection> kept = suppress(sorted, s.nms_iou, keep);
+    std::vector<Detection> kept;
+    for (std::size_t i : suppress(boxes, s.nms_iou, keep)) {
+      const Candidate& c = list[i];
+      kept.push_back(to_detection(c, variants[static_cast<std::size_t>(c.variant)],
+                                  sigmas[static_cast<std::size_t>(c.scale)], templates));
+    }
     TemplateDetections own{static_cast<int>(t), templates.templates[t].name, {}};
     own.detections.assign(kept.begin(), kept.begin() + static_cast<std::ptrdiff_t>(std::min(
                                                            kept.size(), static_cast<std::size_t>(s.per_template_k))));
@@ -646,14 +644,13 @@ Detections search(const LazyField& native, const QueryEdges& edges, const Templa
   }
   std::stable_sort(pooled.begin(), pooled.end(),
                    [](const Detection& a, const Detection& b) { return a.cost < b.cost; });
-  out.detections = suppress(pooled, s.nms_iou, static_cast<std::size_t>(s.top_k));
+  std::vector<cv::Rect> boxes;
+  boxes.reserve(pooled.size());
+  for (const Detection& d : pooled) boxes.push_back(d.box);
+  for (std::size_t i : suppress(boxes, s.nms_iou, static_cast<std::size_t>(s.top_k))) {
+    out.detections.push_back(std::move(pooled[i]));
+  }
   return out;
-}
-
-double iou(const cv::Rect& a, const cv::Rect& b) {
-  const double inter = (a & b).area();
-  const double uni = static_cast<double>(a.area()) + b.area() - inter;
-  return uni > 0 ? inter / uni : 0.0;
 }
 
 }  // namespace vp::fdcm

@@ -125,6 +125,4 @@ Detections search(const DirectionalField& native, const QueryEdges& edges, const
                   const std::vector<TemplateVariant>& variants, const SearchSettings& s, SearchScratch& scratch,
                   SearchStats* stats = nullptr);
 
-double iou(const cv::Rect& a, const cv::Rect& b);
-
 }  // namespace vp::fdcm

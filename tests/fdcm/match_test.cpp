@@ -12,6 +12,7 @@
 #include <tuple>
 
 #include "match.hpp"
+#include "suppression.hpp"
 #include "row_sums.hpp"
 
 namespace vp::fdcm {
