@@ -16,6 +16,7 @@
 #include <regex>
 #include <set>
 #include <sstream>
+#include <unordered_map>
 
 #include "stages.hpp"
 
@@ -248,15 +249,26 @@ class ImageFolder final : public Source {
     return View{fs::path(relative).stem().string(), full.string()};
   }
 
-  // Keys are paths without extension; where two files differ only by extension they keep it.
+  // Keys are paths without extension; a file whose key another file's would equal keeps its
+  // extension (a.png and a.jpg; then a.png.png, whose stem is a.png, keeps its own too). Whole
+  // paths are unique, and each pass gives at least one more file its whole path, so this ends.
   std::vector<ItemSpec> one_per_file(const std::vector<std::string>& files) const {
-    std::map<std::string, int> uses;
-    for (const std::string& f : files) ++uses[stem_of(f)];
-    std::vector<ItemSpec> items;
-    for (const std::string& f : files) {
-      std::string key = uses[stem_of(f)] > 1 ? f : stem_of(f);
-      items.push_back(ItemSpec{key, {view_of(f)}});
+    std::vector<std::string> keys;
+    keys.reserve(files.size());
+    for (const std::string& f : files) keys.push_back(stem_of(f));
+    for (bool changed = true; changed;) {
+      changed = false;
+      std::unordered_map<std::string, int> uses;
+      for (const std::string& k : keys) ++uses[k];
+      for (std::size_t i = 0; i < files.size(); ++i) {
+        if (uses[keys[i]] > 1 && keys[i] != files[i]) {
+          keys[i] = files[i];
+          changed = true;
+        }
+      }
     }
+    std::vector<ItemSpec> items;
+    for (std::size_t i = 0; i < files.size(); ++i) items.push_back(ItemSpec{keys[i], {view_of(files[i])}});
     return items;
   }
 

@@ -4,6 +4,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <set>
+
 #include "support/cli.hpp"
 
 namespace vp::test {
@@ -249,6 +251,43 @@ TEST(Run, ViewsOfOneStemKeepTheirExtensions) {
   ASSERT_EQ(records.size(), 1u);
   EXPECT_EQ(records[0]["outputs"]["views"][0]["view"], "chair_cam0.jpg");
   EXPECT_EQ(records[0]["outputs"]["views"][1]["view"], "chair_cam0.png");
+}
+
+// a.png and a.jpg keep their extensions, and so then does a.png.png, whose stem is a.png: one
+// record each (the run was refused, "listed item 'a.png' twice").
+TEST(Run, FilesWhoseKeysWouldCollideEachGetTheirOwn) {
+  Scratch dir;
+  write_images(dir / "in", 1);
+  for (const char* name : {"a.png", "a.png.png", "b.png"}) fs::copy_file(dir / "in/img00.png", dir / "in" / name);
+  cv::imwrite((dir / "in/a.jpg").string(), cv::imread((dir / "in/img00.png").string()));
+  fs::remove(dir / "in/img00.png");
+  Result r = vpipe({"run", pipeline_path("threshold_stats.yaml"), "-i", (dir / "in").string(), "-o",
+                    (dir / "out").string(), "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::set<std::string> keys;
+  for (const nlohmann::json& record : read_jsonl(dir / "out/results.jsonl")) keys.insert(record["item"]);
+  EXPECT_EQ(keys, (std::set<std::string>{"a.jpg", "a.png", "a.png.png", "b"}));
+}
+
+// A file name that is not UTF-8 gets a key that is ("\xff" for the byte), the same in every run,
+// so --resume finds its record (it was written mangled, and the item ran again).
+TEST(Run, ANameThatIsNotUtf8HasAStableKeyThatResumeFinds) {
+  Scratch dir;
+  write_images(dir / "in", 1);
+  fs::rename(dir / "in/img00.png", dir / "in" / "caf\xe9\xff.png");
+  fs::copy_file(dir / "in" / "caf\xe9\xff.png", dir / "in" / "back\\slash.png");
+  std::vector<std::string> args{
+      "run", pipeline_path("threshold_stats.yaml"), "-i", (dir / "in").string(), "-o", (dir / "out").string()};
+  Result first = vpipe(args);
+  ASSERT_EQ(first.exit_code, 0) << first.err;
+  std::set<std::string> keys;
+  for (const nlohmann::json& record : read_jsonl(dir / "out/results.jsonl")) keys.insert(record["item"]);
+  EXPECT_EQ(keys, (std::set<std::string>{"back\\\\slash", "caf\\xe9\\xff"}));
+  EXPECT_TRUE(fs::exists(dir / "out/masks/caf\\xe9\\xff_mask.png"));
+  args.push_back("--resume");
+  Result again = vpipe(args);
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_THAT(again.err, HasSubstr("2 items: 0 ok, 0 failed, 2 already done"));
 }
 
 TEST(Run, TraceIsChromeTraceJsonWithEveryStage) {

@@ -19,6 +19,7 @@
 #include "run/item_state.hpp"
 #include "run/trace.hpp"
 #include "util/join.hpp"
+#include "util/printable.hpp"
 
 namespace vp::engine {
 
@@ -183,7 +184,9 @@ class Runner {
       throw Error("source '" + src.label() + "': " + e.what());
     }
     std::unordered_set<std::string> keys;
-    for (const ItemSpec& item : items_) {
+    for (ItemSpec& item : items_) {
+      item.key = printable_name(item.key);
+      for (View& v : item.views) v.name = printable_name(v.name);
       if (!keys.insert(item.key).second) {
         throw Error("source '" + src.label() + "' listed item '" + item.key + "' twice");
       }
