@@ -11,6 +11,7 @@ add_library(vpipe SHARED
   src/sdk/log.cpp
   src/sdk/params.cpp
   src/sdk/recycling_pool.cpp
+  src/sdk/run_record.cpp
   src/sdk/stage.cpp)
 add_library(vpipe::vpipe ALIAS vpipe)
 set_target_properties(vpipe PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 2 EXPORT_NAME vpipe
@@ -46,6 +47,7 @@ add_library(vpipe_engine STATIC
   src/run/instance_pool.cpp
   src/run/item_state.cpp
   src/run/progress.cpp
+  src/run/run_identity.cpp
   src/run/runner.cpp
   src/run/taps.cpp
   src/run/trace.cpp)

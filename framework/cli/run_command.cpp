@@ -12,6 +12,7 @@
 #include <vp/stage.hpp>
 
 #include "commands.hpp"
+#include "run/run_identity.hpp"
 #include "run/runner.hpp"
 
 namespace vp::cli {
@@ -156,6 +157,7 @@ int run_command(const RunArgs& args) {
   config.progress = engine::progress_mode_for_stderr(args.quiet);
   config.stop = &g_stop;
   config.in_flight = &g_in_flight;
+  config.identity = engine::run_identity(*plan, *loaded.registry);
   install_stop_handlers();
 
   engine::RunSummary s;

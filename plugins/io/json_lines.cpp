@@ -8,13 +8,15 @@
 //   {"item": "img01", "status": "ok", "views": [...], "outputs": {"stats": {...}}, "timings_ms": {...}}
 //   {"item": "img02", "status": "error", "views": [...], "error": {"stage": "...", "message": "..."}, ...}
 // The file is written as <path>.partial, one flushed line per item, and renamed to <path> only when
-// the run completes; --resume keeps the "ok" records of an earlier run and reruns the others.
+// the run completes; --resume keeps the "ok" records of an earlier run and reruns the others, if
+// <path>.run says that run had the same pipeline, parameters and plugin versions.
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <vp/run_record.hpp>
 
 #include "stages.hpp"
 
@@ -53,8 +55,11 @@ class JsonLines final : public Sink {
       load(path_);
       load(resume_file_);
       std::error_code ec;
-      if (fs::exists(partial, ec)) {
-        load(partial);
+      const bool interrupted = fs::exists(partial, ec);
+      if (interrupted) load(partial);
+      // Refused before anything is moved: the earlier run's files stay as they were.
+      keep_run_identity(path_, options, !records_.empty());
+      if (interrupted) {
         write_records(resume_file_);
         fs::remove(partial, ec);
       }
@@ -66,6 +71,7 @@ class JsonLines final : public Sink {
       }
       // Records kept for an earlier resume belong to that series of runs, not to this fresh one.
       fs::remove(resume_file_, ec);
+      keep_run_identity(path_, options, false);
     }
     out_.emplace(path_);
   }

@@ -91,7 +91,7 @@ TEST(Cli, ValidateOfAMissingFileNamesIt) {
 TEST(Cli, PluginsListsLoadedAndRejectedWithVersionsAndFiles) {
   Result r = vpipe({"plugins"}, "VP_PLUGIN_PATH=" + quote(VP_TEST_BAD_PLUGINS));
   EXPECT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_THAT(r.out, HasSubstr("io 0.1.0  (ABI 2.0)"));
+  EXPECT_THAT(r.out, HasSubstr("io 0.1.0  (ABI 2.1)"));
   EXPECT_THAT(r.out, HasSubstr("stages:  image.CutOut, image.GaussianBlur"));
   EXPECT_THAT(
       r.out,
@@ -99,7 +99,7 @@ TEST(Cli, PluginsListsLoadedAndRejectedWithVersionsAndFiles) {
                 "io.JsonLines\n"))
       << "sources and sinks are not listed as stages";
   EXPECT_THAT(r.out, HasSubstr("REJECTED " + std::string(VP_TEST_BAD_PLUGINS) +
-                               "/vp_bad_abi_major.so: incompatible: plugin ABI 999.0, vpipe ABI 2.0"));
+                               "/vp_bad_abi_major.so: incompatible: plugin ABI 999.1, vpipe ABI 2.1"));
   EXPECT_THAT(r.out, HasSubstr("vp_bad_throws.so: registration threw: cannot find my model file"));
 }
 

@@ -43,9 +43,7 @@ TEST(Resume, AfterACrashOnlyTheMissingItemsRun) {
   std::vector<std::string> args{"run",    (dir / "p.yaml").string(), "-o", (dir / "out").string(), "--jobs", "1",
                                 "--quiet"};
 
-  std::vector<std::string> crash = args;
-  crash.insert(crash.end(), {"--set", "crash_at=item004"});
-  Result first = vpipe(crash, with_test_plugins());
+  Result first = vpipe(args, with_test_plugins() + " VP_TEST_CRASH_AT=item004");
   ASSERT_EQ(first.exit_code, 99) << "the process died mid-run: " << first.err;
   EXPECT_FALSE(fs::exists(dir / "out/results.jsonl")) << "nothing that looks complete";
   std::vector<nlohmann::json> kept = read_jsonl(dir / "out/results.jsonl.partial");
@@ -88,7 +86,8 @@ TEST(Resume, InterruptKeepsPartialResultsAndExits130) {
   EXPECT_LT(kept, 10u);
 
   Result resumed =
-      vpipe({"run", (dir / "p.yaml").string(), "-o", (dir / "out").string(), "--resume"}, with_test_plugins());
+      vpipe({"run", (dir / "p.yaml").string(), "-o", (dir / "out").string(), "--set", "jitter=400000", "--resume"},
+            with_test_plugins());
   ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
   EXPECT_THAT(resumed.err, HasSubstr("resuming: " + std::to_string(kept) + " of 10 items are already done"));
   EXPECT_EQ(read_jsonl(dir / "out/results.jsonl").size(), 10u);
@@ -119,16 +118,16 @@ TEST(Resume, RepeatedCrashesLoseNothing) {
   write_pipeline(dir, "  - {id: last, type: test.Crash, in: {value: record.value}, params: {at: \"${crash_at}\"}}\n");
   std::vector<std::string> args{"run",    (dir / "p.yaml").string(), "-o", (dir / "out").string(), "--jobs", "1",
                                 "--quiet"};
-  auto with = [&](std::vector<std::string> extra) {
+  auto with = [&](std::vector<std::string> extra, const std::string& crash_at) {
     std::vector<std::string> a = args;
     a.insert(a.end(), extra.begin(), extra.end());
-    return vpipe(a, with_test_plugins());
+    return vpipe(a, with_test_plugins() + (crash_at.empty() ? "" : " VP_TEST_CRASH_AT=" + crash_at));
   };
-  ASSERT_EQ(with({"--set", "crash_at=item003"}).exit_code, 99);
-  ASSERT_EQ(with({"--resume", "--set", "crash_at=item007"}).exit_code, 99);
+  ASSERT_EQ(with({}, "item003").exit_code, 99);
+  ASSERT_EQ(with({"--resume"}, "item007").exit_code, 99);
   EXPECT_TRUE(fs::exists(dir / "out/results.jsonl.resume"))
       << "the first run's records are kept while the second is partial";
-  ASSERT_EQ(with({"--resume"}).exit_code, 0);
+  ASSERT_EQ(with({"--resume"}, "").exit_code, 0);
   std::vector<nlohmann::json> all = read_jsonl(dir / "out/results.jsonl");
   ASSERT_EQ(all.size(), 10u);
   for (int i = 0; i < 10; ++i) EXPECT_EQ(all[i]["item"], item(i));
@@ -150,8 +149,8 @@ TEST(Resume, AFreshRunForgetsRecordsKeptForAnEarlierResume) {
   std::vector<std::string> args{"run", (dir / "p.yaml").string(), "-o", (dir / "out").string(), "--quiet", "--jobs",
                                 "1"};
   std::vector<std::string> fresh = args;
-  fresh.insert(fresh.end(), {"--fail-fast", "--set", "fail_on=item002"});
-  ASSERT_EQ(vpipe(fresh, with_test_plugins()).exit_code, 1);
+  fresh.push_back("--fail-fast");
+  ASSERT_EQ(vpipe(fresh, with_test_plugins() + " VP_TEST_FAIL_ON=item002").exit_code, 1);
   args.push_back("--resume");
   ASSERT_EQ(vpipe(args, with_test_plugins()).exit_code, 0);
   std::string results = slurp(dir / "out/results.jsonl");
@@ -179,9 +178,7 @@ TEST(Resume, FailedItemsRunAgain) {
   Scratch dir;
   write_pipeline(dir, "  - {id: last, type: test.Fail, in: {value: record.value}, params: {on: \"${fail_on}\"}}\n");
   std::vector<std::string> args{"run", (dir / "p.yaml").string(), "-o", (dir / "out").string(), "--quiet"};
-  std::vector<std::string> failing = args;
-  failing.insert(failing.end(), {"--set", "fail_on=item006"});
-  ASSERT_EQ(vpipe(failing, with_test_plugins()).exit_code, 1);
+  ASSERT_EQ(vpipe(args, with_test_plugins() + " VP_TEST_FAIL_ON=item006").exit_code, 1);
   EXPECT_EQ(read_jsonl(dir / "out/results.jsonl")[6]["status"], "error");
   fs::remove(dir / "out/processed.txt");
 
@@ -191,6 +188,38 @@ TEST(Resume, FailedItemsRunAgain) {
   std::vector<nlohmann::json> all = read_jsonl(dir / "out/results.jsonl");
   ASSERT_EQ(all.size(), 10u);
   EXPECT_EQ(all[6]["status"], "ok");
+}
+
+// Results are added to only by the run that made them: another parameter value, or another
+// pipeline writing to the same file, is refused naming what differs, and the files stay as they
+// were (12 records of one pipeline and 1 of another were mixed).
+TEST(Resume, RefusesToAddToResultsOfAnotherRun) {
+  Scratch dir;
+  write_pipeline(dir, "  - {id: last, type: test.Add, in: {value: record.value}, params: {add: 1}}\n");
+  std::vector<std::string> args{"run", (dir / "p.yaml").string(), "-o", (dir / "out").string(), "--quiet"};
+  ASSERT_EQ(vpipe(args, with_test_plugins()).exit_code, 0);
+  const std::string before = slurp(dir / "out/results.jsonl");
+
+  std::vector<std::string> other = args;
+  other.insert(other.end(), {"--resume", "--set", "last.add=5"});
+  Result changed = vpipe(other, with_test_plugins());
+  EXPECT_EQ(changed.exit_code, 2);
+  EXPECT_THAT(changed.err, HasSubstr("--resume: the results in '" + (dir / "out/results.jsonl").string() +
+                                     "' come from another run (`last.add` was 1, is 5)"));
+  EXPECT_EQ(slurp(dir / "out/results.jsonl"), before);
+
+  write_pipeline(dir, "  - {id: last, type: test.Fail, in: {value: record.value}}\n");
+  Result another = vpipe({"run", (dir / "p.yaml").string(), "-o", (dir / "out").string(), "--quiet", "--resume"},
+                         with_test_plugins());
+  EXPECT_EQ(another.exit_code, 2);
+  EXPECT_THAT(another.err, HasSubstr("`last` was test.Add, is test.Fail"));
+  EXPECT_EQ(slurp(dir / "out/results.jsonl"), before);
+
+  write_pipeline(dir, "  - {id: last, type: test.Add, in: {value: record.value}, params: {add: 1}}\n");
+  args.push_back("--resume");
+  Result same = vpipe(args, with_test_plugins());
+  EXPECT_EQ(same.exit_code, 0) << same.err;
+  EXPECT_EQ(slurp(dir / "out/results.jsonl"), before);
 }
 
 }  // namespace

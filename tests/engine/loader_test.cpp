@@ -33,14 +33,14 @@ TEST(Loader, RejectsAnotherAbiMajorNamingBothVersions) {
   Registry r;
   EXPECT_FALSE(load_plugin(r, kBad / "vp_bad_abi_major.so"));
   EXPECT_EQ(last_record(r).file, (kBad / "vp_bad_abi_major.so").string());
-  EXPECT_THAT(last_record(r).reason, HasSubstr("incompatible: plugin ABI 999.0, vpipe ABI 2.0 (major versions differ"));
+  EXPECT_THAT(last_record(r).reason, HasSubstr("incompatible: plugin ABI 999.1, vpipe ABI 2.1 (major versions differ"));
   EXPECT_EQ(r.find_node_type("bad.Dummy"), nullptr) << "nothing of a rejected plugin is registered";
 }
 
 TEST(Loader, RejectsANewerAbiMinor) {
   Registry r;
   EXPECT_FALSE(load_plugin(r, kBad / "vp_bad_abi_minor.so"));
-  EXPECT_THAT(last_record(r).reason, HasSubstr("plugin ABI 2.99 is newer than vpipe ABI 2.0"));
+  EXPECT_THAT(last_record(r).reason, HasSubstr("plugin ABI 2.99 is newer than vpipe ABI 2.1"));
 }
 
 // The ABI test: the engine lives in the vpipe executable and exports nothing, so a plugin that

@@ -330,12 +330,16 @@ class Fail final : public Stage {
     c.doc("Throws vp::Error for the item named `on`; passes v through otherwise.");
     c.input<Measurements>("value", "v");
     c.output<Measurements>("value", "v");
-    c.param("on", &Settings::on, "", "Key of the item to fail");
+    c.param("on", &Settings::on, "", "Key of the item to fail (VP_TEST_FAIL_ON, when set, instead)");
   }
   struct Settings {
     std::string on;
   };
-  void open(const Params& p) override { on_ = p.settings<Settings>().on; }
+  // From the environment, a failure that is no part of the pipeline: --resume sees the same run.
+  void open(const Params& p) override {
+    const char* env = std::getenv("VP_TEST_FAIL_ON");
+    on_ = env != nullptr ? env : p.settings<Settings>().on;
+  }
   void process(Context& ctx) override {
     if (ctx.item().key == on_) throw Error("test failure for " + on_);
     pass_value(ctx);
@@ -351,12 +355,16 @@ class Crash final : public Stage {
     c.doc("Ends the process at once (as a kill would) when it reaches the item named `at`.");
     c.input<Measurements>("value", "v");
     c.output<Measurements>("value", "v");
-    c.param("at", &Settings::at, "", "Key of the item to crash on; empty: never");
+    c.param("at", &Settings::at, "", "Key of the item to crash on; empty: never (VP_TEST_CRASH_AT, when set, instead)");
   }
   struct Settings {
     std::string at;
   };
-  void open(const Params& p) override { at_ = p.settings<Settings>().at; }
+  // From the environment, as a kill comes from outside the pipeline: --resume sees the same run.
+  void open(const Params& p) override {
+    const char* env = std::getenv("VP_TEST_CRASH_AT");
+    at_ = env != nullptr ? env : p.settings<Settings>().at;
+  }
   void process(Context& ctx) override {
     if (!at_.empty() && ctx.item().key == at_) std::_Exit(99);
     pass_value(ctx);

@@ -92,6 +92,9 @@ struct ItemReport {
 
 struct RunOptions {
   bool resume = false;  // keep what an earlier, interrupted run of the same output already holds
+  // The run's pipeline, parameters and plugin versions as `key<TAB>value` lines, for the sinks
+  // that keep per-item results to store with them (vp/run_record.hpp); empty if the host has none.
+  std::string identity;
 };
 
 class VP_API Sink {

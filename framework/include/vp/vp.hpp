@@ -4,5 +4,6 @@
 #include <vp/image_files.hpp>
 #include <vp/plugin.hpp>
 #include <vp/recycling_pool.hpp>
+#include <vp/run_record.hpp>
 #include <vp/types/image.hpp>
 #include <vp/types/measurements.hpp>

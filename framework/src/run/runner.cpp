@@ -271,7 +271,7 @@ class Runner {
   const PlanMap& map_of(const Step& step) const { return plan_.maps[static_cast<std::size_t>(step.map)]; }
 
   void open_sinks() {
-    RunOptions options{config_.resume};
+    RunOptions options{config_.resume, config_.identity};
     std::optional<std::set<std::string>> done;
     for (const PlanNode& n : plan_.sinks) {
       std::unique_ptr<Sink> sink = n.type->make_sink();

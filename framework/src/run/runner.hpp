@@ -23,6 +23,7 @@ struct RunConfig {
   ProgressMode progress = ProgressMode::none;
   const std::atomic<bool>* stop = nullptr;        // set (by a signal handler) to interrupt the run
   std::atomic<std::size_t>* in_flight = nullptr;  // kept at the items started and not yet finished
+  std::string identity;                           // RunOptions::identity for the sinks (run_identity)
 };
 
 struct RunSummary {
