@@ -290,6 +290,19 @@ TEST(Run, ANameThatIsNotUtf8HasAStableKeyThatResumeFinds) {
   EXPECT_THAT(again.err, HasSubstr("2 items: 0 ok, 0 failed, 2 already done"));
 }
 
+// The folders named another way (a trailing slash, a "./") are the same run to --resume.
+TEST(Run, AResumeNamingTheSameFoldersDifferentlyIsTheSameRun) {
+  Scratch dir;
+  write_images(dir / "in", 2);
+  Result first = vpipe({"run", pipeline_path("threshold_stats.yaml"), "-i", (dir / "in").string(), "-o",
+                        (dir / "out").string(), "--quiet"});
+  ASSERT_EQ(first.exit_code, 0) << first.err;
+  Result again = vpipe({"run", pipeline_path("threshold_stats.yaml"), "-i", (dir / "./in/").string(), "-o",
+                        (dir / "out/").string(), "--resume"});
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_THAT(again.err, HasSubstr("2 items: 0 ok, 0 failed, 2 already done"));
+}
+
 TEST(Run, TraceIsChromeTraceJsonWithEveryStage) {
   Scratch dir;
   write_images(dir / "in", 3);
