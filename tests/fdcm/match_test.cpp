@@ -12,8 +12,8 @@
 #include <tuple>
 
 #include "match.hpp"
-#include "suppression.hpp"
 #include "row_sums.hpp"
+#include "suppression.hpp"
 
 namespace vp::fdcm {
 namespace {

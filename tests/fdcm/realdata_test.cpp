@@ -15,10 +15,10 @@
 #include "fit_lines.hpp"
 #include "gray8.hpp"
 #include "match.hpp"
-#include "suppression.hpp"
 #include "support/edge_settings.hpp"
 #include "support/fdcm_demo.hpp"
 #include "support/real_data.hpp"
+#include "suppression.hpp"
 #include "template_files.hpp"
 
 namespace vp::test {
