@@ -72,6 +72,9 @@ class MatchStage final : public Stage {
     c.rule<Settings>("each series (scales, aspects, angles) runs from its first to its last", search_settings_problem);
   }
 
+  // More detections than anyone reads: the search kept nearly every placement.
+  static constexpr std::size_t kManyDetections = 10000;
+
   void open(const Params& p) override { s_ = p.settings<Settings>(); }
 
   void process(Context& ctx) override {
@@ -99,6 +102,12 @@ class MatchStage final : public Stage {
                          .add("best_cost", found.detections.empty() ? std::numeric_limits<double>::quiet_NaN()
                                                                     : found.detections.front().cost)
                          .add("search_ms", ms));
+    if (found.detections.size() >= kManyDetections) {
+      ctx.warn("fdcm.Match kept " + std::to_string(found.detections.size()) + " detections (top_k " +
+               std::to_string(s_.top_k) + ") of " + std::to_string(stats.candidates) +
+               " placements under the threshold: a result this large says the threshold lets nearly every placement "
+               "through; lower `threshold` or `top_k`");
+    }
     ctx.out("detections", std::move(found));
   }
 

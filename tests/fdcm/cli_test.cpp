@@ -313,6 +313,22 @@ TEST(FdcmCli, QueryWithoutEdgesWarnsAndFindsNothingUnderTheThreshold) {
   EXPECT_TRUE(read_jsonl(dir / "out/results.jsonl")[0]["outputs"]["match"]["detections"].empty());
 }
 
+// Every placement kept (issue 16's 132 s on one edge map): the run ends, and says the result is
+// too large to be meant.
+TEST(FdcmCli, AThresholdThatKeepsEveryPlacementIsSaid) {
+  Scratch dir;
+  write_house(dir.path());
+  Result r = vpipe(demo(dir, (dir / "house.txt").string(),
+                        {"--set", "match.threshold=100", "--set", "match.nms_iou=1", "--set", "match.top_k=20000",
+                         "--set", "match.per_template_k=20000"}));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("placements under the threshold: a result this large says the threshold lets nearly "
+                               "every placement through"));
+  const auto records = read_jsonl(dir / "out/results.jsonl");
+  ASSERT_EQ(records.size(), 1U);
+  EXPECT_GE(records[0]["outputs"]["match"]["detections"].size(), 10000U);
+}
+
 TEST(FdcmCli, BadParametersAreRejectedBeforeTheRun) {
   Scratch dir;
   write_house(dir.path());
