@@ -195,11 +195,13 @@ VoxelGrid back_project(const GridSpec& spec, const std::vector<FeatureView>& vie
   g.values.assign(g.count() * static_cast<std::size_t>(channels), start);
   g.seen.assign(g.count(), 0);
   std::vector<cv::Matx34d> P;
+  std::vector<cv::Vec3d> steps;  // per view: how the homogeneous projection moves along a row
   std::vector<VisibleRun> runs;
   for (const FeatureView& v : views) {
     P.push_back(v.camera.projection());
     const cv::Matx34d& p = P.back();
-    runs.emplace_back(cv::Vec3d(p(0, 0), p(1, 0), p(2, 0)) * spec.voxel, v.feature.size(), spec.size[0]);
+    steps.push_back(cv::Vec3d(p(0, 0), p(1, 0), p(2, 0)) * spec.voxel);
+    runs.emplace_back(steps.back(), v.feature.size(), spec.size[0]);
   }
   const int nx = spec.size[0], ny = spec.size[1];
   tbb::parallel_for(tbb::blocked_range<int>(0, spec.size[2]), [&](const tbb::blocked_range<int>& slices) {
@@ -212,7 +214,7 @@ VoxelGrid back_project(const GridSpec& spec, const std::vector<FeatureView>& vie
           const BilinearSampler sample_at{views[k].feature, channels};
           // Along the row, the homogeneous projection moves by a constant step (the first column, per voxel).
           const cv::Vec3d h0 = p * cv::Vec4d(row[0], row[1], row[2], 1);
-          const cv::Vec3d step(p(0, 0) * spec.voxel, p(1, 0) * spec.voxel, p(2, 0) * spec.voxel);
+          const cv::Vec3d& step = steps[k];
           const std::size_t first = g.index(0, y, z);
           const auto [lo, hi] = runs[k](h0);
           float* row_values = &g.values[first * static_cast<std::size_t>(channels)];
