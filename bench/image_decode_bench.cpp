@@ -1,6 +1,7 @@
-// JPEG decoding through vpipe's own libjpeg error manager (vp::decode_image_file) against
-// cv::imread on the same files, alternated in one run: the median of 31 decodes each, and their
-// ratio. The error manager must cost nothing; the pixels are the same (tests/engine).
+// JPEG and PNG decoding through vpipe's own libjpeg and libpng handlers (vp::decode_image_file)
+// against cv::imread on the same files, alternated in one run: the median of 31 decodes each, and
+// their ratio. The handlers must cost nothing; the pixels are the same (tests/engine).
+//   vp_image_decode_bench [FILE...]   (a generated photo as JPEG and PNG, and a drawing as PNG, first)
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -48,9 +49,17 @@ int main(int argc, char** argv) {
     for (int x = 0; x < photo.cols; ++x)
       photo.at<cv::Vec3b>(y, x) = cv::Vec3b(uchar(x / 8), uchar(y / 5), uchar(x ^ y));
   cv::GaussianBlur(photo, photo, {0, 0}, 2);
-  const std::string generated = (dir / "photo_1080p.jpg").string();
-  cv::imwrite(generated, photo, {cv::IMWRITE_JPEG_QUALITY, 90});
-  std::vector<std::pair<std::string, std::string>> files = {{"generated 1920x1080 q90", generated}};
+  const std::string jpeg = (dir / "photo_1080p.jpg").string(), png = (dir / "photo_1080p.png").string();
+  cv::imwrite(jpeg, photo, {cv::IMWRITE_JPEG_QUALITY, 90});
+  cv::imwrite(png, photo);
+  // A manual's line drawing: black strokes on white, as the detect pipelines read them.
+  cv::Mat drawing(1200, 1600, CV_8UC1, cv::Scalar(255));
+  for (int k = 0; k < 60; ++k)
+    cv::line(drawing, {(k * 397) % 1600, (k * 211) % 1200}, {(k * 613) % 1600, (k * 151) % 1200}, 0, 2, cv::LINE_AA);
+  const std::string lines = (dir / "drawing.png").string();
+  cv::imwrite(lines, drawing);
+  std::vector<std::pair<std::string, std::string>> files = {
+      {"generated 1920x1080 JPEG q90", jpeg}, {"generated 1920x1080 PNG", png}, {"drawing 1600x1200 PNG", lines}};
   for (int i = 1; i < argc; ++i) files.emplace_back(std::filesystem::path(argv[i]).filename().string(), argv[i]);
   for (const auto& [label, path] : files) {
     compare(label + " colour", path, vp::ReadMode::color, cv::IMREAD_COLOR);

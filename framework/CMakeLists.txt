@@ -25,11 +25,14 @@ vp_set_warnings(vpipe)
 
 # The image codecs module that libvpipe loads on the first image read or written
 # (vp/image_files.hpp): the only binary that links imgcodecs, in the vpipe folder beside libvpipe.
-find_package(JPEG REQUIRED)  # JPEGs are decoded through our own libjpeg error manager (jpeg_decode.hpp)
-add_library(vp_imgcodecs MODULE src/codecs/opencv_codecs.cpp src/codecs/jpeg_decode.cpp src/codecs/cerr_capture.cpp)
+# JPEGs and PNGs are decoded through libjpeg and libpng with handlers of our own (jpeg_decode.hpp)
+find_package(JPEG REQUIRED)
+find_package(PNG REQUIRED)
+add_library(vp_imgcodecs MODULE src/codecs/opencv_codecs.cpp src/codecs/imread_rules.cpp src/codecs/jpeg_decode.cpp
+                                src/codecs/png_decode.cpp src/codecs/cerr_capture.cpp)
 set_target_properties(vp_imgcodecs PROPERTIES PREFIX "" CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_LIBRARY_OUTPUT_DIRECTORY}/vpipe)
-target_link_libraries(vp_imgcodecs PRIVATE opencv_imgcodecs opencv_imgproc JPEG::JPEG)
+target_link_libraries(vp_imgcodecs PRIVATE opencv_imgcodecs opencv_imgproc JPEG::JPEG PNG::PNG)
 vp_set_warnings(vp_imgcodecs)
 add_dependencies(vpipe vp_imgcodecs)
 

@@ -107,7 +107,9 @@ endfunction()
 
 vp_test(vp_sdk_tests SOURCES engine/params_test.cpp engine/json_test.cpp engine/files_test.cpp engine/suggest_test.cpp
   engine/graph_test.cpp engine/progress_test.cpp engine/draw_test.cpp engine/deadline_test.cpp
-  engine/image_decode_test.cpp LABELS unit)
+  engine/image_decode_test.cpp engine/png_decode_test.cpp LABELS unit)
+find_package(PNG REQUIRED)
+target_link_libraries(vp_sdk_tests PRIVATE PNG::PNG)  # png_decode_test writes every kind of PNG
 vp_test(vp_validate_tests SOURCES engine/validate_test.cpp engine/validate_scale_test.cpp LABELS unit)
 vp_test(vp_loader_tests SOURCES engine/loader_test.cpp engine/plugin_cache_test.cpp LABELS unit)
 add_dependencies(vp_loader_tests test_stages bad_abi_major bad_abi_minor bad_build_tag bad_throws bad_duplicate bad_no_descriptor bad_crashes bad_hangs a_consumer b_provider engine_symbol)

@@ -4,6 +4,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <map>
 #include <set>
 #include <sstream>
@@ -69,7 +70,7 @@ TEST(Run, OverMaxMemoryItemsStartOnlyAsThoseInFlightFinish) {
 // libjpeg decodes a cut or damaged JPEG as far as it goes and only prints to stderr; such an image
 // is an error naming it (the default, strict), or with strict: false a warning in its record, and
 // nothing libjpeg says reaches stderr unattributed.
-TEST(Run, ACutOrDamagedJpegIsAnErrorOrAWarningNeverACleanOk) {
+TEST(Run, ACutOrDamagedImageIsAnErrorOrAWarningNeverACleanOk) {
   Scratch dir;
   fs::create_directories(dir / "in");
   cv::Mat photo(120, 160, CV_8UC3);
@@ -82,7 +83,15 @@ TEST(Run, ACutOrDamagedJpegIsAnErrorOrAWarningNeverACleanOk) {
   bytes.insert(bytes.begin() + 20, 40, 0);
   std::ofstream(dir / "in/damaged.jpg", std::ios::binary)
       .write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+  // A PNG whose image data fails its checksum: libpng gives up, so it is an error either way.
+  cv::imencode(".png", photo, bytes);
+  const auto idat = std::search(bytes.begin(), bytes.end(), std::begin("IDAT"), std::end("IDAT") - 1);
+  ASSERT_NE(idat, bytes.end());
+  idat[4 + (idat[-4] << 24 | idat[-3] << 16 | idat[-2] << 8 | idat[-1])] ^= 0x55;
+  std::ofstream(dir / "in/crc.png", std::ios::binary)
+      .write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
   const std::map<std::string, std::string> said = {
+      {"crc", "cannot decode image '" + (dir / "in/crc.png").string() + "': libpng: IDAT: CRC error"},
       {"cut", "image '" + (dir / "in/cut.jpg").string() + "' is truncated"},
       {"damaged",
        "image '" + (dir / "in/damaged.jpg").string() + "': Corrupt JPEG data: 40 extraneous bytes before marker 0xdb"}};
@@ -91,11 +100,11 @@ TEST(Run, ACutOrDamagedJpegIsAnErrorOrAWarningNeverACleanOk) {
     Result r = vpipe({"run", pipeline_path("threshold_stats.yaml"), "--input", (dir / "in").string(), "--output",
                       out.string(), "--quiet", "--set", std::string("source.strict=") + (strict ? "true" : "false")});
     std::vector<nlohmann::json> records = read_jsonl(out / "results.jsonl");
-    ASSERT_EQ(records.size(), 2u) << r.err;
-    EXPECT_EQ(r.exit_code, strict ? 1 : 0) << r.err;
+    ASSERT_EQ(records.size(), 3u) << r.err;
+    EXPECT_EQ(r.exit_code, 1) << r.err;  // the PNG is an error either way
     for (const nlohmann::json& record : records) {
       const std::string& named = said.at(record["item"].get<std::string>());
-      if (strict) {
+      if (strict || record["item"] == "crc") {
         EXPECT_EQ(record["status"], "error");
         EXPECT_THAT(record["error"]["message"].get<std::string>(), HasSubstr(named));
       } else {
@@ -105,6 +114,7 @@ TEST(Run, ACutOrDamagedJpegIsAnErrorOrAWarningNeverACleanOk) {
     }
     std::istringstream lines(r.err);
     for (std::string line; std::getline(lines, line);) {
+      EXPECT_NE(line.rfind("libpng", 0), 0u) << "printed raw: " << line;
       if (line.find("JPEG") != std::string::npos) {
         EXPECT_THAT(line, HasSubstr("image '")) << "unattributed: " << line;
       }

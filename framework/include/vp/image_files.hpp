@@ -18,14 +18,14 @@ struct DecoderWarnings {
   // The data is damaged and the pixels past it guessed (JPEG): "Corrupt JPEG data: 40 extraneous
   // bytes before marker 0xc0", "Premature end of JPEG file".
   std::vector<std::string> damage;
-  // Anything else: "Warning: unknown JFIF revision number 2.01", a bad ICC profile, what OpenCV's
-  // other decoders log.
+  // Anything else: "Warning: unknown JFIF revision number 2.01", "tEXt: CRC error" (libpng drops
+  // the chunk), a bad ICC profile, what OpenCV's other decoders log.
   std::vector<std::string> notes;
 };
 
 // The decoded pixels of an image file, or an empty matrix when the file is not a decodable image
-// (cv::imread's contract and pixels; JPEG EXIF orientation is applied). Throws vp::Error, naming
-// the file, when OpenCV throws, libjpeg gives up or the image is over the decoder's size limits,
+// (cv::imread's contract and pixels; EXIF orientation is applied). Throws vp::Error, naming the
+// file, when OpenCV throws, libjpeg or libpng gives up or the image is over the decoder's limits,
 // and when the codecs cannot be loaded. The decoder's warnings go to `warnings`, never to the
 // terminal (since ABI 2.3).
 VP_API cv::Mat decode_image_file(const std::string& path, ReadMode mode, DecoderWarnings& warnings);

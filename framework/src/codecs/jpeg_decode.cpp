@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <csetjmp>
 #include <cstdio>  // before jpeglib.h, which needs FILE
-#include <cstdlib>
+#include <cstring>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -15,12 +15,10 @@ namespace vp::codecs {
 
 namespace {
 
-constexpr std::size_t kMaxWarnings = 8;  // distinct ones kept; libjpeg may repeat one per scan line
-
 struct ErrorManager {
   jpeg_error_mgr pub;
   std::jmp_buf give_up;
-  JpegWarnings* warnings;
+  DecodeWarnings* warnings;
 };
 
 // The warnings that mean the pixels past them are guessed.
@@ -50,67 +48,12 @@ void on_message(j_common_ptr info, int level) noexcept {
   if (level >= 0) return;
   auto* manager = reinterpret_cast<ErrorManager*>(info->err);
   ++manager->pub.num_warnings;
-  std::vector<std::string>& kept =
-      is_damage(manager->pub.msg_code) ? manager->warnings->damage : manager->warnings->notes;
-  try {
-    const std::string text = message_of(info);
-    if (kept.size() < kMaxWarnings && std::find(kept.begin(), kept.end(), text) == kept.end()) kept.push_back(text);
-  } catch (...) {  // out of memory for a message: the count above still says there was one
-  }
-}
-
-// OpenCV's limits on what it decodes (validateInputImageSize), OPENCV_IO_MAX_IMAGE_PIXELS included.
-bool within_opencv_limits(unsigned width, unsigned height) {
-  static const double max_pixels = [] {
-    const char* env = std::getenv("OPENCV_IO_MAX_IMAGE_PIXELS");
-    return env != nullptr && std::atof(env) > 0 ? std::atof(env) : double(1 << 30);
-  }();
-  return width <= (1u << 20) && height <= (1u << 20) && double(width) * height <= max_pixels;
+  char text[JMSG_LENGTH_MAX];
+  (*info->err->format_message)(info, text);
+  keep_warning(is_damage(manager->pub.msg_code) ? manager->warnings->damage : manager->warnings->notes, text);
 }
 
 void never_print(j_common_ptr) {}
-
-// The EXIF orientation (1 to 8) of an APP1 marker's data, or 1.
-int exif_orientation(const unsigned char* data, std::size_t size) {
-  if (size < 14 || std::char_traits<char>::compare(reinterpret_cast<const char*>(data), "Exif\0\0", 6) != 0) return 1;
-  const unsigned char* tiff = data + 6;
-  const std::size_t n = size - 6;
-  const bool little = tiff[0] == 'I' && tiff[1] == 'I';
-  if (!little && !(tiff[0] == 'M' && tiff[1] == 'M')) return 1;
-  auto u16 = [&](std::size_t at) {
-    return little ? static_cast<unsigned>(tiff[at] | tiff[at + 1] << 8)
-                  : static_cast<unsigned>(tiff[at] << 8 | tiff[at + 1]);
-  };
-  auto u32 = [&](std::size_t at) {
-    return little ? static_cast<std::size_t>(u16(at)) | static_cast<std::size_t>(u16(at + 2)) << 16
-                  : static_cast<std::size_t>(u16(at)) << 16 | static_cast<std::size_t>(u16(at + 2));
-  };
-  const std::size_t ifd = u32(4);
-  if (ifd > n || n - ifd < 2) return 1;
-  const std::size_t entries = u16(ifd);
-  for (std::size_t e = 0; e < entries && ifd + 2 + 12 * (e + 1) <= n; ++e) {
-    const std::size_t at = ifd + 2 + 12 * e;
-    if (u16(at) == 0x0112 && u16(at + 2) == 3) {  // Orientation, a SHORT
-      const unsigned value = u16(at + 8);
-      return value >= 1 && value <= 8 ? static_cast<int>(value) : 1;
-    }
-  }
-  return 1;
-}
-
-// As OpenCV's ApplyExifOrientation.
-void apply_orientation(cv::Mat& image, int orientation) {
-  switch (orientation) {
-    case 2: cv::flip(image, image, 1); break;
-    case 3: cv::flip(image, image, -1); break;
-    case 4: cv::flip(image, image, 0); break;
-    case 5: cv::transpose(image, image); break;
-    case 6: cv::transpose(image, image), cv::flip(image, image, 1); break;
-    case 7: cv::transpose(image, image), cv::flip(image, image, -1); break;
-    case 8: cv::transpose(image, image), cv::flip(image, image, 0); break;
-    default: break;
-  }
-}
 
 // As OpenCV's icvCvt_CMYK2BGR_8u_C4C3R: libjpeg gives Adobe's inverted CMYK.
 cv::Mat bgr_of_cmyk(const cv::Mat& cmyk) {
@@ -140,11 +83,8 @@ bool run_libjpeg(jpeg_decompress_struct& info, ErrorManager& errors, const std::
   jpeg_mem_src(&info, bytes.data(), static_cast<unsigned long>(bytes.size()));
   jpeg_save_markers(&info, JPEG_APP0 + 1, 0xffff);
   jpeg_read_header(&info, TRUE);
-  if (!within_opencv_limits(info.image_width, info.image_height)) {
-    error = "its header says " + std::to_string(info.image_width) + "x" + std::to_string(info.image_height) +
-            " pixels, over the decoder's limit (2^20 a side, 2^30 pixels or OPENCV_IO_MAX_IMAGE_PIXELS)";
-    return false;
-  }
+  error = over_opencv_limits(info.image_width, info.image_height);
+  if (!error.empty()) return false;
   const bool cmyk = info.num_components == 4;
   const bool grey = flags == cv::IMREAD_GRAYSCALE || (flags == cv::IMREAD_UNCHANGED && info.num_components == 1);
   info.out_color_space = cmyk ? JCS_CMYK : grey ? JCS_GRAYSCALE : JCS_EXT_BGR;
@@ -156,8 +96,9 @@ bool run_libjpeg(jpeg_decompress_struct& info, ErrorManager& errors, const std::
     jpeg_read_scanlines(&info, &row, 1);
   }
   // The first APP1 only, as OpenCV reads it (an XMP one first hides the EXIF orientation).
-  if (info.marker_list != nullptr)
-    orientation = exif_orientation(info.marker_list->data, info.marker_list->data_length);
+  const jpeg_marker_struct* app1 = info.marker_list;
+  if (app1 != nullptr && app1->data_length > 6 && std::memcmp(app1->data, "Exif\0\0", 6) == 0)
+    orientation = exif_orientation(app1->data + 6, app1->data_length - 6);
   jpeg_finish_decompress(&info);
   return true;
 }
@@ -168,7 +109,7 @@ bool is_jpeg(const std::vector<unsigned char>& bytes) {
   return bytes.size() >= 3 && bytes[0] == 0xff && bytes[1] == 0xd8 && bytes[2] == 0xff;
 }
 
-cv::Mat decode_jpeg(const std::vector<unsigned char>& bytes, int flags, std::string& error, JpegWarnings& warnings) {
+cv::Mat decode_jpeg(const std::vector<unsigned char>& bytes, int flags, std::string& error, DecodeWarnings& warnings) {
   jpeg_decompress_struct info{};
   ErrorManager errors{};
   info.err = jpeg_std_error(&errors.pub);

@@ -13,6 +13,7 @@
 
 #include "cerr_capture.hpp"
 #include "jpeg_decode.hpp"
+#include "png_decode.hpp"
 
 #define VP_CODECS_EXPORT extern "C" __attribute__((visibility("default")))
 
@@ -43,11 +44,12 @@ bool is_opencv_format(const std::vector<unsigned char>& head) {
 
 }  // namespace
 
-// Decodes `path` as cv::imread would, but only in OpenCV's own formats, JPEGs through our own
-// libjpeg error manager (jpeg_decode.hpp) so that libjpeg's warnings land in `damage` and `notes`
-// instead of on stderr, others with what OpenCV writes to std::cerr captured (cerr_capture.hpp).
-// Returns false and sets `error` when OpenCV throws, libjpeg gives up or OpenCV said why it decoded
-// nothing; any other undecodable file is an empty `out`.
+// Decodes `path` as cv::imread would, but only in OpenCV's own formats: JPEGs and PNGs through
+// libjpeg and libpng with handlers of our own (jpeg_decode.hpp, png_decode.hpp), so that what the
+// libraries say lands in `damage` and `notes` instead of on stderr; others with what OpenCV writes
+// to std::cerr captured (cerr_capture.hpp). Returns false and sets `error` when OpenCV throws,
+// libjpeg or libpng gives up, or OpenCV said why it decoded nothing; any other undecodable file is
+// an empty `out`.
 VP_CODECS_EXPORT bool vp_codecs_decode(const char* path, int flags, cv::Mat* out, std::string* error,
                                        std::vector<std::string>* damage, std::vector<std::string>* notes) {
   try {
@@ -59,11 +61,13 @@ VP_CODECS_EXPORT bool vp_codecs_decode(const char* path, int flags, cv::Mat* out
       out->release();
       return true;
     }
-    if (vp::codecs::is_jpeg(bytes)) {
+    const bool jpeg = vp::codecs::is_jpeg(bytes);
+    if (jpeg || vp::codecs::is_png(bytes)) {
       in.clear();
       bytes.insert(bytes.end(), std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-      vp::codecs::JpegWarnings warnings;
-      *out = vp::codecs::decode_jpeg(bytes, flags, *error, warnings);
+      vp::codecs::DecodeWarnings warnings;
+      *out = jpeg ? vp::codecs::decode_jpeg(bytes, flags, *error, warnings)
+                  : vp::codecs::decode_png(bytes, flags, *error, warnings);
       *damage = std::move(warnings.damage);
       *notes = std::move(warnings.notes);
       return !out->empty();
