@@ -28,11 +28,14 @@ vp_set_warnings(vpipe)
 # JPEGs and PNGs are decoded through libjpeg and libpng with handlers of our own (jpeg_decode.hpp)
 find_package(JPEG REQUIRED)
 find_package(PNG REQUIRED)
+# libwebp says whether OpenCV's WebP decoder would claim a file (opencv_codecs.cpp)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(WEBP REQUIRED IMPORTED_TARGET libwebp)
 add_library(vp_imgcodecs MODULE src/codecs/opencv_codecs.cpp src/codecs/imread_rules.cpp src/codecs/jpeg_decode.cpp
                                 src/codecs/png_decode.cpp src/codecs/cerr_capture.cpp)
 set_target_properties(vp_imgcodecs PROPERTIES PREFIX "" CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_LIBRARY_OUTPUT_DIRECTORY}/vpipe)
-target_link_libraries(vp_imgcodecs PRIVATE opencv_imgcodecs opencv_imgproc JPEG::JPEG PNG::PNG)
+target_link_libraries(vp_imgcodecs PRIVATE opencv_imgcodecs opencv_imgproc JPEG::JPEG PNG::PNG PkgConfig::WEBP)
 vp_set_warnings(vp_imgcodecs)
 add_dependencies(vpipe vp_imgcodecs)
 

@@ -157,6 +157,18 @@ TEST(DecodeImageFile, OpenCVsOwnFormatsDecodeAndNoOtherIsTried) {
   ::testing::internal::CaptureStderr();
   EXPECT_TRUE(decode_image_file(vrt.string(), ReadMode::color, warnings).empty()) << "not an image";
   EXPECT_EQ(::testing::internal::GetCapturedStderr(), "");
+
+  // Found by the image fuzzer: a RIFF/WEBP start libwebp cannot read, with "DTED" at byte 140,
+  // went past OpenCV's WebP decoder to GDAL's, which printed "ERROR 4: ... not recognized".
+  std::vector<uchar> dted = {'R', 'I', 'F', 'F', 0x20, 0, 0, 0, 'W', 'E', 'B', 'P', 'x', 'x'};
+  dted.resize(140);
+  dted.insert(dted.end(), {'D', 'T', 'E', 'D'});
+  dted.resize(200);
+  const fs::path gdal_bait = scratch_file("dted.webp");
+  write_file(gdal_bait, dted);
+  ::testing::internal::CaptureStderr();
+  EXPECT_TRUE(decode_image_file(gdal_bait.string(), ReadMode::color, warnings).empty()) << "not an image";
+  EXPECT_EQ(::testing::internal::GetCapturedStderr(), "");
 }
 
 TEST(DecodeImageFile, LibjpegsWarningsComeBackNamingTheFileAndNothingIsPrinted) {
