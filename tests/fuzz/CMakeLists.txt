@@ -12,7 +12,9 @@ function(vp_fuzz_target name)
   target_link_libraries(${name}_fuzz_replay PRIVATE vp_${name}_fuzz_target)
   vp_set_warnings(${name}_fuzz_replay)
   add_test(NAME ${name}_fuzz_corpus_replay COMMAND ${name}_fuzz_replay ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name})
-  set_tests_properties(${name}_fuzz_corpus_replay PROPERTIES LABELS fuzz)
+  # What GDAL, libpng, libjpeg and OpenCV print when a file reaches them raw: nothing may.
+  set_tests_properties(${name}_fuzz_corpus_replay PROPERTIES LABELS fuzz
+    FAIL_REGULAR_EXPRESSION "ERROR [0-9]+: ;libpng (error|warning);Corrupt JPEG data;Premature end of JPEG;imread_\\(")
 
   if(VP_BUILD_FUZZ)
     if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")

@@ -1,5 +1,7 @@
 // Replays a fuzz corpus (every file of the given folders) through the fuzz target, for CI and for
 // compilers without libFuzzer. The target aborts on a broken invariant; this fails on an empty corpus.
+// Names go to stdout, so that stderr holds only what the code under test printed (CTest fails the
+// replay on a decoding library's raw lines: tests/fuzz/CMakeLists.txt).
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
@@ -17,7 +19,8 @@ int main(int argc, char** argv) {
       std::ifstream in(e.path(), std::ios::binary);
       std::vector<char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
       ++files;
-      std::fprintf(stderr, "%s\n", e.path().c_str());  // the last name printed is the culprit of an abort
+      std::printf("%s\n", e.path().c_str());  // the last name printed is the culprit of an abort
+      std::fflush(stdout);
       LLVMFuzzerTestOneInput(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size());
     }
   }
