@@ -106,6 +106,13 @@ TEST(ImageFileHeader, FindsJpegsAndPngsCutShortAndTheirSize) {
   write_bytes(dir / "junk.jpg", bytes, bytes.size());
   EXPECT_EQ(inspect_image_file((dir / "junk.jpg").string()).size, photo.size());
   EXPECT_EQ(inspect_image_file((dir / "junk.jpg").string()).truncated, "");
+  // Found by the image fuzzer: an APP0 whose length says 1. libjpeg reads on after the two length
+  // bytes, to the frame; the check stopped there and saw no size, so max_pixels let a frame of
+  // 64515 x 12552 through (2.4 GB decoded).
+  cv::imencode(".jpg", photo, bytes);
+  bytes[4] = 0, bytes[5] = 1;
+  write_bytes(dir / "short_app0.jpg", bytes, bytes.size());
+  EXPECT_EQ(inspect_image_file((dir / "short_app0.jpg").string()).size, photo.size());
   write_bytes(dir / "x.bmp", {'B', 'M', 0, 1}, 4);
   EXPECT_EQ(inspect_image_file((dir / "x.bmp").string()).truncated, "") << "not a format it judges";
   fs::remove_all(dir);

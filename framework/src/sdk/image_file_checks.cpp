@@ -38,7 +38,10 @@ bool walk_jpeg(const Bytes& b, cv::Size& size) {
     if (marker == 0x01 || (marker >= 0xD0 && marker <= 0xD7)) continue;  // no length
     if (i + 2 > n) return false;
     const std::size_t length = (std::size_t{b[i]} << 8) | b[i + 1];
-    if (length < 2) return true;  // corrupt
+    if (length < 2) {  // libjpeg reads on after the length (or gives up, in a marker it must read)
+      i += 2;
+      continue;
+    }
     const bool frame = marker >= 0xC0 && marker <= 0xCF && marker != 0xC4 && marker != 0xC8 && marker != 0xCC;
     if (frame && size.empty() && i + 7 <= n) size = cv::Size((b[i + 5] << 8) | b[i + 6], (b[i + 3] << 8) | b[i + 4]);
     i += length;
