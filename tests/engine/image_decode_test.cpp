@@ -4,7 +4,6 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include <unistd.h>
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
@@ -13,22 +12,15 @@
 #include <vp/error.hpp>
 #include <vp/image_files.hpp>
 
+#include "support/scratch_files.hpp"
+
 namespace vp {
 namespace {
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 
-fs::path scratch_file(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("vp_image_decode_test_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  return dir / name;
-}
-
-void write_file(const fs::path& file, const std::vector<uchar>& bytes) {
-  std::ofstream(file, std::ios::binary)
-      .write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
-}
+fs::path scratch_file(const std::string& name) { return test::scratch_file("image_decode_test", name); }
 
 // A photo-like picture: gradients and edges, not noise (which JPEG turns to mush).
 cv::Mat picture(cv::Size size) {
@@ -75,7 +67,7 @@ TEST(DecodeImageFile, JpegsDecodeToImreadsPixelsInEveryModeAndOrientation) {
       {"rotated.jpg", with_orientation(jpeg_of(colour), 6)}};
   for (const auto& [name, bytes] : files) {
     const fs::path file = scratch_file(name);
-    write_file(file, bytes);
+    test::write_file(file, bytes);
     for (const auto& [mode, flags] : {std::pair{ReadMode::color, cv::IMREAD_COLOR},
                                       {ReadMode::grayscale, cv::IMREAD_GRAYSCALE},
                                       {ReadMode::unchanged, cv::IMREAD_UNCHANGED}}) {
@@ -87,7 +79,7 @@ TEST(DecodeImageFile, JpegsDecodeToImreadsPixelsInEveryModeAndOrientation) {
   }
   for (int orientation = 1; orientation <= 8; ++orientation) {
     const fs::path file = scratch_file("orientation" + std::to_string(orientation) + ".jpg");
-    write_file(file, with_orientation(jpeg_of(colour), orientation));
+    test::write_file(file, with_orientation(jpeg_of(colour), orientation));
     DecoderWarnings warnings;
     const cv::Mat ours = decode_image_file(file.string(), ReadMode::color, warnings);
     EXPECT_TRUE(same(ours, cv::imread(file.string(), cv::IMREAD_COLOR))) << "orientation " << orientation;
@@ -101,7 +93,7 @@ TEST(DecodeImageFile, JpegsDecodeToImreadsPixelsInEveryModeAndOrientation) {
   xmp_first.insert(xmp_first.begin() + 2 + static_cast<long>(xmp.size()), 0);
   xmp_first.insert(xmp_first.begin() + 2, segment.begin(), segment.end());
   const fs::path file = scratch_file("xmp_first.jpg");
-  write_file(file, xmp_first);
+  test::write_file(file, xmp_first);
   DecoderWarnings warnings;
   EXPECT_TRUE(same(decode_image_file(file.string(), ReadMode::color, warnings), cv::imread(file.string())));
 }
@@ -126,7 +118,7 @@ TEST(DecodeImageFile, OpenCVsOwnFormatsDecodeAndNoOtherIsTried) {
       continue;  // a codec this OpenCV was built without
     }
     const fs::path file = scratch_file(std::string("f") + ext);
-    write_file(file, bytes);
+    test::write_file(file, bytes);
     DecoderWarnings warnings;
     const cv::Mat ours = decode_image_file(file.string(), ReadMode::unchanged, warnings);
     EXPECT_FALSE(ours.empty()) << ext;
@@ -138,7 +130,7 @@ TEST(DecodeImageFile, OpenCVsOwnFormatsDecodeAndNoOtherIsTried) {
   cv::imencode(".bmp", colour, bmp);
   bmp.resize(30);
   const fs::path cut = scratch_file("cut.bmp");
-  write_file(cut, bmp);
+  test::write_file(cut, bmp);
   DecoderWarnings none;
   ::testing::internal::CaptureStderr();
   try {
@@ -165,7 +157,7 @@ TEST(DecodeImageFile, OpenCVsOwnFormatsDecodeAndNoOtherIsTried) {
   dted.insert(dted.end(), {'D', 'T', 'E', 'D'});
   dted.resize(200);
   const fs::path gdal_bait = scratch_file("dted.webp");
-  write_file(gdal_bait, dted);
+  test::write_file(gdal_bait, dted);
   ::testing::internal::CaptureStderr();
   EXPECT_TRUE(decode_image_file(gdal_bait.string(), ReadMode::color, warnings).empty()) << "not an image";
   EXPECT_EQ(::testing::internal::GetCapturedStderr(), "");
@@ -176,7 +168,7 @@ TEST(DecodeImageFile, LibjpegsWarningsComeBackNamingTheFileAndNothingIsPrinted) 
   ASSERT_EQ(bytes[20], 0xff) << "an APP0 of 16 bytes, then the next marker";
   bytes.insert(bytes.begin() + 20, 40, 0);  // 40 bytes where a marker should be
   const fs::path file = scratch_file("extraneous.jpg");
-  write_file(file, bytes);
+  test::write_file(file, bytes);
   DecoderWarnings warnings;
   ::testing::internal::CaptureStderr();
   const cv::Mat pixels = decode_image_file(file.string(), ReadMode::color, warnings);
@@ -192,7 +184,7 @@ TEST(DecodeImageFile, LibjpegsWarningsComeBackNamingTheFileAndNothingIsPrinted) 
   ASSERT_EQ(std::string(revision.begin() + 6, revision.begin() + 10), "JFIF");
   revision[11] = 2;  // JFIF 2.01
   const fs::path future = scratch_file("jfif2.jpg");
-  write_file(future, revision);
+  test::write_file(future, revision);
   DecoderWarnings notes;
   decode_image_file(future.string(), ReadMode::color, notes);
   EXPECT_TRUE(notes.damage.empty());
@@ -206,7 +198,7 @@ TEST(DecodeImageFile, LibjpegsWarningsComeBackNamingTheFileAndNothingIsPrinted) 
   ASSERT_NE(sof, bomb.end());
   for (int k : {5, 7}) sof[k] = 0xfd, sof[k + 1] = 0xe8;  // height, width: 65000
   const fs::path huge = scratch_file("bomb.jpg");
-  write_file(huge, bomb);
+  test::write_file(huge, bomb);
   try {
     decode_image_file(huge.string(), ReadMode::color, warnings);
     ADD_FAILURE() << "decoded a 65000x65000 JPEG";
@@ -216,7 +208,7 @@ TEST(DecodeImageFile, LibjpegsWarningsComeBackNamingTheFileAndNothingIsPrinted) 
   }
 
   const fs::path broken = scratch_file("broken.jpg");
-  write_file(broken, {0xff, 0xd8, 0xff, 0x01, 0x02, 0x03});
+  test::write_file(broken, {0xff, 0xd8, 0xff, 0x01, 0x02, 0x03});
   try {
     decode_image_file(broken.string(), ReadMode::color, warnings);
     ADD_FAILURE() << "decoded a broken JPEG";

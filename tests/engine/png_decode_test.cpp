@@ -5,15 +5,15 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <png.h>
-#include <unistd.h>
 #include <zlib.h>
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
 #include <opencv2/imgcodecs.hpp>
 #include <vp/error.hpp>
 #include <vp/image_files.hpp>
+
+#include "support/scratch_files.hpp"
 
 namespace vp {
 namespace {
@@ -21,16 +21,7 @@ namespace {
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 
-fs::path png_scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("vp_png_decode_test_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  return dir / name;
-}
-
-void write_bytes(const fs::path& file, const std::vector<uchar>& bytes) {
-  std::ofstream(file, std::ios::binary)
-      .write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
-}
+fs::path png_scratch(const std::string& name) { return test::scratch_file("png_decode_test", name); }
 
 // What libpng is told to write: the rows are in the file's own layout (samples big-endian).
 struct PngSpec {
@@ -167,7 +158,7 @@ TEST(DecodePng, PixelsAreImreadsForEveryKindOfPngInEveryMode) {
   kinds.push_back({"exif6", spec});
   for (const auto& [name, kind] : kinds) {
     const fs::path file = png_scratch(name + ".png");
-    write_bytes(file, png_of(kind));
+    test::write_file(file, png_of(kind));
     for (const auto& [mode, flags] : {std::pair{ReadMode::color, cv::IMREAD_COLOR},
                                       {ReadMode::grayscale, cv::IMREAD_GRAYSCALE},
                                       {ReadMode::unchanged, cv::IMREAD_UNCHANGED}}) {
@@ -208,7 +199,7 @@ TEST(DecodePng, LibpngsErrorsAndWarningsComeBackAndNothingIsPrinted) {
   };
 
   const fs::path cut = png_scratch("cut.png");
-  write_bytes(cut, std::vector<uchar>(good.begin(), good.begin() + long(good.size() / 2)));
+  test::write_file(cut, std::vector<uchar>(good.begin(), good.begin() + long(good.size() / 2)));
   EXPECT_EQ(refused(cut), "cannot decode image '" + cut.string() + "': libpng: the file ends early");
 
   std::vector<uchar> flipped = good;
@@ -217,7 +208,7 @@ TEST(DecodePng, LibpngsErrorsAndWarningsComeBackAndNothingIsPrinted) {
   const size_t length = size_t(idat[-4]) << 24 | size_t(idat[-3]) << 16 | size_t(idat[-2]) << 8 | idat[-1];
   idat[4 + long(length)] ^= 0x55;  // the image data's checksum
   const fs::path crc = png_scratch("crc.png");
-  write_bytes(crc, flipped);
+  test::write_file(crc, flipped);
   EXPECT_THAT(refused(crc), HasSubstr("crc.png': libpng: IDAT: CRC error"));
 
   // 65000 x 65000 (16 GB decoded) claimed by a file of a few hundred bytes: refused from the header.
@@ -226,12 +217,12 @@ TEST(DecodePng, LibpngsErrorsAndWarningsComeBackAndNothingIsPrinted) {
   const uLong ihdr_crc = crc32(0, bomb.data() + 12, 17);
   for (int k = 0; k < 4; ++k) bomb[29 + k] = uchar(ihdr_crc >> (24 - 8 * k));
   const fs::path huge = png_scratch("bomb.png");
-  write_bytes(huge, bomb);
+  test::write_file(huge, bomb);
   EXPECT_THAT(refused(huge), HasSubstr("bomb.png': its header says 65000x65000 pixels, over the decoder's limit"));
 
   // A damaged text chunk: libpng drops it and warns; the pixels are whole.
   const fs::path text = png_scratch("bad_text.png");
-  write_bytes(text, with_chunk(good, "tEXt", std::string("Comment\0hello", 13), false));
+  test::write_file(text, with_chunk(good, "tEXt", std::string("Comment\0hello", 13), false));
   DecoderWarnings warnings;
   ::testing::internal::CaptureStderr();
   const cv::Mat pixels = decode_image_file(text.string(), ReadMode::color, warnings);
