@@ -141,21 +141,15 @@ TEST(DecodePng, PixelsAreImreadsForEveryKindOfPngInEveryMode) {
     kinds.push_back({"rgba" + d, spec_of(24, 16, PNG_COLOR_TYPE_RGB_ALPHA, depth)});
     kinds.push_back({"grey_alpha" + d, spec_of(24, 16, PNG_COLOR_TYPE_GRAY_ALPHA, depth)});
   }
-  PngSpec spec = spec_of(24, 16, PNG_COLOR_TYPE_PALETTE, 8);
-  spec.palette_transparency = true;
-  kinds.push_back({"palette_trns", spec});
-  spec = spec_of(24, 16, PNG_COLOR_TYPE_RGB, 8);
-  spec.colour_key = true;
-  kinds.push_back({"rgb_key", spec});
-  spec = spec_of(24, 16, PNG_COLOR_TYPE_GRAY, 8);
-  spec.colour_key = true;
-  kinds.push_back({"grey_key", spec});
-  spec = spec_of(37, 23, PNG_COLOR_TYPE_RGB_ALPHA, 8);
-  spec.interlaced = true;
-  kinds.push_back({"interlaced", spec});
-  spec = spec_of(24, 16, PNG_COLOR_TYPE_RGB, 8);
-  spec.exif = exif_saying(6);
-  kinds.push_back({"exif6", spec});
+  auto add = [&kinds](const std::string& name, PngSpec spec, auto&& change) {
+    change(spec);
+    kinds.push_back({name, spec});
+  };
+  add("palette_trns", spec_of(24, 16, PNG_COLOR_TYPE_PALETTE, 8), [](PngSpec& s) { s.palette_transparency = true; });
+  add("rgb_key", spec_of(24, 16, PNG_COLOR_TYPE_RGB, 8), [](PngSpec& s) { s.colour_key = true; });
+  add("grey_key", spec_of(24, 16, PNG_COLOR_TYPE_GRAY, 8), [](PngSpec& s) { s.colour_key = true; });
+  add("interlaced", spec_of(37, 23, PNG_COLOR_TYPE_RGB_ALPHA, 8), [](PngSpec& s) { s.interlaced = true; });
+  add("exif6", spec_of(24, 16, PNG_COLOR_TYPE_RGB, 8), [](PngSpec& s) { s.exif = exif_saying(6); });
   for (const auto& [name, kind] : kinds) {
     const fs::path file = png_scratch(name + ".png");
     test::write_file(file, png_of(kind));
