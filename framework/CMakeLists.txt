@@ -23,21 +23,27 @@ target_compile_features(vpipe PUBLIC cxx_std_20)
 target_link_libraries(vpipe PUBLIC opencv_core PRIVATE nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
 vp_set_warnings(vpipe)
 
-# The image codecs module that libvpipe loads on the first image read or written
-# (vp/image_files.hpp): the only binary that links imgcodecs, in the vpipe folder beside libvpipe.
-# JPEGs and PNGs are decoded through libjpeg and libpng with handlers of our own (jpeg_decode.hpp)
+# The image codecs modules that libvpipe loads on the first image read or written
+# (vp/image_files.hpp, src/codecs/codec_module.hpp), in the vpipe folder beside libvpipe:
+# vp_codecs, vpipe's own JPEG, PNG and PNM decoders and PNG encoder (libjpeg and libpng with
+# handlers of our own), and vp_imgcodecs for every other format, the only binary that links
+# OpenCV's imgcodecs (libwebp says whether OpenCV's WebP decoder would claim a file).
 find_package(JPEG REQUIRED)
 find_package(PNG REQUIRED)
-# libwebp says whether OpenCV's WebP decoder would claim a file (opencv_codecs.cpp)
+find_package(ZLIB REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(WEBP REQUIRED IMPORTED_TARGET libwebp)
-add_library(vp_imgcodecs MODULE src/codecs/opencv_codecs.cpp src/codecs/imread_rules.cpp src/codecs/jpeg_decode.cpp
-                                src/codecs/png_decode.cpp src/codecs/cerr_capture.cpp)
-set_target_properties(vp_imgcodecs PROPERTIES PREFIX "" CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
-  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_LIBRARY_OUTPUT_DIRECTORY}/vpipe)
-target_link_libraries(vp_imgcodecs PRIVATE opencv_imgcodecs opencv_imgproc JPEG::JPEG PNG::PNG PkgConfig::WEBP)
-vp_set_warnings(vp_imgcodecs)
-add_dependencies(vpipe vp_imgcodecs)
+add_library(vp_codecs MODULE src/codecs/own_codecs.cpp src/codecs/imread_rules.cpp src/codecs/jpeg_decode.cpp
+                             src/codecs/png_decode.cpp src/codecs/png_encode.cpp src/codecs/pnm_decode.cpp)
+target_link_libraries(vp_codecs PRIVATE opencv_imgproc JPEG::JPEG PNG::PNG ZLIB::ZLIB)
+add_library(vp_imgcodecs MODULE src/codecs/opencv_codecs.cpp src/codecs/cerr_capture.cpp)
+target_link_libraries(vp_imgcodecs PRIVATE opencv_imgcodecs PkgConfig::WEBP)
+foreach(module vp_codecs vp_imgcodecs)
+  set_target_properties(${module} PROPERTIES PREFIX "" CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
+    LIBRARY_OUTPUT_DIRECTORY ${CMAKE_LIBRARY_OUTPUT_DIRECTORY}/vpipe)
+  vp_set_warnings(${module})
+  add_dependencies(vpipe ${module})
+endforeach()
 
 # The engine: registry and plugin loader, pipeline reader and validator, scheduler. A static
 # library linked into the vpipe executable (and the tests, benchmarks and fuzzers), never exported
@@ -92,11 +98,12 @@ vp_set_warnings(vpipe_cli)
 # CMAKE_PREFIX_PATH=<build folder> works as well as the install prefix.
 include(CMakePackageConfigHelpers)
 vp_installed_rpath(vpipe)  # system libraries only
+vp_installed_rpath(vp_codecs)
 vp_installed_rpath(vp_imgcodecs)
 install(TARGETS vpipe EXPORT vpipeTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(TARGETS vp_imgcodecs LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/vpipe)
+install(TARGETS vp_codecs vp_imgcodecs LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/vpipe)
 install(TARGETS vpipe_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY include/vp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(EXPORT vpipeTargets NAMESPACE vpipe:: DESTINATION ${VP_CMAKE_DIR})

@@ -107,7 +107,7 @@ endfunction()
 
 vp_test(vp_sdk_tests SOURCES engine/params_test.cpp engine/json_test.cpp engine/files_test.cpp engine/suggest_test.cpp
   engine/graph_test.cpp engine/progress_test.cpp engine/draw_test.cpp engine/deadline_test.cpp
-  engine/image_decode_test.cpp engine/png_decode_test.cpp LABELS unit)
+  engine/image_decode_test.cpp engine/png_decode_test.cpp engine/pnm_png_codecs_test.cpp LABELS unit)
 find_package(PNG REQUIRED)
 target_link_libraries(vp_sdk_tests PRIVATE PNG::PNG)  # png_decode_test writes every kind of PNG
 vp_test(vp_validate_tests SOURCES engine/validate_test.cpp engine/validate_scale_test.cpp LABELS unit)

@@ -1,8 +1,10 @@
 #pragma once
-// Reading and encoding image files. The SDK does it through OpenCV's imgcodecs, loaded the first
-// time an image is read or written: on Debian imgcodecs pulls in some 120 libraries (GDAL,
-// poppler, HDF5, MariaDB) and 0.13 s of start-up, which `vpipe validate` and every run that reads
-// no image file should not pay. Plugins call these instead of linking imgcodecs themselves.
+// Reading and encoding image files, with cv::imread's pixels and cv::imencode's bytes. The SDK
+// decodes JPEG, PNG and PNM files and encodes PNGs itself, through libjpeg and libpng, in a
+// module loaded the first time an image is read or written; it loads OpenCV's imgcodecs only for
+// a file in another format (BMP, TIFF, WebP, ...): on Debian imgcodecs pulls in some 120
+// libraries (GDAL, poppler, HDF5, MariaDB) and 0.1 s of start-up, which `vpipe validate` and
+// most runs should not pay. Plugins call these instead of linking imgcodecs themselves.
 #include <opencv2/core.hpp>
 #include <string>
 #include <vector>

@@ -1,11 +1,10 @@
-// The image codecs module: libvpipe dlopens it the first time an image file is read or written
-// (see vp/image_files.hpp), so that only then is OpenCV's imgcodecs and all it links loaded.
-// Its two functions are its whole interface, in C so that no C++ name mangling ties the versions.
+// vp_imgcodecs.so, the image codecs module around OpenCV's imgcodecs (codec_module.hpp): libvpipe
+// loads it only for a file that vpipe's own module (own_codecs.cpp) does not take, so that only
+// then is imgcodecs and all it links loaded.
 #include <algorithm>
 #include <cctype>
 #include <cstring>
 #include <fstream>
-#include <iterator>
 #include <opencv2/imgcodecs.hpp>
 #include <string>
 #include <string_view>
@@ -14,10 +13,10 @@
 #include <webp/decode.h>
 
 #include "cerr_capture.hpp"
-#include "jpeg_decode.hpp"
-#include "png_decode.hpp"
+#include "codec_module.hpp"
 
-#define VP_CODECS_EXPORT extern "C" __attribute__((visibility("default")))
+using vp::codecs::kDone;
+using vp::codecs::kFailed;
 
 namespace {
 
@@ -51,33 +50,19 @@ bool is_opencv_format(const std::vector<unsigned char>& head) {
 
 }  // namespace
 
-// Decodes `path` as cv::imread would, but only in OpenCV's own formats: JPEGs and PNGs through
-// libjpeg and libpng with handlers of our own (jpeg_decode.hpp, png_decode.hpp), so that what the
-// libraries say lands in `damage` and `notes` instead of on stderr; others with what OpenCV writes
-// to std::cerr captured (cerr_capture.hpp). Returns false and sets `error` when OpenCV throws,
-// libjpeg or libpng gives up, or OpenCV said why it decoded nothing; any other undecodable file is
-// an empty `out`.
-VP_CODECS_EXPORT bool vp_codecs_decode(const char* path, int flags, cv::Mat* out, std::string* error,
-                                       std::vector<std::string>* damage, std::vector<std::string>* notes) {
+// Decodes `path` as cv::imread would, but only in OpenCV's own formats, with what OpenCV writes to
+// std::cerr captured (cerr_capture.hpp). kFailed with the reason in `error` when OpenCV throws or
+// said why it decoded nothing; any other undecodable file is an empty `out`.
+VP_CODECS_EXPORT int vp_codecs_decode(const char* path, int flags, cv::Mat* out, std::string* error,
+                                      std::vector<std::string>*, std::vector<std::string>* notes) {
   try {
     std::ifstream in(path, std::ios::binary);
-    std::vector<unsigned char> bytes(32);
-    in.read(reinterpret_cast<char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
-    bytes.resize(static_cast<std::size_t>(in.gcount()));
-    if (!is_opencv_format(bytes)) {
+    std::vector<unsigned char> head(32);
+    in.read(reinterpret_cast<char*>(head.data()), static_cast<std::streamsize>(head.size()));
+    head.resize(static_cast<std::size_t>(in.gcount()));
+    if (!is_opencv_format(head)) {
       out->release();
-      return true;
-    }
-    const bool jpeg = vp::codecs::is_jpeg(bytes);
-    if (jpeg || vp::codecs::is_png(bytes)) {
-      in.clear();
-      bytes.insert(bytes.end(), std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-      vp::codecs::DecodeWarnings warnings;
-      *out = jpeg ? vp::codecs::decode_jpeg(bytes, flags, *error, warnings)
-                  : vp::codecs::decode_png(bytes, flags, *error, warnings);
-      *damage = std::move(warnings.damage);
-      *notes = std::move(warnings.notes);
-      return !out->empty();
+      return kDone;
     }
     std::string said;
     {
@@ -85,33 +70,33 @@ VP_CODECS_EXPORT bool vp_codecs_decode(const char* path, int flags, cv::Mat* out
       *out = cv::imread(path, flags);
       said = capture.text();
     }
-    if (said.empty()) return true;
+    if (said.empty()) return kDone;
     // "imread_('<path>'): can't read header: <why>": the path is named by the caller.
     const std::string prefix = std::string("imread_('") + path + "'): ";
     if (said.compare(0, prefix.size(), prefix) == 0) said.erase(0, prefix.size());
     while (!said.empty() && std::isspace(static_cast<unsigned char>(said.back()))) said.pop_back();
     if (out->empty()) {
       *error = "OpenCV: " + said;
-      return false;
+      return kFailed;
     }
     notes->push_back("OpenCV: " + said);
-    return true;
+    return kDone;
   } catch (const cv::Exception& e) {
     *error = e.err;
-    return false;
+    return kFailed;
   } catch (const std::exception& e) {
     *error = e.what();
-    return false;
+    return kFailed;
   }
 }
 
-VP_CODECS_EXPORT bool vp_codecs_encode(const char* extension, const cv::Mat* image, std::vector<unsigned char>* bytes,
-                                       std::string* error) {
+VP_CODECS_EXPORT int vp_codecs_encode(const char* extension, const cv::Mat* image, std::vector<unsigned char>* bytes,
+                                      std::string* error) {
   try {
-    if (cv::imencode(extension, *image, *bytes)) return true;
+    if (cv::imencode(extension, *image, *bytes)) return kDone;
     *error = "OpenCV cannot encode it";
   } catch (const cv::Exception& e) {
     *error = e.err;
   }
-  return false;
+  return kFailed;
 }

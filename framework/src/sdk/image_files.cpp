@@ -6,49 +6,57 @@
 #include <vp/image_files.hpp>
 #include <vp/log.hpp>
 
+#include "../codecs/codec_module.hpp"
+
 namespace vp {
 
 namespace {
 
-using DecodeFn = bool (*)(const char*, int, cv::Mat*, std::string*, std::vector<std::string>*,
-                          std::vector<std::string>*);
-using EncodeFn = bool (*)(const char*, const cv::Mat*, std::vector<unsigned char>*, std::string*);
+using codecs::DecodeFn;
+using codecs::EncodeFn;
 
-struct Codecs {
+struct CodecModule {
   DecodeFn decode = nullptr;
   EncodeFn encode = nullptr;
-  std::string problem;  // why they could not be loaded
+  std::string problem;  // why it could not be loaded
 };
 
-// The module sits in the vpipe folder beside libvpipe, in the build tree as when installed.
-std::filesystem::path module_path() {
+// The modules sit in the vpipe folder beside libvpipe, in the build tree as when installed.
+std::filesystem::path module_path(const char* file_name) {
   Dl_info info{};
   if (::dladdr(reinterpret_cast<void*>(&encode_image), &info) == 0 || info.dli_fname == nullptr) return {};
-  return std::filesystem::path(info.dli_fname).parent_path() / "vpipe" / "vp_imgcodecs.so";
+  return std::filesystem::path(info.dli_fname).parent_path() / "vpipe" / file_name;
 }
 
-Codecs load_codecs() {
-  Codecs codecs;
-  const std::filesystem::path file = module_path();
-  host_log::debug("loading the image codecs (OpenCV imgcodecs) for the first image file");
+CodecModule load_module(const char* file_name, const char* what) {
+  CodecModule module;
+  const std::filesystem::path file = module_path(file_name);
+  host_log::debug(std::string("loading ") + what);
   void* handle = ::dlopen(file.c_str(), RTLD_NOW | RTLD_LOCAL);  // never closed: used until exit
   if (handle == nullptr) {
     const char* err = ::dlerror();
-    codecs.problem = "cannot load the image codecs module '" + file.string() + "': " + (err ? err : "unknown error");
-    return codecs;
+    module.problem = "cannot load the image codecs module '" + file.string() + "': " + (err ? err : "unknown error");
+    return module;
   }
-  codecs.decode = reinterpret_cast<DecodeFn>(::dlsym(handle, "vp_codecs_decode"));
-  codecs.encode = reinterpret_cast<EncodeFn>(::dlsym(handle, "vp_codecs_encode"));
-  if (codecs.decode == nullptr || codecs.encode == nullptr) {
-    codecs.problem = "the image codecs module '" + file.string() + "' lacks its functions";
-    return codecs;
+  module.decode = reinterpret_cast<DecodeFn>(::dlsym(handle, "vp_codecs_decode"));
+  module.encode = reinterpret_cast<EncodeFn>(::dlsym(handle, "vp_codecs_encode"));
+  if (module.decode == nullptr || module.encode == nullptr) {
+    module.problem = "the image codecs module '" + file.string() + "' lacks its functions";
+    return module;
   }
-  host_log::debug("image codecs loaded");
-  return codecs;
+  host_log::debug(std::string(what) + " loaded");
+  return module;
 }
 
-const Codecs& codecs() {
-  static const Codecs loaded = load_codecs();  // once, thread-safe
+// Each loaded once, thread-safe, and only when first needed (codecs/codec_module.hpp).
+const CodecModule& own_codecs() {
+  static const CodecModule loaded = load_module("vp_codecs.so", "vpipe's image codecs (libjpeg, libpng, PNM)");
+  if (!loaded.problem.empty()) throw Error(loaded.problem);
+  return loaded;
+}
+
+const CodecModule& opencv_codecs() {
+  static const CodecModule loaded = load_module("vp_imgcodecs.so", "OpenCV's imgcodecs, for a file in another format");
   if (!loaded.problem.empty()) throw Error(loaded.problem);
   return loaded;
 }
@@ -68,9 +76,11 @@ cv::Mat decode_image_file(const std::string& path, ReadMode mode, DecoderWarning
   cv::Mat pixels;
   std::string error;
   std::vector<std::string> damage, notes;
-  if (!codecs().decode(path.c_str(), imread_flags(mode), &pixels, &error, &damage, &notes)) {
-    throw Error("cannot decode image '" + path + "': " + error);
+  int status = own_codecs().decode(path.c_str(), imread_flags(mode), &pixels, &error, &damage, &notes);
+  if (status == codecs::kNotMine) {
+    status = opencv_codecs().decode(path.c_str(), imread_flags(mode), &pixels, &error, &damage, &notes);
   }
+  if (status != codecs::kDone) throw Error("cannot decode image '" + path + "': " + error);
   for (const std::string& w : damage) warnings.damage.push_back("image '" + path + "': " + w);
   for (const std::string& w : notes) warnings.notes.push_back("image '" + path + "': " + w);
   return pixels;
@@ -87,7 +97,9 @@ cv::Mat decode_image_file(const std::string& path, ReadMode mode) {
 
 void encode_image(const cv::Mat& image, const std::string& extension, std::vector<unsigned char>& bytes) {
   std::string error;
-  if (!codecs().encode(extension.c_str(), &image, &bytes, &error)) throw Error(error);
+  int status = own_codecs().encode(extension.c_str(), &image, &bytes, &error);
+  if (status == codecs::kNotMine) status = opencv_codecs().encode(extension.c_str(), &image, &bytes, &error);
+  if (status != codecs::kDone) throw Error(error);
 }
 
 }  // namespace vp
