@@ -12,22 +12,22 @@ namespace vp::codecs {
 namespace {
 
 // What libpng's callbacks reach; as in png_decode.cpp, nothing may throw inside libpng's frames.
-struct Session {
+struct EncodeSession {
   std::vector<unsigned char>* bytes;
   std::jmp_buf give_up;
   char error[256];
 };
 
-[[noreturn]] void on_error(png_structp png, png_const_charp message) {
-  auto* session = static_cast<Session*>(png_get_error_ptr(png));
+[[noreturn]] void on_encode_error(png_structp png, png_const_charp message) {
+  auto* session = static_cast<EncodeSession*>(png_get_error_ptr(png));
   std::snprintf(session->error, sizeof session->error, "%s", message);
   std::longjmp(session->give_up, 1);
 }
 
-void on_warning(png_structp, png_const_charp) {}  // libpng warns of nothing an encoder of plain rows can do
+void on_encode_warning(png_structp, png_const_charp) {}  // libpng warns of nothing an encoder of plain rows can do
 
 void write_bytes(png_structp png, png_bytep data, std::size_t count) {
-  auto* session = static_cast<Session*>(png_get_io_ptr(png));
+  auto* session = static_cast<EncodeSession*>(png_get_io_ptr(png));
   bool written = true;
   try {
     session->bytes->insert(session->bytes->end(), data, data + count);
@@ -40,7 +40,7 @@ void write_bytes(png_structp png, png_bytep data, std::size_t count) {
 void flush_nothing(png_structp) {}
 
 // Between setjmp and longjmp: no object with a destructor lives across a libpng call in here.
-bool run_libpng(png_structp png, png_infop info, Session& session, const cv::Mat& image) {
+bool encode_rows(png_structp png, png_infop info, EncodeSession& session, const cv::Mat& image) {
   if (setjmp(session.give_up) != 0) return false;
   png_set_write_fn(png, &session, write_bytes, flush_nothing);
   png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_SUB);
@@ -71,8 +71,8 @@ bool encode_png(const cv::Mat& image, std::vector<unsigned char>& bytes, std::st
   cv::Mat rows = image;
   if (image.depth() != CV_8U && image.depth() != CV_16U) image.convertTo(rows, CV_8U);
   bytes.clear();
-  Session session{&bytes, {}, {}};
-  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &session, on_error, on_warning);
+  EncodeSession session{&bytes, {}, {}};
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &session, on_encode_error, on_encode_warning);
   png_infop info = png != nullptr ? png_create_info_struct(png) : nullptr;
   struct Destroy {
     png_structp& png;
@@ -83,7 +83,7 @@ bool encode_png(const cv::Mat& image, std::vector<unsigned char>& bytes, std::st
     error = "libpng: out of memory";
     return false;
   }
-  if (run_libpng(png, info, session, rows)) return true;
+  if (encode_rows(png, info, session, rows)) return true;
   error = std::string("libpng: ") + session.error;
   bytes.clear();
   return false;
