@@ -12,12 +12,14 @@
 #include <vp/error.hpp>
 #include <vp/image_files.hpp>
 
+#include "support/same_pixels.hpp"
 #include "support/scratch_files.hpp"
 
 namespace vp {
 namespace {
 
 namespace fs = std::filesystem;
+using test::same_pixels;
 using ::testing::HasSubstr;
 
 fs::path scratch_file(const std::string& name) { return test::scratch_file("image_decode_test", name); }
@@ -50,10 +52,6 @@ std::vector<uchar> with_orientation(std::vector<uchar> jpeg, int orientation) {
   return jpeg;
 }
 
-bool same(const cv::Mat& a, const cv::Mat& b) {
-  return a.size() == b.size() && a.type() == b.type() && cv::norm(a, b, cv::NORM_INF) == 0;
-}
-
 TEST(DecodeImageFile, JpegsDecodeToImreadsPixelsInEveryModeAndOrientation) {
   const cv::Mat colour = picture({160, 96});
   cv::Mat grey;
@@ -73,7 +71,7 @@ TEST(DecodeImageFile, JpegsDecodeToImreadsPixelsInEveryModeAndOrientation) {
                                       {ReadMode::unchanged, cv::IMREAD_UNCHANGED}}) {
       DecoderWarnings warnings;
       const cv::Mat ours = decode_image_file(file.string(), mode, warnings);
-      EXPECT_TRUE(same(ours, cv::imread(file.string(), flags))) << name << " flags " << flags;
+      EXPECT_TRUE(same_pixels(ours, cv::imread(file.string(), flags))) << name << " flags " << flags;
       EXPECT_TRUE(warnings.damage.empty() && warnings.notes.empty()) << name;
     }
   }
@@ -82,7 +80,7 @@ TEST(DecodeImageFile, JpegsDecodeToImreadsPixelsInEveryModeAndOrientation) {
     test::write_file(file, with_orientation(jpeg_of(colour), orientation));
     DecoderWarnings warnings;
     const cv::Mat ours = decode_image_file(file.string(), ReadMode::color, warnings);
-    EXPECT_TRUE(same(ours, cv::imread(file.string(), cv::IMREAD_COLOR))) << "orientation " << orientation;
+    EXPECT_TRUE(same_pixels(ours, cv::imread(file.string(), cv::IMREAD_COLOR))) << "orientation " << orientation;
     EXPECT_EQ(ours.rows, orientation >= 5 ? 160 : 96) << "orientation " << orientation;
   }
   // OpenCV reads the first APP1 only: an XMP one before the EXIF hides its orientation.
@@ -95,7 +93,7 @@ TEST(DecodeImageFile, JpegsDecodeToImreadsPixelsInEveryModeAndOrientation) {
   const fs::path file = scratch_file("xmp_first.jpg");
   test::write_file(file, xmp_first);
   DecoderWarnings warnings;
-  EXPECT_TRUE(same(decode_image_file(file.string(), ReadMode::color, warnings), cv::imread(file.string())));
+  EXPECT_TRUE(same_pixels(decode_image_file(file.string(), ReadMode::color, warnings), cv::imread(file.string())));
 }
 
 // Every format OpenCV itself encodes decodes as cv::imread decodes it; a file in none of OpenCV's
@@ -122,7 +120,7 @@ TEST(DecodeImageFile, OpenCVsOwnFormatsDecodeAndNoOtherIsTried) {
     DecoderWarnings warnings;
     const cv::Mat ours = decode_image_file(file.string(), ReadMode::unchanged, warnings);
     EXPECT_FALSE(ours.empty()) << ext;
-    EXPECT_TRUE(same(ours, cv::imread(file.string(), cv::IMREAD_UNCHANGED))) << ext;
+    EXPECT_TRUE(same_pixels(ours, cv::imread(file.string(), cv::IMREAD_UNCHANGED))) << ext;
   }
   // A header OpenCV's BMP decoder throws on: cv::imread printed "imread_(...): can't read header"
   // to stderr and returned nothing; the reason is now the error's.

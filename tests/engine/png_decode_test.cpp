@@ -13,12 +13,14 @@
 #include <vp/error.hpp>
 #include <vp/image_files.hpp>
 
+#include "support/same_pixels.hpp"
 #include "support/scratch_files.hpp"
 
 namespace vp {
 namespace {
 
 namespace fs = std::filesystem;
+using test::same_pixels;
 using ::testing::HasSubstr;
 
 fs::path png_scratch(const std::string& name) { return test::scratch_file("png_decode_test", name); }
@@ -123,10 +125,6 @@ std::vector<uchar> with_chunk(std::vector<uchar> png, const std::string& type, c
   for (int shift : {24, 16, 8, 0}) chunk.push_back(uchar(crc >> shift));
   png.insert(png.begin() + 33, chunk.begin(), chunk.end());  // 8 of signature, 25 of IHDR
   return png;
-}
-
-bool same_pixels(const cv::Mat& a, const cv::Mat& b) {
-  return a.size() == b.size() && a.type() == b.type() && (a.empty() || cv::norm(a, b, cv::NORM_INF) == 0);
 }
 
 TEST(DecodePng, PixelsAreImreadsForEveryKindOfPngInEveryMode) {

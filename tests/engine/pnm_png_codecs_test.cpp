@@ -11,14 +11,16 @@
 #include <vp/error.hpp>
 #include <vp/image_files.hpp>
 
+#include "support/same_pixels.hpp"
 #include "support/scratch_files.hpp"
 
 namespace vp {
 namespace {
 
 namespace fs = std::filesystem;
+using test::same_pixels;
 
-fs::path scratch(const std::string& name) { return test::scratch_file("pnm_png_codecs_test", name); }
+fs::path codecs_scratch(const std::string& name) { return test::scratch_file("pnm_png_codecs_test", name); }
 
 std::vector<uchar> bytes_of(const std::string& text) { return {text.begin(), text.end()}; }
 
@@ -34,10 +36,6 @@ std::string ascii_pnm(const std::string& header, int count, int top, const std::
   std::string file = header;
   for (int i = 0; i < count; ++i) file += std::to_string((i * 53 + i / 5) % (top + 1)) + gap;
   return file;
-}
-
-bool same_pixels(const cv::Mat& a, const cv::Mat& b) {
-  return a.size() == b.size() && a.type() == b.type() && (a.empty() || cv::norm(a, b, cv::NORM_INF) == 0);
 }
 
 constexpr std::pair<ReadMode, int> kModes[] = {{ReadMode::color, cv::IMREAD_COLOR},
@@ -66,7 +64,7 @@ TEST(DecodePnm, PixelsAreImreadsForEveryKindInEveryMode) {
       {"p6_16bit", binary_pnm("P6 11 7 4095\n", 11 * 7 * 3, 2)},
   };
   for (const auto& [name, bytes] : kinds) {
-    const fs::path file = scratch(name + ".pnm");
+    const fs::path file = codecs_scratch(name + ".pnm");
     test::write_file(file, bytes);
     for (const auto& [mode, flags] : kModes) {
       DecoderWarnings warnings;
@@ -98,7 +96,7 @@ TEST(DecodePnm, WhatImreadRefusesIsAnErrorOrNoImage) {
       {"no_maxval", bytes_of("P2 2 2 0\n0 0 0 0\n"), ""},
   };
   for (const auto& [name, bytes, why] : refused) {
-    const fs::path file = scratch(name + ".pgm");
+    const fs::path file = codecs_scratch(name + ".pgm");
     test::write_file(file, bytes);
     ::testing::internal::CaptureStderr();  // what imread prints, then ours must not
     try {
@@ -177,7 +175,7 @@ TEST(ImageCodecs, OpencvsImgcodecsIsLoadedOnlyForAFileInAnotherFormat) {
   std::vector<uchar> bytes;
   for (const char* format : {".jpg", ".png", ".ppm"}) {
     ASSERT_TRUE(cv::imencode(format, image, bytes));
-    const fs::path file = scratch(std::string("ours") + format);
+    const fs::path file = codecs_scratch(std::string("ours") + format);
     test::write_file(file, bytes);
     EXPECT_EQ(decode_image_file(file.string(), ReadMode::color).size(), image.size()) << format;
   }
@@ -186,7 +184,7 @@ TEST(ImageCodecs, OpencvsImgcodecsIsLoadedOnlyForAFileInAnotherFormat) {
   EXPECT_FALSE(loaded("vp_imgcodecs.so")) << "loaded for a JPEG, a PNG, a PPM or writing a PNG";
 
   ASSERT_TRUE(cv::imencode(".bmp", image, bytes));
-  const fs::path bmp = scratch("other.bmp");
+  const fs::path bmp = codecs_scratch("other.bmp");
   test::write_file(bmp, bytes);
   EXPECT_EQ(decode_image_file(bmp.string(), ReadMode::color).size(), image.size());
   EXPECT_TRUE(loaded("vp_imgcodecs.so")) << "the BMP went to OpenCV's imgcodecs";
