@@ -11,7 +11,7 @@ set_target_properties(vp_render_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(vp_render_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # VTK's headers are system headers here: the project's -Werror applies to its own code.
 target_include_directories(vp_render_core SYSTEM PUBLIC ${VTK_INCLUDE_DIRS})
-target_link_libraries(vp_render_core PUBLIC vpipe vp_vision_types vp_lines_core Eigen3::Eigen opencv_imgproc opencv_imgcodecs ${VTK_LIBRARIES} X11::X11)
+target_link_libraries(vp_render_core PUBLIC vpipe vp_vision_types vp_lines_core Eigen3::Eigen opencv_imgproc ${VTK_LIBRARIES} X11::X11)
 vtk_module_autoinit(TARGETS vp_render_core MODULES ${VTK_LIBRARIES})
 vp_set_warnings(vp_render_core)
 

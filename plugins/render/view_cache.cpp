@@ -8,11 +8,11 @@
 #include <fstream>
 #include <iomanip>
 #include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
 #include <sstream>
 #include <type_traits>
 #include <vp/error.hpp>
 #include <vp/files.hpp>
+#include <vp/image_files.hpp>
 
 namespace vp::render {
 
@@ -178,7 +178,7 @@ void write_view_cache(const std::filesystem::path& file, const std::string& key,
     cv::Mat bgra;
     cv::merge(std::vector<cv::Mat>{look.colour, look.mask}, bgra);
     std::vector<uchar> png;
-    if (!cv::imencode(".png", bgra, png)) throw Error("a look could not be encoded as PNG");
+    encode_image(bgra, ".png", png);
     w.put(std::string(png.begin(), png.end()));
   }
   write_file_atomically(file, w.bytes());
@@ -262,9 +262,10 @@ std::optional<CachedViews> read_view_cache(const std::filesystem::path& file, co
     look_pixels += static_cast<std::uint64_t>(expected.width) * static_cast<std::uint64_t>(expected.height);
     cv::Mat bgra;
     if (look_pixels <= kMaxLookPixels && is_look_png(png, expected)) {
-      try {
-        bgra = cv::imdecode(std::vector<uchar>(png.begin(), png.end()), cv::IMREAD_UNCHANGED);
-      } catch (const cv::Exception&) {
+      try {  // through vpipe's libpng handlers: a damaged look is a stale cache, never a line on stderr
+        DecoderWarnings ignored;
+        bgra = decode_image_bytes(std::vector<uchar>(png.begin(), png.end()), "a look", ReadMode::unchanged, ignored);
+      } catch (const Error&) {
         bgra.release();
       }
     }

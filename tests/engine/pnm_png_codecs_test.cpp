@@ -152,6 +152,32 @@ TEST(EncodePng, BytesAreImencodesForEveryDepthAndChannelCount) {
       << "two channels are OpenCV's to refuse";
 }
 
+// Bytes in memory decode as the same file would, in every format; damage is an error naming what
+// the caller called them, and nothing is printed.
+TEST(DecodeImageBytes, DecodeAsTheirFileWouldAndNameTheCallersWordsInErrors) {
+  cv::Mat image(12, 16, CV_8UC3);
+  cv::randu(image, 0, 255);
+  for (const char* format : {".png", ".jpg", ".ppm", ".bmp"}) {
+    std::vector<uchar> bytes;
+    ASSERT_TRUE(cv::imencode(format, image, bytes));
+    for (const auto& [mode, flags] : kModes) {
+      DecoderWarnings warnings;
+      ::testing::internal::CaptureStderr();
+      const cv::Mat ours = decode_image_bytes(bytes, "a test image", mode, warnings);
+      EXPECT_EQ(::testing::internal::GetCapturedStderr(), "") << format;
+      EXPECT_TRUE(same_pixels(ours, cv::imdecode(bytes, flags))) << format << " flags " << flags;
+    }
+  }
+  std::vector<uchar> png;
+  ASSERT_TRUE(cv::imencode(".png", image, png));
+  for (std::size_t i = png.size() - 40; i < png.size(); ++i) png[i] ^= 0x5a;
+  DecoderWarnings warnings;
+  ::testing::internal::CaptureStderr();
+  EXPECT_THAT([&] { decode_image_bytes(png, "look 2 of 'a.views'", ReadMode::unchanged, warnings); },
+              ::testing::ThrowsMessage<Error>(::testing::StartsWith("cannot decode look 2 of 'a.views': libpng: ")));
+  EXPECT_EQ(::testing::internal::GetCapturedStderr(), "");
+}
+
 bool loaded(const char* file_name) {
   struct Search {
     const char* name;

@@ -16,7 +16,7 @@ gtest_discover_tests(vp_pose_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 30)
 
 # The search on rendered drawings at known viewpoints (renders: under xvfb-run).
 add_executable(vp_pose_render_tests search_test.cpp captured_views_test.cpp)
-target_link_libraries(vp_pose_render_tests PRIVATE vp_pose_core vp_render_core vp_edges_core GTest::gtest GTest::gtest_main)
+target_link_libraries(vp_pose_render_tests PRIVATE vp_pose_core vp_render_core vp_edges_core GTest::gtest GTest::gtest_main opencv_imgcodecs)  # the tests write and read their captured views
 target_include_directories(vp_pose_render_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/render)
 vp_set_warnings(vp_pose_render_tests)
 vp_display_test(vp_pose_render_tests FIRST_SERVER 350 COMMAND $<TARGET_FILE:vp_pose_render_tests>)

@@ -436,7 +436,9 @@ TEST(ViewCache, OnlyWholeFilesWithTheKeyAreUsed) {
   for (std::size_t i = looked.size() - 40; i < looked.size(); ++i)
     scrambled[i] = static_cast<char>(scrambled[i] ^ 0x5a);
   std::ofstream(bad, std::ios::binary) << scrambled;
+  ::testing::internal::CaptureStderr();
   EXPECT_FALSE(read_view_cache(bad, "key", &why).has_value());
+  EXPECT_EQ(::testing::internal::GetCapturedStderr(), "") << "libpng's complaint about the damaged look reached stderr";
   write_view_cache(bad, "key", {views, {looks.front()}});
   EXPECT_FALSE(read_view_cache(bad, "key", &why).has_value());
   // The last look's PNG cut to nothing: refused unread.

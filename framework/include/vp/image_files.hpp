@@ -33,6 +33,11 @@ struct DecoderWarnings {
 VP_API cv::Mat decode_image_file(const std::string& path, ReadMode mode, DecoderWarnings& warnings);
 // The same, the warnings given to log_warning.
 VP_API cv::Mat decode_image_file(const std::string& path, ReadMode mode);
+// The same for an image file's bytes held in memory (a PNG inside a cache file); `what` names them
+// in the error and the warnings, as "image '<path>'" names a file: "look 3 of cache 'c.bin'"
+// (since ABI 2.4).
+VP_API cv::Mat decode_image_bytes(const std::vector<unsigned char>& bytes, const std::string& what, ReadMode mode,
+                                  DecoderWarnings& warnings);
 
 // What a JPEG's or PNG's structure says before it is decoded: readers check both first.
 struct ImageFileHeader {

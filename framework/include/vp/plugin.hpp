@@ -24,8 +24,9 @@ namespace vp {
 // 2.1: RunOptions carries the run's identity (vp/run_record.hpp).
 // 2.2: Context::deadline(), the item's time limit (vp/deadline.hpp).
 // 2.3: decode_image_file() returns the decoder's warnings (vp/image_files.hpp).
+// 2.4: decode_image_bytes(), an image file's bytes in memory (vp/image_files.hpp).
 inline constexpr std::uint32_t kAbiMajor = 2;
-inline constexpr std::uint32_t kAbiMinor = 3;
+inline constexpr std::uint32_t kAbiMinor = 4;
 
 using StageFactory = std::unique_ptr<Stage> (*)();
 using SourceFactory = std::unique_ptr<Source> (*)();

@@ -5,7 +5,7 @@
 //   libpng (a few milliseconds to load);
 // - vp_imgcodecs.so, OpenCV's imgcodecs for every other format: it links some 120 libraries and
 //   takes 0.1 s to load, so it is loaded only when a file is in none of vp_codecs' formats.
-// Each exports the two functions below, in C so that no C++ name mangling ties the versions. Both
+// Each exports the three functions below, in C so that no C++ name mangling ties the versions. Both
 // are built and installed with libvpipe, never on their own: the C++ types across are safe.
 #include <opencv2/core.hpp>
 #include <string>
@@ -24,6 +24,9 @@ enum CodecStatus : int {
 // vp_codecs_decode(path, imread flags, pixels, error, damage warnings, other warnings)
 using DecodeFn = int (*)(const char*, int, cv::Mat*, std::string*, std::vector<std::string>*,
                          std::vector<std::string>*);
+// vp_codecs_decode_bytes(the file's bytes, imread flags, pixels, error, damage warnings, other warnings)
+using DecodeBytesFn = int (*)(const std::vector<unsigned char>*, int, cv::Mat*, std::string*, std::vector<std::string>*,
+                              std::vector<std::string>*);
 // vp_codecs_encode(extension with its dot, image, bytes, error)
 using EncodeFn = int (*)(const char*, const cv::Mat*, std::vector<unsigned char>*, std::string*);
 

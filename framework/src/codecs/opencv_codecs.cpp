@@ -48,46 +48,65 @@ bool is_opencv_format(const std::vector<unsigned char>& head) {
          std::isspace(head[2]);
 }
 
-}  // namespace
-
-// Decodes `path` as cv::imread would, but only in OpenCV's own formats, with what OpenCV writes to
-// std::cerr captured (cerr_capture.hpp). kFailed with the reason in `error` when OpenCV throws or
-// said why it decoded nothing; any other undecodable file is an empty `out`.
-VP_CODECS_EXPORT int vp_codecs_decode(const char* path, int flags, cv::Mat* out, std::string* error,
-                                      std::vector<std::string>*, std::vector<std::string>* notes) {
+// Runs `decode` (cv::imread or cv::imdecode) on a file whose first bytes are `head`, if they are
+// those of one of OpenCV's own formats, with what OpenCV writes to std::cerr captured
+// (cerr_capture.hpp). kFailed with the reason in `error` when OpenCV throws or said why it decoded
+// nothing; any other undecodable file is an empty `out`.
+template <class Decode>
+int decode_captured(const std::vector<unsigned char>& head, Decode&& decode, cv::Mat& out, std::string& error,
+                    std::vector<std::string>& notes) {
   try {
-    std::ifstream in(path, std::ios::binary);
-    std::vector<unsigned char> head(32);
-    in.read(reinterpret_cast<char*>(head.data()), static_cast<std::streamsize>(head.size()));
-    head.resize(static_cast<std::size_t>(in.gcount()));
     if (!is_opencv_format(head)) {
-      out->release();
+      out.release();
       return kDone;
     }
     std::string said;
     {
       vp::codecs::CerrCapture capture;
-      *out = cv::imread(path, flags);
+      out = decode();
       said = capture.text();
     }
     if (said.empty()) return kDone;
-    // "imread_('<path>'): can't read header: <why>": the path is named by the caller.
-    const std::string prefix = std::string("imread_('") + path + "'): ";
-    if (said.compare(0, prefix.size(), prefix) == 0) said.erase(0, prefix.size());
+    // "imread_('<path>'): can't read header: <why>": the file is named by the caller.
+    for (const char* prefix : {"imread_('", "imdecode_('"}) {
+      const std::size_t end = said.find("'): ");
+      if (said.rfind(prefix, 0) == 0 && end != std::string::npos) said.erase(0, end + 4);
+    }
     while (!said.empty() && std::isspace(static_cast<unsigned char>(said.back()))) said.pop_back();
-    if (out->empty()) {
-      *error = "OpenCV: " + said;
+    if (out.empty()) {
+      error = "OpenCV: " + said;
       return kFailed;
     }
-    notes->push_back("OpenCV: " + said);
+    notes.push_back("OpenCV: " + said);
     return kDone;
   } catch (const cv::Exception& e) {
-    *error = e.err;
+    error = e.err;
     return kFailed;
   } catch (const std::exception& e) {
-    *error = e.what();
+    error = e.what();
     return kFailed;
   }
+}
+
+}  // namespace
+
+VP_CODECS_EXPORT int vp_codecs_decode(const char* path, int flags, cv::Mat* out, std::string* error,
+                                      std::vector<std::string>*, std::vector<std::string>* notes) {
+  std::ifstream in(path, std::ios::binary);
+  std::vector<unsigned char> head(32);
+  in.read(reinterpret_cast<char*>(head.data()), static_cast<std::streamsize>(head.size()));
+  head.resize(static_cast<std::size_t>(in.gcount()));
+  return decode_captured(
+      head, [&] { return cv::imread(path, flags); }, *out, *error, *notes);
+}
+
+VP_CODECS_EXPORT int vp_codecs_decode_bytes(const std::vector<unsigned char>* bytes, int flags, cv::Mat* out,
+                                            std::string* error, std::vector<std::string>*,
+                                            std::vector<std::string>* notes) {
+  const std::vector<unsigned char> head(bytes->begin(),
+                                        bytes->begin() + long(std::min<std::size_t>(bytes->size(), 32)));
+  return decode_captured(
+      head, [&] { return cv::imdecode(*bytes, flags); }, *out, *error, *notes);
 }
 
 VP_CODECS_EXPORT int vp_codecs_encode(const char* extension, const cv::Mat* image, std::vector<unsigned char>* bytes,

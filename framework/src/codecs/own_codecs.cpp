@@ -13,8 +13,36 @@
 
 using namespace vp::codecs;
 
-// Decodes `path` as cv::imread would if it is a JPEG, a PNG or a PNM; kNotMine otherwise (read
-// from its first 32 bytes). kFailed with the reason in `error` when the library gives up.
+namespace {
+
+// Decodes the bytes of a JPEG, a PNG or a PNM as cv::imread would; kNotMine for anything else.
+int decode(const std::vector<unsigned char>& bytes, int flags, cv::Mat& out, std::string& error,
+           std::vector<std::string>& damage, std::vector<std::string>& notes) {
+  try {
+    if (is_pnm(bytes)) {
+      out = decode_pnm(bytes, flags, error);
+      return error.empty() ? kDone : kFailed;
+    }
+    DecodeWarnings warnings;
+    if (is_jpeg(bytes)) {
+      out = decode_jpeg(bytes, flags, error, warnings);
+    } else if (is_png(bytes)) {
+      out = decode_png(bytes, flags, error, warnings);
+    } else {
+      return kNotMine;
+    }
+    damage = std::move(warnings.damage);
+    notes = std::move(warnings.notes);
+    return out.empty() ? kFailed : kDone;
+  } catch (const std::exception& e) {  // out of memory, or an OpenCV error converting pixels
+    error = e.what();
+    return kFailed;
+  }
+}
+
+}  // namespace
+
+// Decodes `path` if it is a JPEG, a PNG or a PNM, read whole only when its first 32 bytes say so.
 VP_CODECS_EXPORT int vp_codecs_decode(const char* path, int flags, cv::Mat* out, std::string* error,
                                       std::vector<std::string>* damage, std::vector<std::string>* notes) {
   try {
@@ -22,23 +50,20 @@ VP_CODECS_EXPORT int vp_codecs_decode(const char* path, int flags, cv::Mat* out,
     std::vector<unsigned char> bytes(32);
     in.read(reinterpret_cast<char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
     bytes.resize(static_cast<std::size_t>(in.gcount()));
-    const bool jpeg = is_jpeg(bytes), png = is_png(bytes), pnm = is_pnm(bytes);
-    if (!jpeg && !png && !pnm) return kNotMine;
+    if (!is_jpeg(bytes) && !is_png(bytes) && !is_pnm(bytes)) return kNotMine;
     in.clear();
     bytes.insert(bytes.end(), std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-    DecodeWarnings warnings;
-    if (pnm) {
-      *out = decode_pnm(bytes, flags, *error);
-      return error->empty() ? kDone : kFailed;
-    }
-    *out = jpeg ? decode_jpeg(bytes, flags, *error, warnings) : decode_png(bytes, flags, *error, warnings);
-    *damage = std::move(warnings.damage);
-    *notes = std::move(warnings.notes);
-    return out->empty() ? kFailed : kDone;
-  } catch (const std::exception& e) {  // out of memory, or an OpenCV error converting pixels
+    return decode(bytes, flags, *out, *error, *damage, *notes);
+  } catch (const std::exception& e) {  // out of memory reading it
     *error = e.what();
     return kFailed;
   }
+}
+
+VP_CODECS_EXPORT int vp_codecs_decode_bytes(const std::vector<unsigned char>* bytes, int flags, cv::Mat* out,
+                                            std::string* error, std::vector<std::string>* damage,
+                                            std::vector<std::string>* notes) {
+  return decode(*bytes, flags, *out, *error, *damage, *notes);
 }
 
 // Encodes PNGs of 1, 3 or 4 channels; kNotMine for other formats and channel counts.

@@ -12,12 +12,10 @@ namespace vp {
 
 namespace {
 
-using codecs::DecodeFn;
-using codecs::EncodeFn;
-
 struct CodecModule {
-  DecodeFn decode = nullptr;
-  EncodeFn encode = nullptr;
+  codecs::DecodeFn decode = nullptr;
+  codecs::DecodeBytesFn decode_bytes = nullptr;
+  codecs::EncodeFn encode = nullptr;
   std::string problem;  // why it could not be loaded
 };
 
@@ -38,9 +36,10 @@ CodecModule load_module(const char* file_name, const char* what) {
     module.problem = "cannot load the image codecs module '" + file.string() + "': " + (err ? err : "unknown error");
     return module;
   }
-  module.decode = reinterpret_cast<DecodeFn>(::dlsym(handle, "vp_codecs_decode"));
-  module.encode = reinterpret_cast<EncodeFn>(::dlsym(handle, "vp_codecs_encode"));
-  if (module.decode == nullptr || module.encode == nullptr) {
+  module.decode = reinterpret_cast<codecs::DecodeFn>(::dlsym(handle, "vp_codecs_decode"));
+  module.decode_bytes = reinterpret_cast<codecs::DecodeBytesFn>(::dlsym(handle, "vp_codecs_decode_bytes"));
+  module.encode = reinterpret_cast<codecs::EncodeFn>(::dlsym(handle, "vp_codecs_encode"));
+  if (module.decode == nullptr || module.decode_bytes == nullptr || module.encode == nullptr) {
     module.problem = "the image codecs module '" + file.string() + "' lacks its functions";
     return module;
   }
@@ -70,20 +69,34 @@ int imread_flags(ReadMode mode) {
   return cv::IMREAD_COLOR;
 }
 
-}  // namespace
-
-cv::Mat decode_image_file(const std::string& path, ReadMode mode, DecoderWarnings& warnings) {
+// What `decode` (one module's decode or decode_bytes) made of an image, vpipe's module first:
+// its pixels, or a vp::Error naming `what`; its warnings into `warnings`, naming `what`.
+template <class Decode>
+cv::Mat decoded(const std::string& what, DecoderWarnings& warnings, Decode&& decode) {
   cv::Mat pixels;
   std::string error;
   std::vector<std::string> damage, notes;
-  int status = own_codecs().decode(path.c_str(), imread_flags(mode), &pixels, &error, &damage, &notes);
-  if (status == codecs::kNotMine) {
-    status = opencv_codecs().decode(path.c_str(), imread_flags(mode), &pixels, &error, &damage, &notes);
-  }
-  if (status != codecs::kDone) throw Error("cannot decode image '" + path + "': " + error);
-  for (const std::string& w : damage) warnings.damage.push_back("image '" + path + "': " + w);
-  for (const std::string& w : notes) warnings.notes.push_back("image '" + path + "': " + w);
+  int status = decode(own_codecs(), pixels, error, damage, notes);
+  if (status == codecs::kNotMine) status = decode(opencv_codecs(), pixels, error, damage, notes);
+  if (status != codecs::kDone) throw Error("cannot decode " + what + ": " + error);
+  for (const std::string& w : damage) warnings.damage.push_back(what + ": " + w);
+  for (const std::string& w : notes) warnings.notes.push_back(what + ": " + w);
   return pixels;
+}
+
+}  // namespace
+
+cv::Mat decode_image_file(const std::string& path, ReadMode mode, DecoderWarnings& warnings) {
+  return decoded("image '" + path + "'", warnings, [&](const CodecModule& m, auto&... out) {
+    return m.decode(path.c_str(), imread_flags(mode), &out...);
+  });
+}
+
+cv::Mat decode_image_bytes(const std::vector<unsigned char>& bytes, const std::string& what, ReadMode mode,
+                           DecoderWarnings& warnings) {
+  return decoded(what, warnings, [&](const CodecModule& m, auto&... out) {
+    return m.decode_bytes(&bytes, imread_flags(mode), &out...);
+  });
 }
 
 cv::Mat decode_image_file(const std::string& path, ReadMode mode) {
