@@ -73,7 +73,7 @@ void write_bytes(const fs::path& file, const std::vector<uchar>& bytes, std::siz
 }
 
 // Whole files pass; any cut, even of the last byte, is found; other formats are not judged.
-TEST(ImageFileHeader, FindsJpegsAndPngsCutShortAndTheirSize) {
+TEST(ImageFileHeader, FindsJpegsAndPngsCutShortAndTheirSizeAndPnmsSize) {
   fs::path dir = scratch("truncated");
   fs::create_directories(dir);
   cv::Mat photo(90, 130, CV_8UC3);
@@ -115,6 +115,12 @@ TEST(ImageFileHeader, FindsJpegsAndPngsCutShortAndTheirSize) {
   EXPECT_EQ(inspect_image_file((dir / "short_app0.jpg").string()).size, photo.size());
   write_bytes(dir / "x.bmp", {'B', 'M', 0, 1}, 4);
   EXPECT_EQ(inspect_image_file((dir / "x.bmp").string()).truncated, "") << "not a format it judges";
+  // A PNM's size from its header, comments and all, for max_pixels; a malformed one has none.
+  const std::string pgm = "P5\n# a bomb\n40000 # wide\n30000\n255\n";
+  write_bytes(dir / "bomb.pgm", {pgm.begin(), pgm.end()}, pgm.size());
+  EXPECT_EQ(inspect_image_file((dir / "bomb.pgm").string()).size, cv::Size(40000, 30000));
+  write_bytes(dir / "bad.pgm", {'P', '6', ' ', 'x'}, 4);
+  EXPECT_EQ(inspect_image_file((dir / "bad.pgm").string()).size, cv::Size());
   fs::remove_all(dir);
 }
 

@@ -1,6 +1,5 @@
 #include "pnm_decode.hpp"
 
-#include <climits>
 #include <cstdint>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -10,74 +9,21 @@ namespace vp::codecs {
 
 namespace {
 
-bool is_blank(int c) { return c == ' ' || (c >= '\t' && c <= '\r'); }  // isspace in the C locale
-bool is_digit(int c) { return c >= '0' && c <= '9'; }
-
-// The file's bytes, read as OpenCV's RLByteStream reads them: reading past the end is an error.
-struct Reader {
-  const std::vector<unsigned char>& bytes;
-  std::size_t at = 0;
-
-  int next() {
-    if (at >= bytes.size()) throw std::runtime_error("PNM: the file ends early");
-    return bytes[at++];
-  }
-};
-
-// OpenCV's ReadNumber: skips blanks and '#' comments, reads up to `max_digits` digits (0: all)
-// and, unless it stopped there, swallows the one byte after them, whatever it is.
-int read_number(Reader& in, int max_digits = 0) {
-  int code = in.next();
-  while (!is_digit(code)) {
-    if (code == '#') {
-      do code = in.next();
-      while (code != '\n' && code != '\r');
-      code = in.next();
-    } else if (is_blank(code)) {
-      while (is_blank(code)) code = in.next();
-    } else {
-      const std::string shown =
-          code >= 0x20 && code < 0x7f ? std::string("'") + char(code) + "'" : "byte value " + std::to_string(code);
-      throw std::runtime_error("PNM: byte " + std::to_string(in.at - 1) + " is " + shown + ", not a number");
-    }
-  }
-  std::int64_t value = 0;
-  int digits = 0;
-  do {
-    value = value * 10 + (code - '0');
-    if (value > INT_MAX)
-      throw std::runtime_error("PNM: a number at byte " + std::to_string(in.at - 1) + " is too large");
-    if (max_digits != 0 && ++digits >= max_digits) break;
-    code = in.next();
-  } while (is_digit(code));
-  return static_cast<int>(value);
-}
-
-struct Header {
-  int kind = 0;  // the digit after 'P'
-  int width = 0, height = 0, maxval = 0;
-  [[nodiscard]] bool bitmap() const { return kind == 1 || kind == 4; }
-  [[nodiscard]] bool binary() const { return kind >= 4; }
-  [[nodiscard]] int channels() const { return kind == 3 || kind == 6 ? 3 : 1; }
-  [[nodiscard]] bool wide() const { return maxval > 255; }  // 16-bit samples
-};
-
-Header read_header(Reader& in) {
-  Header h;
-  in.next();  // 'P', as is_pnm checked
-  h.kind = in.next() - '0';
-  h.width = read_number(in);
-  h.height = read_number(in);
-  h.maxval = h.bitmap() ? 1 : read_number(in);
-  if (h.maxval > 65535)
-    throw std::runtime_error("PNM: the maximum value " + std::to_string(h.maxval) + " is over 65535");
-  return h;
-}
-
 // The samples as stored, in the file's channel order (RGB), one matrix element per sample:
 // bitmaps as 255 (0 bits) and 0 (1 bits), ASCII samples scaled to 255 when 8-bit, clamped to the
 // maximum; binary ones copied (and byte-swapped when 16-bit).
-cv::Mat read_samples(Reader& in, const Header& h) {
+// The fewest bytes the samples take: a header claiming more than the file holds is refused before
+// anything is allocated (an ASCII sample is a digit and the byte after it, a P1 pixel a digit).
+std::size_t least_sample_bytes(const PnmHeader& h) {
+  const std::size_t values =
+      static_cast<std::size_t>(h.width) * static_cast<std::size_t>(h.channels()) * static_cast<std::size_t>(h.height);
+  if (h.kind == 4) return (static_cast<std::size_t>(h.width) + 7) / 8 * static_cast<std::size_t>(h.height);
+  if (h.binary()) return values * (h.wide() ? 2 : 1);
+  return h.kind == 1 ? values : 2 * values;
+}
+
+cv::Mat read_samples(PnmReader& in, const PnmHeader& h) {
+  if (in.bytes.size() - in.at < least_sample_bytes(h)) throw std::runtime_error("PNM: the file ends early");
   const int depth = h.wide() ? CV_16U : CV_8U;
   cv::Mat samples(h.height, h.width, CV_MAKETYPE(depth, h.channels()));
   const int row_values = h.width * h.channels();
@@ -88,8 +34,6 @@ cv::Mat read_samples(Reader& in, const Header& h) {
   }
   if (h.kind == 4) {
     const std::size_t pitch = (static_cast<std::size_t>(h.width) + 7) / 8;
-    if (in.bytes.size() - in.at < pitch * static_cast<std::size_t>(h.height))
-      throw std::runtime_error("PNM: the file ends early");
     for (int y = 0; y < h.height; ++y, in.at += pitch) {
       unsigned char* out = samples.ptr<unsigned char>(y);
       for (int x = 0; x < h.width; ++x) out[x] = scale[(in.bytes[in.at + x / 8] >> (7 - x % 8)) & 1];
@@ -98,8 +42,6 @@ cv::Mat read_samples(Reader& in, const Header& h) {
   }
   if (h.binary()) {
     const std::size_t pitch = static_cast<std::size_t>(row_values) * samples.elemSize1();
-    if (in.bytes.size() - in.at < pitch * static_cast<std::size_t>(h.height))
-      throw std::runtime_error("PNM: the file ends early");
     for (int y = 0; y < h.height; ++y, in.at += pitch) {
       const unsigned char* row = in.bytes.data() + in.at;
       if (!h.wide()) {
@@ -114,10 +56,10 @@ cv::Mat read_samples(Reader& in, const Header& h) {
   for (int y = 0; y < h.height; ++y) {
     for (int i = 0; i < row_values; ++i) {
       if (h.bitmap()) {
-        samples.ptr<unsigned char>(y)[i] = scale[read_number(in, 1) != 0 ? 1 : 0];
+        samples.ptr<unsigned char>(y)[i] = scale[read_pnm_number(in, 1) != 0 ? 1 : 0];
         continue;
       }
-      const int v = std::min(read_number(in), h.maxval);
+      const int v = std::min(read_pnm_number(in), h.maxval);
       if (h.wide()) {
         samples.ptr<std::uint16_t>(y)[i] = static_cast<std::uint16_t>(v);
       } else {
@@ -169,14 +111,10 @@ cv::Mat imread_pixels(cv::Mat samples, int flags) {
 
 }  // namespace
 
-bool is_pnm(const std::vector<unsigned char>& bytes) {
-  return bytes.size() >= 3 && bytes[0] == 'P' && bytes[1] >= '1' && bytes[1] <= '6' && is_blank(bytes[2]);
-}
-
 cv::Mat decode_pnm(const std::vector<unsigned char>& bytes, int flags, std::string& error) {
   try {
-    Reader in{bytes};
-    const Header h = read_header(in);
+    PnmReader in{bytes};
+    const PnmHeader h = read_pnm_header(in);
     if (h.width <= 0 || h.height <= 0 || h.maxval <= 0) return {};
     error = over_opencv_limits(static_cast<unsigned long>(h.width), static_cast<unsigned long>(h.height));
     if (!error.empty()) return {};

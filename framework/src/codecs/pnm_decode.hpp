@@ -8,11 +8,9 @@
 #include <vector>
 
 #include "imread_rules.hpp"
+#include "pnm_header.hpp"
 
 namespace vp::codecs {
-
-// Whether `bytes` start like a PBM, PGM or PPM file: "P1" to "P6" and a blank.
-bool is_pnm(const std::vector<unsigned char>& bytes);
 
 // Decodes a PNM as cv::imread(path, flags) would (flags IMREAD_COLOR, IMREAD_GRAYSCALE or
 // IMREAD_UNCHANGED), within OpenCV's size limits. Returns an empty matrix with the reason in

@@ -1,5 +1,5 @@
-// What a JPEG or PNG file's structure says before it is decoded: whether it was cut short, and its
-// size. libjpeg decodes a truncated JPEG as far as it goes, greys the rest and only prints
+// What a JPEG, PNG or PNM file's structure says before it is decoded: whether it was cut short
+// (JPEG, PNG), and its size. libjpeg decodes a truncated JPEG as far as it goes, greys the rest and only prints
 // "Premature end of JPEG file" to stderr; cv::imread then returns the pixels as if nothing
 // happened (84 of 120 truncated JPEGs of a test corpus were recorded `ok`). And a 160 KB JPEG
 // whose header says 20000×30000 took 188 s and 10 GB to decode.
@@ -7,9 +7,12 @@
 #include <cstdint>
 #include <fstream>
 #include <iterator>
+#include <stdexcept>
 #include <string>
 #include <vector>
 #include <vp/image_files.hpp>
+
+#include "../codecs/pnm_header.hpp"
 
 namespace vp {
 
@@ -91,6 +94,14 @@ ImageFileHeader inspect_image_file(const std::string& path) {
                         static_cast<int>(std::min<std::uint32_t>(big_endian32(b, 20), 1u << 30)));
     }
     if (!png_complete(b)) h.truncated = cut_short(path, b.size(), "PNG's IEND chunk");
+  }
+  if (codecs::is_pnm(b)) {
+    try {
+      codecs::PnmReader in{b};
+      const codecs::PnmHeader pnm = codecs::read_pnm_header(in);
+      h.size = cv::Size(pnm.width, pnm.height);
+    } catch (const std::runtime_error&) {  // a malformed header: the decoder says why
+    }
   }
   return h;
 }
