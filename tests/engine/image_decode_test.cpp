@@ -12,7 +12,7 @@
 #include <vp/error.hpp>
 #include <vp/image_files.hpp>
 
-#include "support/same_pixels.hpp"
+#include "support/imread_checks.hpp"
 #include "support/scratch_files.hpp"
 
 namespace vp {

@@ -13,7 +13,7 @@
 #include <vp/error.hpp>
 #include <vp/image_files.hpp>
 
-#include "support/same_pixels.hpp"
+#include "support/imread_checks.hpp"
 #include "support/scratch_files.hpp"
 
 namespace vp {
@@ -151,19 +151,7 @@ TEST(DecodePng, PixelsAreImreadsForEveryKindOfPngInEveryMode) {
   for (const auto& [name, kind] : kinds) {
     const fs::path file = png_scratch(name + ".png");
     test::write_file(file, png_of(kind));
-    for (const auto& [mode, flags] : {std::pair{ReadMode::color, cv::IMREAD_COLOR},
-                                      {ReadMode::grayscale, cv::IMREAD_GRAYSCALE},
-                                      {ReadMode::unchanged, cv::IMREAD_UNCHANGED}}) {
-      DecoderWarnings warnings;
-      ::testing::internal::CaptureStderr();
-      const cv::Mat ours = decode_image_file(file.string(), mode, warnings);
-      EXPECT_EQ(::testing::internal::GetCapturedStderr(), "") << name;
-      const cv::Mat theirs = cv::imread(file.string(), flags);
-      ASSERT_FALSE(theirs.empty()) << name;
-      EXPECT_TRUE(same_pixels(ours, theirs)) << name << " flags " << flags << ": " << ours.size << " type "
-                                             << ours.type() << " against " << theirs.size << " type " << theirs.type();
-      EXPECT_TRUE(warnings.damage.empty() && warnings.notes.empty()) << name;
-    }
+    test::expect_imreads_pixels_in_every_mode(file, name);
   }
   // The orientation turned the colour image upright, as imread does; unchanged leaves it as stored.
   DecoderWarnings warnings;

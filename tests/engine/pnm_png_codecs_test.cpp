@@ -11,7 +11,7 @@
 #include <vp/error.hpp>
 #include <vp/image_files.hpp>
 
-#include "support/same_pixels.hpp"
+#include "support/imread_checks.hpp"
 #include "support/scratch_files.hpp"
 
 namespace vp {
@@ -66,17 +66,7 @@ TEST(DecodePnm, PixelsAreImreadsForEveryKindInEveryMode) {
   for (const auto& [name, bytes] : kinds) {
     const fs::path file = codecs_scratch(name + ".pnm");
     test::write_file(file, bytes);
-    for (const auto& [mode, flags] : kModes) {
-      DecoderWarnings warnings;
-      ::testing::internal::CaptureStderr();
-      const cv::Mat ours = decode_image_file(file.string(), mode, warnings);
-      EXPECT_EQ(::testing::internal::GetCapturedStderr(), "") << name;
-      const cv::Mat theirs = cv::imread(file.string(), flags);
-      ASSERT_FALSE(theirs.empty()) << name;
-      EXPECT_TRUE(same_pixels(ours, theirs)) << name << " flags " << flags << ": " << ours.size << " type "
-                                             << ours.type() << " against " << theirs.size << " type " << theirs.type();
-      EXPECT_TRUE(warnings.damage.empty() && warnings.notes.empty()) << name;
-    }
+    test::expect_imreads_pixels_in_every_mode(file, name);
   }
 }
 
