@@ -8,6 +8,7 @@ add_library(vpipe SHARED
   src/sdk/files.cpp
   src/sdk/image_files.cpp
   src/sdk/image_file_checks.cpp
+  src/codecs/png_chunks.cpp
   src/codecs/pnm_header.cpp
   src/sdk/json_text.cpp
   src/sdk/log.cpp
@@ -36,7 +37,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(WEBP REQUIRED IMPORTED_TARGET libwebp)
 add_library(vp_codecs MODULE src/codecs/own_codecs.cpp src/codecs/imread_rules.cpp src/codecs/jpeg_decode.cpp
                              src/codecs/png_decode.cpp src/codecs/png_encode.cpp src/codecs/pnm_decode.cpp
-                             src/codecs/pnm_header.cpp)
+                             src/codecs/png_chunks.cpp src/codecs/pnm_header.cpp)
 target_link_libraries(vp_codecs PRIVATE opencv_imgproc JPEG::JPEG PNG::PNG ZLIB::ZLIB)
 add_library(vp_imgcodecs MODULE src/codecs/opencv_codecs.cpp src/codecs/cerr_capture.cpp)
 target_link_libraries(vp_imgcodecs PRIVATE opencv_imgcodecs PkgConfig::WEBP)

@@ -180,7 +180,19 @@ TEST(DecodePng, LibpngsErrorsAndWarningsComeBackAndNothingIsPrinted) {
 
   const fs::path cut = png_scratch("cut.png");
   test::write_file(cut, std::vector<uchar>(good.begin(), good.begin() + long(good.size() / 2)));
-  EXPECT_EQ(refused(cut), "cannot decode image '" + cut.string() + "': libpng: the file ends early");
+  EXPECT_THAT(refused(cut), ::testing::StartsWith("cannot decode image '" + cut.string() +
+                                                  "': PNG: the file ends inside its 'IDAT' chunk, which claims "));
+  // Found by the image fuzzer: a 64-byte PNG whose tEXt chunk claims 1.7 GB, which libpng allocated
+  // before reading. Refused from the chunk's length, before libpng sees it.
+  std::vector<uchar> claims(good.begin(), good.begin() + 33);  // the signature and IHDR
+  const std::string text_chunk("\x66\0\0\0tEXtabc", 11);       // length 0x66000000, type, 3 bytes of it
+  claims.insert(claims.end(), text_chunk.begin(), text_chunk.end());
+  const fs::path claimed = png_scratch("claims.png");
+  test::write_file(claimed, claims);
+  EXPECT_EQ(refused(claimed),
+            "cannot decode image '" + claimed.string() +
+                "': PNG: the file ends inside its 'tEXt' chunk, which claims 1711276032 bytes of the 3 "
+                "left");
 
   std::vector<uchar> flipped = good;
   const auto idat = std::search(flipped.begin(), flipped.end(), std::begin("IDAT"), std::end("IDAT") - 1);

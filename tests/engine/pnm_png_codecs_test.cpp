@@ -164,7 +164,7 @@ TEST(DecodeImageBytes, DecodeAsTheirFileWouldAndNameTheCallersWordsInErrors) {
   DecoderWarnings warnings;
   ::testing::internal::CaptureStderr();
   EXPECT_THAT([&] { decode_image_bytes(png, "look 2 of 'a.views'", ReadMode::unchanged, warnings); },
-              ::testing::ThrowsMessage<Error>(::testing::StartsWith("cannot decode look 2 of 'a.views': libpng: ")));
+              ::testing::ThrowsMessage<Error>(::testing::StartsWith("cannot decode look 2 of 'a.views': ")));
   EXPECT_EQ(::testing::internal::GetCapturedStderr(), "");
 }
 

@@ -7,9 +7,19 @@
 
 #include <png.h>
 
+#include "png_chunks.hpp"
+
 namespace vp::codecs {
 
 namespace {
+
+constexpr png_alloc_size_t kMaxChunkBytes = 8'000'000;
+
+// A chunk type as text: its four bytes, each shown as '?' unless printable.
+std::string printable(std::string type) {
+  for (char& c : type) c = c >= 0x20 && c < 0x7f ? c : '?';
+  return type;
+}
 
 // What libpng's callbacks reach: the file's bytes, where to jump when libpng gives up, and what
 // it said. The error is kept in a fixed buffer: nothing may throw inside libpng's frames.
@@ -138,6 +148,12 @@ bool is_png(const std::vector<unsigned char>& bytes) {
 }
 
 cv::Mat decode_png(const std::vector<unsigned char>& bytes, int flags, std::string& error, DecodeWarnings& warnings) {
+  const PngChunkWalk chunks = walk_png_chunks(bytes);
+  if (!chunks.cut_type.empty()) {
+    error = "PNG: the file ends inside its '" + printable(chunks.cut_type) + "' chunk, which claims " +
+            std::to_string(chunks.cut_length) + " bytes of the " + std::to_string(chunks.bytes_left) + " left";
+    return {};
+  }
   Session session{&bytes, 0, {}, {}, &warnings};
   png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &session, on_error, on_warning);
   png_infop info = png != nullptr ? png_create_info_struct(png) : nullptr;
@@ -153,6 +169,9 @@ cv::Mat decode_png(const std::vector<unsigned char>& bytes, int flags, std::stri
     return {};
   }
   png_set_read_fn(png, &session, read_bytes);
+  // What a compressed chunk (zTXt, iCCP) may inflate to: libpng's documented default, far above
+  // any profile, text or EXIF block (a chunk's own length is bounded by the file, checked above).
+  png_set_chunk_malloc_max(png, kMaxChunkBytes);
   cv::Mat pixels;
   int orientation = 1;
   if (!run_libpng(png, info, end, session, flags, pixels, orientation, error)) return {};

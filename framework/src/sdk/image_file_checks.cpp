@@ -12,6 +12,7 @@
 #include <vector>
 #include <vp/image_files.hpp>
 
+#include "../codecs/png_chunks.hpp"
 #include "../codecs/pnm_header.hpp"
 
 namespace vp {
@@ -55,20 +56,6 @@ bool walk_jpeg(const Bytes& b, cv::Size& size) {
   return false;
 }
 
-// PNG: the signature, then chunks (4-byte length, type, data, CRC) until IEND.
-bool png_complete(const Bytes& b) {
-  std::size_t i = 8;
-  while (i + 8 <= b.size()) {
-    const std::uint64_t length =
-        (std::uint64_t{b[i]} << 24) | (std::uint64_t{b[i + 1]} << 16) | (std::uint64_t{b[i + 2]} << 8) | b[i + 3];
-    const bool end = b[i + 4] == 'I' && b[i + 5] == 'E' && b[i + 6] == 'N' && b[i + 7] == 'D';
-    if (i + 12 + length > b.size()) return false;
-    if (end) return true;
-    i += 12 + length;
-  }
-  return false;
-}
-
 Bytes read_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   return Bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -93,7 +80,7 @@ ImageFileHeader inspect_image_file(const std::string& path) {
       h.size = cv::Size(static_cast<int>(std::min<std::uint32_t>(big_endian32(b, 16), 1u << 30)),
                         static_cast<int>(std::min<std::uint32_t>(big_endian32(b, 20), 1u << 30)));
     }
-    if (!png_complete(b)) h.truncated = cut_short(path, b.size(), "PNG's IEND chunk");
+    if (!codecs::walk_png_chunks(b).reaches_iend) h.truncated = cut_short(path, b.size(), "PNG's IEND chunk");
   }
   if (codecs::is_pnm(b)) {
     try {
