@@ -52,7 +52,20 @@ VP_CODECS_EXPORT int vp_codecs_decode(const char* path, int flags, cv::Mat* out,
     bytes.resize(static_cast<std::size_t>(in.gcount()));
     if (!is_jpeg(bytes) && !is_png(bytes) && !is_pnm(bytes)) return kNotMine;
     in.clear();
-    bytes.insert(bytes.end(), std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    // The rest in one read where the size is known (a byte at a time through a stream iterator
+    // took 2 ms for a 2 MB edge map, 4 times OpenCV's whole decode), else as it comes (a pipe).
+    in.seekg(0, std::ios::end);
+    const std::streamoff size = in.tellg();
+    in.seekg(static_cast<std::streamoff>(bytes.size()));
+    if (size > static_cast<std::streamoff>(bytes.size()) && in) {
+      const std::size_t head = bytes.size();
+      bytes.resize(static_cast<std::size_t>(size));
+      in.read(reinterpret_cast<char*>(bytes.data() + head), static_cast<std::streamsize>(bytes.size() - head));
+      bytes.resize(head + static_cast<std::size_t>(in.gcount()));
+    } else {
+      in.clear();
+      bytes.insert(bytes.end(), std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    }
     return decode(bytes, flags, *out, *error, *damage, *notes);
   } catch (const std::exception& e) {  // out of memory reading it
     *error = e.what();
