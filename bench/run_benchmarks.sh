@@ -113,5 +113,5 @@ echo "time limits: vp_deadline_bench (ms from the deadline to the kernel's stop,
 build-bench/bin/vp_deadline_bench | sed 's/^/  /'
 cmake --build build-bench -j2 --target vp_image_decode_bench vp_codecs vp_imgcodecs >/dev/null
 echo "image files: vp_image_decode_bench (our JPEG, PNG and PNM decoders and PNG encoder against OpenCV's, median of 31)"
-build-bench/bin/vp_image_decode_bench ../shared/data/fdcm_liu/*.jpg ../shared/data/opencv/box.png \
+build-bench/bin/vp_image_decode_bench ../shared/data/fdcm_liu/ray_edges.pgm ../shared/data/fdcm_liu/*.jpg ../shared/data/opencv/box.png \
   ../shared/data/middlebury/dinoSparseRing/dinoSR0003.png | sed 's/^/  /'

@@ -27,24 +27,25 @@ bool starts_with(const std::vector<unsigned char>& head, std::string_view magic,
 }
 
 // Whether `head` (a file's first 32 bytes) starts like a format one of OpenCV's own decoders reads,
-// by their signatures. Anything else is no image: cv::imread would offer it to GDAL last, whose
+// by their signatures, leaving out JPEG, PNG and PBM/PGM/PPM, which vp_codecs.so decodes before
+// this module is asked. Anything else is no image: cv::imread would offer it to GDAL last, whose
 // two hundred drivers then parse whatever it is (a VRT naming other files, a WMS description
 // naming URLs) and print their complaints to stderr. OpenCV's WebP decoder claims a file only if
 // libwebp reads its first 32 bytes, so a RIFF/WEBP start is not enough: a file that fails that and
 // has "DTED" at byte 140 went on to GDAL's decoder, which claims those.
 bool is_opencv_format(const std::vector<unsigned char>& head) {
   using namespace std::string_view_literals;
-  for (std::string_view magic : {"BM"sv, "\x59\xa6\x6a\x95"sv, "\xff\xd8\xff"sv, "\x89PNG\r\n\x1a\n"sv, "II\x2a\x00"sv,
-                                 "MM\x00\x2a"sv, "II\x2b\x00"sv, "MM\x00\x2b"sv, "\x00\x00\x00\x0cjP  \r\n\x87\n"sv,
-                                 "\xff\x4f\xff\x51"sv, "\x76\x2f\x31\x01"sv, "#?RADIANCE"sv, "#?RGBE"sv}) {
+  for (std::string_view magic :
+       {"BM"sv, "\x59\xa6\x6a\x95"sv, "II\x2a\x00"sv, "MM\x00\x2a"sv, "II\x2b\x00"sv, "MM\x00\x2b"sv,
+        "\x00\x00\x00\x0cjP  \r\n\x87\n"sv, "\xff\x4f\xff\x51"sv, "\x76\x2f\x31\x01"sv, "#?RADIANCE"sv, "#?RGBE"sv}) {
     if (starts_with(head, magic)) return true;
   }
   if (starts_with(head, "RIFF") && starts_with(head, "WEBP", 8)) {
     WebPBitstreamFeatures features;
     return head.size() >= 32 && WebPGetFeatures(head.data(), 32, &features) == VP8_STATUS_OK;
   }
-  // PBM, PGM, PPM (P1 to P6), PAM (P7), PFM (PF, Pf), each followed by a blank.
-  return head.size() >= 3 && head[0] == 'P' && std::strchr("1234567Ff", head[1]) != nullptr && head[1] != '\0' &&
+  // PAM (P7), PFM (PF, Pf), each followed by a blank.
+  return head.size() >= 3 && head[0] == 'P' && std::strchr("7Ff", head[1]) != nullptr && head[1] != '\0' &&
          std::isspace(head[2]);
 }
 

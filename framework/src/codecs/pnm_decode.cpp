@@ -9,9 +9,6 @@ namespace vp::codecs {
 
 namespace {
 
-// The samples as stored, in the file's channel order (RGB), one matrix element per sample:
-// bitmaps as 255 (0 bits) and 0 (1 bits), ASCII samples scaled to 255 when 8-bit, clamped to the
-// maximum; binary ones copied (and byte-swapped when 16-bit).
 // The fewest bytes the samples take: a header claiming more than the file holds is refused before
 // anything is allocated (an ASCII sample is a digit and the byte after it, a P1 pixel a digit).
 std::size_t least_sample_bytes(const PnmHeader& h) {
@@ -22,6 +19,9 @@ std::size_t least_sample_bytes(const PnmHeader& h) {
   return h.kind == 1 ? values : 2 * values;
 }
 
+// The samples as stored, in the file's channel order (RGB), one matrix element per sample:
+// bitmaps as 255 (0 bits) and 0 (1 bits), ASCII samples scaled to 255 when 8-bit, clamped to the
+// maximum; binary ones copied (and byte-swapped when 16-bit).
 cv::Mat read_samples(PnmReader& in, const PnmHeader& h) {
   if (in.bytes.size() - in.at < least_sample_bytes(h)) throw std::runtime_error("PNM: the file ends early");
   const int depth = h.wide() ? CV_16U : CV_8U;

@@ -1,8 +1,8 @@
 // What a JPEG, PNG or PNM file's structure says before it is decoded: whether it was cut short
-// (JPEG, PNG), and its size. libjpeg decodes a truncated JPEG as far as it goes, greys the rest and only prints
-// "Premature end of JPEG file" to stderr; cv::imread then returns the pixels as if nothing
-// happened (84 of 120 truncated JPEGs of a test corpus were recorded `ok`). And a 160 KB JPEG
-// whose header says 20000×30000 took 188 s and 10 GB to decode.
+// (JPEG, PNG), and its size. libjpeg decodes a truncated JPEG as far as it goes, greys the rest
+// and only prints "Premature end of JPEG file" to stderr; cv::imread then returns the pixels as
+// if nothing happened (84 of 120 truncated JPEGs of a test corpus were recorded `ok`). And a
+// 160 KB JPEG whose header says 20000×30000 took 188 s and 10 GB to decode.
 #include <algorithm>
 #include <cstdint>
 #include <fstream>
